@@ -5,6 +5,7 @@
 //! Jacobians, robust kernels, sparse Cholesky through faer, Gauss–Newton and
 //! Levenberg–Marquardt, orderings and symbolic elimination, marginals.
 
+pub mod geometry;
 pub mod ordering;
 pub mod symbolic;
 pub mod variables;
