@@ -1,0 +1,173 @@
+//! The elimination game, as a mutable graph: remove a vertex, clique-connect
+//! its surviving neighbours, remember which edges were fill.
+//!
+//! Shared by [`eliminate`](super::eliminate) (which plays a given order) and
+//! the greedy minimum-degree ordering (which picks each move). Neighbour
+//! lists stay sorted by id and only ever hold live (not yet eliminated)
+//! vertices, so eliminating `v` with clique `C` costs
+//! O(Σ_{u∈C} (deg u + |C|)) — a few operations per step on a chain.
+
+use super::pattern::BlockOrigin;
+use super::trace::FillEdge;
+use super::variable_graph::variable_graph;
+use super::GraphStructure;
+
+/// One live neighbour and how the edge to it came to exist.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Edge {
+    pub to: usize,
+    pub origin: BlockOrigin,
+}
+
+/// What eliminating one vertex produced.
+#[derive(Clone, Debug)]
+pub(crate) struct Eliminated {
+    /// The live neighbours at the moment of elimination, sorted by id: the
+    /// off-diagonal rows of this variable's column of L.
+    pub column: Vec<Edge>,
+    /// Edges between clique members that did not exist before, `a < b`,
+    /// sorted.
+    pub fill: Vec<FillEdge>,
+}
+
+#[derive(Clone, Debug)]
+pub(crate) struct EliminationGraph {
+    adj: Vec<Vec<Edge>>,
+    eliminated: Vec<bool>,
+    /// Spare buffer swapped with neighbour lists while merging.
+    scratch: Vec<Edge>,
+}
+
+impl EliminationGraph {
+    /// The variable graph of `s` (all edges original).
+    pub fn new(s: &GraphStructure) -> Self {
+        Self::from_graph(&variable_graph(s))
+    }
+
+    pub fn from_graph(graph: &[Vec<usize>]) -> Self {
+        let adj = graph
+            .iter()
+            .map(|list| {
+                list.iter()
+                    .map(|&to| Edge {
+                        to,
+                        origin: BlockOrigin::Original,
+                    })
+                    .collect()
+            })
+            .collect();
+        Self {
+            adj,
+            eliminated: vec![false; graph.len()],
+            scratch: Vec::new(),
+        }
+    }
+
+    /// Current degree in variables (live neighbours).
+    pub fn degree(&self, v: usize) -> usize {
+        self.adj[v].len()
+    }
+
+    pub fn is_eliminated(&self, v: usize) -> bool {
+        self.eliminated[v]
+    }
+
+    /// Eliminates `v`: its live neighbours become a clique.
+    ///
+    /// # Panics
+    /// If `v` was already eliminated (a bug in the caller).
+    pub fn eliminate(&mut self, v: usize) -> Eliminated {
+        assert!(!self.eliminated[v], "variable {v} eliminated twice");
+        self.eliminated[v] = true;
+        let column = std::mem::take(&mut self.adj[v]);
+        let mut fill = Vec::new();
+        for &Edge { to: u, .. } in &column {
+            let old = std::mem::take(&mut self.adj[u]);
+            let merged = &mut self.scratch;
+            merged.clear();
+            merged.reserve(old.len() + column.len());
+            let (mut i, mut j) = (0, 0);
+            loop {
+                // Skip v in u's list and u in the clique.
+                if i < old.len() && old[i].to == v {
+                    i += 1;
+                    continue;
+                }
+                if j < column.len() && column[j].to == u {
+                    j += 1;
+                    continue;
+                }
+                match (old.get(i), column.get(j)) {
+                    (None, None) => break,
+                    (Some(&e), None) => {
+                        merged.push(e);
+                        i += 1;
+                    }
+                    (Some(&e), Some(c)) if e.to <= c.to => {
+                        merged.push(e);
+                        i += 1;
+                        if e.to == c.to {
+                            j += 1;
+                        }
+                    }
+                    (_, Some(c)) => {
+                        let w = c.to;
+                        merged.push(Edge {
+                            to: w,
+                            origin: BlockOrigin::Fill { created_by: v },
+                        });
+                        if u < w {
+                            fill.push(FillEdge {
+                                a: u,
+                                b: w,
+                                created_by: v,
+                            });
+                        }
+                        j += 1;
+                    }
+                }
+            }
+            self.adj[u] = std::mem::replace(&mut self.scratch, old);
+        }
+        Eliminated { column, fill }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ids(column: &[Edge]) -> Vec<usize> {
+        column.iter().map(|e| e.to).collect()
+    }
+
+    #[test]
+    fn star_centre_welds_its_leaves() {
+        // 0 is the centre of a star with leaves 1, 2, 3.
+        let graph = vec![vec![1, 2, 3], vec![0], vec![0], vec![0]];
+        let mut g = EliminationGraph::from_graph(&graph);
+        let out = g.eliminate(0);
+        assert_eq!(ids(&out.column), vec![1, 2, 3]);
+        let pairs: Vec<_> = out.fill.iter().map(|f| (f.a, f.b)).collect();
+        assert_eq!(pairs, vec![(1, 2), (1, 3), (2, 3)]);
+        assert!(out.fill.iter().all(|f| f.created_by == 0));
+        assert_eq!(g.degree(1), 2);
+        let out = g.eliminate(1);
+        assert_eq!(ids(&out.column), vec![2, 3]);
+        assert!(out
+            .column
+            .iter()
+            .all(|e| e.origin == BlockOrigin::Fill { created_by: 0 }));
+        assert!(out.fill.is_empty());
+    }
+
+    #[test]
+    fn leaf_first_creates_nothing() {
+        let graph = vec![vec![1, 2, 3], vec![0], vec![0], vec![0]];
+        let mut g = EliminationGraph::from_graph(&graph);
+        let out = g.eliminate(3);
+        assert_eq!(ids(&out.column), vec![0]);
+        assert!(out.fill.is_empty());
+        assert_eq!(g.degree(0), 2);
+    }
+}
