@@ -134,17 +134,19 @@ impl fmt::Display for G2oErrorKind {
         use G2oErrorKind::*;
         match self {
             BadNumber { tag, field, text } => {
-                write!(f, "{tag} field '{field}': expected a number, found '{text}'")
+                write!(
+                    f,
+                    "{tag} field '{field}': expected a number, found '{text}'"
+                )
             }
             BadId { tag, field, text } => write!(
                 f,
                 "{tag} field '{field}': expected a vertex id (a whole number, 0 or more), \
                  found '{text}'"
             ),
-            NonFinite { tag, field, text } => write!(
-                f,
-                "{tag} field '{field}': '{text}' is not a finite number"
-            ),
+            NonFinite { tag, field, text } => {
+                write!(f, "{tag} field '{field}': '{text}' is not a finite number")
+            }
             MissingFields {
                 tag,
                 expected,

@@ -8,6 +8,9 @@
 //! singular or indefinite matrix — but [`Information::is_positive_definite`]
 //! answers the question for anyone who wants to ask early.
 
+// Index loops over (row, column) read as the matrix algebra they implement.
+#![allow(clippy::needless_range_loop)]
+
 /// A symmetric, finite `N × N` information matrix (inverse covariance).
 ///
 /// ```

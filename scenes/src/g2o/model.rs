@@ -119,9 +119,7 @@ impl Edge {
     /// The vertices the edge connects, with the kind each must be.
     pub fn vertices(&self) -> impl Iterator<Item = (u64, VertexKind)> {
         let (first, second) = match *self {
-            Edge::Se2 { from, to, .. } => {
-                ((from, VertexKind::Pose), Some((to, VertexKind::Pose)))
-            }
+            Edge::Se2 { from, to, .. } => ((from, VertexKind::Pose), Some((to, VertexKind::Pose))),
             Edge::Se2Xy { pose, point, .. } => {
                 ((pose, VertexKind::Pose), Some((point, VertexKind::Point)))
             }

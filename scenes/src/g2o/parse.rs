@@ -105,7 +105,12 @@ impl Parser {
         Ok(())
     }
 
-    fn point(&mut self, n: usize, tag: &'static str, mut f: Fields<'_>) -> Result<(), G2oErrorKind> {
+    fn point(
+        &mut self,
+        n: usize,
+        tag: &'static str,
+        mut f: Fields<'_>,
+    ) -> Result<(), G2oErrorKind> {
         self.dialect(n, tag, Format::G2o)?;
         let [id, x, y] = take(tag, &mut f)?;
         let names = lay::POINT_FIELDS;
@@ -142,7 +147,12 @@ impl Parser {
         Ok(())
     }
 
-    fn se2_xy(&mut self, n: usize, tag: &'static str, mut f: Fields<'_>) -> Result<(), G2oErrorKind> {
+    fn se2_xy(
+        &mut self,
+        n: usize,
+        tag: &'static str,
+        mut f: Fields<'_>,
+    ) -> Result<(), G2oErrorKind> {
         self.dialect(n, tag, Format::G2o)?;
         let [pose, point, x, y, i0, i1, i2] = take(tag, &mut f)?;
         let names = lay::SE2_XY_HEAD;
@@ -157,7 +167,12 @@ impl Parser {
         Ok(())
     }
 
-    fn prior(&mut self, n: usize, tag: &'static str, mut f: Fields<'_>) -> Result<(), G2oErrorKind> {
+    fn prior(
+        &mut self,
+        n: usize,
+        tag: &'static str,
+        mut f: Fields<'_>,
+    ) -> Result<(), G2oErrorKind> {
         self.dialect(n, tag, Format::G2o)?;
         let [pose, x, y, theta, i0, i1, i2, i3, i4, i5] = take(tag, &mut f)?;
         let names = lay::PRIOR_HEAD;

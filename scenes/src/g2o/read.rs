@@ -23,7 +23,7 @@ pub fn read(text: &str) -> Result<PoseGraphFile, G2oError> {
     for (i, line) in text.split('\n').enumerate() {
         let number = i + 1;
         if line.len() > MAX_LINE_BYTES {
-            return Err(G2oError::new(number, too_long(line.len())));
+            return Err(G2oError::new(number, too_long(line.len(), MAX_LINE_BYTES)));
         }
         parser.line(number, line)?;
     }
@@ -63,11 +63,8 @@ pub fn read_from<R: BufRead>(reader: R) -> Result<PoseGraphFile, G2oError> {
     parser.finish()
 }
 
-fn too_long(len: usize) -> G2oErrorKind {
-    G2oErrorKind::LineTooLong {
-        len,
-        limit: MAX_LINE_BYTES,
-    }
+fn too_long(len: usize, limit: usize) -> G2oErrorKind {
+    G2oErrorKind::LineTooLong { len, limit }
 }
 
 fn io_error(line: usize, e: &io::Error) -> G2oError {
@@ -135,7 +132,7 @@ impl<R: BufRead> BoundedLines<R> {
             }
         }
         if len > self.limit {
-            return Err(G2oError::new(self.number, too_long(len)));
+            return Err(G2oError::new(self.number, too_long(len, self.limit)));
         }
         Ok(Some((self.number, &self.buf)))
     }
@@ -181,14 +178,14 @@ mod tests {
         assert_eq!(got.len(), 2);
         let err = got[1].clone().unwrap_err();
         assert_eq!(err.line, 2);
-        assert_eq!(
-            err.kind,
-            G2oErrorKind::LineTooLong { len: 13, limit: 10 }
-        );
+        assert_eq!(err.kind, G2oErrorKind::LineTooLong { len: 13, limit: 10 });
     }
 
     #[test]
     fn a_line_exactly_at_the_limit_is_accepted() {
-        assert_eq!(lines_of(b"0123456789", 10), vec![Ok(b"0123456789".to_vec())]);
+        assert_eq!(
+            lines_of(b"0123456789", 10),
+            vec![Ok(b"0123456789".to_vec())]
+        );
     }
 }
