@@ -76,8 +76,11 @@ pub enum G2oErrorKind {
     /// two order the information entries differently, so a mixed file is
     /// most likely a botched conversion.
     MixedFormats {
+        /// The offending tag, of the other dialect.
         tag: &'static str,
+        /// The dialect the file was already in.
         format: Format,
+        /// The tag that settled the dialect, and its line.
         first_tag: &'static str,
         first_line: usize,
     },
