@@ -4,11 +4,30 @@
 //! SLAM as least squares: SE(2) factor graphs, whitened factors with their
 //! Jacobians, robust kernels, sparse Cholesky through faer, Gauss–Newton and
 //! Levenberg–Marquardt, orderings and symbolic elimination, marginals.
+//!
+//! Layers, bottom up: `geometry` → `variables`, `noise`, `kernels` →
+//! `factors` → `graph` → `symbolic`, `ordering` → `linear` → `optimizer`,
+//! `marginals`.
 
+pub mod error;
+pub mod factors;
 pub mod geometry;
+pub mod graph;
+pub mod kernels;
+pub mod linear;
+pub mod marginals;
+pub mod noise;
+pub mod optimizer;
 pub mod ordering;
 pub mod symbolic;
 pub mod variables;
 
+pub use error::SolverError;
+pub use factors::{Factor, FactorModel};
+pub use geometry::{LieGroup, Se2, So2};
+pub use graph::FactorGraph;
+pub use kernels::Kernel;
+pub use marginals::Marginals;
+pub use noise::Noise;
 pub use symbolic::GraphStructure;
-pub use variables::{Key, VarKind};
+pub use variables::{BlockIndex, Key, Values, VarKind};

@@ -1,6 +1,10 @@
 //! Variables: keys, the values they take, and the block index that lays
 //! them out in the stacked tangent vector.
 
+mod index;
 mod key;
+mod values;
 
+pub use index::BlockIndex;
 pub use key::{Key, VarKind};
+pub use values::Values;

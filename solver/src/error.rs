@@ -1,0 +1,59 @@
+//! The solver's errors: what went wrong, with the data to say where.
+
+use std::fmt;
+
+use crate::variables::Key;
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum SolverError {
+    /// The graph has no factors.
+    EmptyGraph,
+    /// A factor names a variable that has no value.
+    MissingVariable { factor: usize, key: Key },
+    /// A variable no factor touches: Ω has an empty row for it.
+    Unconstrained { key: Key },
+    /// A connected part of the graph has nothing tying it to the world frame.
+    MissingPrior { key: Key },
+    /// Cholesky met a zero or negative pivot.
+    Singular { key: Key, component: usize },
+    /// A NaN or infinity appeared.
+    NonFinite { what: &'static str },
+    /// The ordering was refused.
+    Ordering { message: String },
+    /// faer could not allocate its workspace.
+    OutOfMemory,
+}
+
+impl fmt::Display for SolverError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SolverError::EmptyGraph => write!(f, "the graph has no factors: nothing to solve"),
+            SolverError::MissingVariable { factor, key } => write!(
+                f,
+                "factor {factor} refers to {key}, which has no initial value"
+            ),
+            SolverError::Unconstrained { key } => write!(
+                f,
+                "{key} is not touched by any factor, so nothing determines it"
+            ),
+            SolverError::MissingPrior { key } => write!(
+                f,
+                "the part of the graph containing {key} has no prior: it can slide and turn \
+                 freely (a gauge freedom), so Ω is singular. Add a prior on one of its poses"
+            ),
+            SolverError::Singular { key, component } => write!(
+                f,
+                "Ω is singular or indefinite at {key} (component {component}): the graph does \
+                 not determine it. A prior (gauge) is probably missing, or its measurements \
+                 are degenerate (e.g. parallel bearings)"
+            ),
+            SolverError::NonFinite { what } => {
+                write!(f, "{what} is not a finite number; the solve was stopped")
+            }
+            SolverError::Ordering { message } => write!(f, "bad ordering: {message}"),
+            SolverError::OutOfMemory => write!(f, "out of memory for the sparse factorization"),
+        }
+    }
+}
+
+impl std::error::Error for SolverError {}

@@ -1,0 +1,262 @@
+//! Sparse Cholesky through faer: symbolic once per graph, numeric per
+//! iteration.
+//!
+//! The symbolic analysis (fill-reducing permutation, elimination tree,
+//! supernodes) depends only on the pattern of Ω, so it is computed once and
+//! every later factorization reuses it and its workspace.
+//!
+//! A pivot that is not positive, or whose value after elimination has lost
+//! all but [`PIVOT_TOLERANCE`] of the diagonal it started from, means Ω is
+//! singular along that direction; it is reported with the variable it
+//! belongs to rather than letting a garbage step through.
+
+use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
+use faer::perm::PermRef;
+use faer::sparse::linalg::cholesky::{
+    factorize_symbolic_cholesky, simplicial, CholeskySymbolicParams, LltRef, SymbolicCholesky,
+    SymbolicCholeskyRaw, SymmetricOrdering,
+};
+use faer::linalg::solvers::LltError;
+use faer::sparse::linalg::SupernodalThreshold;
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
+use faer::{Conj, MatMut, Par, Side};
+
+use super::OmegaPattern;
+
+/// Relative pivot below which Ω is treated as singular: `L_jj² < tol·Ω_jj`.
+pub const PIVOT_TOLERANCE: f64 = 1e-13;
+
+/// How to permute scalars before factoring.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ScalarOrdering {
+    /// faer's approximate minimum degree.
+    Amd,
+    /// `perm[k]` is the natural scalar index eliminated k-th.
+    Custom(Vec<usize>),
+}
+
+/// Factorization failure at a natural scalar index.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FactorizeError {
+    NotPositiveDefinite { scalar: usize },
+    OutOfMemory,
+}
+
+pub struct SparseCholesky {
+    symbolic: SymbolicCholesky<usize>,
+    l_values: Vec<f64>,
+    scratch: MemBuffer,
+    /// Elimination position → natural scalar.
+    perm_fwd: Vec<usize>,
+    nnz_l: usize,
+    factored: bool,
+}
+
+impl std::fmt::Debug for SparseCholesky {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("SparseCholesky")
+            .field("n", &self.perm_fwd.len())
+            .field("nnz_l", &self.nnz_l)
+            .finish()
+    }
+}
+
+impl SparseCholesky {
+    /// Symbolic analysis of Ω's pattern under `ordering`.
+    pub fn analyze(
+        pattern: &OmegaPattern,
+        ordering: &ScalarOrdering,
+    ) -> Result<Self, FactorizeError> {
+        Self::analyze_with(pattern, ordering, SupernodalThreshold::AUTO)
+    }
+
+    /// As [`analyze`](Self::analyze), choosing simplicial or supernodal
+    /// factorization explicitly.
+    pub fn analyze_with(
+        pattern: &OmegaPattern,
+        ordering: &ScalarOrdering,
+        threshold: SupernodalThreshold,
+    ) -> Result<Self, FactorizeError> {
+        let n = pattern.dim();
+        let inverse;
+        let ord = match ordering {
+            ScalarOrdering::Amd => SymmetricOrdering::Amd,
+            ScalarOrdering::Custom(fwd) => {
+                assert_eq!(fwd.len(), n, "a scalar permutation must cover Δ");
+                let mut inv = vec![usize::MAX; n];
+                for (k, &s) in fwd.iter().enumerate() {
+                    assert!(inv[s] == usize::MAX, "scalar {s} appears twice");
+                    inv[s] = k;
+                }
+                inverse = inv;
+                SymmetricOrdering::Custom(PermRef::new_checked(fwd, &inverse, n))
+            }
+        };
+        let params = CholeskySymbolicParams {
+            supernodal_flop_ratio_threshold: threshold,
+            ..Default::default()
+        };
+        let symbolic = factorize_symbolic_cholesky(pattern.symbolic(), Side::Upper, ord, params)
+            .map_err(|_| FactorizeError::OutOfMemory)?;
+        let perm_fwd: Vec<usize> = match symbolic.perm() {
+            Some(p) => p.arrays().0.to_vec(),
+            None => (0..n).collect(),
+        };
+        let nnz_l = count_nnz_l(pattern, &perm_fwd)?;
+        let req = StackReq::any_of(&[
+            symbolic.factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default()),
+            symbolic.solve_in_place_scratch::<f64>(1, Par::Seq),
+        ]);
+        let scratch = MemBuffer::try_new(req).map_err(|_| FactorizeError::OutOfMemory)?;
+        Ok(SparseCholesky {
+            l_values: vec![0.0; symbolic.len_val()],
+            symbolic,
+            scratch,
+            perm_fwd,
+            nnz_l,
+            factored: false,
+        })
+    }
+
+    /// Structural nonzeros of L, lower triangle with the diagonal.
+    pub fn nnz_l(&self) -> usize {
+        self.nnz_l
+    }
+
+    /// Elimination position → natural scalar index.
+    pub fn permutation(&self) -> &[usize] {
+        &self.perm_fwd
+    }
+
+    pub fn is_supernodal(&self) -> bool {
+        matches!(self.symbolic.raw(), SymbolicCholeskyRaw::Supernodal(_))
+    }
+
+    /// Numeric factorization of Ω (values in `pattern`'s slots).
+    pub fn factorize(
+        &mut self,
+        pattern: &OmegaPattern,
+        omega: &[f64],
+    ) -> Result<(), FactorizeError> {
+        self.factored = false;
+        let n = pattern.dim();
+        let a = SparseColMatRef::new(pattern.symbolic(), omega);
+        let stack = MemStack::new(&mut self.scratch);
+        let result = self.symbolic.factorize_numeric_llt::<f64>(
+            &mut self.l_values,
+            a,
+            Side::Upper,
+            Default::default(),
+            Par::Seq,
+            stack,
+            Default::default(),
+        );
+        if let Err(LltError::NonPositivePivot { index }) = result {
+                let k = index.saturating_sub(1).min(n.saturating_sub(1));
+                return Err(FactorizeError::NotPositiveDefinite {
+                    scalar: self.perm_fwd[k],
+                });
+            }
+        // Positive but numerically zero pivots: compare L_kk² with Ω's diagonal.
+        let diag_slots = pattern.diagonal_slots();
+        let check = |k: usize, l_kk: f64| -> Result<(), FactorizeError> {
+            let s = self.perm_fwd[k];
+            let d = omega[diag_slots[s]];
+            if !(l_kk * l_kk > PIVOT_TOLERANCE * d) || !l_kk.is_finite() {
+                return Err(FactorizeError::NotPositiveDefinite { scalar: s });
+            }
+            Ok(())
+        };
+        match self.symbolic.raw() {
+            SymbolicCholeskyRaw::Simplicial(sym) => {
+                for (k, &start) in sym.col_ptr()[..n].iter().enumerate() {
+                    check(k, self.l_values[start])?;
+                }
+            }
+            SymbolicCholeskyRaw::Supernodal(sym) => {
+                for s in 0..sym.n_supernodes() {
+                    let begin = sym.supernode_begin()[s];
+                    let end = sym.supernode_end()[s];
+                    let ncols = end - begin;
+                    let nrows = ncols + sym.supernode(s).pattern().len();
+                    let base = sym.col_ptr_for_val()[s];
+                    for j in 0..ncols {
+                        check(begin + j, self.l_values[base + j * nrows + j])?;
+                    }
+                }
+            }
+        }
+        self.factored = true;
+        Ok(())
+    }
+
+    /// Solves `Ω x = rhs` in place with the last factorization.
+    pub fn solve_in_place(&mut self, rhs: &mut [f64]) {
+        assert!(self.factored, "solve needs a successful factorization");
+        let n = rhs.len();
+        let llt = LltRef::new(&self.symbolic, &self.l_values);
+        let stack = MemStack::new(&mut self.scratch);
+        llt.solve_in_place_with_conj(
+            Conj::No,
+            MatMut::from_column_major_slice_mut(rhs, n, 1),
+            Par::Seq,
+            stack,
+        );
+    }
+
+    /// Solves for several right-hand sides at once (column-major, `n × k`).
+    pub fn solve_many_in_place(&mut self, rhs: &mut [f64], k: usize) {
+        assert!(self.factored, "solve needs a successful factorization");
+        let n = self.perm_fwd.len();
+        let llt = LltRef::new(&self.symbolic, &self.l_values);
+        let req = self.symbolic.solve_in_place_scratch::<f64>(k, Par::Seq);
+        let mut buf = MemBuffer::new(req);
+        llt.solve_in_place_with_conj(
+            Conj::No,
+            MatMut::from_column_major_slice_mut(rhs, n, k),
+            Par::Seq,
+            MemStack::new(&mut buf),
+        );
+    }
+}
+
+/// nnz(L) from the elimination tree's column counts of the permuted pattern.
+fn count_nnz_l(pattern: &OmegaPattern, perm_fwd: &[usize]) -> Result<usize, FactorizeError> {
+    let n = pattern.dim();
+    let mut inv = vec![0usize; n];
+    for (k, &s) in perm_fwd.iter().enumerate() {
+        inv[s] = k;
+    }
+    // Permuted upper triangle: entry (r, c) goes to (min, max) of (inv r, inv c).
+    let mut columns: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for c in 0..n {
+        for &r in &pattern.row_idx()[pattern.col_ptr()[c]..pattern.col_ptr()[c + 1]] {
+            let (pr, pc) = (inv[r], inv[c]);
+            let (lo, hi) = if pr <= pc { (pr, pc) } else { (pc, pr) };
+            columns[hi].push(lo);
+        }
+    }
+    let mut col_ptr = Vec::with_capacity(n + 1);
+    let mut row_idx = Vec::with_capacity(pattern.nnz());
+    col_ptr.push(0);
+    for col in &mut columns {
+        col.sort_unstable();
+        row_idx.extend_from_slice(col);
+        col_ptr.push(row_idx.len());
+    }
+    let permuted = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
+    let mut etree = vec![0isize; n];
+    let mut counts = vec![0usize; n];
+    let mut buf = MemBuffer::try_new(simplicial::prefactorize_symbolic_cholesky_scratch::<usize>(
+        n,
+        pattern.nnz(),
+    ))
+    .map_err(|_| FactorizeError::OutOfMemory)?;
+    simplicial::prefactorize_symbolic_cholesky(
+        &mut etree,
+        &mut counts,
+        permuted.as_ref(),
+        MemStack::new(&mut buf),
+    );
+    Ok(counts.iter().sum())
+}

@@ -1,0 +1,10 @@
+//! The linear layer: Ω's pattern, assembly, sparse Cholesky, the Schur
+//! complement.
+
+mod assemble;
+mod cholesky;
+mod pattern;
+
+pub use assemble::{linearize_graph, NormalEquations};
+pub use cholesky::{FactorizeError, ScalarOrdering, SparseCholesky, PIVOT_TOLERANCE};
+pub use pattern::OmegaPattern;

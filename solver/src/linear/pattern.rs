@@ -1,0 +1,187 @@
+//! The pattern of Ω, built once per graph.
+//!
+//! `Ω[a][c] ≠ 0` exactly when some factor touches both `a` and `c`, so the
+//! pattern depends only on the graph. It is laid out once as the upper
+//! triangle of a CSC matrix (natural variable order), and every factor is
+//! given the list of value slots its `Jᵀ J` block lands in: assembly then
+//! writes numbers straight into place, with no triplets and no sorting.
+
+use faer::sparse::SymbolicSparseColMatRef;
+
+use crate::symbolic::GraphStructure;
+use crate::variables::BlockIndex;
+
+#[derive(Clone, Debug)]
+pub struct OmegaPattern {
+    index: BlockIndex,
+    col_ptr: Vec<usize>,
+    row_idx: Vec<usize>,
+    diag: Vec<usize>,
+    /// For factor k, `slots[slot_start[k]..slot_start[k + 1]]`, one per
+    /// upper-triangle entry (l₁ ≤ l₂) of its local `JᵀJ`, in (l₂, l₁) order.
+    slots: Vec<u32>,
+    slot_start: Vec<usize>,
+    /// Each factor's variables sorted by id, and which Jacobian block each is.
+    locals: Vec<LocalLayout>,
+}
+
+/// A factor's variables in increasing id order (so its local scalars map to
+/// increasing global scalars), with the Jacobian block of each.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct LocalLayout {
+    pub arity: usize,
+    pub vars: [usize; 2],
+    pub block: [usize; 2],
+    pub dims: [usize; 2],
+}
+
+impl LocalLayout {
+    pub fn len(&self) -> usize {
+        self.dims[..self.arity].iter().sum()
+    }
+
+    /// Local scalar `l` → (variable id, component).
+    pub fn scalar(&self, l: usize) -> (usize, usize) {
+        if l < self.dims[0] {
+            (self.vars[0], l)
+        } else {
+            (self.vars[1], l - self.dims[0])
+        }
+    }
+}
+
+impl OmegaPattern {
+    pub fn new(structure: &GraphStructure) -> Self {
+        let n_vars = structure.num_variables();
+        let index = BlockIndex::natural(&structure.keys);
+        // Upper neighbours of each variable (a ≤ c), sorted.
+        let mut upper: Vec<Vec<usize>> = (0..n_vars).map(|c| vec![c]).collect();
+        let mut locals = Vec::with_capacity(structure.factors.len());
+        for ids in &structure.factors {
+            let mut layout = LocalLayout {
+                arity: ids.len().min(2),
+                vars: [0; 2],
+                block: [0, 1],
+                dims: [0; 2],
+            };
+            assert!(
+                (1..=2).contains(&ids.len()),
+                "factors touch one or two variables"
+            );
+            if ids.len() == 2 && ids[1] < ids[0] {
+                layout.vars = [ids[1], ids[0]];
+                layout.block = [1, 0];
+            } else {
+                layout.vars[..ids.len()].copy_from_slice(ids);
+            }
+            for s in 0..layout.arity {
+                layout.dims[s] = index.dim(layout.vars[s]);
+            }
+            if layout.arity == 2 {
+                upper[layout.vars[1]].push(layout.vars[0]);
+            }
+            locals.push(layout);
+        }
+        for list in &mut upper {
+            list.sort_unstable();
+            list.dedup();
+        }
+
+        // Column pointers, and where each upper neighbour's rows start
+        // within its column (the same for every column of a variable).
+        let n = index.total();
+        let mut col_ptr = Vec::with_capacity(n + 1);
+        let mut row_idx = Vec::new();
+        let mut diag = vec![0; n];
+        col_ptr.push(0);
+        for (c, list) in upper.iter().enumerate() {
+            let oc = index.offset(c);
+            for q in 0..index.dim(c) {
+                for &a in list {
+                    let oa = index.offset(a);
+                    let rows = if a < c { index.dim(a) } else { q + 1 };
+                    row_idx.extend(oa..oa + rows);
+                }
+                diag[oc + q] = row_idx.len() - 1;
+                col_ptr.push(row_idx.len());
+            }
+        }
+
+        let position = |a: usize, c: usize, p: usize, q: usize| -> usize {
+            let list = &upper[c];
+            let k = list.binary_search(&a).expect("pattern holds every factor pair");
+            let before: usize = list[..k].iter().map(|&v| index.dim(v)).sum();
+            col_ptr[index.offset(c) + q] + before + p
+        };
+
+        let mut slots = Vec::new();
+        let mut slot_start = Vec::with_capacity(locals.len() + 1);
+        slot_start.push(0);
+        for layout in &locals {
+            let len = layout.len();
+            for l2 in 0..len {
+                for l1 in 0..=l2 {
+                    let (v1, p) = layout.scalar(l1);
+                    let (v2, q) = layout.scalar(l2);
+                    slots.push(position(v1, v2, p, q) as u32);
+                }
+            }
+            slot_start.push(slots.len());
+        }
+
+        OmegaPattern {
+            index,
+            col_ptr,
+            row_idx,
+            diag,
+            slots,
+            slot_start,
+            locals,
+        }
+    }
+
+    /// Scalar dimension of Δ.
+    pub fn dim(&self) -> usize {
+        self.index.total()
+    }
+
+    pub fn index(&self) -> &BlockIndex {
+        &self.index
+    }
+
+    /// Stored entries: the upper triangle, diagonal included — nnz(Ω) in the
+    /// chapter's lower-triangle convention (1917 for the Apartment).
+    pub fn nnz(&self) -> usize {
+        self.row_idx.len()
+    }
+
+    pub fn col_ptr(&self) -> &[usize] {
+        &self.col_ptr
+    }
+
+    pub fn row_idx(&self) -> &[usize] {
+        &self.row_idx
+    }
+
+    /// Value slot of each diagonal entry Ω[j][j].
+    pub fn diagonal_slots(&self) -> &[usize] {
+        &self.diag
+    }
+
+    pub fn symbolic(&self) -> SymbolicSparseColMatRef<'_, usize> {
+        let n = self.dim();
+        SymbolicSparseColMatRef::new_checked(n, n, &self.col_ptr, None, &self.row_idx)
+    }
+
+    pub(crate) fn factor_slots(&self, k: usize) -> &[u32] {
+        &self.slots[self.slot_start[k]..self.slot_start[k + 1]]
+    }
+
+    pub(crate) fn layout(&self, k: usize) -> &LocalLayout {
+        &self.locals[k]
+    }
+
+    pub fn num_factors(&self) -> usize {
+        self.locals.len()
+    }
+}

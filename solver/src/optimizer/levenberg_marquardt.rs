@@ -1,0 +1,240 @@
+//! `levenberg_marquardt` — the chapter's third algorithm box.
+//!
+//! Solve `(Ω + λ D) Δ = −b` with `D = diag Ω` (Marquardt's scaling, clamped
+//! to `[min_diagonal, max_diagonal]` so that a direction with no information
+//! still gets some damping), compare the actual decrease with the one the
+//! linear model predicted,
+//!
+//! ```text
+//! ϱ = (J(y) − J(y ⊞ Δ)) / (½ Δᵀ(λ D Δ − b)),
+//! ```
+//!
+//! accept when the cost went down (`λ ← λ·max(⅓, 1 − (2ϱ − 1)³)`), else
+//! reject and `λ ← 10λ`. A rejected trial re-solves with the same Ω.
+//!
+//! ```
+//! use springs_solver::{factors::LinearFactor, FactorGraph, Values};
+//! use springs_solver::optimizer::{levenberg_marquardt, LmConfig};
+//! let mut g = FactorGraph::new();
+//! g.add(LinearFactor::new(&[0], &[1.0], 2.0, 1.0).unwrap());
+//! let s = levenberg_marquardt(&g, Values::from_scalars(vec![0.0]), &LmConfig::default()).unwrap();
+//! assert!((s.values.scalars[0] - 2.0).abs() < 1e-6);
+//! ```
+
+use super::{Report, Solution, Termination, Trial, Workspace};
+use crate::error::SolverError;
+use crate::graph::FactorGraph;
+use crate::linear::ScalarOrdering;
+use crate::variables::Values;
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct LmConfig {
+    /// Cap on trials (linear solves), accepted or rejected.
+    pub max_iterations: usize,
+    /// Stop when an accepted step decreases J by less than this fraction.
+    pub relative_tolerance: f64,
+    /// Stop when J falls to this value.
+    pub absolute_tolerance: f64,
+    /// Stop when ‖Δ‖ of an accepted step is below this.
+    pub step_tolerance: f64,
+    pub lambda_initial: f64,
+    pub lambda_min: f64,
+    pub lambda_max: f64,
+    pub min_diagonal: f64,
+    pub max_diagonal: f64,
+    pub ordering: ScalarOrdering,
+}
+
+impl Default for LmConfig {
+    fn default() -> Self {
+        LmConfig {
+            max_iterations: 100,
+            relative_tolerance: 1e-6,
+            absolute_tolerance: 1e-24,
+            step_tolerance: 1e-12,
+            lambda_initial: 1e-3,
+            lambda_min: 1e-12,
+            lambda_max: 1e12,
+            min_diagonal: 1e-6,
+            max_diagonal: 1e32,
+            ordering: ScalarOrdering::Amd,
+        }
+    }
+}
+
+/// Levenberg–Marquardt as a state machine: [`step`](Self::step) runs one
+/// trial, so a figure can animate iterations.
+#[derive(Clone, Debug)]
+pub struct LevenbergMarquardt {
+    config: LmConfig,
+    values: Values,
+    cost: f64,
+    lambda: f64,
+    report: Report,
+    linearized: bool,
+    scaled_diagonal: Vec<f64>,
+}
+
+impl LevenbergMarquardt {
+    pub fn new(
+        graph: &FactorGraph,
+        workspace: &Workspace,
+        initial: Values,
+        config: LmConfig,
+    ) -> Result<Self, SolverError> {
+        workspace.check(graph, &initial)?;
+        let cost = graph.cost(&initial);
+        if !cost.is_finite() {
+            return Err(SolverError::NonFinite {
+                what: "the cost at the initial estimate",
+            });
+        }
+        let report = Report::new(
+            cost,
+            workspace.pattern().nnz(),
+            workspace.cholesky().nnz_l(),
+        );
+        Ok(LevenbergMarquardt {
+            lambda: config.lambda_initial,
+            config,
+            values: initial,
+            cost,
+            report,
+            linearized: false,
+            scaled_diagonal: Vec::new(),
+        })
+    }
+
+    pub fn values(&self) -> &Values {
+        &self.values
+    }
+
+    pub fn cost(&self) -> f64 {
+        self.cost
+    }
+
+    pub fn lambda(&self) -> f64 {
+        self.lambda
+    }
+
+    pub fn report(&self) -> &Report {
+        &self.report
+    }
+
+    pub fn is_done(&self) -> bool {
+        self.report.termination != Termination::Running
+    }
+
+    /// Runs one trial. Returns it, or `None` once the optimizer has stopped.
+    pub fn step(
+        &mut self,
+        graph: &FactorGraph,
+        ws: &mut Workspace,
+    ) -> Result<Option<Trial>, SolverError> {
+        if self.is_done() {
+            return Ok(None);
+        }
+        if self.report.trials.len() >= self.config.max_iterations {
+            self.report.termination = Termination::MaxIterations;
+            return Ok(None);
+        }
+        if self.cost <= self.config.absolute_tolerance {
+            self.report.termination = Termination::ZeroCost;
+            return Ok(None);
+        }
+        if !self.linearized {
+            ws.linearize(graph, &self.values)?;
+            let (lo, hi) = (self.config.min_diagonal, self.config.max_diagonal);
+            self.scaled_diagonal = ws
+                .normal
+                .diagonal(ws.pattern())
+                .into_iter()
+                .map(|d| d.clamp(lo, hi))
+                .collect();
+            self.linearized = true;
+        }
+        let lambda = self.lambda;
+        let add: Vec<f64> = self.scaled_diagonal.iter().map(|d| lambda * d).collect();
+        ws.solve(Some(&add))?;
+
+        // Predicted decrease of the damped model: ½ Δᵀ(λ D Δ − b).
+        let predicted: f64 = 0.5
+            * ws
+                .delta
+                .iter()
+                .zip(&add)
+                .zip(&ws.normal.b)
+                .map(|((d, a), b)| d * (a * d - b))
+                .sum::<f64>();
+        let step_norm = ws.delta.iter().map(|d| d * d).sum::<f64>().sqrt();
+        ws.retract_trial(&self.values);
+        let trial_cost = graph.cost(&ws.trial);
+        if trial_cost.is_nan() {
+            return Err(SolverError::NonFinite {
+                what: "the cost after a step",
+            });
+        }
+        let gain_ratio = if predicted > 0.0 {
+            (self.cost - trial_cost) / predicted
+        } else {
+            0.0
+        };
+        let accepted = trial_cost < self.cost;
+        let trial = Trial {
+            iteration: self.report.trials.len() + 1,
+            cost_before: self.cost,
+            cost: trial_cost,
+            accepted,
+            lambda,
+            step_norm,
+            gain_ratio,
+        };
+        self.report.trials.push(trial);
+
+        if accepted {
+            let decrease = (self.cost - trial_cost) / self.cost;
+            std::mem::swap(&mut self.values, &mut ws.trial);
+            self.cost = trial_cost;
+            self.linearized = false;
+            let factor = (1.0 - (2.0 * gain_ratio - 1.0).powi(3)).max(1.0 / 3.0);
+            self.lambda = (self.lambda * factor).max(self.config.lambda_min);
+            if decrease < self.config.relative_tolerance {
+                self.report.termination = Termination::Converged;
+            } else if step_norm < self.config.step_tolerance {
+                self.report.termination = Termination::SmallStep;
+            } else if self.cost <= self.config.absolute_tolerance {
+                self.report.termination = Termination::ZeroCost;
+            }
+        } else {
+            self.lambda *= 10.0;
+            if self.lambda > self.config.lambda_max {
+                self.report.termination = Termination::LambdaTooLarge;
+            }
+        }
+        Ok(Some(trial))
+    }
+
+    /// Steps until the optimizer stops.
+    pub fn run(mut self, graph: &FactorGraph, ws: &mut Workspace) -> Result<Solution, SolverError> {
+        while self.step(graph, ws)?.is_some() {}
+        Ok(self.finish())
+    }
+
+    /// The estimate and report as they stand.
+    pub fn finish(self) -> Solution {
+        Solution {
+            values: self.values,
+            report: self.report,
+        }
+    }
+}
+
+/// Solves `graph` from `initial` with Levenberg–Marquardt.
+pub fn levenberg_marquardt(
+    graph: &FactorGraph,
+    initial: Values,
+    config: &LmConfig,
+) -> Result<Solution, SolverError> {
+    let mut ws = Workspace::new(graph, &initial, &config.ordering)?;
+    LevenbergMarquardt::new(graph, &ws, initial, config.clone())?.run(graph, &mut ws)
+}

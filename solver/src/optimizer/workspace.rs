@@ -1,0 +1,184 @@
+//! Everything an optimizer computes once per graph topology: the pattern of
+//! Ω, the symbolic Cholesky factorization, and the buffers every iteration
+//! writes into. Changing a measurement or a kernel keeps it valid; adding or
+//! removing a factor needs a new one.
+
+use crate::error::SolverError;
+use crate::graph::FactorGraph;
+use crate::linear::{
+    linearize_graph, FactorizeError, NormalEquations, OmegaPattern, ScalarOrdering,
+    SparseCholesky,
+};
+use crate::symbolic::GraphStructure;
+use crate::variables::Values;
+
+#[derive(Debug)]
+pub struct Workspace {
+    structure: GraphStructure,
+    pattern: OmegaPattern,
+    cholesky: SparseCholesky,
+    pub(crate) normal: NormalEquations,
+    pub(crate) damped: Vec<f64>,
+    pub(crate) delta: Vec<f64>,
+    pub(crate) trial: Values,
+}
+
+impl Workspace {
+    /// Validates the graph against `values` and runs the symbolic analysis
+    /// under `ordering`.
+    pub fn new(
+        graph: &FactorGraph,
+        values: &Values,
+        ordering: &ScalarOrdering,
+    ) -> Result<Self, SolverError> {
+        let structure = graph.validate(values)?;
+        let pattern = OmegaPattern::new(&structure);
+        if let ScalarOrdering::Custom(p) = ordering {
+            validate_permutation(p, pattern.dim())?;
+        }
+        let cholesky = SparseCholesky::analyze(&pattern, ordering).map_err(|e| match e {
+            FactorizeError::OutOfMemory | FactorizeError::NotPositiveDefinite { .. } => {
+                SolverError::OutOfMemory
+            }
+        })?;
+        Ok(Workspace {
+            normal: NormalEquations::zeros(&pattern),
+            damped: vec![0.0; pattern.nnz()],
+            delta: vec![0.0; pattern.dim()],
+            trial: values.clone(),
+            structure,
+            pattern,
+            cholesky,
+        })
+    }
+
+    pub fn structure(&self) -> &GraphStructure {
+        &self.structure
+    }
+
+    pub fn pattern(&self) -> &OmegaPattern {
+        &self.pattern
+    }
+
+    pub fn cholesky(&self) -> &SparseCholesky {
+        &self.cholesky
+    }
+
+    /// True when `graph` over `values` still has the topology this workspace
+    /// was analysed for.
+    pub fn matches(&self, graph: &FactorGraph, values: &Values) -> bool {
+        graph.len() == self.structure.factors.len()
+            && values.num_variables() == self.structure.num_variables()
+            && graph
+                .factors()
+                .iter()
+                .zip(&self.structure.factors)
+                .all(|(f, ids)| {
+                    f.keys().len() == ids.len()
+                        && f.keys().iter().zip(ids).all(|(&k, &id)| values.id(k) == Some(id))
+                })
+    }
+
+    pub(crate) fn check(&self, graph: &FactorGraph, values: &Values) -> Result<(), SolverError> {
+        if self.matches(graph, values) {
+            Ok(())
+        } else {
+            Err(SolverError::Ordering {
+                message: "the workspace was built for a graph with different factors; \
+                          build a new one after adding or removing factors"
+                    .into(),
+            })
+        }
+    }
+
+    /// Linearizes at `values` into the workspace's normal equations.
+    pub fn linearize(&mut self, graph: &FactorGraph, values: &Values) -> Result<(), SolverError> {
+        linearize_graph(graph, values, &self.pattern, &mut self.normal);
+        if !self.normal.cost.is_finite() {
+            return Err(SolverError::NonFinite {
+                what: "the cost at the current estimate",
+            });
+        }
+        if self.normal.omega.iter().chain(&self.normal.b).any(|v| !v.is_finite()) {
+            return Err(SolverError::NonFinite {
+                what: "a Jacobian or residual entry",
+            });
+        }
+        Ok(())
+    }
+
+    /// The normal equations of the last linearization.
+    pub fn normal_equations(&self) -> &NormalEquations {
+        &self.normal
+    }
+
+    /// Solves `(Ω + D) Δ = −b` into `self.delta`, where `D` is added to the
+    /// diagonal (`None`: undamped).
+    pub(crate) fn solve(&mut self, diagonal_add: Option<&[f64]>) -> Result<(), SolverError> {
+        self.damped.copy_from_slice(&self.normal.omega);
+        if let Some(add) = diagonal_add {
+            for (&slot, &d) in self.pattern.diagonal_slots().iter().zip(add) {
+                self.damped[slot] += d;
+            }
+        }
+        if let Err(e) = self.cholesky.factorize(&self.pattern, &self.damped) {
+            return Err(self.factorize_error(e));
+        }
+        for (d, b) in self.delta.iter_mut().zip(&self.normal.b) {
+            *d = -b;
+        }
+        self.cholesky.solve_in_place(&mut self.delta);
+        if self.delta.iter().any(|v| !v.is_finite()) {
+            return Err(SolverError::NonFinite { what: "the step Δ" });
+        }
+        Ok(())
+    }
+
+    /// `trial ← values ⊞ Δ` with the last solved step.
+    pub(crate) fn retract_trial(&mut self, values: &Values) {
+        values.retract_into(&self.delta, self.pattern.index(), &mut self.trial);
+    }
+
+    /// Factorizes the undamped Ω of the last linearization (for marginals).
+    pub(crate) fn factorize_undamped(&mut self) -> Result<&mut SparseCholesky, SolverError> {
+        if let Err(e) = self.cholesky.factorize(&self.pattern, &self.normal.omega) {
+            return Err(self.factorize_error(e));
+        }
+        Ok(&mut self.cholesky)
+    }
+
+    fn factorize_error(&self, e: FactorizeError) -> SolverError {
+        match e {
+            FactorizeError::OutOfMemory => SolverError::OutOfMemory,
+            FactorizeError::NotPositiveDefinite { scalar } => {
+                let (id, component) = self
+                    .pattern
+                    .index()
+                    .variable_of_scalar(scalar)
+                    .unwrap_or((0, 0));
+                SolverError::Singular {
+                    key: self.structure.keys[id],
+                    component,
+                }
+            }
+        }
+    }
+}
+
+fn validate_permutation(p: &[usize], n: usize) -> Result<(), SolverError> {
+    if p.len() != n {
+        return Err(SolverError::Ordering {
+            message: format!("a scalar permutation of length {} for {n} unknowns", p.len()),
+        });
+    }
+    let mut seen = vec![false; n];
+    for &s in p {
+        if s >= n || seen[s] {
+            return Err(SolverError::Ordering {
+                message: format!("scalar {s} is out of range or repeated"),
+            });
+        }
+        seen[s] = true;
+    }
+    Ok(())
+}
