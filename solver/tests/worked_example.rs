@@ -83,10 +83,14 @@ fn both_intervals_are_0_875_with_equal_marginal_spread() {
 #[test]
 fn levenberg_marquardt_reaches_the_same_minimum() {
     let g = micro_chain();
-    let s = levenberg_marquardt(&g, Values::from_scalars(vec![0.0; 3]), &LmConfig {
-        relative_tolerance: 1e-12,
-        ..LmConfig::default()
-    })
+    let s = levenberg_marquardt(
+        &g,
+        Values::from_scalars(vec![0.0; 3]),
+        &LmConfig {
+            relative_tolerance: 1e-12,
+            ..LmConfig::default()
+        },
+    )
     .unwrap();
     for (got, want) in s.values.scalars.iter().zip([-0.125, 0.75, 1.625]) {
         assert!((got - want).abs() < 1e-8, "{:?}", s.values.scalars);

@@ -5,8 +5,8 @@
 //! of each variable, evaluated at `τ = 0`; every one is checked against
 //! central differences through `retract` in `tests/jacobians.rs`.
 
-mod between;
 mod bearing;
+mod between;
 mod landmark_prior;
 mod linear;
 mod point;
@@ -17,8 +17,8 @@ use std::fmt;
 
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
-pub use between::Between;
 pub use bearing::Bearing;
+pub use between::Between;
 pub use landmark_prior::LandmarkPrior;
 pub use linear::LinearFactor;
 pub use point::PointObservation;
@@ -86,7 +86,10 @@ impl fmt::Display for FactorError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             FactorError::NonFinite { field, value } => {
-                write!(f, "measurement field '{field}' is {value}, not a finite number")
+                write!(
+                    f,
+                    "measurement field '{field}' is {value}, not a finite number"
+                )
             }
             FactorError::Noise(e) => write!(f, "{e}"),
             FactorError::SelfLoop { key } => {

@@ -196,7 +196,10 @@ mod tests {
         for k in all() {
             for e in [1e-6, 0.1, 0.5, 1.0, 1.7, 3.0, 30.0, 400.0] {
                 let w = k.weight(e);
-                assert!((w - k.influence(e) / e).abs() <= 1e-15 * w.max(1e-300), "{k:?} {e}");
+                assert!(
+                    (w - k.influence(e) / e).abs() <= 1e-15 * w.max(1e-300),
+                    "{k:?} {e}"
+                );
             }
             assert_eq!(k.weight(0.0), 1.0, "{k:?}: the limit at 0 is 1");
             assert_eq!(k.rho(0.0), 0.0);
@@ -223,7 +226,10 @@ mod tests {
         // Huber(1): k/e; Cauchy(1): 1/(1 + 900); Geman–McClure(1): 1/901².
         assert_eq!(Kernel::huber(1.0).unwrap().weight(30.0), 1.0 / 30.0);
         assert_eq!(Kernel::cauchy(1.0).unwrap().weight(30.0), 1.0 / 901.0);
-        assert_eq!(Kernel::geman_mcclure(1.0).unwrap().weight(30.0), 1.0 / (901.0 * 901.0));
+        assert_eq!(
+            Kernel::geman_mcclure(1.0).unwrap().weight(30.0),
+            1.0 / (901.0 * 901.0)
+        );
         assert_eq!(Kernel::L2.weight(30.0), 1.0);
         // Huber's influence saturates at k; the redescending ones go back to 0.
         assert_eq!(Kernel::huber(1.0).unwrap().influence(30.0), 1.0);

@@ -11,12 +11,12 @@
 //! belongs to rather than letting a garbage step through.
 
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
+use faer::linalg::solvers::LltError;
 use faer::perm::PermRef;
 use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky, simplicial, CholeskySymbolicParams, LltRef, SymbolicCholesky,
     SymbolicCholeskyRaw, SymmetricOrdering,
 };
-use faer::linalg::solvers::LltError;
 use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
 use faer::{Conj, MatMut, Par, Side};
@@ -152,11 +152,11 @@ impl SparseCholesky {
             Default::default(),
         );
         if let Err(LltError::NonPositivePivot { index }) = result {
-                let k = index.saturating_sub(1).min(n.saturating_sub(1));
-                return Err(FactorizeError::NotPositiveDefinite {
-                    scalar: self.perm_fwd[k],
-                });
-            }
+            let k = index.saturating_sub(1).min(n.saturating_sub(1));
+            return Err(FactorizeError::NotPositiveDefinite {
+                scalar: self.perm_fwd[k],
+            });
+        }
         // Positive but numerically zero pivots: compare L_kk² with Ω's diagonal.
         let diag_slots = pattern.diagonal_slots();
         let check = |k: usize, l_kk: f64| -> Result<(), FactorizeError> {

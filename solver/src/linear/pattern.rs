@@ -109,7 +109,9 @@ impl OmegaPattern {
 
         let position = |a: usize, c: usize, p: usize, q: usize| -> usize {
             let list = &upper[c];
-            let k = list.binary_search(&a).expect("pattern holds every factor pair");
+            let k = list
+                .binary_search(&a)
+                .expect("pattern holds every factor pair");
             let before: usize = list[..k].iter().map(|&v| index.dim(v)).sum();
             col_ptr[index.offset(c) + q] + before + p
         };

@@ -32,7 +32,10 @@ impl fmt::Display for NoiseError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             NoiseError::NonFinite { row, col } => {
-                write!(f, "noise matrix entry ({row}, {col}) is not a finite number")
+                write!(
+                    f,
+                    "noise matrix entry ({row}, {col}) is not a finite number"
+                )
             }
             NoiseError::NotSymmetric { row, col } => write!(
                 f,
@@ -44,7 +47,10 @@ impl fmt::Display for NoiseError {
                  information must be > 0 in every direction"
             ),
             NoiseError::BadSigma { index, value } => {
-                write!(f, "standard deviation {index} is {value}; it must be finite and > 0")
+                write!(
+                    f,
+                    "standard deviation {index} is {value}; it must be finite and > 0"
+                )
             }
         }
     }
@@ -133,7 +139,10 @@ impl<const N: usize> Noise<N> {
         let mut s = SMatrix::<f64, N, N>::zeros();
         for (i, &sigma) in sigmas.iter().enumerate() {
             if !(sigma > 0.0 && sigma.is_finite()) || !(1.0 / sigma).is_finite() {
-                return Err(NoiseError::BadSigma { index: i, value: sigma });
+                return Err(NoiseError::BadSigma {
+                    index: i,
+                    value: sigma,
+                });
             }
             s[(i, i)] = 1.0 / sigma;
         }
@@ -217,6 +226,8 @@ mod tests {
         ));
         assert!(Noise::<1>::from_sigmas([0.0]).is_err());
         assert!(Noise::<1>::from_sigmas([1e-320]).is_err());
-        assert!(!NoiseError::NotPositiveDefinite { pivot: 0 }.to_string().is_empty());
+        assert!(!NoiseError::NotPositiveDefinite { pivot: 0 }
+            .to_string()
+            .is_empty());
     }
 }

@@ -51,7 +51,12 @@ pub fn gauss_newton_with(
         }
         ws.linearize(graph, &values)?;
         ws.solve(None)?;
-        let predicted: f64 = -0.5 * ws.delta.iter().zip(&ws.normal.b).map(|(d, b)| d * b).sum::<f64>();
+        let predicted: f64 = -0.5
+            * ws.delta
+                .iter()
+                .zip(&ws.normal.b)
+                .map(|(d, b)| d * b)
+                .sum::<f64>();
         let step_norm = ws.delta.iter().map(|d| d * d).sum::<f64>().sqrt();
         ws.retract_trial(&values);
         std::mem::swap(&mut values, &mut ws.trial);

@@ -159,8 +159,7 @@ impl LevenbergMarquardt {
 
         // Predicted decrease of the damped model: ½ Δᵀ(λ D Δ − b).
         let predicted: f64 = 0.5
-            * ws
-                .delta
+            * ws.delta
                 .iter()
                 .zip(&add)
                 .zip(&ws.normal.b)

@@ -6,8 +6,7 @@
 use crate::error::SolverError;
 use crate::graph::FactorGraph;
 use crate::linear::{
-    linearize_graph, FactorizeError, NormalEquations, OmegaPattern, ScalarOrdering,
-    SparseCholesky,
+    linearize_graph, FactorizeError, NormalEquations, OmegaPattern, ScalarOrdering, SparseCholesky,
 };
 use crate::symbolic::GraphStructure;
 use crate::variables::Values;
@@ -75,7 +74,10 @@ impl Workspace {
                 .zip(&self.structure.factors)
                 .all(|(f, ids)| {
                     f.keys().len() == ids.len()
-                        && f.keys().iter().zip(ids).all(|(&k, &id)| values.id(k) == Some(id))
+                        && f.keys()
+                            .iter()
+                            .zip(ids)
+                            .all(|(&k, &id)| values.id(k) == Some(id))
                 })
     }
 
@@ -99,7 +101,13 @@ impl Workspace {
                 what: "the cost at the current estimate",
             });
         }
-        if self.normal.omega.iter().chain(&self.normal.b).any(|v| !v.is_finite()) {
+        if self
+            .normal
+            .omega
+            .iter()
+            .chain(&self.normal.b)
+            .any(|v| !v.is_finite())
+        {
             return Err(SolverError::NonFinite {
                 what: "a Jacobian or residual entry",
             });
@@ -129,7 +137,9 @@ impl Workspace {
         }
         self.cholesky.solve_in_place(&mut self.delta);
         if self.delta.iter().any(|v| !v.is_finite()) {
-            return Err(SolverError::NonFinite { what: "the step Δ" });
+            return Err(SolverError::NonFinite {
+                what: "the step Δ"
+            });
         }
         Ok(())
     }
@@ -168,7 +178,10 @@ impl Workspace {
 fn validate_permutation(p: &[usize], n: usize) -> Result<(), SolverError> {
     if p.len() != n {
         return Err(SolverError::Ordering {
-            message: format!("a scalar permutation of length {} for {n} unknowns", p.len()),
+            message: format!(
+                "a scalar permutation of length {} for {n} unknowns",
+                p.len()
+            ),
         });
     }
     let mut seen = vec![false; n];

@@ -25,7 +25,10 @@ impl BlockIndex {
         let mut offsets = vec![usize::MAX; keys.len()];
         let mut next = 0;
         for &id in order {
-            assert!(offsets[id] == usize::MAX, "variable {id} appears twice in the order");
+            assert!(
+                offsets[id] == usize::MAX,
+                "variable {id} appears twice in the order"
+            );
             offsets[id] = next;
             next += keys[id].dim();
         }
@@ -72,11 +75,18 @@ mod tests {
     fn offsets_follow_the_order() {
         let keys = [Key::Pose(0), Key::Pose(1), Key::Landmark(0)];
         let natural = BlockIndex::natural(&keys);
-        assert_eq!((natural.offset(0), natural.offset(1), natural.offset(2)), (0, 3, 6));
+        assert_eq!(
+            (natural.offset(0), natural.offset(1), natural.offset(2)),
+            (0, 3, 6)
+        );
         assert_eq!(natural.total(), 8);
         let landmark_first = BlockIndex::with_order(&keys, &[2, 0, 1]);
         assert_eq!(
-            (landmark_first.offset(2), landmark_first.offset(0), landmark_first.offset(1)),
+            (
+                landmark_first.offset(2),
+                landmark_first.offset(0),
+                landmark_first.offset(1)
+            ),
             (0, 2, 5)
         );
         assert_eq!(landmark_first.variable_of_scalar(1), Some((2, 1)));

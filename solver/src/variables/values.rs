@@ -76,7 +76,10 @@ impl Values {
         self.poses
             .iter()
             .all(|x| x.x().is_finite() && x.y().is_finite() && x.theta().is_finite())
-            && self.landmarks.iter().all(|m| m.x.is_finite() && m.y.is_finite())
+            && self
+                .landmarks
+                .iter()
+                .all(|m| m.x.is_finite() && m.y.is_finite())
             && self.scalars.iter().all(|s| s.is_finite())
     }
 
