@@ -162,7 +162,8 @@ impl SparseCholesky {
         let check = |k: usize, l_kk: f64| -> Result<(), FactorizeError> {
             let s = self.perm_fwd[k];
             let d = omega[diag_slots[s]];
-            if !(l_kk * l_kk > PIVOT_TOLERANCE * d) || !l_kk.is_finite() {
+            let healthy = l_kk.is_finite() && l_kk * l_kk > PIVOT_TOLERANCE * d;
+            if !healthy {
                 return Err(FactorizeError::NotPositiveDefinite { scalar: s });
             }
             Ok(())

@@ -138,7 +138,7 @@ impl<const N: usize> Noise<N> {
     pub fn from_sigmas(sigmas: [f64; N]) -> Result<Self, NoiseError> {
         let mut s = SMatrix::<f64, N, N>::zeros();
         for (i, &sigma) in sigmas.iter().enumerate() {
-            if !(sigma > 0.0 && sigma.is_finite()) || !(1.0 / sigma).is_finite() {
+            if !(sigma > 0.0 && sigma.is_finite() && (1.0 / sigma).is_finite()) {
                 return Err(NoiseError::BadSigma {
                     index: i,
                     value: sigma,
