@@ -46,7 +46,8 @@
 //! [`write_g2o`] and [`write_toro`] print numbers in Rust's shortest
 //! round-trip form, so `read(&write_g2o(&f))` gives back `f` bit for bit
 //! (`-0.0` and `1e-300` included) — except `format`, which follows the
-//! writer, and `unknown_tags`, which are not written.
+//! writer, `unknown_tags`, which are not written, and `edge_lines`, which
+//! record where each edge sat in the file that was read.
 //!
 //! ```
 //! use springs_scenes::g2o::{self, Edge, Format};
@@ -75,6 +76,8 @@
 //! # Ok::<(), g2o::G2oError>(())
 //! ```
 
+mod convert;
+mod convert_error;
 mod error;
 mod information;
 mod layout;
@@ -84,6 +87,11 @@ mod read;
 mod toro;
 mod write;
 
+pub use convert::{
+    to_factor_graph, write_back, Conversion, Converted, FactorSource, VertexIds, ANCHOR_SIGMA,
+    FIX_SIGMA,
+};
+pub use convert_error::{ConvertError, ConvertErrorKind, WriteBackError};
 pub use error::{G2oError, G2oErrorKind, ToroWriteError, MAX_QUOTED_BYTES};
 pub use information::{Information, Information2, Information3};
 pub use model::{Edge, Format, PointVertex, PoseGraphFile, PoseVertex, VertexKind};

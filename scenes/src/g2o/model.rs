@@ -142,6 +142,11 @@ pub struct PoseGraphFile {
     /// `EDGE_SE2` / `EDGE2`, `EDGE_SE2_XY` (or `EDGE_SE2_POINT_XY`) and
     /// `EDGE_PRIOR_SE2` lines, interleaved as in the file.
     pub edges: Vec<Edge>,
+    /// The 1-based line each edge came from, parallel to `edges`, so that a
+    /// later stage (the converter) can name the line of an edge it refuses.
+    /// Empty for a file built by hand; the writers ignore it, and the round
+    /// trip comparisons of the module docs leave it out.
+    pub edge_lines: Vec<usize>,
     /// Ids from `FIX` lines, first mention first, without repeats.
     pub fixed: Vec<u64>,
     /// Tags the reader did not know, each with how many lines carried it, in
@@ -180,6 +185,11 @@ impl PoseGraphFile {
     /// Poses plus points.
     pub fn vertex_count(&self) -> usize {
         self.poses.len() + self.points.len()
+    }
+
+    /// The line edge `k` came from, if the file was read from text.
+    pub fn edge_line(&self, k: usize) -> Option<usize> {
+        self.edge_lines.get(k).copied()
     }
 
     /// How many lines had tags the reader did not know.

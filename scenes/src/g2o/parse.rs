@@ -268,6 +268,7 @@ impl Parser {
             });
         }
         self.file.edges.push(edge);
+        self.file.edge_lines.push(n);
     }
 
     /// Runs the whole-file checks: at least one vertex, and every id an edge
