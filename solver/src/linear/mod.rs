@@ -4,7 +4,9 @@
 mod assemble;
 mod cholesky;
 mod pattern;
+mod schur;
 
 pub use assemble::{linearize_graph, NormalEquations};
 pub use cholesky::{FactorizeError, ScalarOrdering, SparseCholesky, PIVOT_TOLERANCE};
 pub use pattern::OmegaPattern;
+pub use schur::{schur_marginalize, SchurComplement};

@@ -43,6 +43,8 @@ pub struct LmConfig {
     pub min_diagonal: f64,
     pub max_diagonal: f64,
     pub ordering: ScalarOrdering,
+    /// Solve each step through the Schur complement of the landmarks.
+    pub schur: bool,
 }
 
 impl Default for LmConfig {
@@ -58,6 +60,7 @@ impl Default for LmConfig {
             min_diagonal: 1e-6,
             max_diagonal: 1e32,
             ordering: ScalarOrdering::Amd,
+            schur: false,
         }
     }
 }
@@ -235,5 +238,6 @@ pub fn levenberg_marquardt(
     config: &LmConfig,
 ) -> Result<Solution, SolverError> {
     let mut ws = Workspace::new(graph, &initial, &config.ordering)?;
+    ws.set_schur(config.schur);
     LevenbergMarquardt::new(graph, &ws, initial, config.clone())?.run(graph, &mut ws)
 }

@@ -6,10 +6,11 @@
 use crate::error::SolverError;
 use crate::graph::FactorGraph;
 use crate::linear::{
-    linearize_graph, FactorizeError, NormalEquations, OmegaPattern, ScalarOrdering, SparseCholesky,
+    linearize_graph, schur_marginalize, FactorizeError, NormalEquations, OmegaPattern,
+    ScalarOrdering, SparseCholesky,
 };
 use crate::symbolic::GraphStructure;
-use crate::variables::Values;
+use crate::variables::{Values, VarKind};
 
 #[derive(Debug)]
 pub struct Workspace {
@@ -20,6 +21,7 @@ pub struct Workspace {
     pub(crate) damped: Vec<f64>,
     pub(crate) delta: Vec<f64>,
     pub(crate) trial: Values,
+    schur: bool,
 }
 
 impl Workspace {
@@ -45,6 +47,7 @@ impl Workspace {
             damped: vec![0.0; pattern.nnz()],
             delta: vec![0.0; pattern.dim()],
             trial: values.clone(),
+            schur: false,
             structure,
             pattern,
             cholesky,
@@ -129,6 +132,9 @@ impl Workspace {
                 self.damped[slot] += d;
             }
         }
+        if self.schur {
+            return self.solve_schur();
+        }
         if let Err(e) = self.cholesky.factorize(&self.pattern, &self.damped) {
             return Err(self.factorize_error(e));
         }
@@ -142,6 +148,33 @@ impl Workspace {
             });
         }
         Ok(())
+    }
+
+    /// Solves the damped system by eliminating every landmark first
+    /// (Schur complement), then back-substituting.
+    fn solve_schur(&mut self) -> Result<(), SolverError> {
+        let landmarks: Vec<usize> = (0..self.structure.num_variables())
+            .filter(|&v| self.structure.kind(v) == VarKind::Landmark)
+            .collect();
+        let damped = NormalEquations {
+            omega: self.damped.clone(),
+            b: self.normal.b.clone(),
+            cost: self.normal.cost,
+        };
+        let schur = schur_marginalize(&self.structure, &self.pattern, &damped, &landmarks)?;
+        self.delta = schur.solve(self.pattern.index())?;
+        if self.delta.iter().any(|v| !v.is_finite()) {
+            return Err(SolverError::NonFinite {
+                what: "the step Δ"
+            });
+        }
+        Ok(())
+    }
+
+    /// Solve through the Schur complement of the landmarks (`true`) or
+    /// with one sparse Cholesky of the whole system (`false`, the default).
+    pub fn set_schur(&mut self, schur: bool) {
+        self.schur = schur;
     }
 
     /// `trial ← values ⊞ Δ` with the last solved step.
