@@ -1,0 +1,3 @@
+//! # springs-wasm
+//!
+//! The figures' WebAssembly facade: one `#[wasm_bindgen]` struct per figure.
