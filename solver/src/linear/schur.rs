@@ -24,6 +24,9 @@ use crate::error::SolverError;
 use crate::symbolic::GraphStructure;
 use crate::variables::BlockIndex;
 
+/// Dense blocks keyed by (row variable, column variable).
+pub type BlockMap = BTreeMap<(usize, usize), DMatrix<f64>>;
+
 /// The reduced system over the kept variables, and what is needed to
 /// recover the eliminated ones.
 #[derive(Clone, Debug)]
@@ -35,7 +38,7 @@ pub struct SchurComplement {
     /// Offsets of the kept variables inside the reduced vector.
     pub reduced_index: BlockIndex,
     /// Upper blocks Ω̃[a][c] (a ≤ c, positions in `keep`).
-    pub omega: BTreeMap<(usize, usize), DMatrix<f64>>,
+    pub omega: BlockMap,
     pub b: Vec<f64>,
     /// For each eliminated variable: Ω_mm⁻¹, b_m and its blocks Ω_mx.
     pub(crate) victims: Vec<Victim>,
@@ -54,7 +57,7 @@ pub(crate) struct Victim {
 fn blocks(
     pattern: &OmegaPattern,
     normal: &NormalEquations,
-) -> (Vec<usize>, BTreeMap<(usize, usize), DMatrix<f64>>) {
+) -> BlockMap {
     let index = pattern.index();
     let n = pattern.dim();
     let mut owner = vec![0usize; n];
@@ -63,7 +66,7 @@ fn blocks(
             owner[index.offset(v) + k] = v;
         }
     }
-    let mut out: BTreeMap<(usize, usize), DMatrix<f64>> = BTreeMap::new();
+    let mut out = BlockMap::new();
     for c in 0..n {
         for s in pattern.col_ptr()[c]..pattern.col_ptr()[c + 1] {
             let r = pattern.row_idx()[s];
@@ -78,7 +81,7 @@ fn blocks(
             }
         }
     }
-    (owner, out)
+    out
 }
 
 /// Eliminates the variables `eliminate` (ids) from `Ω Δ = −b`.
@@ -102,9 +105,9 @@ pub fn schur_marginalize(
     let keep_keys: Vec<_> = keep.iter().map(|&v| structure.keys[v]).collect();
     let reduced_index = BlockIndex::natural(&keep_keys);
     let index = pattern.index();
-    let (_, all) = blocks(pattern, normal);
+    let all = blocks(pattern, normal);
 
-    let mut omega: BTreeMap<(usize, usize), DMatrix<f64>> = BTreeMap::new();
+    let mut omega = BlockMap::new();
     let mut victims: Vec<Victim> = eliminated
         .iter()
         .map(|&m| Victim {
