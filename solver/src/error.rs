@@ -20,6 +20,8 @@ pub enum SolverError {
     NonFinite { what: &'static str },
     /// The ordering was refused.
     Ordering { message: String },
+    /// The workspace was analysed for a graph with other factors.
+    TopologyChanged,
     /// faer could not allocate its workspace.
     OutOfMemory,
 }
@@ -51,6 +53,11 @@ impl fmt::Display for SolverError {
                 write!(f, "{what} is not a finite number; the solve was stopped")
             }
             SolverError::Ordering { message } => write!(f, "bad ordering: {message}"),
+            SolverError::TopologyChanged => write!(
+                f,
+                "the graph's factors changed since its workspace was built; \
+                 build a new workspace after adding or removing factors"
+            ),
             SolverError::OutOfMemory => write!(f, "out of memory for the sparse factorization"),
         }
     }

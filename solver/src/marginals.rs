@@ -17,8 +17,8 @@ use nalgebra::DMatrix;
 
 use crate::error::SolverError;
 use crate::graph::FactorGraph;
-use crate::linear::ScalarOrdering;
 use crate::optimizer::Workspace;
+use crate::ordering::Ordering;
 use crate::variables::{Key, Values};
 
 pub struct Marginals {
@@ -29,7 +29,7 @@ pub struct Marginals {
 impl Marginals {
     /// Linearizes at `values` (normally the optimum) and factors Ω.
     pub fn new(graph: &FactorGraph, values: &Values) -> Result<Self, SolverError> {
-        let mut workspace = Workspace::new(graph, values, &ScalarOrdering::Amd)?;
+        let mut workspace = Workspace::new(graph, values, &Ordering::Amd)?;
         workspace.linearize(graph, values)?;
         workspace.factorize_undamped()?;
         Ok(Marginals {

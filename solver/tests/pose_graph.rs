@@ -3,10 +3,10 @@
 
 mod common;
 
-use springs_solver::linear::ScalarOrdering;
 use springs_solver::optimizer::{
     gauss_newton, levenberg_marquardt, GnConfig, LevenbergMarquardt, LmConfig, Workspace,
 };
+use springs_solver::ordering::Ordering;
 use springs_solver::{Key, LieGroup, Marginals};
 
 #[test]
@@ -57,7 +57,7 @@ fn lm_never_ends_above_its_start_and_rejects_are_reported() {
 fn stepping_one_trial_at_a_time_equals_running() {
     let (g, init, _) = common::square_loop(8);
     let config = LmConfig::default();
-    let mut ws = Workspace::new(&g, &init, &ScalarOrdering::Amd).unwrap();
+    let mut ws = Workspace::new(&g, &init, &Ordering::Amd).unwrap();
     let mut lm = LevenbergMarquardt::new(&g, &ws, init.clone(), config.clone()).unwrap();
     let mut n = 0;
     while lm.step(&g, &mut ws).unwrap().is_some() {
@@ -99,7 +99,7 @@ fn gauss_newton_and_lm_agree() {
 fn marginals_match_a_dense_inverse() {
     let (g, init, _) = common::square_loop(6);
     let s = levenberg_marquardt(&g, init, &LmConfig::default()).unwrap();
-    let mut ws = Workspace::new(&g, &s.values, &ScalarOrdering::Amd).unwrap();
+    let mut ws = Workspace::new(&g, &s.values, &Ordering::Amd).unwrap();
     ws.linearize(&g, &s.values).unwrap();
     let dense = ws.normal_equations().omega_dense(ws.pattern());
     let sigma = dense.try_inverse().unwrap();

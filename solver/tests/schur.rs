@@ -4,14 +4,15 @@
 
 mod common;
 
-use springs_solver::linear::{schur_marginalize, ScalarOrdering};
+use springs_solver::linear::schur_marginalize;
 use springs_solver::optimizer::{levenberg_marquardt, LmConfig, Workspace};
+use springs_solver::ordering::Ordering;
 use springs_solver::{LieGroup, VarKind};
 
 #[test]
 fn reduced_solve_plus_back_substitution_equals_the_full_solve() {
     let (g, init, _) = common::square_loop(10);
-    let mut ws = Workspace::new(&g, &init, &ScalarOrdering::Amd).unwrap();
+    let mut ws = Workspace::new(&g, &init, &Ordering::Amd).unwrap();
     ws.linearize(&g, &init).unwrap();
     let structure = ws.structure().clone();
     let landmarks: Vec<usize> = (0..structure.num_variables())
@@ -73,7 +74,7 @@ fn lm_through_the_schur_complement_lands_on_the_same_estimate() {
 #[test]
 fn eliminating_neighbours_is_refused() {
     let (g, init, _) = common::square_loop(5);
-    let mut ws = Workspace::new(&g, &init, &ScalarOrdering::Amd).unwrap();
+    let mut ws = Workspace::new(&g, &init, &Ordering::Amd).unwrap();
     ws.linearize(&g, &init).unwrap();
     let normal = ws.normal_equations().clone();
     let e = schur_marginalize(ws.structure(), ws.pattern(), &normal, &[0, 1]).unwrap_err();

@@ -5,7 +5,7 @@
 use super::{Report, Solution, Termination, Trial, Workspace};
 use crate::error::SolverError;
 use crate::graph::FactorGraph;
-use crate::linear::ScalarOrdering;
+use crate::ordering::Ordering;
 use crate::variables::Values;
 
 #[derive(Clone, Debug, PartialEq)]
@@ -13,7 +13,8 @@ pub struct GnConfig {
     pub max_iterations: usize,
     pub relative_tolerance: f64,
     pub absolute_tolerance: f64,
-    pub ordering: ScalarOrdering,
+    /// Elimination ordering of the variables (fill-reducing by default).
+    pub ordering: Ordering,
 }
 
 impl Default for GnConfig {
@@ -22,7 +23,7 @@ impl Default for GnConfig {
             max_iterations: 100,
             relative_tolerance: 1e-6,
             absolute_tolerance: 1e-24,
-            ordering: ScalarOrdering::Amd,
+            ordering: Ordering::Amd,
         }
     }
 }

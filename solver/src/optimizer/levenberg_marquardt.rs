@@ -24,7 +24,7 @@
 use super::{Report, Solution, Termination, Trial, Workspace};
 use crate::error::SolverError;
 use crate::graph::FactorGraph;
-use crate::linear::ScalarOrdering;
+use crate::ordering::Ordering;
 use crate::variables::Values;
 
 #[derive(Clone, Debug, PartialEq)]
@@ -42,7 +42,8 @@ pub struct LmConfig {
     pub lambda_max: f64,
     pub min_diagonal: f64,
     pub max_diagonal: f64,
-    pub ordering: ScalarOrdering,
+    /// Elimination ordering of the variables (fill-reducing by default).
+    pub ordering: Ordering,
     /// Solve each step through the Schur complement of the landmarks.
     pub schur: bool,
 }
@@ -59,7 +60,7 @@ impl Default for LmConfig {
             lambda_max: 1e12,
             min_diagonal: 1e-6,
             max_diagonal: 1e32,
-            ordering: ScalarOrdering::Amd,
+            ordering: Ordering::Amd,
             schur: false,
         }
     }

@@ -9,6 +9,7 @@ use crate::linear::{
     linearize_graph, schur_marginalize, FactorizeError, NormalEquations, OmegaPattern,
     ScalarOrdering, SparseCholesky,
 };
+use crate::ordering::{scalar_permutation, Ordering};
 use crate::symbolic::GraphStructure;
 use crate::variables::{Values, VarKind};
 
@@ -25,14 +26,30 @@ pub struct Workspace {
 }
 
 impl Workspace {
-    /// Validates the graph against `values` and runs the symbolic analysis
-    /// under `ordering`.
+    /// Validates the graph against `values`, orders its variables and runs
+    /// the symbolic analysis.
     pub fn new(
         graph: &FactorGraph,
         values: &Values,
-        ordering: &ScalarOrdering,
+        ordering: &Ordering,
     ) -> Result<Self, SolverError> {
         let structure = graph.validate(values)?;
+        let order = ordering
+            .variable_order(&structure)
+            .map_err(|e| SolverError::Ordering {
+                message: e.to_string(),
+            })?;
+        let scalar = ScalarOrdering::Custom(scalar_permutation(&order, &structure));
+        Self::with_scalar_ordering(structure, values, &scalar)
+    }
+
+    /// As [`new`](Self::new), with a scalar permutation (or faer's scalar
+    /// AMD) given directly.
+    pub fn with_scalar_ordering(
+        structure: GraphStructure,
+        values: &Values,
+        ordering: &ScalarOrdering,
+    ) -> Result<Self, SolverError> {
         let pattern = OmegaPattern::new(&structure);
         if let ScalarOrdering::Custom(p) = ordering {
             validate_permutation(p, pattern.dim())?;
@@ -88,11 +105,7 @@ impl Workspace {
         if self.matches(graph, values) {
             Ok(())
         } else {
-            Err(SolverError::Ordering {
-                message: "the workspace was built for a graph with different factors; \
-                          build a new one after adding or removing factors"
-                    .into(),
-            })
+            Err(SolverError::TopologyChanged)
         }
     }
 
