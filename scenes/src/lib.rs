@@ -6,4 +6,9 @@
 //! later. Everything here is plain data — no solver types — so a converter can
 //! turn it into a factor graph in one place.
 
+pub mod apartment;
+pub mod chapter;
 pub mod g2o;
+pub mod outliers;
+pub mod rng;
+pub mod scene;

@@ -1,0 +1,140 @@
+//! Every number the Apartment generator uses, with the calibrated defaults.
+//!
+//! The defaults were chosen so that seed 42, solved by Levenberg–Marquardt
+//! with its default configuration, reproduces the chapter's figures (see
+//! `examples/calibrate.rs`, which prints each one beside the chapter's). The
+//! geometry fixes the *structure* — which pose sees which reflector, and so
+//! every nnz(L) in the ordering table — independently of the seed; the
+//! noise and the turn bias fix the numbers.
+
+use super::floor_plan::Layout;
+
+/// The route through the floor plan.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RouteConfig {
+    /// Number of poses, x₀ … x₅₄.
+    pub poses: usize,
+    /// Rusty keeps to the right: outbound at `y = −lane`, home at `y = +lane`.
+    pub lane: f64,
+    /// Where home is along the corridor (start and end x).
+    pub home: f64,
+    /// He enters room C this far west of the doorway's centre and leaves
+    /// this far east of it.
+    pub door_offset: f64,
+    /// Distance kept from room C's walls while going round it.
+    pub room_margin: f64,
+    /// Radius of every rounded corner.
+    pub corner_radius: f64,
+}
+
+/// The range–bearing sensor and what it can see.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SensorConfig {
+    /// Reflectors farther than this are not detected, metres.
+    pub max_range: f64,
+    /// Half the field of view about the heading, radians.
+    pub half_fov: f64,
+    /// Line of sight is tested up to this short of the reflector, metres.
+    pub clearance: f64,
+}
+
+/// Noise: what the factors assume (the chapter's factrs listing) and what
+/// the simulated sensors actually do.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NoiseConfig {
+    /// Prior on x₀: σ on x, y and θ.
+    pub prior_sigma: f64,
+    /// Odometry factor σ on (dx, dy, dθ).
+    pub odometry_sigma: [f64; 3],
+    /// Loop closure σ on (dx, dy, dθ).
+    pub loop_sigma: f64,
+    /// Sighting σ on range (m) and bearing (rad).
+    pub range_sigma: f64,
+    pub bearing_sigma: f64,
+    /// Simulated noise as a fraction of the σ the factors assume: the
+    /// sensors are better than their spec sheet.
+    pub simulated_fraction: f64,
+    /// Turns are over-reported by this fraction: `dθ_measured = (1 + b)·dθ`.
+    pub turn_bias: f64,
+}
+
+/// The whole Apartment generator.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ApartmentConfig {
+    pub layout: Layout,
+    pub route: RouteConfig,
+    pub sensor: SensorConfig,
+    pub noise: NoiseConfig,
+}
+
+impl ApartmentConfig {
+    /// True for a point inside room C (north of the corridor).
+    pub fn in_room_c(&self, p: &nalgebra::Vector2<f64>) -> bool {
+        let l = &self.layout;
+        p.y > 0.5 * l.corridor_width && p.x > l.room_west && p.x < l.room_east
+    }
+}
+
+impl Default for Layout {
+    fn default() -> Self {
+        Layout {
+            corridor_length: 14.0,
+            corridor_width: 2.0,
+            room_west: 8.0,
+            room_east: 13.0,
+            room_depth: 4.0,
+            door_c: 10.5,
+            door_c_width: 1.6,
+            door_a: 4.0,
+            door_a_width: 1.0,
+        }
+    }
+}
+
+impl Default for RouteConfig {
+    fn default() -> Self {
+        RouteConfig {
+            poses: 55,
+            lane: 0.45,
+            home: 1.0,
+            door_offset: 0.3,
+            room_margin: 0.8,
+            corner_radius: 0.6,
+        }
+    }
+}
+
+impl Default for SensorConfig {
+    fn default() -> Self {
+        SensorConfig {
+            max_range: 5.0,
+            half_fov: std::f64::consts::FRAC_PI_2,
+            clearance: 0.05,
+        }
+    }
+}
+
+impl Default for NoiseConfig {
+    fn default() -> Self {
+        NoiseConfig {
+            prior_sigma: 0.01,
+            odometry_sigma: [0.04, 0.04, 0.04],
+            loop_sigma: 0.05,
+            range_sigma: 0.18,
+            bearing_sigma: 0.085,
+            simulated_fraction: 1.0,
+            turn_bias: 0.035,
+        }
+    }
+}
+
+impl Default for ApartmentConfig {
+    fn default() -> Self {
+        ApartmentConfig {
+            layout: Layout::default(),
+            route: RouteConfig::default(),
+            sensor: SensorConfig::default(),
+            noise: NoiseConfig::default(),
+        }
+    }
+}

@@ -1,0 +1,187 @@
+//! # The Apartment loop
+//!
+//! The scene that opens the chapter. Rusty drives east along the Apartment
+//! corridor, ducks into room C through its doorway, goes once around the
+//! room, and comes home along the other side of the corridor: 55 poses,
+//! 12 corner reflectors, 176 range–bearing sightings, 54 odometry factors
+//! whose turns are biased by 3.5 %, one true loop closure (home, x₅₄, is
+//! where he started, x₀) and a prior on x₀ — 232 factors over
+//! 55·3 + 12·2 = 189 unknowns.
+//!
+//! ```text
+//! factor                 residual                          σ (factor)
+//! prior x₀               x₀ ⊟ x̄₀                           0.01 on x, y, θ
+//! odometry xₜ–xₜ₊₁        (xₜ⁻¹ xₜ₊₁) ⊟ δₜ                   0.04 on dx, dy, dθ
+//! loop closure x₅₄–x₀    (x₅₄⁻¹ x₀) ⊟ δ_home               0.05 on dx, dy, dθ
+//! sighting xₜ–mⱼ         (‖ᵇm‖, ∠ᵇm) − (r, β)              0.18 m, 0.085 rad
+//! ```
+//!
+//! The σ's are the chapter's factrs listing. The simulated sensors are a
+//! little better than the factors assume (`simulated_fraction`), which is
+//! why the fitted graph's mean residual is below one sigma.
+//!
+//! Which pose sees which reflector is pure geometry — range, field of view
+//! and line of sight on the [floor plan](FloorPlan) — so the graph
+//! structure, and with it every number of the ordering table, is the same
+//! for every seed. The corner reflectors stand at the ends of the corridor
+//! and at its doorways, so each is seen from a long stretch of corridor on
+//! the way out and again on the way home: eliminating one first welds all
+//! those poses into a clique, which is why landmarks-first is the worst
+//! ordering here.
+//!
+//! The initial estimate is dead reckoning ([`Start`]): chained odometry,
+//! each landmark placed by its first sighting.
+//!
+//! ```
+//! use springs_scenes::apartment::apartment;
+//! use springs_scenes::scene::FactorKind;
+//! let scene = apartment(42);
+//! assert_eq!(scene.graph().len(), 232);
+//! assert_eq!(scene.num_unknowns(), 189);
+//! assert_eq!(scene.count(FactorKind::Sighting), 176);
+//! ```
+
+mod config;
+mod floor_plan;
+mod route;
+mod simulate;
+mod start;
+
+use std::fmt;
+
+pub use config::{ApartmentConfig, NoiseConfig, RouteConfig, SensorConfig};
+pub use floor_plan::{FloorPlan, Layout, Wall};
+pub use route::{Route, RouteError};
+pub use simulate::{simulate, visible, waypoints, Sighting, Simulation};
+pub use start::{initial_estimate, Start, StartError};
+
+use springs_solver::factors::{Between, FactorError, PosePrior, RangeBearing};
+use springs_solver::noise::NoiseError;
+use springs_solver::{Noise, Values};
+
+use crate::scene::{FactorKind, Scene};
+
+/// The book's default seed.
+pub const DEFAULT_SEED: u64 = 42;
+
+/// How much further the [`bad start`](apartment_bad_start) over-reports
+/// every turn, on top of the wheels' own bias.
+pub const BAD_START_TURN_BIAS: f64 = 0.25;
+
+/// Why a configuration does not make an Apartment.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ApartmentError {
+    /// Fewer than two poses.
+    TooFewPoses { poses: usize },
+    Route(RouteError),
+    Noise(NoiseError),
+    Factor(FactorError),
+    Start(StartError),
+}
+
+impl fmt::Display for ApartmentError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ApartmentError::TooFewPoses { poses } => {
+                write!(f, "the route needs at least 2 poses, not {poses}")
+            }
+            ApartmentError::Route(e) => write!(f, "route: {e}"),
+            ApartmentError::Noise(e) => write!(f, "noise: {e}"),
+            ApartmentError::Factor(e) => write!(f, "factor: {e}"),
+            ApartmentError::Start(e) => write!(f, "initial estimate: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for ApartmentError {}
+
+impl From<RouteError> for ApartmentError {
+    fn from(e: RouteError) -> Self {
+        ApartmentError::Route(e)
+    }
+}
+
+impl From<NoiseError> for ApartmentError {
+    fn from(e: NoiseError) -> Self {
+        ApartmentError::Noise(e)
+    }
+}
+
+impl From<FactorError> for ApartmentError {
+    fn from(e: FactorError) -> Self {
+        ApartmentError::Factor(e)
+    }
+}
+
+impl From<StartError> for ApartmentError {
+    fn from(e: StartError) -> Self {
+        ApartmentError::Start(e)
+    }
+}
+
+impl ApartmentConfig {
+    /// Simulates the world for `seed` and builds its factor graph.
+    pub fn build(&self, seed: u64) -> Result<Scene, ApartmentError> {
+        if self.route.poses < 2 {
+            return Err(ApartmentError::TooFewPoses {
+                poses: self.route.poses,
+            });
+        }
+        let sim = simulate(self, seed)?;
+        let n = &self.noise;
+        let prior = Noise::isotropic(n.prior_sigma)?;
+        let odometry = Noise::from_sigmas(n.odometry_sigma)?;
+        let closure = Noise::isotropic(n.loop_sigma)?;
+        let sighting = Noise::from_sigmas([n.range_sigma, n.bearing_sigma])?;
+
+        let truth = Values {
+            poses: sim.poses.clone(),
+            landmarks: sim.landmarks.clone(),
+            scalars: Vec::new(),
+        };
+        let mut scene = Scene::new("apartment", truth.clone());
+        let x0 = sim.poses[0];
+        scene.add(
+            PosePrior::new(0, [x0.x(), x0.y(), x0.theta()], prior)?,
+            FactorKind::Prior,
+        );
+        for (t, d) in sim.odometry.iter().enumerate() {
+            scene.add(Between::new(t, t + 1, *d, odometry)?, FactorKind::Odometry);
+        }
+        let last = sim.poses.len() - 1;
+        scene.add(
+            Between::new(last, 0, sim.loop_closure, closure)?,
+            FactorKind::LoopClosure,
+        );
+        for z in &sim.sightings {
+            scene.add(
+                RangeBearing::new(z.pose, z.landmark, z.range, z.bearing, sighting)?,
+                FactorKind::Sighting,
+            );
+        }
+        let dead_reckoning = initial_estimate(&scene, Start::DeadReckoning)?;
+        scene.initial = dead_reckoning.clone();
+        scene.dead_reckoning = Some(dead_reckoning);
+        scene.truth = Some(truth);
+        Ok(scene)
+    }
+}
+
+/// The Apartment loop for `seed` ([`DEFAULT_SEED`] is the book's).
+pub fn apartment(seed: u64) -> Scene {
+    ApartmentConfig::default()
+        .build(seed)
+        .expect("the default Apartment configuration is valid for every seed")
+}
+
+/// The bad initialization: the same measurements chained with every turn
+/// over-reported by a further [`BAD_START_TURN_BIAS`].
+pub fn apartment_bad_start(seed: u64) -> Values {
+    initial_estimate(
+        &apartment(seed),
+        Start::BadOdometry {
+            extra_turn_bias: BAD_START_TURN_BIAS,
+        },
+    )
+    .expect("the default Apartment has a prior and a full odometry chain")
+}

@@ -1,0 +1,162 @@
+//! The simulated world and what Rusty's sensors report about it.
+//!
+//! * **Odometry** between consecutive true poses, `δ = xₜ₋₁⁻¹ xₜ`, reported
+//!   as `(δx + nₓ, δy + nᵧ, (1 + b)·δθ + n_θ)`: Gaussian noise on every
+//!   component and a turn bias `b` that does not average away.
+//! * **Loop closure** `x₅₄⁻¹ x₀` plus Gaussian noise: home recognised.
+//! * **Sightings**: pose t sees reflector j when it is within range, inside
+//!   the field of view, and in line of sight (see [`FloorPlan`]). Each
+//!   visible pair is one range–bearing measurement with Gaussian noise —
+//!   which pairs are visible depends on the geometry alone, never on the
+//!   seed, so every seed gives the same graph structure.
+//!
+//! Each kind of measurement draws from its own random stream, so changing
+//! one noise level leaves the others' draws untouched.
+
+use nalgebra::Vector2;
+use springs_solver::geometry::{atan2, wrap_angle};
+use springs_solver::{LieGroup, Se2};
+
+use super::config::{ApartmentConfig, SensorConfig};
+use super::floor_plan::FloorPlan;
+use super::route::{Route, RouteError};
+use crate::rng::Rng;
+
+/// One range–bearing measurement.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sighting {
+    pub pose: usize,
+    pub landmark: usize,
+    pub range: f64,
+    pub bearing: f64,
+}
+
+/// Ground truth and measurements, before any factor graph exists.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Simulation {
+    pub poses: Vec<Se2>,
+    /// Reflectors, numbered in the order Rusty first sees them.
+    pub landmarks: Vec<Vector2<f64>>,
+    /// `odometry[t]` is the reported motion from pose t to pose t + 1.
+    pub odometry: Vec<[f64; 3]>,
+    /// The reported `x_last⁻¹ x₀`.
+    pub loop_closure: [f64; 3],
+    /// By pose, then by landmark.
+    pub sightings: Vec<Sighting>,
+}
+
+const ODOMETRY_STREAM: u64 = 1;
+const LOOP_STREAM: u64 = 2;
+const SIGHTING_STREAM: u64 = 3;
+
+/// The waypoints of Rusty's route (see the floor-plan sketch): east along
+/// the south lane, north through room C's doorway, clockwise once around
+/// the room, south out of the doorway, west along the north lane, home.
+pub fn waypoints(config: &ApartmentConfig) -> Vec<Vector2<f64>> {
+    let (l, r) = (&config.layout, &config.route);
+    let h = 0.5 * l.corridor_width;
+    let (bottom, top) = (h + r.room_margin, h + l.room_depth - r.room_margin);
+    let (west, east) = (l.room_west + r.room_margin, l.room_east - r.room_margin);
+    let (enter, leave) = (l.door_c - r.door_offset, l.door_c + r.door_offset);
+    [
+        (r.home, -r.lane),
+        (enter, -r.lane),
+        (enter, bottom),
+        (west, bottom),
+        (west, top),
+        (east, top),
+        (east, bottom),
+        (leave, bottom),
+        (leave, r.lane),
+        (r.home, r.lane),
+    ]
+    .iter()
+    .map(|&(x, y)| Vector2::new(x, y))
+    .collect()
+}
+
+/// True when a sensor at `pose` detects a reflector at `m`.
+pub fn visible(plan: &FloorPlan, sensor: &SensorConfig, pose: &Se2, m: &Vector2<f64>) -> bool {
+    let d = pose.inverse_transform_point(m);
+    let range = d.norm();
+    range <= sensor.max_range
+        && atan2(d.y, d.x).abs() <= sensor.half_fov
+        && plan.line_of_sight(&pose.translation(), m, sensor.clearance)
+}
+
+/// Runs the world forward for one seed.
+pub fn simulate(config: &ApartmentConfig, seed: u64) -> Result<Simulation, RouteError> {
+    let route = Route::new(&waypoints(config), config.route.corner_radius)?;
+    let poses = route.sample(config.route.poses);
+    let plan = FloorPlan::new(&config.layout);
+
+    // Which pairs are visible, then number the reflectors by first sighting.
+    let pairs: Vec<(usize, usize)> = poses
+        .iter()
+        .enumerate()
+        .flat_map(|(t, x)| {
+            plan.reflectors
+                .iter()
+                .enumerate()
+                .filter(|(_, m)| visible(&plan, &config.sensor, x, m))
+                .map(move |(j, _)| (t, j))
+        })
+        .collect();
+    let mut order: Vec<usize> = Vec::new();
+    for &(_, j) in &pairs {
+        if !order.contains(&j) {
+            order.push(j);
+        }
+    }
+    let mut rank = vec![usize::MAX; plan.reflectors.len()];
+    for (k, &j) in order.iter().enumerate() {
+        rank[j] = k;
+    }
+    let landmarks: Vec<Vector2<f64>> = order.iter().map(|&j| plan.reflectors[j]).collect();
+
+    let n = &config.noise;
+    let f = n.simulated_fraction;
+    let mut rng = Rng::stream(seed, ODOMETRY_STREAM);
+    let odometry = poses
+        .windows(2)
+        .map(|w| {
+            let d = w[0].inverse().compose(&w[1]);
+            [
+                d.x() + rng.normal(f * n.odometry_sigma[0]),
+                d.y() + rng.normal(f * n.odometry_sigma[1]),
+                (1.0 + n.turn_bias) * d.theta() + rng.normal(f * n.odometry_sigma[2]),
+            ]
+        })
+        .collect();
+
+    let mut rng = Rng::stream(seed, LOOP_STREAM);
+    let (first, last) = (poses[0], poses[poses.len() - 1]);
+    let home = last.inverse().compose(&first);
+    let loop_closure = [
+        home.x() + rng.normal(f * n.loop_sigma),
+        home.y() + rng.normal(f * n.loop_sigma),
+        home.theta() + rng.normal(f * n.loop_sigma),
+    ];
+
+    let mut rng = Rng::stream(seed, SIGHTING_STREAM);
+    let sightings = pairs
+        .iter()
+        .map(|&(t, j)| {
+            let d = poses[t].inverse_transform_point(&plan.reflectors[j]);
+            Sighting {
+                pose: t,
+                landmark: rank[j],
+                range: d.norm() + rng.normal(f * n.range_sigma),
+                bearing: wrap_angle(atan2(d.y, d.x) + rng.normal(f * n.bearing_sigma)),
+            }
+        })
+        .collect();
+
+    Ok(Simulation {
+        poses,
+        landmarks,
+        odometry,
+        loop_closure,
+        sightings,
+    })
+}

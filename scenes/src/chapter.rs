@@ -1,0 +1,389 @@
+//! Every number the chapter cites, recomputed on the default scenes.
+//!
+//! [`chapter_numbers`] returns one [`ChapterNumber`] per figure in the prose
+//! and tables — the chapter's value beside ours. Numbers that follow from
+//! arithmetic or from the graph's structure (the worked example, factor and
+//! unknown counts, nnz(Ω), the hub preset) are `exact`; numbers that depend
+//! on simulated noise (RMSEs, costs, residuals) or on which pose sees which
+//! reflector (nnz(L), fill, flops) are *calibrated*: the Apartment generator
+//! was tuned so that seed 42 lands near them. A few of the chapter's numbers
+//! cannot be reached by any graph with the stated structure; those carry a
+//! `note` saying why.
+//!
+//! How the Apartment is solved, for every number here:
+//!
+//! * Levenberg–Marquardt with [`LmConfig::default`], from dead reckoning;
+//! * "moved" is a pose's position shift from the initial estimate to the
+//!   optimum; room C's is the mean over the poses inside room C;
+//! * robustness: the [default false closure](FalseClosure::default) with
+//!   the kernel on the **loop closures only** (the true one and the false
+//!   one), as in the chapter's factrs listing; odometry and sightings stay
+//!   L2. The weight is `w = ρ′(e)/e` at the optimum.
+//!
+//! ```no_run
+//! for n in springs_scenes::chapter::chapter_numbers().unwrap() {
+//!     println!("{:40} {:>10.4} {:>10.4}", n.name, n.chapter, n.ours);
+//! }
+//! ```
+
+use std::fmt;
+
+use springs_solver::factors::{FactorError, LinearFactor};
+use springs_solver::optimizer::{gauss_newton, levenberg_marquardt, GnConfig, LmConfig, Solution};
+use springs_solver::ordering::{Ordering, OrderingError};
+use springs_solver::symbolic::{eliminate, Elimination, GraphStructure};
+use springs_solver::{FactorGraph, Kernel, Key, SolverError, Values};
+
+use crate::apartment::{ApartmentConfig, ApartmentError, DEFAULT_SEED};
+use crate::outliers::{inject_false_closure, FalseClosure, OutlierError};
+use crate::scene::{pose_shifts, FactorKind, Scene, SceneError};
+
+/// One number of the chapter, and ours.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ChapterNumber {
+    pub name: String,
+    pub chapter: f64,
+    pub ours: f64,
+    /// True when ours must equal the chapter's (to 1e-9); otherwise it is
+    /// calibrated and should land within ±25 %.
+    pub exact: bool,
+    /// Why a calibrated number cannot match, when it cannot.
+    pub note: Option<&'static str>,
+}
+
+impl ChapterNumber {
+    fn exact(name: &str, chapter: f64, ours: f64) -> Self {
+        ChapterNumber {
+            name: name.to_string(),
+            chapter,
+            ours,
+            exact: true,
+            note: None,
+        }
+    }
+
+    fn calibrated(name: &str, chapter: f64, ours: f64) -> Self {
+        ChapterNumber {
+            exact: false,
+            ..Self::exact(name, chapter, ours)
+        }
+    }
+
+    fn unreachable(name: &str, chapter: f64, ours: f64, why: &'static str) -> Self {
+        ChapterNumber {
+            note: Some(why),
+            ..Self::calibrated(name, chapter, ours)
+        }
+    }
+
+    /// ours / chapter (`None` when the chapter's value is 0).
+    pub fn ratio(&self) -> Option<f64> {
+        (self.chapter != 0.0).then(|| self.ours / self.chapter)
+    }
+
+    /// Exact to 1e-9, or within ±25 % (within 0.01 when the chapter says 0).
+    pub fn agrees(&self) -> bool {
+        if self.exact {
+            (self.ours - self.chapter).abs() <= 1e-9
+        } else {
+            match self.ratio() {
+                Some(r) => (0.75..=1.25).contains(&r),
+                None => self.ours.abs() <= 0.01,
+            }
+        }
+    }
+}
+
+/// Why the numbers could not be computed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ChapterError {
+    Apartment(ApartmentError),
+    Solver(SolverError),
+    Scene(SceneError),
+    Outlier(OutlierError),
+    Ordering(OrderingError),
+    Factor(FactorError),
+}
+
+impl fmt::Display for ChapterError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ChapterError::Apartment(e) => write!(f, "apartment: {e}"),
+            ChapterError::Solver(e) => write!(f, "solver: {e}"),
+            ChapterError::Scene(e) => write!(f, "scene: {e}"),
+            ChapterError::Outlier(e) => write!(f, "false closure: {e}"),
+            ChapterError::Ordering(e) => write!(f, "ordering: {e}"),
+            ChapterError::Factor(e) => write!(f, "factor: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for ChapterError {}
+
+macro_rules! from_error {
+    ($($t:ty => $v:ident),*) => {$(
+        impl From<$t> for ChapterError {
+            fn from(e: $t) -> Self {
+                ChapterError::$v(e)
+            }
+        }
+    )*};
+}
+
+from_error!(
+    ApartmentError => Apartment,
+    SolverError => Solver,
+    SceneError => Scene,
+    OutlierError => Outlier,
+    OrderingError => Ordering,
+    FactorError => Factor
+);
+
+/// Levenberg–Marquardt with the default configuration from `initial`.
+pub fn smooth(scene: &Scene, initial: &Values) -> Result<Solution, SolverError> {
+    levenberg_marquardt(scene.graph(), initial.clone(), &LmConfig::default())
+}
+
+/// Every number the chapter cites, on the default scenes.
+pub fn chapter_numbers() -> Result<Vec<ChapterNumber>, ChapterError> {
+    let mut out = worked_example()?;
+    out.extend(apartment_numbers(&ApartmentConfig::default(), DEFAULT_SEED)?);
+    out.extend(hub_numbers()?);
+    Ok(out)
+}
+
+/// The 1-D worked example: prior y₀ = 0, odometry +1, +1, a fix y₂ = 1.5.
+pub fn worked_example() -> Result<Vec<ChapterNumber>, ChapterError> {
+    let mut g = FactorGraph::new();
+    let f = |k: &[usize], a: &[f64], z: f64| LinearFactor::new(k, a, z, 1.0);
+    let factors = [
+        f(&[0], &[1.0], 0.0),
+        f(&[0, 1], &[-1.0, 1.0], 1.0),
+        f(&[1, 2], &[-1.0, 1.0], 1.0),
+        f(&[2], &[1.0], 1.5),
+    ];
+    for factor in factors {
+        g.add(factor?);
+    }
+    let start = Values::from_scalars(vec![0.0; 3]);
+    let j0 = g.cost(&start);
+    let s = gauss_newton(&g, start, &GnConfig::default())?;
+    let y = &s.values.scalars;
+    Ok(vec![
+        ChapterNumber::exact("worked example: J at y = 0", 2.125, j0),
+        ChapterNumber::exact("worked example: ŷ₀", -0.125, y[0]),
+        ChapterNumber::exact("worked example: ŷ₁", 0.75, y[1]),
+        ChapterNumber::exact("worked example: ŷ₂", 1.625, y[2]),
+        ChapterNumber::exact("worked example: ŷ₁ − ŷ₀", 0.875, y[1] - y[0]),
+        ChapterNumber::exact("worked example: final J", 1.0 / 32.0, s.report.final_cost()),
+    ])
+}
+
+/// The four orderings of the chapter's table, in its order.
+pub const TABLE_ORDERINGS: [Ordering; 4] = [
+    Ordering::MinimumDegree,
+    Ordering::Chronological,
+    Ordering::PosesFirst,
+    Ordering::LandmarksFirst,
+];
+
+/// The symbolic cost of each of [`TABLE_ORDERINGS`] on `structure`.
+pub fn ordering_table(structure: &GraphStructure) -> Result<Vec<Elimination>, OrderingError> {
+    TABLE_ORDERINGS
+        .iter()
+        .map(|o| Ok(eliminate(structure, &o.variable_order(structure)?)))
+        .collect()
+}
+
+const MIN_DEGREE_FILL: &str = "impossible: the pose chain plus the x54–x0 closure is a chordless \
+     55-cycle (no factor joins two non-consecutive poses), and triangulating it alone needs \
+     52 fill edges under any ordering";
+const GM_WEIGHT: &str = "inconsistent with its own residual: Geman–McClure(1) at 34.7σ weighs \
+     1/(1 + 34.7²)² ≈ 7e-7, not 2e-5";
+
+/// The Apartment's numbers: Putting it together, the map that could not
+/// be fixed, sparsity, the ordering table and the robustness table.
+pub fn apartment_numbers(
+    config: &ApartmentConfig,
+    seed: u64,
+) -> Result<Vec<ChapterNumber>, ChapterError> {
+    let scene = config.build(seed)?;
+    let mut out = Vec::new();
+    let c = |name: &str, chapter: f64, ours: f64| ChapterNumber::calibrated(name, chapter, ours);
+    let e = |name: &str, chapter: f64, ours: usize| ChapterNumber::exact(name, chapter, ours as f64);
+
+    out.push(e("factors", 232.0, scene.graph().len()));
+    out.push(e("unknowns", 189.0, scene.num_unknowns()));
+    out.push(e("poses", 55.0, scene.initial.poses.len()));
+    out.push(e("landmarks", 12.0, scene.initial.landmarks.len()));
+    out.push(e("sightings", 176.0, scene.count(FactorKind::Sighting)));
+    out.push(e("odometry factors", 54.0, scene.count(FactorKind::Odometry)));
+
+    let dr = &scene.initial;
+    out.push(c("dead reckoning: trajectory RMSE (m)", 0.581, scene.trajectory_rmse(dr)?));
+    out.push(c("dead reckoning: final drift (m)", 1.66, scene.final_drift(dr)?));
+
+    let s = smooth(&scene, dr)?;
+    let y = &s.values;
+    out.push(c("smoothed: trajectory RMSE (m)", 0.197, scene.trajectory_rmse(y)?));
+    out.push(c("smoothed: landmark RMSE (m)", 0.208, scene.landmark_rmse(y)?));
+    out.push(c("smoothed: final drift (m)", 0.05, scene.final_drift(y)?));
+    let closure = scene.indices_of(FactorKind::LoopClosure);
+    let closure_e = closure
+        .first()
+        .and_then(|&k| scene.graph().factor(k))
+        .map_or(f64::NAN, |f| f.error(y));
+    out.push(c("smoothed: loop closure residual (σ)", 0.31, closure_e));
+    let history = s.report.cost_history();
+    let at = |k: usize| history.get(k).copied().unwrap_or(f64::NAN);
+    out.push(c("J initial", 3780.0, at(0)));
+    out.push(c("J after LM step 1", 599.0, at(1)));
+    out.push(c("J after LM step 2", 161.0, at(2)));
+    out.push(c("J after LM step 3", 117.0, at(3)));
+    out.push(c("J final", 116.5, s.report.final_cost()));
+    out.push(c("LM steps", 7.0, s.report.steps().len() as f64));
+    out.push(c("mean residual (σ)", 0.88, scene.mean_error(y)?));
+    out.push(c("worst factor (σ)", 2.6, scene.worst_factor(y)?.1));
+
+    let shifts = pose_shifts(dr, y)?;
+    let truth = scene.truth.as_ref().ok_or(SceneError::NoTruth)?;
+    let room: Vec<f64> = shifts
+        .iter()
+        .zip(&truth.poses)
+        .filter(|(_, x)| config.in_room_c(&x.translation()))
+        .map(|(d, _)| *d)
+        .collect();
+    let room_mean = room.iter().sum::<f64>() / room.len().max(1) as f64;
+    out.push(c("pose 0 moves (m)", 0.0, shifts[0]));
+    out.push(c("room C poses move (m, mean)", 0.4, room_mean));
+    out.push(c("last pose moves (m)", 1.65, shifts.last().copied().unwrap_or(f64::NAN)));
+
+    let structure = scene.graph().structure(dr)?;
+    let table = ordering_table(&structure)?;
+    let dense = structure.total_dim() * (structure.total_dim() + 1) / 2;
+    out.push(e("nnz(Ω) lower triangle", 1917.0, table[0].nnz_omega));
+    out.push(e("dense lower triangle", 17955.0, dense));
+    out.push(c("nnz(Ω) density (%)", 11.0, 100.0 * table[0].nnz_omega as f64 / dense as f64));
+    let names = ["min-degree", "chronological", "poses-first", "landmarks-first"];
+    let nnz_l = [2563.0, 4821.0, 4821.0, 10935.0];
+    let percent = [14.3, 26.9, 26.9, 60.9];
+    let fill = [9.0, 480.0, 480.0, 1002.0];
+    let flops = [34e3, 130e3, 130e3, 743e3];
+    for (k, el) in table.iter().enumerate() {
+        let n = names[k];
+        out.push(c(&format!("{n}: nnz(L)"), nnz_l[k], el.nnz_l as f64));
+        out.push(c(&format!("{n}: nnz(L) % of dense"), percent[k], 100.0 * el.density()));
+        let name = format!("{n}: fill edges");
+        out.push(if k == 0 {
+            ChapterNumber::unreachable(&name, fill[k], el.fill_edges as f64, MIN_DEGREE_FILL)
+        } else {
+            c(&name, fill[k], el.fill_edges as f64)
+        });
+        out.push(c(&format!("{n}: flops"), flops[k], el.flops as f64));
+    }
+    out.push(c(
+        "flops ratio, worst / best ordering",
+        22.0,
+        table[3].flops as f64 / table[0].flops as f64,
+    ));
+
+    out.extend(robustness_numbers(&scene, scene.trajectory_rmse(y)?)?);
+    Ok(out)
+}
+
+/// The kernels of the robustness table, scale 1 each.
+pub fn table_kernels() -> [(&'static str, Kernel); 4] {
+    [
+        ("L2", Kernel::L2),
+        ("Huber", Kernel::Huber(unit_scale())),
+        ("Cauchy", Kernel::Cauchy(unit_scale())),
+        ("Geman–McClure", Kernel::GemanMcClure(unit_scale())),
+    ]
+}
+
+fn unit_scale() -> springs_solver::kernels::Scale {
+    springs_solver::kernels::Scale::new(1.0).expect("1 is a valid kernel scale")
+}
+
+/// The Apartment with the chapter's false closure, `kernel` on both loop
+/// closures; returns the scene and the false factor's index.
+pub fn with_false_closure(scene: &Scene, kernel: Kernel) -> Result<(Scene, usize), OutlierError> {
+    let mut bad = scene.clone();
+    let k = inject_false_closure(&mut bad, &FalseClosure::default())?;
+    bad.set_kernel_on(
+        &[FactorKind::LoopClosure, FactorKind::FalseLoopClosure],
+        kernel,
+    );
+    Ok((bad, k))
+}
+
+fn robustness_numbers(scene: &Scene, clean_rmse: f64) -> Result<Vec<ChapterNumber>, ChapterError> {
+    let rmse = [0.765, 0.534, 0.211, 0.199];
+    let weight = [1.0, 0.052, 0.0009, 0.00002];
+    let residual = [6.6, 19.2, 34.0, 34.7];
+    let mut out = vec![ChapterNumber::calibrated(
+        "robustness: clean RMSE (m)",
+        0.197,
+        clean_rmse,
+    )];
+    for (i, (name, kernel)) in table_kernels().into_iter().enumerate() {
+        let (bad, k) = with_false_closure(scene, kernel)?;
+        let s = smooth(&bad, &bad.initial)?;
+        let e = bad.graph().factor(k).map_or(f64::NAN, |f| f.error(&s.values));
+        out.push(ChapterNumber::calibrated(
+            &format!("robustness {name}: RMSE (m)"),
+            rmse[i],
+            bad.trajectory_rmse(&s.values)?,
+        ));
+        let w_name = format!("robustness {name}: weight on false factor");
+        let w = bad.weight(k, &s.values)?;
+        out.push(if i == 3 {
+            ChapterNumber::unreachable(&w_name, weight[i], w, GM_WEIGHT)
+        } else {
+            ChapterNumber::calibrated(&w_name, weight[i], w)
+        });
+        out.push(ChapterNumber::calibrated(
+            &format!("robustness {name}: false factor residual (σ)"),
+            residual[i],
+            e,
+        ));
+    }
+    Ok(out)
+}
+
+/// The "one landmark, seen by all" preset: eight poses on a loop (a prior
+/// on x0, odometry around, a closure x7–x0) and one hub landmark seen by
+/// every pose.
+///
+/// TODO(presets): switch to `presets::hub` once `scenes/src/presets/` lands;
+/// only the structure matters here, and it is the same graph.
+pub fn hub_structure() -> GraphStructure {
+    let poses = 8;
+    let mut keys: Vec<Key> = (0..poses).map(Key::Pose).collect();
+    keys.push(Key::Landmark(0));
+    let hub = poses;
+    let mut factors = vec![vec![0]];
+    factors.extend((0..poses).map(|t| vec![t, (t + 1) % poses]));
+    factors.extend((0..poses).map(|t| vec![t, hub]));
+    GraphStructure { keys, factors }
+}
+
+/// Hub first against hub last.
+pub fn hub_numbers() -> Result<Vec<ChapterNumber>, ChapterError> {
+    let s = hub_structure();
+    let hub = s.num_variables() - 1;
+    let first: Vec<usize> = std::iter::once(hub).chain(0..hub).collect();
+    let last: Vec<usize> = (0..=hub).collect();
+    let (a, b) = (eliminate(&s, &first), eliminate(&s, &last));
+    Ok(vec![
+        ChapterNumber::exact("hub first: nnz(L)", 351.0, a.nnz_l as f64),
+        ChapterNumber::exact("hub first: fill edges", 20.0, a.fill_edges as f64),
+        ChapterNumber::exact("hub last: nnz(L)", 216.0, b.nnz_l as f64),
+        ChapterNumber::exact("hub last: fill edges", 5.0, b.fill_edges as f64),
+        ChapterNumber::calibrated(
+            "hub: extra storage, first vs last (%)",
+            63.0,
+            100.0 * (a.nnz_l as f64 / b.nnz_l as f64 - 1.0),
+        ),
+    ])
+}

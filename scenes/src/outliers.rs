@@ -1,0 +1,161 @@
+//! One bad spring: a false loop closure, injected into a simulated scene.
+//!
+//! Place recognition that confuses two stretches of corridor reports that
+//! pose j, seen from pose i, is somewhere it is not. The lie is built from
+//! the truth: the true relative pose `xᵢ⁻¹ xⱼ`, with its translation pushed
+//! `error` metres along pose i's heading,
+//!
+//! ```text
+//! xᵢ⁻¹ xⱼ = (tᵢⱼ, θᵢⱼ)   ⇒   δ_false = (tᵢⱼ + (error, 0), θᵢⱼ)      in i's frame
+//! ```
+//!
+//! and added as a between factor with the loop-closure σ. Its residual at
+//! the truth is `error / σ` sigmas — 1.6 m / 0.05 m = 32σ for the chapter's
+//! lie. Changing the lie later ([`set_false_closure_error`]) edits only the
+//! measurement, never the keys, so a solver's symbolic factorization (its
+//! [`Workspace`](springs_solver::optimizer::Workspace)) stays valid.
+//!
+//! ```
+//! use springs_scenes::apartment::apartment;
+//! use springs_scenes::outliers::{inject_false_closure, set_false_closure_error, FalseClosure};
+//! let mut scene = apartment(42);
+//! let k = inject_false_closure(&mut scene, &FalseClosure::default()).unwrap();
+//! let truth = scene.truth.clone().unwrap();
+//! assert!((scene.graph().factors()[k].error(&truth) - 32.0).abs() < 1e-6);
+//! set_false_closure_error(&mut scene, 0.5).unwrap();
+//! assert!((scene.graph().factors()[k].error(&truth) - 10.0).abs() < 1e-6);
+//! ```
+
+use std::fmt;
+
+use springs_solver::factors::{Between, FactorError};
+use springs_solver::geometry::LieGroup;
+use springs_solver::{FactorModel, Kernel, Noise, Se2};
+
+use crate::scene::{FactorKind, Scene, SceneError};
+
+/// The chapter's lie, in metres.
+pub const DEFAULT_LIE: f64 = 1.6;
+
+/// Which poses the false closure joins, how big its lie is, and the σ it
+/// claims.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FalseClosure {
+    pub from: usize,
+    pub to: usize,
+    /// Metres the reported position of `to` is displaced, along `from`'s heading.
+    pub error: f64,
+    pub sigma: f64,
+    pub kernel: Kernel,
+}
+
+impl Default for FalseClosure {
+    /// The Apartment's: the outbound corridor's x12 confused with x41 on
+    /// the way home, 1.6 m out, σ 0.05 like the true loop closure.
+    fn default() -> Self {
+        FalseClosure {
+            from: 12,
+            to: 41,
+            error: DEFAULT_LIE,
+            sigma: 0.05,
+            kernel: Kernel::L2,
+        }
+    }
+}
+
+/// Why a false closure could not be injected or changed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum OutlierError {
+    /// The scene has no truth to build the lie from.
+    Scene(SceneError),
+    /// A pose index past the end of the trajectory.
+    NoSuchPose { pose: usize, poses: usize },
+    /// `from == to`.
+    SamePose { pose: usize },
+    /// The lie or σ is not a finite number (σ must also be > 0).
+    BadNumber { what: &'static str, value: f64 },
+    /// The scene has no false closure to change.
+    NoFalseClosure,
+    /// The solver refused the factor.
+    Factor(FactorError),
+}
+
+impl fmt::Display for OutlierError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            OutlierError::Scene(e) => write!(f, "{e}"),
+            OutlierError::NoSuchPose { pose, poses } => {
+                write!(f, "pose x{pose} does not exist (the scene has {poses})")
+            }
+            OutlierError::SamePose { pose } => {
+                write!(f, "a false loop closure must join two poses, not x{pose} to itself")
+            }
+            OutlierError::BadNumber { what, value } => {
+                write!(f, "the false closure's {what} is {value}, which is not usable")
+            }
+            OutlierError::NoFalseClosure => write!(f, "the scene has no false loop closure"),
+            OutlierError::Factor(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for OutlierError {}
+
+/// The lie: the true `xᵢ⁻¹ xⱼ` with its translation moved `error` metres
+/// along x in i's frame.
+fn lie(scene: &Scene, from: usize, to: usize, error: f64) -> Result<[f64; 3], OutlierError> {
+    if !error.is_finite() {
+        return Err(OutlierError::BadNumber {
+            what: "error",
+            value: error,
+        });
+    }
+    let truth = scene
+        .truth
+        .as_ref()
+        .ok_or(OutlierError::Scene(SceneError::NoTruth))?;
+    let poses = truth.poses.len();
+    for pose in [from, to] {
+        if pose >= poses {
+            return Err(OutlierError::NoSuchPose { pose, poses });
+        }
+    }
+    if from == to {
+        return Err(OutlierError::SamePose { pose: from });
+    }
+    let d: Se2 = truth.poses[from].inverse().compose(&truth.poses[to]);
+    Ok([d.x() + error, d.y(), d.theta()])
+}
+
+/// Adds the false closure to `scene` and returns its factor index.
+pub fn inject_false_closure(scene: &mut Scene, spec: &FalseClosure) -> Result<usize, OutlierError> {
+    let delta = lie(scene, spec.from, spec.to, spec.error)?;
+    let noise = Noise::isotropic(spec.sigma).map_err(|_| OutlierError::BadNumber {
+        what: "sigma",
+        value: spec.sigma,
+    })?;
+    let factor = Between::new(spec.from, spec.to, delta, noise).map_err(OutlierError::Factor)?;
+    Ok(scene.add(
+        springs_solver::Factor::from(factor).with_kernel(spec.kernel),
+        FactorKind::FalseLoopClosure,
+    ))
+}
+
+/// The index of the scene's (first) false closure.
+pub fn false_closure(scene: &Scene) -> Option<usize> {
+    scene.indices_of(FactorKind::FalseLoopClosure).first().copied()
+}
+
+/// Changes the false closure's lie to `metres` without touching its keys.
+pub fn set_false_closure_error(scene: &mut Scene, metres: f64) -> Result<(), OutlierError> {
+    let k = false_closure(scene).ok_or(OutlierError::NoFalseClosure)?;
+    let (from, to) = match scene.graph().factor(k).map(|f| &f.model) {
+        Some(FactorModel::Between(b)) => b.poses(),
+        _ => return Err(OutlierError::NoFalseClosure),
+    };
+    let [x, y, t] = lie(scene, from, to, metres)?;
+    if let Some(FactorModel::Between(b)) = scene.factor_mut(k).map(|f| &mut f.model) {
+        b.delta = Se2::new(x, y, t);
+    }
+    Ok(())
+}
