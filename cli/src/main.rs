@@ -1,0 +1,83 @@
+#![forbid(unsafe_code)]
+//! `springs`: the chapter's figures and solver from the command line.
+
+/// `outln!(buf, "…", args)`: a line into a `String` report.
+macro_rules! outln {
+    ($out:expr, $($fmt:tt)*) => {{
+        $out.push_str(&format!($($fmt)*));
+        $out.push('\n');
+    }};
+}
+
+mod args;
+mod json;
+mod solve;
+
+use std::process::ExitCode;
+
+use args::{Args, UsageError};
+
+pub enum Failure {
+    /// Bad arguments: exit 2.
+    Usage(UsageError),
+    /// Bad input (a file, a scene): exit 1, with the file and line.
+    Input(String),
+}
+
+const HELP: &str = "\
+springs: the engine behind chapter 15's live figures, from the command line
+
+Usage:
+  springs solve FILE.g2o [--method lm|gn] [--kernel l2|huber:K|cauchy:C|gm:C] [--json] [--out RESULT.g2o]
+  springs help COMMAND
+
+Run `springs COMMAND --help` for a command's options.";
+
+fn main() -> ExitCode {
+    let raw: Vec<String> = std::env::args().skip(1).collect();
+    let Some((command, rest)) = raw.split_first() else {
+        eprintln!("{HELP}");
+        return ExitCode::from(2);
+    };
+    let (spec, help, run): (&args::Spec, &str, fn(&Args) -> Result<String, Failure>) =
+        match command.as_str() {
+            "solve" => (&solve::SPEC, solve::HELP, solve::run),
+            "help" | "--help" | "-h" => {
+                match rest.first().map(String::as_str) {
+                    Some("solve") => println!("{}", solve::HELP),
+                    _ => println!("{HELP}"),
+                }
+                return ExitCode::SUCCESS;
+            }
+            other => {
+                eprintln!("springs: unknown command '{other}'\n\n{HELP}");
+                return ExitCode::from(2);
+            }
+        };
+    let args = match Args::parse(rest, spec) {
+        Ok(a) => a,
+        Err(e) => {
+            eprintln!("springs {command}: {e}\n\n{help}");
+            return ExitCode::from(2);
+        }
+    };
+    if args.switch("help") {
+        println!("{help}");
+        return ExitCode::SUCCESS;
+    }
+    match run(&args) {
+        Ok(text) => {
+            // A closed pipe (`springs solve … | head`) is not an error.
+            let _ = std::io::Write::write_all(&mut std::io::stdout().lock(), text.as_bytes());
+            ExitCode::SUCCESS
+        }
+        Err(Failure::Usage(e)) => {
+            eprintln!("springs {command}: {e}\n\n{help}");
+            ExitCode::from(2)
+        }
+        Err(Failure::Input(message)) => {
+            eprintln!("springs {command}: {message}");
+            ExitCode::from(1)
+        }
+    }
+}

@@ -1,0 +1,220 @@
+//! `springs solve FILE.g2o`: read a g2o or TORO file, solve it, report.
+
+use std::time::Instant;
+
+use springs_scenes::g2o;
+use springs_solver::optimizer::{gauss_newton, levenberg_marquardt, GnConfig, LmConfig, Solution};
+use springs_solver::ordering::Ordering;
+use springs_solver::Kernel;
+
+use crate::args::{Args, Spec, UsageError};
+use crate::{json, Failure};
+
+pub const SPEC: Spec = Spec {
+    options: &[
+        "method",
+        "kernel",
+        "ordering",
+        "out",
+        "max-iterations",
+        "tolerance",
+    ],
+    switches: &["json", "help"],
+    max_positionals: 1,
+};
+
+pub const HELP: &str = "\
+springs solve FILE [options]
+
+Reads a g2o (VERTEX_SE2, VERTEX_XY, EDGE_SE2, EDGE_SE2_XY, EDGE_PRIOR_SE2, FIX)
+or TORO (VERTEX2, EDGE2) file and solves it from the file's initial values.
+A file with no prior or FIX gets a prior of sigma = 1e-3 on its first pose.
+
+Options:
+  --method lm|gn              Levenberg-Marquardt (default) or Gauss-Newton
+  --kernel l2|huber:K|cauchy:C|gm:C
+                              robust kernel on every factor (default l2)
+  --ordering NAME             amd (default), min-degree, chronological,
+                              poses-first, landmarks-first
+  --max-iterations N          cap on linear solves (default 100)
+  --tolerance T               relative decrease of J that stops (default 1e-10)
+  --out RESULT.g2o            write the solved estimate (same ids and edges)
+  --json                      print the report as JSON
+
+Costs are J = sum of rho(e); for l2 that is 1/2 sum |r|^2 with r whitened.
+Exit status: 0 solved, 1 bad input (file and line named), 2 bad arguments.";
+
+pub fn parse_kernel(text: &str) -> Result<Kernel, UsageError> {
+    let (name, param) = match text.split_once(':') {
+        Some((n, p)) => {
+            let v: f64 = p
+                .parse()
+                .map_err(|_| UsageError(format!("--kernel {text}: '{p}' is not a number")))?;
+            (n, v)
+        }
+        None => (text, 1.0),
+    };
+    Kernel::from_name(name, param).map_err(|e| UsageError(format!("--kernel {text}: {e}")))
+}
+
+pub fn parse_ordering(text: &str) -> Result<Ordering, UsageError> {
+    text.parse()
+        .map_err(|_| UsageError(format!("--ordering: unknown ordering '{text}'")))
+}
+
+pub fn run(args: &Args) -> Result<String, Failure> {
+    let mut out = String::new();
+    let [path] = args.positionals.as_slice() else {
+        return Err(Failure::Usage(UsageError("solve needs one FILE".into())));
+    };
+    let method = args.option("method").unwrap_or("lm");
+    if method != "lm" && method != "gn" {
+        return Err(Failure::Usage(UsageError(format!(
+            "--method must be lm or gn, got '{method}'"
+        ))));
+    }
+    let kernel = parse_kernel(args.option("kernel").unwrap_or("l2")).map_err(Failure::Usage)?;
+    let ordering =
+        parse_ordering(args.option("ordering").unwrap_or("amd")).map_err(Failure::Usage)?;
+    let max_iterations = args
+        .number("max-iterations", 100usize, 1, 100_000)
+        .map_err(Failure::Usage)?;
+    let tolerance = args
+        .number("tolerance", 1e-10f64, 0.0, 1.0)
+        .map_err(Failure::Usage)?;
+
+    let started = Instant::now();
+    let file = g2o::read_file(path).map_err(|e| Failure::Input(format!("{path}: {e}")))?;
+    let mut converted =
+        g2o::to_factor_graph(&file).map_err(|e| Failure::Input(format!("{path}: {e}")))?;
+    let read_ms = started.elapsed().as_secs_f64() * 1e3;
+    converted.graph.set_kernel(kernel);
+    let graph = &converted.graph;
+
+    let started = Instant::now();
+    let solution: Solution = if method == "lm" {
+        let config = LmConfig {
+            max_iterations,
+            relative_tolerance: tolerance,
+            ordering,
+            ..LmConfig::default()
+        };
+        levenberg_marquardt(graph, converted.values.clone(), &config)
+    } else {
+        let config = GnConfig {
+            max_iterations,
+            relative_tolerance: tolerance,
+            ordering,
+            ..GnConfig::default()
+        };
+        gauss_newton(graph, converted.values.clone(), &config)
+    }
+    .map_err(|e| Failure::Input(format!("{path}: {e}")))?;
+    let solve_ms = started.elapsed().as_secs_f64() * 1e3;
+    let report = &solution.report;
+
+    if let Some(out) = args.option("out") {
+        let back = g2o::write_back(&file, &converted.conversion, &solution.values)
+            .map_err(|e| Failure::Input(format!("{out}: {e}")))?;
+        std::fs::write(out, g2o::write_g2o(&back))
+            .map_err(|e| Failure::Input(format!("{out}: {e}")))?;
+    }
+
+    if args.switch("json") {
+        let trials: Vec<String> = report
+            .trials
+            .iter()
+            .map(|t| {
+                json::object(&[
+                    ("iteration", json::number(t.iteration as f64)),
+                    ("cost", json::number(t.cost)),
+                    ("accepted", t.accepted.to_string()),
+                    ("lambda", json::number(t.lambda)),
+                    ("step_norm", json::number(t.step_norm)),
+                    ("gain_ratio", json::number(t.gain_ratio)),
+                ])
+            })
+            .collect();
+        let notes: Vec<String> = converted
+            .conversion
+            .notes
+            .iter()
+            .map(|n| json::string(n))
+            .collect();
+        outln!(
+            out,
+            "{}",
+            json::object(&[
+                ("file", json::string(path)),
+                ("method", json::string(method)),
+                ("kernel", json::string(kernel.name())),
+                ("ordering", json::string(ordering_name(args))),
+                ("poses", json::number(solution.values.poses.len() as f64)),
+                (
+                    "landmarks",
+                    json::number(solution.values.landmarks.len() as f64)
+                ),
+                ("factors", json::number(graph.len() as f64)),
+                ("initial_cost", json::number(report.initial_cost)),
+                ("final_cost", json::number(report.final_cost())),
+                ("iterations", json::number(report.iterations() as f64)),
+                ("termination", json::string(report.termination.describe())),
+                ("nnz_omega", json::number(report.nnz_omega as f64)),
+                ("nnz_l", json::number(report.nnz_l as f64)),
+                ("read_ms", json::number(read_ms)),
+                ("solve_ms", json::number(solve_ms)),
+                ("notes", format!("[{}]", notes.join(","))),
+                ("trials", format!("[{}]", trials.join(","))),
+            ])
+        );
+    } else {
+        for n in &converted.conversion.notes {
+            outln!(out, "note: {n}");
+        }
+        outln!(
+            out,
+            "{path}: {} poses, {} landmarks, {} factors",
+            solution.values.poses.len(),
+            solution.values.landmarks.len(),
+            graph.len()
+        );
+        outln!(
+            out,
+            "{:>4}  {:>18}  {:>8}  {:>10}  {:>10}  {:>8}",
+            "iter",
+            "J",
+            "",
+            "lambda",
+            "|step|",
+            "gain"
+        );
+        outln!(out, "{:>4}  {:>18.9}", 0, report.initial_cost);
+        for t in &report.trials {
+            outln!(
+                out,
+                "{:>4}  {:>18.9}  {:>8}  {:>10.3e}  {:>10.3e}  {:>8.3}",
+                t.iteration,
+                t.cost,
+                if t.accepted { "accepted" } else { "rejected" },
+                t.lambda,
+                t.step_norm,
+                t.gain_ratio
+            );
+        }
+        outln!(
+            out,
+            "J = {:.9} after {} iterations ({}); nnz(Ω) = {}, nnz(L) = {}",
+            report.final_cost(),
+            report.iterations(),
+            report.termination.describe(),
+            report.nnz_omega,
+            report.nnz_l
+        );
+        outln!(out, "read {read_ms:.1} ms, solve {solve_ms:.1} ms");
+    }
+    Ok(out)
+}
+
+fn ordering_name(args: &Args) -> &str {
+    args.option("ordering").unwrap_or("amd")
+}

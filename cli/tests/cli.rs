@@ -1,0 +1,79 @@
+//! The `springs` binary end to end: exit codes and messages.
+
+use std::process::Command;
+
+fn springs(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_springs"))
+        .args(args)
+        .output()
+        .expect("the springs binary runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn temp_file(name: &str, text: &str) -> String {
+    let dir = std::env::temp_dir().join(format!("springs-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path.to_string_lossy().into_owned()
+}
+
+const SQUARE: &str = "\
+VERTEX_SE2 0 0 0 0
+VERTEX_SE2 1 1.1 0 1.5
+VERTEX_SE2 2 1 0.9 3.1
+VERTEX_SE2 3 0.1 1 -1.6
+EDGE_SE2 0 1 1 0 1.5707963 100 0 0 100 0 400
+EDGE_SE2 1 2 1 0 1.5707963 100 0 0 100 0 400
+EDGE_SE2 2 3 1 0 1.5707963 100 0 0 100 0 400
+EDGE_SE2 3 0 1 0 1.5707963 100 0 0 100 0 400
+";
+
+#[test]
+fn solve_reports_and_writes_the_result() {
+    let path = temp_file("square.g2o", SQUARE);
+    let out = temp_file("square-out.g2o", "");
+    let (code, stdout, stderr) = springs(&["solve", &path, "--out", &out]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(stdout.contains("prior of σ = 1e-3"), "{stdout}");
+    assert!(stdout.contains("J = "), "{stdout}");
+    let written = std::fs::read_to_string(&out).unwrap();
+    assert_eq!(written.lines().filter(|l| l.starts_with("VERTEX_SE2")).count(), 4);
+    let (code, stdout, _) = springs(&["solve", &path, "--json", "--method", "gn", "--kernel", "huber:1"]);
+    assert_eq!(code, 0);
+    assert!(stdout.starts_with('{') && stdout.contains("\"final_cost\":"), "{stdout}");
+}
+
+#[test]
+fn bad_input_exits_1_naming_file_and_line() {
+    let path = temp_file("bad.g2o", "VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0\nEDGE_SE2 0 1 1 0 0 1 0 0 abc 0 1\n");
+    let (code, _, stderr) = springs(&["solve", &path]);
+    assert_eq!(code, 1);
+    assert!(stderr.contains("bad.g2o") && stderr.contains("line 3"), "{stderr}");
+    let (code, _, stderr) = springs(&["solve", "/no/such/file.g2o"]);
+    assert_eq!(code, 1);
+    assert!(stderr.contains("/no/such/file.g2o"), "{stderr}");
+}
+
+#[test]
+fn bad_arguments_exit_2() {
+    for args in [
+        vec!["solve"],
+        vec!["solve", "x.g2o", "--kernel", "tukey"],
+        vec!["solve", "x.g2o", "--method", "newton"],
+        vec!["solve", "x.g2o", "--bogus"],
+        vec!["frobnicate"],
+        vec![],
+    ] {
+        let (code, _, stderr) = springs(&args);
+        assert_eq!(code, 2, "{args:?}: {stderr}");
+        assert!(!stderr.is_empty());
+    }
+    let (code, stdout, _) = springs(&["solve", "--help"]);
+    assert_eq!(code, 0);
+    assert!(stdout.contains("--kernel"));
+}
