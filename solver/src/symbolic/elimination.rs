@@ -13,6 +13,12 @@
 //! density = nnz(L) / (N(N+1)/2),  N = Σ_v dim v
 //! ```
 //!
+//! The cliques come from the elimination tree
+//! (`column_structure.rs`) and the creator of each
+//! fill edge from a pass over them (`fill_origin.rs`),
+//! so the cost follows nnz(L), not the Σ|clique|² of replaying the game edge
+//! by edge; the tests replay the game and check that both agree step by step.
+//!
 //! Because blocks are dense, the scalar elimination under the expanded
 //! permutation ([`scalar_permutation`](crate::ordering::scalar_permutation))
 //! produces exactly the block pattern expanded — these are the counts a
@@ -33,7 +39,8 @@
 //! assert_eq!((e.nnz_omega, e.nnz_l, e.fill_edges), (5, 5, 0));
 //! ```
 
-use super::elimination_graph::EliminationGraph;
+use super::column_structure::column_structure;
+use super::fill_origin::{fill_origins, FillOrigins, Made};
 use super::pattern::{BlockOrigin, LBlock};
 use super::trace::{EliminationStep, FillEdge};
 use super::variable_graph::{nnz_omega_of, variable_graph};
@@ -83,24 +90,54 @@ pub fn try_eliminate(s: &GraphStructure, order: &[usize]) -> Result<Elimination,
     }
     let graph = variable_graph(s);
     let nnz_omega = nnz_omega_of(s, &graph);
-    let mut game = EliminationGraph::from_graph(&graph);
+    // The variable graph relabelled by position, lists ascending.
+    let adj: Vec<Vec<usize>> = order
+        .iter()
+        .map(|&v| {
+            let mut list: Vec<usize> = graph[v].iter().map(|&u| position[u]).collect();
+            list.sort_unstable();
+            list
+        })
+        .collect();
     drop(graph);
+    let cs = column_structure(&adj);
+    let FillOrigins { made, created } = fill_origins(&cs, &adj);
+    drop(adj);
 
     let (mut nnz_l, mut fill_edges, mut flops) = (0usize, 0usize, 0u64);
     let mut steps = Vec::with_capacity(n);
-    for &v in order {
-        let mut out = game.eliminate(v);
-        out.column.sort_unstable_by_key(|e| position[e.to]);
+    for (k, ((rows, made), fill)) in cs.rows.into_iter().zip(made).zip(created).enumerate() {
+        let v = order[k];
         let d = s.dim(v);
-        let w: usize = out.column.iter().map(|e| s.dim(e.to)).sum();
+        let w: usize = rows.iter().map(|&p| s.dim(order[p])).sum();
         nnz_l += d * (d + 1) / 2 + d * w;
         flops += (1..=d).map(|t| ((t + w) as u64).pow(2)).sum::<u64>();
-        fill_edges += out.fill.len();
+        fill_edges += fill.len();
+        let mut fill: Vec<FillEdge> = fill
+            .into_iter()
+            .map(|(a, b)| {
+                let (a, b) = (order[a], order[b]);
+                FillEdge {
+                    a: a.min(b),
+                    b: a.max(b),
+                    created_by: v,
+                }
+            })
+            .collect();
+        fill.sort_unstable_by_key(|f| (f.a, f.b));
         steps.push(EliminationStep {
             variable: v,
-            clique: out.column.iter().map(|e| e.to).collect(),
-            origins: out.column.iter().map(|e| e.origin).collect(),
-            fill: out.fill,
+            clique: rows.iter().map(|&p| order[p]).collect(),
+            origins: made
+                .into_iter()
+                .map(|m| match m {
+                    Made::Original => BlockOrigin::Original,
+                    Made::FillAt(step) => BlockOrigin::Fill {
+                        created_by: order[step],
+                    },
+                })
+                .collect(),
+            fill,
         });
     }
 
@@ -185,5 +222,67 @@ impl Elimination {
             .binary_search_by_key(&late_pos, |&u| self.position[u])
             .ok()
             .map(|i| step.origins[i])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::symbolic::elimination_graph::EliminationGraph;
+    use crate::variables::Key;
+
+    /// SplitMix64, enough for a deterministic random graph.
+    fn next(state: &mut u64) -> usize {
+        *state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = *state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        (z ^ (z >> 31)) as usize
+    }
+
+    fn random_structure(seed: u64, n: usize, factors: usize) -> GraphStructure {
+        let mut state = seed;
+        let keys = (0..n)
+            .map(|i| match next(&mut state) % 3 {
+                0 => Key::Pose(i),
+                1 => Key::Landmark(i),
+                _ => Key::Scalar(i),
+            })
+            .collect();
+        let factors = (0..factors)
+            .map(|_| {
+                let arity = 1 + next(&mut state) % 3;
+                (0..arity).map(|_| next(&mut state) % n).collect()
+            })
+            .collect();
+        GraphStructure { keys, factors }
+    }
+
+    /// The fast path and the literal elimination game agree on every step:
+    /// the clique, how each clique edge arose, and the fill created.
+    #[test]
+    fn agrees_with_the_game_step_by_step() {
+        for seed in 0..40 {
+            let n = 5 + (seed as usize % 30);
+            let s = random_structure(seed, n, 2 * n);
+            let mut state = seed ^ 0xABCD;
+            let mut order: Vec<usize> = (0..n).collect();
+            for i in (1..n).rev() {
+                order.swap(i, next(&mut state) % (i + 1));
+            }
+            let e = eliminate(&s, &order);
+            let mut game = EliminationGraph::new(&s);
+            for (k, &v) in order.iter().enumerate() {
+                let mut out = game.eliminate(v);
+                out.column.sort_unstable_by_key(|edge| e.position(edge.to));
+                let step = &e.steps()[k];
+                assert_eq!(step.variable, v);
+                let clique: Vec<usize> = out.column.iter().map(|edge| edge.to).collect();
+                let origins: Vec<BlockOrigin> = out.column.iter().map(|edge| edge.origin).collect();
+                assert_eq!(step.clique, clique, "seed {seed} step {k}");
+                assert_eq!(step.origins, origins, "seed {seed} step {k}");
+                assert_eq!(step.fill, out.fill, "seed {seed} step {k}");
+            }
+        }
     }
 }

@@ -26,7 +26,9 @@ pub(crate) struct Eliminated {
     /// off-diagonal rows of this variable's column of L.
     pub column: Vec<Edge>,
     /// Edges between clique members that did not exist before, `a < b`,
-    /// sorted.
+    /// sorted. Minimum degree needs only the degrees; the cross-check test
+    /// of [`eliminate`](super::eliminate) reads this.
+    #[cfg_attr(not(test), allow(dead_code))]
     pub fill: Vec<FillEdge>,
 }
 

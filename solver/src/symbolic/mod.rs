@@ -8,9 +8,11 @@
 //!   order: nnz(L), fill edges, flops, the block pattern of L with each block
 //!   marked original or fill, and a step-by-step trace for animation.
 
+mod column_structure;
 mod elimination;
 pub(crate) mod elimination_graph;
 mod error;
+mod fill_origin;
 mod pattern;
 mod structure;
 mod trace;
