@@ -1,0 +1,23 @@
+//! Drawing primitives shared by every figure: the view transform, the
+//! palette, pens and paths, glyphs, covariance ellipses and text.
+//!
+//! Figures lay out in CSS pixels; a [`Canvas`] scales to device pixels by the
+//! [`Dpr`]. World geometry goes through a [`ViewTransform`] (metres, y up).
+
+mod ellipse;
+mod palette;
+mod shapes;
+mod surface;
+mod text;
+mod view;
+
+pub use ellipse::{ellipse_path, Covariance2};
+pub use palette::{
+    mix, okabe_ito, residual_color, residual_width, with_opacity, Palette, PALETTE, RESIDUAL_STOPS,
+};
+pub use shapes::{arrow_head, cross, diamond, draw_arrow, draw_outlined, pose_glyph, square};
+pub use surface::{
+    circle_path, line_path, polygon_path, polyline_path, rect_path, Canvas, Dpr, Pen, MAX_SIDE_PX,
+};
+pub use text::{draw_text, text_width, Align, Baseline, Font, TextStyle};
+pub use view::{Bounds, Frame, ViewTransform};

@@ -1,0 +1,284 @@
+//! The drawing surface: a [`Pixmap`] in device pixels that figures draw on in
+//! CSS pixels, like a 2-D canvas after `ctx.scale(dpr, dpr)`.
+//!
+//! Every call is a pure function of its arguments, and only lines, quadratic
+//! curves and conics ever reach tiny-skia (no cubics, no `Transform::from_rotate`),
+//! so no platform-dependent transcendental function sits between a state and
+//! its pixels: the same state renders bit-identically natively and in wasm32.
+
+use tiny_skia::{
+    ColorU8, FillRule, LineCap, LineJoin, Paint, Path, PathBuilder, Pixmap, Rect, Stroke,
+    StrokeDash, Transform,
+};
+
+use super::Frame;
+
+/// The largest pixmap side a figure renders, in device pixels. Larger requests
+/// are clamped, so a bad size from the page cannot exhaust wasm memory.
+pub const MAX_SIDE_PX: u32 = 4096;
+
+/// Device pixels per CSS pixel: finite, within `[0.25, 8]`.
+#[derive(Clone, Copy, Debug, PartialEq, PartialOrd)]
+pub struct Dpr(f32);
+
+impl Dpr {
+    pub const ONE: Dpr = Dpr(1.0);
+
+    /// `None` unless `v` is finite and within `[0.25, 8]`.
+    pub fn new(v: f32) -> Option<Dpr> {
+        (v.is_finite() && (0.25..=8.0).contains(&v)).then_some(Dpr(v))
+    }
+
+    /// For numbers straight from the page: out-of-range values are clamped
+    /// into `[0.25, 8]`, a non-finite one becomes 1.
+    pub fn clamped(v: f32) -> Dpr {
+        if v.is_finite() {
+            Dpr(v.clamp(0.25, 8.0))
+        } else {
+            Dpr::ONE
+        }
+    }
+
+    pub fn get(self) -> f32 {
+        self.0
+    }
+}
+
+/// How a line is drawn, in CSS pixels.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pen {
+    pub color: ColorU8,
+    pub width: f32,
+    /// Dash and gap lengths, if dashed.
+    pub dash: Option<(f32, f32)>,
+    pub cap: LineCap,
+    pub join: LineJoin,
+}
+
+impl Pen {
+    /// A solid pen with round caps and joins.
+    pub fn new(color: ColorU8, width: f32) -> Pen {
+        Pen {
+            color,
+            width,
+            dash: None,
+            cap: LineCap::Round,
+            join: LineJoin::Round,
+        }
+    }
+
+    pub fn dashed(self, on: f32, off: f32) -> Pen {
+        Pen {
+            dash: Some((on, off)),
+            cap: LineCap::Butt,
+            ..self
+        }
+    }
+
+    pub fn with_cap(self, cap: LineCap) -> Pen {
+        Pen { cap, ..self }
+    }
+}
+
+/// A pixmap plus the scale from CSS to device pixels.
+pub struct Canvas {
+    pixmap: Pixmap,
+    dpr: Dpr,
+}
+
+impl Canvas {
+    /// A transparent canvas of `width_px × height_px` device pixels, each side
+    /// clamped to `1..=MAX_SIDE_PX`.
+    pub fn new(width_px: u32, height_px: u32, dpr: Dpr) -> Canvas {
+        let w = width_px.clamp(1, MAX_SIDE_PX);
+        let h = height_px.clamp(1, MAX_SIDE_PX);
+        let pixmap = match Pixmap::new(w, h) {
+            Some(p) => p,
+            // Unreachable: both sides are in 1..=4096, far from overflow.
+            None => Pixmap::new(1, 1).expect("a 1×1 pixmap always fits"),
+        };
+        Canvas { pixmap, dpr }
+    }
+
+    pub fn dpr(&self) -> Dpr {
+        self.dpr
+    }
+
+    /// The canvas size in CSS pixels.
+    pub fn css_size(&self) -> (f32, f32) {
+        let d = self.dpr.get();
+        (
+            self.pixmap.width() as f32 / d,
+            self.pixmap.height() as f32 / d,
+        )
+    }
+
+    pub fn pixmap(&self) -> &Pixmap {
+        &self.pixmap
+    }
+
+    pub fn into_pixmap(self) -> Pixmap {
+        self.pixmap
+    }
+
+    fn transform(&self) -> Transform {
+        Transform::from_scale(self.dpr.get(), self.dpr.get())
+    }
+
+    /// Fills the whole canvas with one colour (no blending).
+    pub fn clear(&mut self, color: ColorU8) {
+        let c =
+            tiny_skia::Color::from_rgba8(color.red(), color.green(), color.blue(), color.alpha());
+        self.pixmap.fill(c);
+    }
+
+    /// Strokes a path given in CSS pixels. Zero-width, transparent or
+    /// non-finite pens draw nothing.
+    pub fn stroke(&mut self, path: &Path, pen: &Pen) {
+        if !(pen.width.is_finite() && pen.width > 0.0) || pen.color.alpha() == 0 {
+            return;
+        }
+        let dash = match pen.dash {
+            Some((on, off)) => match StrokeDash::new(vec![on, off], 0.0) {
+                Some(d) => Some(d),
+                None => return,
+            },
+            None => None,
+        };
+        let stroke = Stroke {
+            width: pen.width,
+            line_cap: pen.cap,
+            line_join: pen.join,
+            dash,
+            ..Stroke::default()
+        };
+        let paint = solid(pen.color);
+        let ts = self.transform();
+        self.pixmap.stroke_path(path, &paint, &stroke, ts, None);
+    }
+
+    /// Fills a path given in CSS pixels (non-zero winding).
+    pub fn fill(&mut self, path: &Path, color: ColorU8) {
+        if color.alpha() == 0 {
+            return;
+        }
+        let paint = solid(color);
+        let ts = self.transform();
+        self.pixmap
+            .fill_path(path, &paint, FillRule::Winding, ts, None);
+    }
+
+    /// Fills a rectangle given in CSS pixels.
+    pub fn fill_rect(&mut self, frame: Frame, color: ColorU8) {
+        if let Some(r) = Rect::from_xywh(frame.x, frame.y, frame.w, frame.h) {
+            if color.alpha() == 0 {
+                return;
+            }
+            let paint = solid(color);
+            let ts = self.transform();
+            self.pixmap.fill_rect(r, &paint, ts, None);
+        }
+    }
+}
+
+fn solid(color: ColorU8) -> Paint<'static> {
+    let mut paint = Paint::default();
+    paint.set_color_rgba8(color.red(), color.green(), color.blue(), color.alpha());
+    paint.anti_alias = true;
+    paint
+}
+
+/// A straight segment, or `None` if an endpoint is not finite.
+pub fn line_path(a: (f32, f32), b: (f32, f32)) -> Option<Path> {
+    let mut pb = PathBuilder::new();
+    pb.move_to(a.0, a.1);
+    pb.line_to(b.0, b.1);
+    pb.finish()
+}
+
+/// An open polyline through the points; non-finite points break the line.
+pub fn polyline_path<I: IntoIterator<Item = (f32, f32)>>(points: I) -> Option<Path> {
+    let mut pb = PathBuilder::new();
+    let mut pen_down = false;
+    for (x, y) in points {
+        if !(x.is_finite() && y.is_finite()) {
+            pen_down = false;
+            continue;
+        }
+        if pen_down {
+            pb.line_to(x, y);
+        } else {
+            pb.move_to(x, y);
+            pen_down = true;
+        }
+    }
+    pb.finish()
+}
+
+/// A closed polygon, or `None` if any point is not finite or there are < 3.
+pub fn polygon_path(points: &[(f32, f32)]) -> Option<Path> {
+    if points.len() < 3 || points.iter().any(|p| !(p.0.is_finite() && p.1.is_finite())) {
+        return None;
+    }
+    let mut pb = PathBuilder::new();
+    pb.move_to(points[0].0, points[0].1);
+    for p in &points[1..] {
+        pb.line_to(p.0, p.1);
+    }
+    pb.close();
+    pb.finish()
+}
+
+/// A circle of radius `r` (drawn with conics, no trigonometry).
+pub fn circle_path(center: (f32, f32), r: f32) -> Option<Path> {
+    PathBuilder::from_circle(center.0, center.1, r)
+}
+
+/// A rectangle outline or fill area.
+pub fn rect_path(frame: Frame) -> Option<Path> {
+    Rect::from_xywh(frame.x, frame.y, frame.w, frame.h).map(PathBuilder::from_rect)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn dpr_is_validated_or_clamped() {
+        assert!(Dpr::new(0.0).is_none());
+        assert!(Dpr::new(f32::NAN).is_none());
+        assert_eq!(Dpr::new(2.0).map(Dpr::get), Some(2.0));
+        assert_eq!(Dpr::clamped(100.0).get(), 8.0);
+        assert_eq!(Dpr::clamped(f32::INFINITY).get(), 1.0);
+    }
+
+    #[test]
+    fn canvas_sizes_are_clamped_not_refused() {
+        let c = Canvas::new(0, 1_000_000, Dpr::ONE);
+        assert_eq!((c.pixmap().width(), c.pixmap().height()), (1, MAX_SIDE_PX));
+        let c = Canvas::new(300, 200, Dpr::new(2.0).unwrap());
+        assert_eq!(c.css_size(), (150.0, 100.0));
+    }
+
+    #[test]
+    fn bad_geometry_draws_nothing_and_does_not_panic() {
+        let mut c = Canvas::new(20, 20, Dpr::ONE);
+        assert!(line_path((0.0, 0.0), (f32::NAN, 1.0)).is_none());
+        assert!(polygon_path(&[(0.0, 0.0), (1.0, 1.0)]).is_none());
+        let p = line_path((1.0, 1.0), (10.0, 10.0)).unwrap();
+        c.stroke(&p, &Pen::new(ColorU8::from_rgba(0, 0, 0, 255), f32::NAN));
+        c.stroke(
+            &p,
+            &Pen::new(ColorU8::from_rgba(0, 0, 0, 255), 1.0).dashed(-1.0, 0.0),
+        );
+        assert!(c.pixmap().data().iter().all(|&b| b == 0));
+        let broken = polyline_path([
+            (0.0, 0.0),
+            (5.0, 5.0),
+            (f32::NAN, 0.0),
+            (9.0, 9.0),
+            (9.0, 1.0),
+        ]);
+        assert!(broken.is_some());
+    }
+}

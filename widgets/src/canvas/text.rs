@@ -1,0 +1,351 @@
+//! Text drawn in Rust, so a PNG shows the same labels as the page.
+//!
+//! Glyph outlines come from an embedded subset of DejaVu Sans
+//! (`assets/DejaVuSans-Springs.ttf`, 65 KB: Latin-1, Greek, super- and
+//! subscripts, arrows, the mathematical operators the chapter uses) read by
+//! `ttf-parser`, and are filled by tiny-skia like any other path: the same
+//! anti-aliasing as the lines they label, no second rasterizer, no `unsafe`.
+//! TrueType outlines are quadratic, so no cubic (and no platform `cos`) is
+//! ever involved. Layout is a single line: advances plus the font's `kern`
+//! pairs, no shaping (none of the chapter's labels needs it). Outlines are
+//! unhinted; the baseline snaps to the device-pixel grid so horizontal stems
+//! stay crisp.
+//!
+//! **Math italics.** Text between `$` signs is set as the chapter's math is:
+//! letters slanted (Latin, and lowercase Greek), digits, operators and
+//! capital Greek upright, so `"$e$ = 35$σ$"` reads like KaTeX's `e = 35\sigma`.
+//! The slant is a 11° shear of the upright outline — DejaVu Sans Oblique is
+//! itself an oblique, so this costs no second font file.
+//!
+//! ```
+//! use springs_widgets::canvas::{text_width, Font};
+//! assert!(Font::embedded().is_some());
+//! let w = text_width("e = 35σ", 12.0);
+//! assert!(w > 30.0 && w < 60.0);
+//! // Every symbol the chapter's labels use is in the font.
+//! assert!(Font::embedded().unwrap().covers("σ ρ ρ′ λ Ω ‖ × ≈ → ₀₁₂₃₄₅₆₇₈₉ ⊞ ≤ ≥ −"));
+//! ```
+
+use std::sync::OnceLock;
+
+use tiny_skia::{ColorU8, Path, PathBuilder};
+use ttf_parser::{Face, GlyphId, OutlineBuilder};
+
+use super::{Canvas, Pen, PALETTE};
+
+const FONT_BYTES: &[u8] = include_bytes!("../../assets/DejaVuSans-Springs.ttf");
+
+/// A parsed font. The embedded one is parsed once per process.
+pub struct Font {
+    face: Face<'static>,
+    upem: f32,
+}
+
+impl Font {
+    /// Parses a TrueType font; `None` if the data is not one.
+    pub fn from_static(data: &'static [u8]) -> Option<Font> {
+        let face = Face::parse(data, 0).ok()?;
+        let upem = f32::from(face.units_per_em());
+        (upem > 0.0).then_some(Font { face, upem })
+    }
+
+    /// The embedded DejaVu Sans subset.
+    pub fn embedded() -> Option<&'static Font> {
+        static FONT: OnceLock<Option<Font>> = OnceLock::new();
+        FONT.get_or_init(|| Font::from_static(FONT_BYTES)).as_ref()
+    }
+
+    /// Whether every character of `text` has a glyph of its own.
+    pub fn covers(&self, text: &str) -> bool {
+        text.chars().all(|c| self.face.glyph_index(c).is_some())
+    }
+
+    /// Ascender height above the baseline, in pixels at `size`.
+    pub fn ascent(&self, size: f32) -> f32 {
+        f32::from(self.face.ascender()) * size / self.upem
+    }
+
+    /// Descender depth below the baseline (positive), in pixels at `size`.
+    pub fn descent(&self, size: f32) -> f32 {
+        -f32::from(self.face.descender()) * size / self.upem
+    }
+
+    /// Height of a capital letter, in pixels at `size`.
+    pub fn cap_height(&self, size: f32) -> f32 {
+        let units = self.face.capital_height().unwrap_or(1493);
+        f32::from(units) * size / self.upem
+    }
+
+    fn glyph(&self, c: char) -> GlyphId {
+        self.face
+            .glyph_index(c)
+            .or_else(|| self.face.glyph_index('\u{FFFD}'))
+            .unwrap_or(GlyphId(0))
+    }
+
+    fn kerning(&self, left: GlyphId, right: GlyphId) -> i16 {
+        let Some(kern) = self.face.tables().kern else {
+            return 0;
+        };
+        kern.subtables
+            .into_iter()
+            .filter(|s| s.horizontal && !s.variable && !s.has_cross_stream)
+            .find_map(|s| s.glyphs_kerning(left, right))
+            .unwrap_or(0)
+    }
+
+    /// Each glyph of `text` (markup applied) with its pen position in font
+    /// units and whether it is slanted, and the total advance.
+    fn layout(&self, text: &str) -> (Vec<(GlyphId, f32, bool)>, f32) {
+        let mut x = 0.0f32;
+        let mut out = Vec::with_capacity(text.len());
+        let mut prev: Option<GlyphId> = None;
+        for (c, slanted) in spans(text) {
+            let g = self.glyph(c);
+            if let Some(p) = prev {
+                x += f32::from(self.kerning(p, g));
+            }
+            out.push((g, x, slanted));
+            x += f32::from(self.face.glyph_hor_advance(g).unwrap_or(0));
+            prev = Some(g);
+        }
+        (out, x)
+    }
+
+    /// Advance width of `text` in pixels at `size`.
+    pub fn width(&self, text: &str, size: f32) -> f32 {
+        self.layout(text).1 * size / self.upem
+    }
+
+    /// The outline of `text` at `size` pixels with its baseline's left end
+    /// at `origin`; `None` for text with no ink (e.g. spaces only).
+    pub fn path(&self, text: &str, size: f32, origin: (f32, f32)) -> Option<Path> {
+        if !(size.is_finite() && size > 0.0 && origin.0.is_finite() && origin.1.is_finite()) {
+            return None;
+        }
+        let k = size / self.upem;
+        let mut sink = Sink {
+            pb: PathBuilder::new(),
+            k,
+            x0: origin.0,
+            y0: origin.1,
+            slant: 0.0,
+        };
+        for (g, x, slanted) in self.layout(text).0 {
+            sink.x0 = origin.0 + x * k;
+            sink.slant = if slanted { SLANT } else { 0.0 };
+            self.face.outline_glyph(g, &mut sink);
+        }
+        sink.pb.finish()
+    }
+}
+
+/// tan 11°: the shear of math italics.
+const SLANT: f32 = 0.194;
+
+/// The characters of `text` with `$` markup removed, each flagged if it is
+/// set slanted: a letter inside `$…$` that is not a capital Greek letter.
+/// A combining mark (U+0300–U+036F) takes its base letter's slant.
+fn spans(text: &str) -> impl Iterator<Item = (char, bool)> + '_ {
+    let mut math = false;
+    let mut last = false;
+    text.chars().filter_map(move |c| {
+        if c == '$' {
+            math = !math;
+            return None;
+        }
+        let capital_greek = ('\u{0391}'..='\u{03A9}').contains(&c);
+        let combining = ('\u{0300}'..='\u{036F}').contains(&c);
+        let slanted = if combining {
+            last
+        } else {
+            math && c.is_alphabetic() && !capital_greek
+        };
+        last = slanted;
+        Some((c, slanted))
+    })
+}
+
+/// Glyph outline → tiny-skia path: font units to pixels, y flipped,
+/// optionally sheared.
+struct Sink {
+    pb: PathBuilder,
+    k: f32,
+    x0: f32,
+    y0: f32,
+    slant: f32,
+}
+
+impl Sink {
+    fn p(&self, x: f32, y: f32) -> (f32, f32) {
+        (
+            self.x0 + (x + self.slant * y) * self.k,
+            self.y0 - y * self.k,
+        )
+    }
+}
+
+impl OutlineBuilder for Sink {
+    fn move_to(&mut self, x: f32, y: f32) {
+        let (x, y) = self.p(x, y);
+        self.pb.move_to(x, y);
+    }
+    fn line_to(&mut self, x: f32, y: f32) {
+        let (x, y) = self.p(x, y);
+        self.pb.line_to(x, y);
+    }
+    fn quad_to(&mut self, x1: f32, y1: f32, x: f32, y: f32) {
+        let (a, b) = (self.p(x1, y1), self.p(x, y));
+        self.pb.quad_to(a.0, a.1, b.0, b.1);
+    }
+    fn curve_to(&mut self, x1: f32, y1: f32, x2: f32, y2: f32, x: f32, y: f32) {
+        // Only CFF fonts have cubics; the embedded TrueType font never does.
+        let (a, b, c) = (self.p(x1, y1), self.p(x2, y2), self.p(x, y));
+        self.pb.cubic_to(a.0, a.1, b.0, b.1, c.0, c.1);
+    }
+    fn close(&mut self) {
+        self.pb.close();
+    }
+}
+
+/// Horizontal placement of a label relative to its anchor point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Align {
+    Left,
+    Center,
+    Right,
+}
+
+/// Vertical placement of a label relative to its anchor point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Baseline {
+    /// The anchor is on the baseline.
+    Alphabetic,
+    /// The anchor is at half the cap height: centres a label on a line.
+    Middle,
+    /// The anchor is at the cap height: the label hangs below it.
+    Top,
+}
+
+/// How a label looks.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TextStyle {
+    /// Font size in CSS pixels.
+    pub size: f32,
+    pub color: ColorU8,
+    pub align: Align,
+    pub baseline: Baseline,
+    /// Width of a background-coloured ring around the glyphs, so a label
+    /// stays legible over lines (0 for none).
+    pub halo: f32,
+}
+
+impl TextStyle {
+    /// Body-text colour, left-aligned on the baseline, no halo.
+    pub fn new(size: f32) -> TextStyle {
+        TextStyle {
+            size,
+            color: PALETTE.text,
+            align: Align::Left,
+            baseline: Baseline::Alphabetic,
+            halo: 0.0,
+        }
+    }
+
+    pub fn color(self, color: ColorU8) -> TextStyle {
+        TextStyle { color, ..self }
+    }
+
+    pub fn align(self, align: Align) -> TextStyle {
+        TextStyle { align, ..self }
+    }
+
+    pub fn baseline(self, baseline: Baseline) -> TextStyle {
+        TextStyle { baseline, ..self }
+    }
+
+    pub fn halo(self, halo: f32) -> TextStyle {
+        TextStyle { halo, ..self }
+    }
+}
+
+/// Advance width of `text` at `size` CSS pixels in the embedded font
+/// (0 if the font could not be read).
+pub fn text_width(text: &str, size: f32) -> f32 {
+    Font::embedded().map_or(0.0, |f| f.width(text, size))
+}
+
+/// Draws one line of text at `at` (CSS pixels) and returns the area it
+/// covers, as `(left, top, width, height)` around the cap height and
+/// descent; `None` if nothing was drawn.
+pub fn draw_text(
+    canvas: &mut Canvas,
+    text: &str,
+    at: (f32, f32),
+    style: &TextStyle,
+) -> Option<(f32, f32, f32, f32)> {
+    let font = Font::embedded()?;
+    let width = font.width(text, style.size);
+    let x = match style.align {
+        Align::Left => at.0,
+        Align::Center => at.0 - 0.5 * width,
+        Align::Right => at.0 - width,
+    };
+    let cap = font.cap_height(style.size);
+    let y = match style.baseline {
+        Baseline::Alphabetic => at.1,
+        Baseline::Middle => at.1 + 0.5 * cap,
+        Baseline::Top => at.1 + cap,
+    };
+    // Snap the baseline to a device pixel: crisper stems, same on all targets.
+    let d = canvas.dpr().get();
+    let y = (y * d).round() / d;
+    let path = font.path(text, style.size, (x, y))?;
+    if style.halo > 0.0 {
+        canvas.stroke(&path, &Pen::new(PALETTE.halo, 2.0 * style.halo));
+    }
+    canvas.fill(&path, style.color);
+    let descent = font.descent(style.size);
+    Some((x, y - cap, width, cap + descent))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn chapter_symbols_are_covered() {
+        let f = Font::embedded().expect("embedded font parses");
+        let greek: String = ('α'..='ω').chain('Α'..='Ρ').chain('Σ'..='Ω').collect();
+        assert!(f.covers(&greek));
+        assert!(f.covers("σρ′λΩ‖×≈→ ₀₁₂₃₄₅₆₇₈₉ ⁰¹²³⁴⁵⁶⁷⁸⁹⁻ ᵀ ᵢ ⱼ r̄ ŷ x̂ ⊞ ⊟ Δ ≤ ≥ − · …"));
+        assert!(!f.covers("漢"));
+    }
+
+    #[test]
+    fn math_markup_slants_letters_only_and_takes_no_room() {
+        let f = Font::embedded().unwrap();
+        assert_eq!(f.width("$e$ = 35$σ$", 12.0), f.width("e = 35σ", 12.0));
+        let flags: Vec<bool> = spans("$eΩ2σ$x").map(|(_, s)| s).collect();
+        assert_eq!(flags, [true, false, false, true, false]);
+        let upright = f.path("e", 100.0, (0.0, 0.0)).unwrap().bounds();
+        let slanted = f.path("$e$", 100.0, (0.0, 0.0)).unwrap().bounds();
+        assert!(slanted.right() > upright.right() + 5.0);
+    }
+
+    #[test]
+    fn kerning_tightens_known_pairs() {
+        let f = Font::embedded().unwrap();
+        let sum = f.width("A", 100.0) + f.width("V", 100.0);
+        assert!(f.width("AV", 100.0) < sum);
+    }
+
+    #[test]
+    fn missing_glyphs_and_bad_sizes_do_not_panic() {
+        let f = Font::embedded().unwrap();
+        assert!(f.path("漢字", 12.0, (0.0, 0.0)).is_some()); // replacement glyphs
+        assert!(f.path("abc", f32::NAN, (0.0, 0.0)).is_none());
+        assert!(f.path("   ", 12.0, (0.0, 0.0)).is_none());
+        assert_eq!(f.width("", 12.0), 0.0);
+    }
+}

@@ -1,0 +1,273 @@
+//! A small hand-built smoother state: 12 poses once around a room, 3 corner
+//! reflectors, one false loop closure, ellipses on. The golden PNGs render
+//! it, and the wasm tests render the same state to prove the pixels match.
+//!
+//! The numbers are made up but shaped like the chapter's: odometry with a
+//! turn bias, an estimate early in Levenberg–Marquardt with the injected
+//! closure still screaming at 35σ, and J falling from 3780 with one rejected
+//! trial.
+
+use super::{Layers, Pose, SmootherView, Spring, SpringKind, Trial};
+
+const N: usize = 12;
+
+const W: f64 = 5.2;
+const H: f64 = 3.0;
+const R: f64 = 0.9;
+
+/// The pose at arc length `s` along a rounded rectangle W × H with corner
+/// radius R, counter-clockwise from the bottom-left end of the bottom edge.
+fn on_loop(s: f64) -> Pose {
+    use std::f64::consts::{FRAC_PI_2, PI};
+    let (a, b) = (W - 2.0 * R, H - 2.0 * R);
+    let q = FRAC_PI_2 * R;
+    let perimeter = 2.0 * (a + b) + 4.0 * q;
+    let mut s = s - perimeter * libm::floor(s / perimeter);
+    // Four straights, each followed by a quarter turn.
+    let legs = [
+        ([R, 0.0], 0.0, a, [W - R, R]),
+        ([W, R], FRAC_PI_2, b, [W - R, H - R]),
+        ([W - R, H], PI, a, [R, H - R]),
+        ([0.0, H - R], -FRAC_PI_2, b, [R, R]),
+    ];
+    for (start, heading, len, center) in legs {
+        let (c, sn) = (libm::cos(heading), libm::sin(heading));
+        if s <= len {
+            return Pose::new(start[0] + c * s, start[1] + sn * s, heading);
+        }
+        s -= len;
+        if s <= q {
+            let phi = heading - FRAC_PI_2 + s / R;
+            let p = [
+                center[0] + R * libm::cos(phi),
+                center[1] + R * libm::sin(phi),
+            ];
+            return Pose::new(p[0], p[1], wrap(heading + s / R));
+        }
+        s -= q;
+    }
+    Pose::new(R, 0.0, 0.0)
+}
+
+fn truth() -> Vec<Pose> {
+    let (a, b) = (W - 2.0 * R, H - 2.0 * R);
+    let perimeter = 2.0 * (a + b) + 2.0 * std::f64::consts::PI * R;
+    let step = perimeter / N as f64;
+    (0..N).map(|i| on_loop(0.35 + step * i as f64)).collect()
+}
+
+/// Chains the true relative motions with a 3.5% turn bias and a 2% scale
+/// error: drift, not noise.
+fn dead_reckoning(truth: &[Pose]) -> Vec<Pose> {
+    let mut out = vec![truth[0]];
+    for w in truth.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let (c, s) = (libm::cos(a.heading), libm::sin(a.heading));
+        let (dx, dy) = (b.position[0] - a.position[0], b.position[1] - a.position[1]);
+        let (fx, fy) = (c * dx + s * dy, -s * dx + c * dy);
+        let dth = wrap(b.heading - a.heading) * 1.035 + 0.02;
+        let last = out[out.len() - 1];
+        let (c, s) = (libm::cos(last.heading), libm::sin(last.heading));
+        let (fx, fy) = (1.02 * fx, 1.02 * fy);
+        out.push(Pose::new(
+            last.position[0] + c * fx - s * fy,
+            last.position[1] + s * fx + c * fy,
+            wrap(last.heading + dth),
+        ));
+    }
+    out
+}
+
+fn wrap(a: f64) -> f64 {
+    libm::atan2(libm::sin(a), libm::cos(a))
+}
+
+/// Along-track σ, cross-track σ: uncertainty grows away from the prior at
+/// pose 0 and shrinks again towards the loop closure at pose 11.
+fn pose_covariance(i: usize, heading: f64) -> [[f64; 2]; 2] {
+    let f = (i * (N - i)) as f64 / (N * N) as f64;
+    let along = 0.03 + 0.22 * f;
+    let cross = 1.7 * along;
+    rotated(along * along, cross * cross, heading)
+}
+
+/// R(φ) diag(a, b) R(φ)ᵀ.
+fn rotated(a: f64, b: f64, phi: f64) -> [[f64; 2]; 2] {
+    let (c, s) = (libm::cos(phi), libm::sin(phi));
+    let xx = a * c * c + b * s * s;
+    let yy = a * s * s + b * c * c;
+    let xy = (a - b) * c * s;
+    [[xx, xy], [xy, yy]]
+}
+
+/// The demo state; see the module docs.
+pub fn small_loop() -> SmootherView {
+    let truth = truth();
+    let dead_reckoning = dead_reckoning(&truth);
+    // The estimate: near the truth, pulled a little towards the false
+    // closure between x3 and x8 across the room.
+    let bend = [
+        (0.0, 0.0),
+        (0.02, 0.01),
+        (0.05, 0.07),
+        (0.06, 0.16),
+        (0.03, 0.10),
+        (-0.02, 0.03),
+        (-0.05, -0.04),
+        (-0.06, -0.12),
+        (-0.04, -0.21),
+        (-0.01, -0.11),
+        (0.02, -0.04),
+        (0.01, -0.01),
+    ];
+    let estimate: Vec<Pose> = truth
+        .iter()
+        .zip(bend)
+        .enumerate()
+        .map(|(i, (p, (dx, dy)))| {
+            let twist = 0.05 * libm::sin(i as f64 * 1.3);
+            Pose::new(p.position[0] + dx, p.position[1] + dy, p.heading + twist)
+        })
+        .collect();
+    let landmarks_truth = vec![[1.55, -0.85], [5.75, 2.55], [-0.7, 2.35]];
+    let landmarks = vec![[1.62, -0.78], [5.66, 2.46], [-0.6, 2.24]];
+
+    let pos = |i: usize| estimate[i].position;
+    let mut springs = vec![Spring::new(
+        pos(0),
+        pos(0),
+        SpringKind::Prior,
+        0.1,
+        "prior on $x$₀",
+    )];
+    let odo_e = [0.4, 0.7, 1.6, 2.4, 1.1, 0.5, 0.6, 1.9, 2.8, 1.2, 0.5];
+    for (i, e) in odo_e.into_iter().enumerate() {
+        let label = format!("odometry $x${}→$x${}", sub(i), sub(i + 1));
+        springs.push(Spring::new(
+            pos(i),
+            pos(i + 1),
+            SpringKind::Odometry,
+            e,
+            &label,
+        ));
+    }
+    let loop_label = format!("loop closure $x${}–$x${}", sub(11), sub(0));
+    springs.push(Spring::new(
+        pos(11),
+        pos(0),
+        SpringKind::LoopClosure,
+        0.8,
+        &loop_label,
+    ));
+    let false_label = format!("loop closure $x${}–$x${}", sub(3), sub(8));
+    springs.push(Spring::new(
+        pos(3),
+        pos(8),
+        SpringKind::FalseClosure,
+        35.2,
+        &false_label,
+    ));
+    let sightings: [(usize, usize, f64); 10] = [
+        (0, 0, 0.3),
+        (1, 0, 0.6),
+        (2, 0, 1.4),
+        (3, 0, 0.9),
+        (4, 1, 0.5),
+        (5, 1, 1.1),
+        (6, 1, 2.2),
+        (9, 2, 0.4),
+        (10, 2, 0.7),
+        (11, 2, 0.2),
+    ];
+    for (x, l, e) in sightings {
+        let label = format!("sighting $x${}→$m${}", sub(x), sub(l));
+        springs.push(Spring::new(
+            pos(x),
+            landmarks[l],
+            SpringKind::Sighting,
+            e,
+            &label,
+        ));
+    }
+
+    let pose_covariances = estimate
+        .iter()
+        .enumerate()
+        .map(|(i, p)| Some(pose_covariance(i, p.heading)))
+        .collect();
+    let landmark_covariances = vec![
+        Some(rotated(0.004, 0.012, 1.2)),
+        Some(rotated(0.006, 0.02, -0.5)),
+        Some(rotated(0.005, 0.015, 0.3)),
+    ];
+    let trials = [
+        (9120.0, false),
+        (1520.0, true),
+        (599.0, true),
+        (161.0, true),
+    ]
+    .into_iter()
+    .chain([(117.0, true), (116.5, true)])
+    .map(|(cost, accepted)| Trial { cost, accepted })
+    .collect();
+
+    SmootherView {
+        truth,
+        dead_reckoning,
+        estimate,
+        landmarks_truth,
+        landmarks,
+        springs,
+        pose_covariances,
+        landmark_covariances,
+        ellipse_sigma: 2.0,
+        initial_cost: Some(3780.0),
+        trials,
+        layers: Layers {
+            ellipses: true,
+            ..Layers::default()
+        },
+        hovered: None,
+        world: None,
+    }
+}
+
+/// Subscript digits: 12 → "₁₂".
+pub fn sub(n: usize) -> String {
+    n.to_string()
+        .chars()
+        .map(|c| match c.to_digit(10) {
+            Some(d) => char::from_u32(0x2080 + d).unwrap_or(c),
+            None => c,
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn demo_has_the_advertised_shape() {
+        let s = small_loop();
+        assert_eq!((s.estimate.len(), s.landmarks.len()), (12, 3));
+        let falses = s
+            .springs
+            .iter()
+            .filter(|k| k.kind == SpringKind::FalseClosure);
+        assert_eq!(falses.count(), 1);
+        assert_eq!(
+            s.springs[s.worst_spring().unwrap()].kind,
+            SpringKind::FalseClosure
+        );
+        assert_eq!(sub(12), "₁₂");
+    }
+
+    #[test]
+    fn dead_reckoning_drifts() {
+        let s = small_loop();
+        let (a, b) = (s.truth[N - 1].position, s.dead_reckoning[N - 1].position);
+        let drift = libm::hypot(a[0] - b[0], a[1] - b[1]);
+        assert!(drift > 0.4 && drift < 2.0, "drift {drift}");
+    }
+}

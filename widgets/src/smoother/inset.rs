@@ -1,0 +1,256 @@
+//! The inset: J per Levenberg–Marquardt trial on a log scale. Accepted
+//! trials are blue dots joined by the path the cost actually took; a
+//! rejected trial is a vermillion × reached by a dotted line from the point
+//! it was tried from.
+
+use crate::canvas::{
+    circle_path, cross, draw_outlined, draw_text, line_path, okabe_ito, polyline_path, Align,
+    Baseline, Canvas, Frame, Pen, TextStyle, PALETTE,
+};
+
+use super::{SmootherView, Trial};
+
+const TITLE: f32 = 11.5;
+const TICK: f32 = 9.5;
+
+pub(crate) fn draw_inset(canvas: &mut Canvas, state: &SmootherView, frame: Frame) {
+    draw_text(
+        canvas,
+        "$J$ per LM trial",
+        (frame.x, frame.y + 1.0),
+        &TextStyle::new(TITLE).baseline(Baseline::Top),
+    );
+    // (trial number, cost, accepted); trial 0 is the starting point.
+    let mut points: Vec<(usize, f64, bool)> = Vec::new();
+    if let Some(j0) = state.initial_cost {
+        points.push((0, j0, true));
+    }
+    for (i, Trial { cost, accepted }) in state.trials.iter().enumerate() {
+        points.push((i + 1, *cost, *accepted));
+    }
+    let plot = Frame::new(
+        frame.x + 34.0,
+        frame.y + 24.0,
+        frame.w - 40.0,
+        frame.h - 60.0,
+    );
+    let valid: Vec<f64> = points
+        .iter()
+        .map(|p| p.1)
+        .filter(|c| c.is_finite() && *c > 0.0)
+        .collect();
+    if valid.is_empty() || plot.w < 20.0 || plot.h < 20.0 {
+        let muted = TextStyle::new(TICK).color(PALETTE.text_muted);
+        draw_text(canvas, "no trials yet", (frame.x, frame.y + 34.0), &muted);
+        return;
+    }
+    let lo_v = valid.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi_v = valid.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let lo = libm::floor(libm::log10(lo_v));
+    let mut hi = libm::ceil(libm::log10(hi_v));
+    if hi <= lo {
+        hi = lo + 1.0;
+    }
+    let last_x = points.last().map_or(1, |p| p.0).max(1);
+    let x_of = |n: usize| plot.x + 5.0 + (plot.w - 10.0) * n as f32 / last_x as f32;
+    let y_of = |v: f64| {
+        let t = (libm::log10(v) - lo) / (hi - lo);
+        plot.bottom() - (t as f32) * plot.h
+    };
+
+    draw_axes(canvas, plot, lo, hi, last_x, &x_of);
+
+    // Accepted path, and dotted attempts to each rejected trial.
+    let held: Vec<(f32, f32)> = points
+        .iter()
+        .filter(|p| p.2 && p.1.is_finite() && p.1 > 0.0)
+        .map(|p| (x_of(p.0), y_of(p.1)))
+        .collect();
+    if let Some(path) = polyline_path(held.iter().copied()) {
+        canvas.stroke(&path, &Pen::new(PALETTE.estimate, 1.3));
+    }
+    let reject = okabe_ito::VERMILLION;
+    let mut from: Option<(f32, f32)> = None;
+    for &(n, cost, accepted) in &points {
+        if !(cost.is_finite() && cost > 0.0) {
+            continue;
+        }
+        let at = (x_of(n), y_of(cost));
+        if accepted {
+            from = Some(at);
+        } else if let Some(f) = from {
+            if let Some(l) = line_path(f, at) {
+                canvas.stroke(&l, &Pen::new(reject, 1.0).dashed(1.5, 2.0));
+            }
+        }
+    }
+    for &(n, cost, accepted) in &points {
+        if !(cost.is_finite() && cost > 0.0) {
+            continue;
+        }
+        let at = (x_of(n), y_of(cost));
+        if accepted {
+            if let Some(c) = circle_path(at, 2.6) {
+                draw_outlined(canvas, &c, PALETTE.estimate, PALETTE.halo, 1.0);
+            }
+        } else if let Some(x) = cross(at, 2.8) {
+            canvas.stroke(&x, &Pen::new(PALETTE.halo, 3.4));
+            canvas.stroke(&x, &Pen::new(reject, 1.5));
+        }
+    }
+    // The cost it ended on, in the title row.
+    if let Some(&(_, cost, _)) = points.iter().rev().find(|p| p.2 && p.1.is_finite()) {
+        let style = TextStyle::new(TICK + 0.5)
+            .color(PALETTE.text_muted)
+            .align(Align::Right)
+            .baseline(Baseline::Top);
+        let text = match state.initial_cost.filter(|j| j.is_finite()) {
+            Some(j0) => format!("{} → {}", format_cost(j0), format_cost(cost)),
+            None => format_cost(cost),
+        };
+        draw_text(canvas, &text, (frame.right(), frame.y + 2.0), &style);
+    }
+
+    draw_key(canvas, frame, plot);
+}
+
+fn draw_axes(
+    canvas: &mut Canvas,
+    plot: Frame,
+    lo: f64,
+    hi: f64,
+    last_x: usize,
+    x_of: &dyn Fn(usize) -> f32,
+) {
+    let rule = Pen::new(PALETTE.rule, 1.0).with_cap(tiny_skia::LineCap::Butt);
+    let grid = Pen::new(PALETTE.wash, 1.0).with_cap(tiny_skia::LineCap::Butt);
+    let decades = (hi - lo) as i32;
+    let every = if decades > 5 { 2 } else { 1 };
+    let tick_style = TextStyle::new(TICK)
+        .color(PALETTE.text_muted)
+        .align(Align::Right)
+        .baseline(Baseline::Middle);
+    for k in 0..=decades {
+        let y = plot.bottom() - plot.h * k as f32 / decades as f32;
+        let y = y.round() + 0.5;
+        if k > 0 {
+            if let Some(l) = line_path((plot.x, y), (plot.right(), y)) {
+                canvas.stroke(&l, &grid);
+            }
+        }
+        if let Some(t) = line_path((plot.x - 3.0, y), (plot.x, y)) {
+            canvas.stroke(&t, &rule);
+        }
+        if k % every == 0 {
+            let label = format!("10{}", superscript(lo as i32 + k));
+            draw_text(canvas, &label, (plot.x - 5.0, y), &tick_style);
+        }
+    }
+    // Minor ticks at 2..9 × 10ⁿ, inside the axis.
+    for k in 0..decades {
+        for m in 2..=9 {
+            let t = (f64::from(k) + libm::log10(f64::from(m))) / f64::from(decades);
+            let y = plot.bottom() - plot.h * t as f32;
+            if let Some(l) = line_path((plot.x, y), (plot.x + 2.0, y)) {
+                canvas.stroke(&l, &rule);
+            }
+        }
+    }
+    let (x0, y0) = (plot.x.round() + 0.5, plot.bottom().round() + 0.5);
+    if let Some(axes) = polyline_path([(x0, plot.y), (x0, y0), (plot.right(), y0)]) {
+        canvas.stroke(&axes, &rule);
+    }
+    let step = match last_x {
+        0..=10 => 1,
+        11..=25 => 5,
+        26..=60 => 10,
+        _ => (last_x / 50).max(1) * 10,
+    };
+    let x_style = TextStyle::new(TICK)
+        .color(PALETTE.text_muted)
+        .align(Align::Center)
+        .baseline(Baseline::Top);
+    for n in (0..=last_x).step_by(step) {
+        let x = x_of(n);
+        if let Some(t) = line_path((x, y0), (x, y0 + 3.0)) {
+            canvas.stroke(&t, &rule);
+        }
+        draw_text(canvas, &n.to_string(), (x, y0 + 6.0), &x_style);
+    }
+}
+
+fn draw_key(canvas: &mut Canvas, frame: Frame, plot: Frame) {
+    let y = plot.bottom() + 30.0;
+    if y > frame.bottom() + 2.0 {
+        return;
+    }
+    let style = TextStyle::new(TICK)
+        .color(PALETTE.text_muted)
+        .baseline(Baseline::Middle);
+    let mut x = plot.x;
+    if let Some(c) = circle_path((x + 3.0, y), 2.6) {
+        canvas.fill(&c, PALETTE.estimate);
+    }
+    x += 9.0;
+    if let Some((_, _, w, _)) = draw_text(canvas, "accepted", (x, y), &style) {
+        x += w + 12.0;
+    }
+    if let Some(c) = cross((x + 3.0, y), 2.8) {
+        canvas.stroke(&c, &Pen::new(okabe_ito::VERMILLION, 1.5));
+    }
+    draw_text(canvas, "rejected", (x + 10.0, y), &style);
+}
+
+/// At least three significant figures, no exponent, no trailing zeros:
+/// 3780, 599, 116.5, 11.74, 0.031.
+pub(crate) fn format_cost(v: f64) -> String {
+    if !v.is_finite() {
+        return "∞".to_string();
+    }
+    let a = v.abs();
+    let s = if a >= 1000.0 {
+        format!("{v:.0}")
+    } else if a >= 100.0 {
+        format!("{v:.1}")
+    } else if a >= 1.0 {
+        format!("{v:.2}")
+    } else {
+        format!("{v:.3}")
+    };
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
+/// Superscript digits for a decade exponent: -2 → "⁻²".
+pub(crate) fn superscript(n: i32) -> String {
+    const DIGITS: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
+    let mut s = String::new();
+    if n < 0 {
+        s.push('⁻');
+    }
+    for c in n.unsigned_abs().to_string().chars() {
+        if let Some(d) = c.to_digit(10) {
+            s.push(DIGITS[d as usize]);
+        }
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn labels() {
+        assert_eq!(superscript(3), "³");
+        assert_eq!(superscript(-12), "⁻¹²");
+        assert_eq!(format_cost(116.5), "116.5");
+        assert_eq!(format_cost(599.0), "599");
+        assert_eq!(format_cost(3780.0), "3780");
+        assert_eq!(format_cost(11.74), "11.74");
+        assert_eq!(format_cost(1.0 / 32.0), "0.031");
+    }
+}

@@ -1,0 +1,254 @@
+//! The map: truth, dead reckoning, ellipses, springs, poses and landmarks,
+//! back to front, and a scale bar.
+
+use tiny_skia::ColorU8;
+
+use crate::canvas::{
+    circle_path, diamond, draw_outlined, draw_text, ellipse_path, line_path, polyline_path,
+    pose_glyph, residual_color, residual_width, with_opacity, Align, Baseline, Canvas, Covariance2,
+    Pen, TextStyle, ViewTransform, PALETTE,
+};
+
+use super::layout::SmootherLayout;
+use super::state::drawable;
+use super::{Pose, SmootherView, Spring, SpringKind};
+
+/// Pose glyph length in CSS pixels.
+const GLYPH: f32 = 9.0;
+/// Radius of the ring that draws a prior.
+pub(crate) const PRIOR_RING: f32 = 7.0;
+
+pub(crate) fn draw_map(canvas: &mut Canvas, state: &SmootherView, lay: &SmootherLayout) {
+    let view = &lay.view;
+    if state.layers.truth {
+        draw_truth(canvas, state, view);
+    }
+    if state.layers.dead_reckoning {
+        draw_trajectory_line(canvas, &state.dead_reckoning, view, dead_reckoning_pen());
+        for p in &state.dead_reckoning {
+            dot(canvas, view.to_css(p.position), 1.6, PALETTE.dead_reckoning);
+        }
+    }
+    if state.layers.ellipses {
+        draw_ellipses(canvas, state, view);
+    }
+    for i in spring_order(state) {
+        draw_spring(canvas, &state.springs[i], view, false);
+    }
+    if let Some(s) = state.hovered.and_then(|i| state.springs.get(i)) {
+        if drawable(s) {
+            draw_spring(canvas, s, view, true);
+        }
+    }
+    for p in &state.estimate {
+        draw_pose(canvas, p, view);
+    }
+    for &m in &state.landmarks {
+        if let Some(d) = diamond(view.to_css(m), 4.6) {
+            draw_outlined(canvas, &d, PALETTE.landmark, PALETTE.halo, 1.0);
+        }
+    }
+    draw_scale_bar(canvas, lay);
+}
+
+pub(crate) fn dead_reckoning_pen() -> Pen {
+    Pen::new(PALETTE.dead_reckoning, 1.3).dashed(4.0, 3.0)
+}
+
+pub(crate) fn truth_pen() -> Pen {
+    Pen::new(PALETTE.truth, 1.1)
+}
+
+fn draw_truth(canvas: &mut Canvas, state: &SmootherView, view: &ViewTransform) {
+    draw_trajectory_line(canvas, &state.truth, view, truth_pen());
+    for p in &state.truth {
+        dot(canvas, view.to_css(p.position), 1.5, PALETTE.truth);
+    }
+    for &m in &state.landmarks_truth {
+        if let Some(d) = diamond(view.to_css(m), 4.6) {
+            canvas.stroke(&d, &Pen::new(PALETTE.landmark_truth, 1.0));
+        }
+    }
+}
+
+fn draw_trajectory_line(canvas: &mut Canvas, poses: &[Pose], view: &ViewTransform, pen: Pen) {
+    if let Some(path) = polyline_path(poses.iter().map(|p| view.to_css(p.position))) {
+        canvas.stroke(&path, &pen);
+    }
+}
+
+fn dot(canvas: &mut Canvas, at: (f32, f32), r: f32, color: ColorU8) {
+    if let Some(c) = circle_path(at, r) {
+        canvas.fill(&c, color);
+    }
+}
+
+fn draw_ellipses(canvas: &mut Canvas, state: &SmootherView, view: &ViewTransform) {
+    let k = state.ellipse_sigma;
+    let pairs = state
+        .estimate
+        .iter()
+        .map(|p| p.position)
+        .zip(&state.pose_covariances)
+        .map(|(p, c)| (p, c, PALETTE.estimate))
+        .chain(
+            state
+                .landmarks
+                .iter()
+                .copied()
+                .zip(&state.landmark_covariances)
+                .map(|(p, c)| (p, c, PALETTE.landmark)),
+        );
+    for (center, cov, color) in pairs {
+        let Some(cov) = cov.and_then(Covariance2::new) else {
+            continue;
+        };
+        if let Some(path) = ellipse_path(view, center, &cov, k, 1.5) {
+            canvas.fill(&path, with_opacity(color, 0.07));
+            canvas.stroke(&path, &Pen::new(with_opacity(color, 0.55), 0.8));
+        }
+    }
+}
+
+/// Drawing order: many thin sightings first, then odometry, loop closures,
+/// priors, false closures; within a kind, calm before tense so the alarming
+/// springs end on top.
+fn spring_order(state: &SmootherView) -> Vec<usize> {
+    let rank = |k: SpringKind| match k {
+        SpringKind::Sighting => 0,
+        SpringKind::Odometry => 1,
+        SpringKind::LoopClosure => 2,
+        SpringKind::Prior => 3,
+        SpringKind::FalseClosure => 4,
+    };
+    let mut order: Vec<usize> = (0..state.springs.len())
+        .filter(|&i| {
+            let s = &state.springs[i];
+            drawable(s) && (state.layers.sightings || s.kind != SpringKind::Sighting)
+        })
+        .collect();
+    let key = |i: usize| {
+        let s = &state.springs[i];
+        let e = if s.e.is_nan() {
+            f64::INFINITY
+        } else {
+            s.e.abs()
+        };
+        (rank(s.kind), e)
+    };
+    order.sort_by(|&a, &b| {
+        let (ka, kb) = (key(a), key(b));
+        ka.0.cmp(&kb.0).then(ka.1.total_cmp(&kb.1)).then(a.cmp(&b))
+    });
+    order
+}
+
+/// Opacity for a spring: sightings recede while calm; a robust kernel's
+/// down-weighting fades a spring towards 30%.
+fn spring_opacity(s: &Spring) -> f32 {
+    let e = if s.e.is_nan() { 5.0 } else { s.e.abs() };
+    let base = match s.kind {
+        SpringKind::Sighting => (0.45 + 0.55 * ((e - 1.0) / 2.0).clamp(0.0, 1.0)) as f32,
+        _ => 1.0,
+    };
+    let w = if s.weight.is_finite() {
+        s.weight.clamp(0.0, 1.0)
+    } else {
+        1.0
+    };
+    base * (0.3 + 0.7 * w as f32)
+}
+
+pub(crate) fn spring_width(s: &Spring) -> f32 {
+    let w = residual_width(s.e);
+    match s.kind {
+        SpringKind::Sighting => 0.7 * w,
+        _ => w,
+    }
+}
+
+fn draw_spring(canvas: &mut Canvas, s: &Spring, view: &ViewTransform, hovered: bool) {
+    let color = with_opacity(
+        residual_color(s.e),
+        if hovered { 1.0 } else { spring_opacity(s) },
+    );
+    let width = spring_width(s) + if hovered { 1.0 } else { 0.0 };
+    let (a, b) = (view.to_css(s.from), view.to_css(s.to));
+    if s.kind == SpringKind::Prior {
+        if let Some(ring) = circle_path(a, PRIOR_RING) {
+            if hovered {
+                canvas.stroke(
+                    &ring,
+                    &Pen::new(with_opacity(PALETTE.text, 0.14), width + 6.0),
+                );
+            }
+            canvas.stroke(&ring, &Pen::new(color, width.min(1.6)));
+        }
+        return;
+    }
+    let Some(path) = line_path(a, b) else {
+        return;
+    };
+    if hovered {
+        canvas.stroke(
+            &path,
+            &Pen::new(with_opacity(PALETTE.text, 0.14), width + 7.0),
+        );
+    }
+    if s.kind == SpringKind::FalseClosure {
+        let halo = with_opacity(PALETTE.false_closure, 0.16 * spring_opacity(s));
+        canvas.stroke(&path, &Pen::new(halo, width + 7.0));
+        canvas.stroke(&path, &Pen::new(color, width).dashed(7.0, 4.0));
+        for end in [a, b] {
+            dot(canvas, end, 0.5 * width + 1.2, color);
+        }
+    } else {
+        canvas.stroke(&path, &Pen::new(color, width));
+    }
+}
+
+fn draw_pose(canvas: &mut Canvas, p: &Pose, view: &ViewTransform) {
+    let at = view.to_css(p.position);
+    let dir = view.heading_to_css(p.heading);
+    if let Some(g) = pose_glyph(at, dir, GLYPH) {
+        draw_outlined(canvas, &g, PALETTE.estimate, PALETTE.halo, 1.0);
+    }
+}
+
+/// A "1 m"-style bar, 1, 2 or 5 × 10ⁿ metres long, about 70 CSS px.
+fn draw_scale_bar(canvas: &mut Canvas, lay: &SmootherLayout) {
+    let scale = lay.view.scale();
+    let target = 70.0 / scale;
+    if !(target.is_finite() && target > 0.0) {
+        return;
+    }
+    let decade = libm::pow(10.0, libm::floor(libm::log10(target)));
+    let metres = [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * decade)
+        .rfind(|m| m * scale <= 110.0)
+        .unwrap_or(decade);
+    let len = (metres * scale) as f32;
+    // Under the content's lower-left corner, inside the map.
+    let x = lay.content.x.max(lay.map.x + 12.0);
+    let y = (lay.content.bottom() + 22.0).min(lay.map.bottom() - 10.0);
+    let pen = Pen::new(PALETTE.text_muted, 1.2).with_cap(tiny_skia::LineCap::Butt);
+    let mut pb = tiny_skia::PathBuilder::new();
+    pb.move_to(x, y - 3.5);
+    pb.line_to(x, y);
+    pb.line_to(x + len, y);
+    pb.line_to(x + len, y - 3.5);
+    if let Some(p) = pb.finish() {
+        canvas.stroke(&p, &pen);
+    }
+    let label = if metres >= 1.0 {
+        format!("{} m", metres as i64)
+    } else {
+        format!("{} cm", (metres * 100.0).round() as i64)
+    };
+    let style = TextStyle::new(10.5)
+        .color(PALETTE.text_muted)
+        .align(Align::Center)
+        .baseline(Baseline::Alphabetic);
+    draw_text(canvas, &label, (x + 0.5 * len, y - 5.0), &style);
+}

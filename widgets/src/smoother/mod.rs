@@ -1,0 +1,34 @@
+//! w15.1 — the loop-closure smoother, drawn as springs.
+//!
+//! Every factor is a spring between the two things it ties together: pose to
+//! pose for odometry and loop closures, pose to landmark for sightings. Its
+//! colour and width follow its whitened residual `e = ‖r̃‖` in σ, so where the
+//! graph is under tension shows at a glance, and the worst spring carries its
+//! number ("e = 35σ"). Truth and dead reckoning sit faint behind the estimate;
+//! an inset plots J per Levenberg–Marquardt trial on a log scale.
+//!
+//! ```
+//! use springs_widgets::smoother::{demo, hit_test, render_smoother};
+//! let state = demo::small_loop();
+//! let pixmap = render_smoother(&state, 720, 440, 1.0);
+//! assert_eq!((pixmap.width(), pixmap.height()), (720, 440));
+//! // Same pixels every time: rendering is a pure function of the state.
+//! assert_eq!(pixmap.data(), render_smoother(&state, 720, 440, 1.0).data());
+//! // Nothing under a corner of the map.
+//! assert_eq!(hit_test(&state, 720, 440, 1.0, 3.0, 3.0), None);
+//! ```
+
+mod callouts;
+pub mod demo;
+mod hit;
+mod inset;
+mod layout;
+mod legend;
+mod map;
+mod render;
+mod state;
+
+pub use hit::{hit_test, HIT_SLOP};
+pub use layout::{layout, SmootherLayout, MAP_MARGIN};
+pub use render::render_smoother;
+pub use state::{format_sigma, Layers, Pose, SmootherView, Spring, SpringKind, Trial};
