@@ -18,8 +18,7 @@
 //! `canvas.height`); `dpr` is device pixels per CSS pixel
 //! (`window.devicePixelRatio`). Layout happens in CSS pixels, so a figure at
 //! dpr 2 is the dpr-1 figure at twice the resolution. Hit tests take the
-//! pointer in the same device pixels: `event.offsetX * canvas.width /
-//! canvas.clientWidth`.
+//! pointer in CSS pixels, as `event.offsetX`/`offsetY` give it.
 //!
 //! ## Handing pixels to a `<canvas>`: premultiplied vs straight alpha
 //!

@@ -71,6 +71,35 @@ impl Covariance2 {
     }
 }
 
+/// A pose's position covariance from its body frame to the world frame:
+/// `R(θ) Σ R(θ)ᵀ`. Under the right perturbation `x ⊞ τ = x·exp(τ)` a pose
+/// marginal's translation block is expressed along the robot's own axes; the
+/// ellipse must be drawn along the world's.
+///
+/// ```
+/// use springs_widgets::canvas::body_to_world;
+/// // 1 m² along the robot's x, heading north: 1 m² along the world's y.
+/// let w = body_to_world([[1.0, 0.0], [0.0, 0.0]], std::f64::consts::FRAC_PI_2);
+/// assert!(w[0][0].abs() < 1e-15 && (w[1][1] - 1.0).abs() < 1e-15);
+/// ```
+pub fn body_to_world(body: [[f64; 2]; 2], heading: f64) -> [[f64; 2]; 2] {
+    let (c, s) = (libm::cos(heading), libm::sin(heading));
+    let r = [[c, -s], [s, c]];
+    let mut rs = [[0.0; 2]; 2];
+    for i in 0..2 {
+        for j in 0..2 {
+            rs[i][j] = r[i][0] * body[0][j] + r[i][1] * body[1][j];
+        }
+    }
+    let mut out = [[0.0; 2]; 2];
+    for i in 0..2 {
+        for j in 0..2 {
+            out[i][j] = rs[i][0] * r[j][0] + rs[i][1] * r[j][1];
+        }
+    }
+    out
+}
+
 /// The k-sigma ellipse of `cov` around world point `center`, as a path in
 /// CSS pixels under `view`. Its axes are at least `min_px` CSS pixels so a
 /// nearly certain variable still shows a dot-sized ring. `None` if the

@@ -11,7 +11,7 @@ mod surface;
 mod text;
 mod view;
 
-pub use ellipse::{ellipse_path, Covariance2};
+pub use ellipse::{body_to_world, ellipse_path, Covariance2};
 pub use palette::{
     mix, okabe_ito, residual_color, residual_width, with_opacity, Palette, PALETTE, RESIDUAL_STOPS,
 };

@@ -33,6 +33,8 @@ pub mod okabe_ito {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Palette {
     pub background: ColorU8,
+    /// Floor-plan walls: a backdrop, lighter than anything measured.
+    pub wall: ColorU8,
     /// Ground truth: drawn faint, behind everything.
     pub truth: ColorU8,
     /// The odometry-only trajectory.
@@ -70,6 +72,7 @@ pub struct Palette {
 /// The Springs palette.
 pub const PALETTE: Palette = Palette {
     background: ColorU8::from_rgba(0xFF, 0xFF, 0xFF, 0xFF),
+    wall: ColorU8::from_rgba(0xE4, 0xE1, 0xDA, 0xFF),
     truth: ColorU8::from_rgba(0xC4, 0xC4, 0xC4, 0xFF),
     dead_reckoning: okabe_ito::REDDISH_PURPLE,
     estimate: okabe_ito::BLUE,

@@ -1,5 +1,6 @@
-//! A small hand-built smoother state: 12 poses once around a room, 3 corner
-//! reflectors, one false loop closure, ellipses on. The golden PNGs render
+//! A small hand-built smoother state: 12 poses once around an island in a
+//! room, 3 corner reflectors, one false loop closure (through the island),
+//! ellipses on. The golden PNGs render
 //! it, and the wasm tests render the same state to prove the pixels match.
 //!
 //! The numbers are made up but shaped like the chapter's: odometry with a
@@ -129,8 +130,9 @@ pub fn small_loop() -> SmootherView {
             Pose::new(p.position[0] + dx, p.position[1] + dy, p.heading + twist)
         })
         .collect();
-    let landmarks_truth = vec![[1.55, -0.85], [5.75, 2.55], [-0.7, 2.35]];
-    let landmarks = vec![[1.62, -0.78], [5.66, 2.46], [-0.6, 2.24]];
+    // Corner reflectors in three of the room's corners.
+    let landmarks_truth = vec![[-0.9, -0.9], [6.1, 3.9], [-0.9, 3.9]];
+    let landmarks = vec![[-0.84, -0.83], [5.98, 3.78], [-0.78, 3.8]];
 
     let pos = |i: usize| estimate[i].position;
     let mut springs = vec![Spring::new(
@@ -168,16 +170,16 @@ pub fn small_loop() -> SmootherView {
         &false_label,
     ));
     let sightings: [(usize, usize, f64); 10] = [
-        (0, 0, 0.3),
-        (1, 0, 0.6),
-        (2, 0, 1.4),
-        (3, 0, 0.9),
-        (4, 1, 0.5),
+        (10, 0, 0.3),
+        (11, 0, 0.6),
+        (0, 0, 0.4),
+        (1, 0, 1.4),
+        (4, 1, 0.9),
         (5, 1, 1.1),
         (6, 1, 2.2),
-        (9, 2, 0.4),
-        (10, 2, 0.7),
-        (11, 2, 0.2),
+        (7, 2, 0.5),
+        (8, 2, 0.7),
+        (9, 2, 0.2),
     ];
     for (x, l, e) in sightings {
         let label = format!("sighting $x${}→$m${}", sub(x), sub(l));
@@ -211,7 +213,18 @@ pub fn small_loop() -> SmootherView {
     .map(|(cost, accepted)| Trial { cost, accepted })
     .collect();
 
+    // The room, and an island the robot drives around.
+    let (x0, y0, x1, y1) = (-0.9, -0.9, 6.1, 3.9);
+    let walls = vec![
+        [[x0, y0], [x1, y0]],
+        [[x1, y0], [x1, y1]],
+        [[x1, y1], [x0, y1]],
+        [[x0, y1], [x0, y0]],
+        [[1.7, 1.5], [3.5, 1.5]],
+    ];
+
     SmootherView {
+        walls,
         truth,
         dead_reckoning,
         estimate,

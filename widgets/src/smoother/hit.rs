@@ -13,8 +13,8 @@ pub const HIT_SLOP: f32 = 5.0;
 /// The index into `state.springs` of the spring under the pointer, if any.
 ///
 /// `width_px`, `height_px` and `dpr` are what [`render_smoother`] was given;
-/// `(x_px, y_px)` is the pointer in the same device pixels
-/// (`event.offsetX * canvas.width / canvas.clientWidth`). Springs hidden by a
+/// `(x_css, y_css)` is the pointer in CSS pixels from the canvas' top-left
+/// corner, as a `PointerEvent`'s `offsetX`/`offsetY` give it. Springs hidden by a
 /// layer toggle are not hit, nor is anything outside the map. When two
 /// springs are about equally near, the rarer kind wins (a false closure over
 /// odometry over the many sightings), so the interesting one can be named.
@@ -25,15 +25,14 @@ pub fn hit_test(
     width_px: u32,
     height_px: u32,
     dpr: f32,
-    x_px: f32,
-    y_px: f32,
+    x_css: f32,
+    y_css: f32,
 ) -> Option<usize> {
-    if !(x_px.is_finite() && y_px.is_finite()) {
+    if !(x_css.is_finite() && y_css.is_finite()) {
         return None;
     }
     let lay = layout(state, width_px, height_px, dpr);
-    let d = lay.view.dpr().get();
-    let p = (x_px / d, y_px / d);
+    let p = (x_css, y_css);
     if !lay.map.contains(p.0, p.1) {
         return None;
     }
@@ -89,7 +88,7 @@ mod tests {
     use crate::smoother::{demo, layout::layout};
 
     #[test]
-    fn the_midpoint_of_every_spring_names_a_spring_nearby() {
+    fn the_false_closure_is_named_at_its_midpoint_at_any_dpr() {
         let s = demo::small_loop();
         let lay = layout(&s, 720, 440, 1.0);
         let fc = s
@@ -103,11 +102,8 @@ mod tests {
         );
         let mid = (0.5 * (a.0 + b.0), 0.5 * (a.1 + b.1));
         assert_eq!(hit_test(&s, 720, 440, 1.0, mid.0, mid.1), Some(fc));
-        // The same point at dpr 2 is twice as many device pixels away.
-        assert_eq!(
-            hit_test(&s, 1440, 880, 2.0, 2.0 * mid.0, 2.0 * mid.1),
-            Some(fc)
-        );
+        // At dpr 2 the pointer is in the same CSS pixels.
+        assert_eq!(hit_test(&s, 1440, 880, 2.0, mid.0, mid.1), Some(fc));
     }
 
     #[test]

@@ -99,7 +99,9 @@ fn world_bounds(state: &SmootherView) -> Bounds {
         .chain(&state.dead_reckoning)
         .chain(&state.estimate)
         .map(|p| p.position);
+    let walls = state.walls.iter().flatten().copied();
     let points = poses
+        .chain(walls)
         .chain(state.landmarks.iter().copied())
         .chain(state.landmarks_truth.iter().copied());
     Bounds::from_points(points).unwrap_or_else(unit_square)

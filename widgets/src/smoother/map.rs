@@ -20,6 +20,9 @@ pub(crate) const PRIOR_RING: f32 = 7.0;
 
 pub(crate) fn draw_map(canvas: &mut Canvas, state: &SmootherView, lay: &SmootherLayout) {
     let view = &lay.view;
+    if state.layers.walls {
+        draw_walls(canvas, state, view);
+    }
     if state.layers.truth {
         draw_truth(canvas, state, view);
     }
@@ -57,6 +60,24 @@ pub(crate) fn dead_reckoning_pen() -> Pen {
 
 pub(crate) fn truth_pen() -> Pen {
     Pen::new(PALETTE.truth, 1.1)
+}
+
+pub(crate) fn wall_pen() -> Pen {
+    Pen::new(PALETTE.wall, 3.0).with_cap(tiny_skia::LineCap::Square)
+}
+
+fn draw_walls(canvas: &mut Canvas, state: &SmootherView, view: &ViewTransform) {
+    let mut pb = tiny_skia::PathBuilder::new();
+    for [a, b] in &state.walls {
+        let (a, b) = (view.to_css(*a), view.to_css(*b));
+        if [a.0, a.1, b.0, b.1].iter().all(|v| v.is_finite()) {
+            pb.move_to(a.0, a.1);
+            pb.line_to(b.0, b.1);
+        }
+    }
+    if let Some(p) = pb.finish() {
+        canvas.stroke(&p, &wall_pen());
+    }
 }
 
 fn draw_truth(canvas: &mut Canvas, state: &SmootherView, view: &ViewTransform) {

@@ -80,6 +80,8 @@ pub struct Trial {
 /// Which parts of the figure are drawn.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Layers {
+    /// The floor plan's walls.
+    pub walls: bool,
     pub truth: bool,
     pub dead_reckoning: bool,
     /// Pose–landmark springs (many, thin).
@@ -94,6 +96,7 @@ pub struct Layers {
 impl Default for Layers {
     fn default() -> Self {
         Layers {
+            walls: true,
             truth: true,
             dead_reckoning: true,
             sightings: true,
@@ -110,6 +113,8 @@ impl Default for Layers {
 /// non-finite number is skipped where it would be drawn, never a panic.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SmootherView {
+    /// Floor-plan walls as segments `[a, b]`, drawn as a quiet backdrop.
+    pub walls: Vec<[[f64; 2]; 2]>,
     /// Ground-truth poses, drawn faint.
     pub truth: Vec<Pose>,
     /// Poses chained from odometry alone.
@@ -124,8 +129,12 @@ pub struct SmootherView {
     ///
     /// [`hit_test`]: super::hit_test
     pub springs: Vec<Spring>,
-    /// 2×2 position covariance (m²) per estimated pose, parallel to
-    /// `estimate`; `None` or a missing entry draws no ellipse.
+    /// 2×2 position covariance (m², **world frame**) per estimated pose,
+    /// parallel to `estimate`; `None` or a missing entry draws no ellipse.
+    /// A pose marginal from the solver is in the body frame (right
+    /// perturbation): rotate it with [`body_to_world`] first.
+    ///
+    /// [`body_to_world`]: crate::canvas::body_to_world
     pub pose_covariances: Vec<Option<[[f64; 2]; 2]>>,
     /// 2×2 covariance per estimated landmark, parallel to `landmarks`.
     pub landmark_covariances: Vec<Option<[[f64; 2]; 2]>>,
@@ -147,6 +156,7 @@ pub struct SmootherView {
 impl Default for SmootherView {
     fn default() -> Self {
         SmootherView {
+            walls: Vec::new(),
             truth: Vec::new(),
             dead_reckoning: Vec::new(),
             estimate: Vec::new(),
