@@ -147,7 +147,12 @@ pub fn smooth(scene: &Scene, initial: &Values) -> Result<Solution, SolverError> 
 /// Every number the chapter cites, on the default scenes.
 pub fn chapter_numbers() -> Result<Vec<ChapterNumber>, ChapterError> {
     let mut out = worked_example()?;
-    out.extend(apartment_numbers(&ApartmentConfig::default(), DEFAULT_SEED)?);
+    out.extend(apartment_numbers(
+        &ApartmentConfig::default(),
+        DEFAULT_SEED,
+        &FalseClosure::default(),
+        KernelScope::default(),
+    )?);
     out.extend(hub_numbers()?);
     Ok(out)
 }
@@ -206,6 +211,8 @@ const GM_WEIGHT: &str = "inconsistent with its own residual: Geman–McClure(1) 
 pub fn apartment_numbers(
     config: &ApartmentConfig,
     seed: u64,
+    false_closure: &FalseClosure,
+    scope: KernelScope,
 ) -> Result<Vec<ChapterNumber>, ChapterError> {
     let scene = config.build(seed)?;
     let mut out = Vec::new();
@@ -287,7 +294,12 @@ pub fn apartment_numbers(
         table[3].flops as f64 / table[0].flops as f64,
     ));
 
-    out.extend(robustness_numbers(&scene, scene.trajectory_rmse(y)?)?);
+    out.extend(robustness_numbers(
+        &scene,
+        false_closure,
+        scope,
+        scene.trajectory_rmse(y)?,
+    )?);
     Ok(out)
 }
 
@@ -305,19 +317,42 @@ fn unit_scale() -> springs_solver::kernels::Scale {
     springs_solver::kernels::Scale::new(1.0).expect("1 is a valid kernel scale")
 }
 
-/// The Apartment with the chapter's false closure, `kernel` on both loop
-/// closures; returns the scene and the false factor's index.
-pub fn with_false_closure(scene: &Scene, kernel: Kernel) -> Result<(Scene, usize), OutlierError> {
+/// Which factors a robust kernel goes on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum KernelScope {
+    /// The loop closures, true and false (the factrs listing's choice).
+    #[default]
+    LoopClosures,
+    /// Every factor.
+    All,
+}
+
+/// `scene` with a false closure and `kernel` on the factors `scope` names;
+/// returns the scene and the false factor's index.
+pub fn with_false_closure(
+    scene: &Scene,
+    spec: &FalseClosure,
+    kernel: Kernel,
+    scope: KernelScope,
+) -> Result<(Scene, usize), OutlierError> {
     let mut bad = scene.clone();
-    let k = inject_false_closure(&mut bad, &FalseClosure::default())?;
-    bad.set_kernel_on(
-        &[FactorKind::LoopClosure, FactorKind::FalseLoopClosure],
-        kernel,
-    );
+    let k = inject_false_closure(&mut bad, spec)?;
+    match scope {
+        KernelScope::LoopClosures => bad.set_kernel_on(
+            &[FactorKind::LoopClosure, FactorKind::FalseLoopClosure],
+            kernel,
+        ),
+        KernelScope::All => bad.set_kernel(kernel),
+    }
     Ok((bad, k))
 }
 
-fn robustness_numbers(scene: &Scene, clean_rmse: f64) -> Result<Vec<ChapterNumber>, ChapterError> {
+fn robustness_numbers(
+    scene: &Scene,
+    spec: &FalseClosure,
+    scope: KernelScope,
+    clean_rmse: f64,
+) -> Result<Vec<ChapterNumber>, ChapterError> {
     let rmse = [0.765, 0.534, 0.211, 0.199];
     let weight = [1.0, 0.052, 0.0009, 0.00002];
     let residual = [6.6, 19.2, 34.0, 34.7];
@@ -327,7 +362,7 @@ fn robustness_numbers(scene: &Scene, clean_rmse: f64) -> Result<Vec<ChapterNumbe
         clean_rmse,
     )];
     for (i, (name, kernel)) in table_kernels().into_iter().enumerate() {
-        let (bad, k) = with_false_closure(scene, kernel)?;
+        let (bad, k) = with_false_closure(scene, spec, kernel, scope)?;
         let s = smooth(&bad, &bad.initial)?;
         let e = bad.graph().factor(k).map_or(f64::NAN, |f| f.error(&s.values));
         out.push(ChapterNumber::calibrated(

@@ -50,12 +50,12 @@ pub struct FalseClosure {
 }
 
 impl Default for FalseClosure {
-    /// The Apartment's: the outbound corridor's x12 confused with x41 on
-    /// the way home, 1.6 m out, σ 0.05 like the true loop closure.
+    /// The Apartment's: x3, early in the outbound corridor, confused with
+    /// x26 in room C, 1.6 m out, σ 0.05 like the true loop closure.
     fn default() -> Self {
         FalseClosure {
-            from: 12,
-            to: 41,
+            from: 3,
+            to: 26,
             error: DEFAULT_LIE,
             sigma: 0.05,
             kernel: Kernel::L2,

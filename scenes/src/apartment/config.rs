@@ -38,22 +38,29 @@ pub struct SensorConfig {
     pub clearance: f64,
 }
 
+/// Standard deviations of every measurement.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SensorSigmas {
+    /// Prior on x₀: σ on x, y and θ.
+    pub prior: f64,
+    /// Odometry σ on (dx, dy, dθ).
+    pub odometry: [f64; 3],
+    /// Loop closure σ on (dx, dy, dθ).
+    pub loop_closure: f64,
+    /// Sighting σ on range (m) and bearing (rad).
+    pub range: f64,
+    pub bearing: f64,
+}
+
 /// Noise: what the factors assume (the chapter's factrs listing) and what
 /// the simulated sensors actually do.
 #[derive(Clone, Debug, PartialEq)]
 pub struct NoiseConfig {
-    /// Prior on x₀: σ on x, y and θ.
-    pub prior_sigma: f64,
-    /// Odometry factor σ on (dx, dy, dθ).
-    pub odometry_sigma: [f64; 3],
-    /// Loop closure σ on (dx, dy, dθ).
-    pub loop_sigma: f64,
-    /// Sighting σ on range (m) and bearing (rad).
-    pub range_sigma: f64,
-    pub bearing_sigma: f64,
-    /// Simulated noise as a fraction of the σ the factors assume: the
-    /// sensors are better than their spec sheet.
-    pub simulated_fraction: f64,
+    /// The σ's written into the factors.
+    pub assumed: SensorSigmas,
+    /// The σ's the simulation draws with (the prior's is unused: x₀ is
+    /// known exactly).
+    pub actual: SensorSigmas,
     /// Turns are over-reported by this fraction: `dθ_measured = (1 + b)·dθ`.
     pub turn_bias: f64,
 }
@@ -78,14 +85,14 @@ impl ApartmentConfig {
 impl Default for Layout {
     fn default() -> Self {
         Layout {
-            corridor_length: 14.0,
-            corridor_width: 2.0,
-            room_west: 8.0,
-            room_east: 13.0,
-            room_depth: 4.0,
-            door_c: 10.5,
-            door_c_width: 1.6,
-            door_a: 4.0,
+            corridor_length: 15.5,
+            corridor_width: 1.65,
+            room_west: 7.25,
+            room_east: 15.5,
+            room_depth: 4.75,
+            door_c: 9.95,
+            door_c_width: 1.45,
+            door_a: 6.0,
             door_a_width: 1.0,
         }
     }
@@ -95,11 +102,11 @@ impl Default for RouteConfig {
     fn default() -> Self {
         RouteConfig {
             poses: 55,
-            lane: 0.45,
-            home: 1.0,
-            door_offset: 0.3,
-            room_margin: 0.8,
-            corner_radius: 0.6,
+            lane: 0.55,
+            home: 0.3,
+            door_offset: 0.1,
+            room_margin: 0.52,
+            corner_radius: 0.2,
         }
     }
 }
@@ -107,8 +114,8 @@ impl Default for RouteConfig {
 impl Default for SensorConfig {
     fn default() -> Self {
         SensorConfig {
-            max_range: 5.0,
-            half_fov: std::f64::consts::FRAC_PI_2,
+            max_range: 8.6,
+            half_fov: 1.2,
             clearance: 0.05,
         }
     }
@@ -117,12 +124,20 @@ impl Default for SensorConfig {
 impl Default for NoiseConfig {
     fn default() -> Self {
         NoiseConfig {
-            prior_sigma: 0.01,
-            odometry_sigma: [0.04, 0.04, 0.04],
-            loop_sigma: 0.05,
-            range_sigma: 0.18,
-            bearing_sigma: 0.085,
-            simulated_fraction: 1.0,
+            assumed: SensorSigmas {
+                prior: 0.01,
+                odometry: [0.04, 0.04, 0.04],
+                loop_closure: 0.05,
+                range: 0.18,
+                bearing: 0.085,
+            },
+            actual: SensorSigmas {
+                prior: 0.01,
+                odometry: [0.02, 0.02, 0.006],
+                loop_closure: 0.0475,
+                range: 0.154,
+                bearing: 0.07,
+            },
             turn_bias: 0.035,
         }
     }

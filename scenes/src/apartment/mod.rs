@@ -49,7 +49,7 @@ mod start;
 
 use std::fmt;
 
-pub use config::{ApartmentConfig, NoiseConfig, RouteConfig, SensorConfig};
+pub use config::{ApartmentConfig, NoiseConfig, RouteConfig, SensorConfig, SensorSigmas};
 pub use floor_plan::{FloorPlan, Layout, Wall};
 pub use route::{Route, RouteError};
 pub use simulate::{simulate, visible, waypoints, Sighting, Simulation};
@@ -128,11 +128,11 @@ impl ApartmentConfig {
             });
         }
         let sim = simulate(self, seed)?;
-        let n = &self.noise;
-        let prior = Noise::isotropic(n.prior_sigma)?;
-        let odometry = Noise::from_sigmas(n.odometry_sigma)?;
-        let closure = Noise::isotropic(n.loop_sigma)?;
-        let sighting = Noise::from_sigmas([n.range_sigma, n.bearing_sigma])?;
+        let n = &self.noise.assumed;
+        let prior = Noise::isotropic(n.prior)?;
+        let odometry = Noise::from_sigmas(n.odometry)?;
+        let closure = Noise::isotropic(n.loop_closure)?;
+        let sighting = Noise::from_sigmas([n.range, n.bearing])?;
 
         let truth = Values {
             poses: sim.poses.clone(),

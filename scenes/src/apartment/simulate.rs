@@ -115,16 +115,16 @@ pub fn simulate(config: &ApartmentConfig, seed: u64) -> Result<Simulation, Route
     let landmarks: Vec<Vector2<f64>> = order.iter().map(|&j| plan.reflectors[j]).collect();
 
     let n = &config.noise;
-    let f = n.simulated_fraction;
+    let a = &n.actual;
     let mut rng = Rng::stream(seed, ODOMETRY_STREAM);
     let odometry = poses
         .windows(2)
         .map(|w| {
             let d = w[0].inverse().compose(&w[1]);
             [
-                d.x() + rng.normal(f * n.odometry_sigma[0]),
-                d.y() + rng.normal(f * n.odometry_sigma[1]),
-                (1.0 + n.turn_bias) * d.theta() + rng.normal(f * n.odometry_sigma[2]),
+                d.x() + rng.normal(a.odometry[0]),
+                d.y() + rng.normal(a.odometry[1]),
+                (1.0 + n.turn_bias) * d.theta() + rng.normal(a.odometry[2]),
             ]
         })
         .collect();
@@ -133,9 +133,9 @@ pub fn simulate(config: &ApartmentConfig, seed: u64) -> Result<Simulation, Route
     let (first, last) = (poses[0], poses[poses.len() - 1]);
     let home = last.inverse().compose(&first);
     let loop_closure = [
-        home.x() + rng.normal(f * n.loop_sigma),
-        home.y() + rng.normal(f * n.loop_sigma),
-        home.theta() + rng.normal(f * n.loop_sigma),
+        home.x() + rng.normal(a.loop_closure),
+        home.y() + rng.normal(a.loop_closure),
+        home.theta() + rng.normal(a.loop_closure),
     ];
 
     let mut rng = Rng::stream(seed, SIGHTING_STREAM);
@@ -146,8 +146,8 @@ pub fn simulate(config: &ApartmentConfig, seed: u64) -> Result<Simulation, Route
             Sighting {
                 pose: t,
                 landmark: rank[j],
-                range: d.norm() + rng.normal(f * n.range_sigma),
-                bearing: wrap_angle(atan2(d.y, d.x) + rng.normal(f * n.bearing_sigma)),
+                range: d.norm() + rng.normal(a.range),
+                bearing: wrap_angle(atan2(d.y, d.x) + rng.normal(a.bearing)),
             }
         })
         .collect();
