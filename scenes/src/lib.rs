@@ -10,5 +10,7 @@ pub mod apartment;
 pub mod chapter;
 pub mod g2o;
 pub mod outliers;
+pub mod presets;
 pub mod rng;
 pub mod scene;
+pub mod synthetic;
