@@ -1,10 +1,11 @@
 //! The elimination game, as a mutable graph: remove a vertex, clique-connect
 //! its surviving neighbours, remember which edges were fill.
 //!
-//! Shared by [`eliminate`](super::eliminate) (which plays a given order) and
-//! the greedy minimum-degree ordering (which picks each move). Neighbour
-//! lists stay sorted by id and only ever hold live (not yet eliminated)
-//! vertices, so eliminating `v` with clique `C` costs
+//! The greedy minimum-degree ordering plays it (it must see every degree as
+//! the fill changes it); [`eliminate`](super::eliminate) gets the same
+//! cliques faster from the elimination tree, and its tests replay this game
+//! to check it. Neighbour lists stay sorted by id and only ever hold live
+//! (not yet eliminated) vertices, so eliminating `v` with clique `C` costs
 //! O(Σ_{u∈C} (deg u + |C|)) — a few operations per step on a chain.
 
 use super::pattern::BlockOrigin;
@@ -35,18 +36,30 @@ pub(crate) struct Eliminated {
 #[derive(Clone, Debug)]
 pub(crate) struct EliminationGraph {
     adj: Vec<Vec<Edge>>,
+    /// Each vertex's weight (its scalar dimension).
+    weight: Vec<usize>,
+    /// Σ weight over each vertex's live neighbours, kept current.
+    weighted_degree: Vec<usize>,
     eliminated: Vec<bool>,
     /// Spare buffer swapped with neighbour lists while merging.
     scratch: Vec<Edge>,
 }
 
 impl EliminationGraph {
-    /// The variable graph of `s` (all edges original).
+    /// The variable graph of `s` (all edges original), weighted by
+    /// dimension.
     pub fn new(s: &GraphStructure) -> Self {
-        Self::from_graph(&variable_graph(s))
+        let weight = (0..s.num_variables()).map(|v| s.dim(v)).collect();
+        Self::from_graph(&variable_graph(s), weight)
     }
 
-    pub fn from_graph(graph: &[Vec<usize>]) -> Self {
+    /// `graph`: sorted neighbour lists; `weight`: one per vertex.
+    pub fn from_graph(graph: &[Vec<usize>], weight: Vec<usize>) -> Self {
+        assert_eq!(graph.len(), weight.len(), "one weight per vertex");
+        let weighted_degree = graph
+            .iter()
+            .map(|list| list.iter().map(|&u| weight[u]).sum())
+            .collect();
         let adj = graph
             .iter()
             .map(|list| {
@@ -60,14 +73,22 @@ impl EliminationGraph {
             .collect();
         Self {
             adj,
+            weight,
+            weighted_degree,
             eliminated: vec![false; graph.len()],
             scratch: Vec::new(),
         }
     }
 
     /// Current degree in variables (live neighbours).
+    #[cfg(test)]
     pub fn degree(&self, v: usize) -> usize {
         self.adj[v].len()
+    }
+
+    /// Current degree in scalars: Σ dim over live neighbours.
+    pub fn weighted_degree(&self, v: usize) -> usize {
+        self.weighted_degree[v]
     }
 
     pub fn is_eliminated(&self, v: usize) -> bool {
@@ -85,6 +106,7 @@ impl EliminationGraph {
         let mut fill = Vec::new();
         for &Edge { to: u, .. } in &column {
             let old = std::mem::take(&mut self.adj[u]);
+            self.weighted_degree[u] -= self.weight[v];
             let merged = &mut self.scratch;
             merged.clear();
             merged.reserve(old.len() + column.len());
@@ -114,6 +136,7 @@ impl EliminationGraph {
                     }
                     (_, Some(c)) => {
                         let w = c.to;
+                        self.weighted_degree[u] += self.weight[w];
                         merged.push(Edge {
                             to: w,
                             origin: BlockOrigin::Fill { created_by: v },
@@ -147,13 +170,16 @@ mod tests {
     fn star_centre_welds_its_leaves() {
         // 0 is the centre of a star with leaves 1, 2, 3.
         let graph = vec![vec![1, 2, 3], vec![0], vec![0], vec![0]];
-        let mut g = EliminationGraph::from_graph(&graph);
+        let mut g = EliminationGraph::from_graph(&graph, vec![3, 1, 2, 5]);
+        assert_eq!(g.weighted_degree(0), 8);
         let out = g.eliminate(0);
         assert_eq!(ids(&out.column), vec![1, 2, 3]);
         let pairs: Vec<_> = out.fill.iter().map(|f| (f.a, f.b)).collect();
         assert_eq!(pairs, vec![(1, 2), (1, 3), (2, 3)]);
         assert!(out.fill.iter().all(|f| f.created_by == 0));
         assert_eq!(g.degree(1), 2);
+        assert_eq!(g.weighted_degree(1), 7);
+        assert_eq!(g.weighted_degree(3), 3);
         let out = g.eliminate(1);
         assert_eq!(ids(&out.column), vec![2, 3]);
         assert!(out
@@ -166,7 +192,7 @@ mod tests {
     #[test]
     fn leaf_first_creates_nothing() {
         let graph = vec![vec![1, 2, 3], vec![0], vec![0], vec![0]];
-        let mut g = EliminationGraph::from_graph(&graph);
+        let mut g = EliminationGraph::from_graph(&graph, vec![1; 4]);
         let out = g.eliminate(3);
         assert_eq!(ids(&out.column), vec![0]);
         assert!(out.fill.is_empty());
