@@ -54,10 +54,7 @@ pub(crate) struct Victim {
 }
 
 /// Block view of Ω: `block(a, c)` for variable ids, read from the pattern.
-fn blocks(
-    pattern: &OmegaPattern,
-    normal: &NormalEquations,
-) -> BlockMap {
+fn blocks(pattern: &OmegaPattern, normal: &NormalEquations) -> BlockMap {
     let index = pattern.index();
     let n = pattern.dim();
     let mut owner = vec![0usize; n];
