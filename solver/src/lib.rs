@@ -29,5 +29,6 @@ pub use graph::FactorGraph;
 pub use kernels::Kernel;
 pub use marginals::Marginals;
 pub use noise::Noise;
-pub use symbolic::GraphStructure;
+pub use ordering::{scalar_permutation, Ordering, OrderingError};
+pub use symbolic::{eliminate, try_eliminate, Elimination, GraphStructure};
 pub use variables::{BlockIndex, Key, Values, VarKind};
