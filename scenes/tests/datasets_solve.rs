@@ -95,6 +95,18 @@ fn solve(name: &str, poses: usize, reference: f64) {
         "{name}: J = {cost:.10e}, reference {reference}"
     );
 
+    // The solver's default config (relative tolerance 1e-6) stops a few
+    // iterations earlier, still within 1e-7 of the reference.
+    let t = Instant::now();
+    let d = levenberg_marquardt(&c.graph, c.values.clone(), &LmConfig::default()).unwrap();
+    let default_cost = d.report.final_cost();
+    eprintln!(
+        "{name}: default LmConfig: {} trials in {:?}, J {default_cost:.10e}",
+        d.report.iterations(),
+        t.elapsed()
+    );
+    assert!(((default_cost - reference) / reference).abs() < 1e-7);
+
     // The estimate goes back into the file under the original ids and
     // reads back to the same cost.
     let out = g2o::write_back(&file, &c.conversion, &s.values).unwrap();
