@@ -195,6 +195,12 @@ impl Workspace {
         values.retract_into(&self.delta, self.pattern.index(), &mut self.trial);
     }
 
+    /// One numeric Cholesky factorization of the last linearization's Ω
+    /// (reusing the symbolic analysis): what the ordering figures time.
+    pub fn factorize(&mut self) -> Result<(), SolverError> {
+        self.factorize_undamped().map(|_| ())
+    }
+
     /// Factorizes the undamped Ω of the last linearization (for marginals).
     pub(crate) fn factorize_undamped(&mut self) -> Result<&mut SparseCholesky, SolverError> {
         if let Err(e) = self.cholesky.factorize(&self.pattern, &self.normal.omega) {
