@@ -71,6 +71,17 @@ fn loop_graph_favours_landmarks_first() {
         chronological.nnz_omega
     );
     assert!(landmarks_first.nnz_l < chronological.nnz_l);
+    // Why: eliminating the poses in time drags every landmark along, so when
+    // the first landmark goes, all the others are already its neighbours.
+    let first_landmark = &chronological.steps()[LOOP_POSES];
+    assert_eq!(first_landmark.clique.len(), LOOP_LANDMARKS - 1);
+    // Landmarks-first creates at most one fill edge per landmark (x₂ⱼ–x₂ⱼ₊₂);
+    // the rest is the pose loop's own.
+    let from_landmarks = landmarks_first.steps()[..LOOP_LANDMARKS]
+        .iter()
+        .map(|step| step.fill.len())
+        .sum::<usize>();
+    assert_eq!(from_landmarks, LOOP_LANDMARKS / 2);
     assert!(min_degree.nnz_l <= landmarks_first.nnz_l);
 
     // …and on the hub the same rule of thumb fails.
