@@ -11,7 +11,9 @@ macro_rules! outln {
 
 mod args;
 mod json;
+mod order;
 mod solve;
+mod source;
 
 use std::process::ExitCode;
 
@@ -29,6 +31,7 @@ springs: the engine behind chapter 15's live figures, from the command line
 
 Usage:
   springs solve FILE.g2o [--method lm|gn] [--kernel l2|huber:K|cauchy:C|gm:C] [--json] [--out RESULT.g2o]
+  springs order FILE.g2o | --preset SCENE [--seed N] [--json]
   springs help COMMAND
 
 Run `springs COMMAND --help` for a command's options.";
@@ -42,9 +45,11 @@ fn main() -> ExitCode {
     let (spec, help, run): (&args::Spec, &str, fn(&Args) -> Result<String, Failure>) =
         match command.as_str() {
             "solve" => (&solve::SPEC, solve::HELP, solve::run),
+            "order" => (&order::SPEC, order::HELP, order::run),
             "help" | "--help" | "-h" => {
                 match rest.first().map(String::as_str) {
                     Some("solve") => println!("{}", solve::HELP),
+                    Some("order") => println!("{}", order::HELP),
                     _ => println!("{HELP}"),
                 }
                 return ExitCode::SUCCESS;

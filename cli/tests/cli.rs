@@ -77,3 +77,21 @@ fn bad_arguments_exit_2() {
     assert_eq!(code, 0);
     assert!(stdout.contains("--kernel"));
 }
+
+#[test]
+fn order_prints_the_ordering_table() {
+    let (code, stdout, stderr) = springs(&["order", "--preset", "hub"]);
+    assert_eq!(code, 0, "{stderr}");
+    let line = |name: &str| stdout.lines().find(|l| l.starts_with(name)).unwrap().to_string();
+    assert!(line("landmarks-first").split_whitespace().nth(1) == Some("351"), "{stdout}");
+    assert!(line("poses-first").split_whitespace().nth(1) == Some("216"), "{stdout}");
+    let (code, stdout, _) = springs(&["order", "--preset", "loop", "--json"]);
+    assert_eq!(code, 0);
+    assert!(stdout.starts_with('[') && stdout.contains("\"nnz_l\""));
+    let (code, _, stderr) = springs(&["order", "--preset", "moon"]);
+    assert_eq!(code, 2, "{stderr}");
+    let path = temp_file("order.g2o", SQUARE);
+    let (code, stdout, _) = springs(&["order", &path]);
+    assert_eq!(code, 0);
+    assert!(stdout.contains("min-degree"));
+}
