@@ -30,20 +30,24 @@ pub(crate) fn draw_callouts(canvas: &mut Canvas, state: &SmootherView, lay: &Smo
     let mut plan: Vec<(usize, Vec<Line>)> = Vec::new();
     if let Some(i) = hovered {
         let s = &state.springs[i];
-        plan.push((i, vec![sigma_line(s), note(&s.label, PALETTE.text)]));
+        let mut lines = vec![sigma_line(s), note(&s.label, PALETTE.text)];
+        lines.extend(weight_line(s));
+        plan.push((i, lines));
     }
     if let Some(i) = worst.filter(|&w| Some(w) != hovered) {
         let s = &state.springs[i];
         let mut lines = vec![sigma_line(s)];
         if s.kind == SpringKind::FalseClosure {
-            lines.push(note("false loop closure", PALETTE.text_muted));
+            lines.push(note(&false_note(s), PALETTE.text_muted));
+        } else {
+            lines.extend(weight_line(s));
         }
         plan.push((i, lines));
     }
     for (i, s) in state.springs.iter().enumerate() {
         let shown = Some(i) == hovered || Some(i) == worst;
         if s.kind == SpringKind::FalseClosure && !shown && drawable(s) {
-            plan.push((i, vec![note("false loop closure", PALETTE.text_muted)]));
+            plan.push((i, vec![note(&false_note(s), PALETTE.text_muted)]));
         }
     }
 
@@ -63,6 +67,40 @@ fn sigma_line(s: &Spring) -> Line {
         size: MAIN,
         color: ramp_text(s.e),
     }
+}
+
+/// "false loop closure", and its weight once a robust kernel has turned it
+/// down: "false loop closure, $w$ = 2×10⁻⁵".
+fn false_note(s: &Spring) -> String {
+    match weight_text(s.weight) {
+        Some(w) => format!("false loop closure, {w}"),
+        None => "false loop closure".to_string(),
+    }
+}
+
+fn weight_line(s: &Spring) -> Option<Line> {
+    weight_text(s.weight).map(|w| note(&w, PALETTE.text_muted))
+}
+
+/// `"$w$ = 0.052"`, `"$w$ = 2×10⁻⁵"`; `None` at full weight (or nonsense).
+pub(crate) fn weight_text(w: f64) -> Option<String> {
+    if !(0.0..0.9995).contains(&w) {
+        return None;
+    }
+    if w >= 0.01 {
+        return Some(format!("$w$ = {w:.3}"));
+    }
+    if w <= 0.0 {
+        return Some("$w$ = 0".to_string());
+    }
+    let exp = libm::floor(libm::log10(w));
+    let mantissa = w / libm::pow(10.0, exp);
+    let m = format!("{mantissa:.1}");
+    let m = m.trim_end_matches(".0");
+    Some(format!(
+        "$w$ = {m}×10{}",
+        super::inset::superscript(exp as i32)
+    ))
 }
 
 fn note(text: &str, color: ColorU8) -> Line {
@@ -202,5 +240,19 @@ fn draw_block(canvas: &mut Canvas, lines: &[Line], block: Frame) {
             .baseline(Baseline::Middle);
         draw_text(canvas, &l.text, (block.x, y + 0.5 * lh), &style);
         y += lh;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn weights_read_like_the_chapter_table() {
+        assert_eq!(weight_text(1.0), None);
+        assert_eq!(weight_text(0.052).as_deref(), Some("$w$ = 0.052"));
+        assert_eq!(weight_text(0.0009).as_deref(), Some("$w$ = 9×10⁻⁴"));
+        assert_eq!(weight_text(0.00002).as_deref(), Some("$w$ = 2×10⁻⁵"));
+        assert_eq!(weight_text(f64::NAN), None);
     }
 }

@@ -31,46 +31,45 @@ pub struct SmootherLayout {
 /// Lays the figure out on a `width_px × height_px` device-pixel surface.
 /// Sizes are clamped as [`Canvas::new`](crate::canvas::Canvas::new) clamps
 /// them and `dpr` as [`Dpr::clamped`] does.
+///
+/// A wide figure takes whichever of the side panel and the bottom strip
+/// draws the map larger, preferring the side panel unless the strip wins by
+/// 15% (a long corridor wants the strip, a square room the panel).
 pub fn layout(state: &SmootherView, width_px: u32, height_px: u32, dpr: f32) -> SmootherLayout {
     let dpr = Dpr::clamped(dpr);
     let w = width_px.clamp(1, MAX_SIDE_PX) as f32 / dpr.get();
     let h = height_px.clamp(1, MAX_SIDE_PX) as f32 / dpr.get();
-    let side = state.layers.inset || state.layers.legend;
-
-    let (map, panel_a, panel_b) = if !side {
-        (Frame::new(0.0, 0.0, w, h), None, None)
-    } else if w >= WIDE {
-        let p = (0.3 * w).clamp(180.0, 240.0);
-        let map = Frame::new(0.0, 0.0, w - p, h);
-        let x = w - p;
-        let inner_w = p - PAD;
-        let inset_h = (0.42 * h).clamp(120.0, 190.0);
-        let inset = Frame::new(x, PAD, inner_w, inset_h);
-        let ly = inset.bottom() + PAD;
-        let legend = Frame::new(x, ly, inner_w, h - ly - PAD);
-        (map, Some(inset), Some(legend))
+    let world = world_bounds(state);
+    let panel = if !(state.layers.inset || state.layers.legend) {
+        Panel::None
+    } else if w < WIDE {
+        Panel::Strip
     } else {
-        let strip = (0.36 * h).clamp(112.0, 160.0);
-        let map = Frame::new(0.0, 0.0, w, h - strip);
-        let y = h - strip;
-        let half = 0.5 * (w - 3.0 * PAD);
-        let a = Frame::new(PAD, y, half, strip - PAD);
-        let b = Frame::new(2.0 * PAD + half, y, half, strip - PAD);
-        (map, Some(a), Some(b))
+        let scale = |p: Panel| {
+            let (map, _, _) = regions(w, h, p);
+            ViewTransform::fit(world, map, MAP_MARGIN).scale()
+        };
+        if scale(Panel::Strip) > 1.15 * scale(Panel::Side) {
+            Panel::Strip
+        } else {
+            Panel::Side
+        }
     };
+    let (map, a, b) = regions(w, h, panel);
     let (inset, legend) = match (state.layers.inset, state.layers.legend) {
-        (true, true) => (panel_a, panel_b),
-        (true, false) => (panel_a, None),
-        (false, true) => (None, panel_a),
+        (true, true) => (a, b),
+        (true, false) => (a, None),
+        // A lone legend takes the inset's place, and in the side panel the
+        // height below it too.
+        (false, true) => match (panel, a, b) {
+            (Panel::Side, Some(a), Some(b)) => {
+                (None, Some(Frame::new(a.x, a.y, a.w, b.bottom() - a.y)))
+            }
+            _ => (None, a),
+        },
         (false, false) => (None, None),
     };
-    // A lone legend in the side panel needs no more than the inset's place.
-    let legend = match (state.layers.inset, legend) {
-        (false, Some(l)) if w >= WIDE => Some(Frame::new(l.x, l.y, l.w, h - l.y - PAD)),
-        (_, l) => l,
-    };
 
-    let world = world_bounds(state);
     let view = ViewTransform::fit(world, map, MAP_MARGIN).with_dpr(dpr);
     let (x0, y1) = view.to_css(world.min());
     let (x1, y0) = view.to_css(world.max());
@@ -82,6 +81,41 @@ pub fn layout(state: &SmootherView, width_px: u32, height_px: u32, dpr: f32) -> 
         legend,
         content: Frame::new(x0, y0, x1 - x0, y1 - y0),
         view,
+    }
+}
+
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Panel {
+    None,
+    Side,
+    Strip,
+}
+
+/// The map, then the inset's and the legend's places.
+fn regions(w: f32, h: f32, panel: Panel) -> (Frame, Option<Frame>, Option<Frame>) {
+    match panel {
+        Panel::None => (Frame::new(0.0, 0.0, w, h), None, None),
+        Panel::Side => {
+            let p = (0.3 * w).clamp(180.0, 240.0);
+            let (x, inner_w) = (w - p, p - PAD);
+            let inset = Frame::new(x, PAD, inner_w, (0.42 * h).clamp(120.0, 190.0));
+            let ly = inset.bottom() + PAD;
+            let legend = Frame::new(x, ly, inner_w, h - ly - PAD);
+            (Frame::new(0.0, 0.0, w - p, h), Some(inset), Some(legend))
+        }
+        Panel::Strip => {
+            let strip = (0.36 * h).clamp(112.0, 160.0);
+            let y = h - strip;
+            let inset_w = if w < WIDE {
+                0.5 * (w - 3.0 * PAD)
+            } else {
+                (0.36 * w).clamp(200.0, 300.0)
+            };
+            let inset = Frame::new(PAD, y, inset_w, strip - PAD);
+            let lx = inset.right() + 2.0 * PAD;
+            let legend = Frame::new(lx, y, w - lx - PAD, strip - PAD);
+            (Frame::new(0.0, 0.0, w, y), Some(inset), Some(legend))
+        }
     }
 }
 

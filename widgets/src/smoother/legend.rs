@@ -54,23 +54,68 @@ pub(crate) fn draw_legend(canvas: &mut Canvas, state: &SmootherView, frame: Fram
         items.push(Item::Prior);
     }
 
-    let room = frame.bottom() - RAMP_HEIGHT - 12.0;
-    let fits = (((room - frame.y) / ROW).floor().max(0.0)) as usize;
-    let rows = items.len().min(fits);
-    // The ramp follows the rows, after a gap.
-    let ramp_top = frame.y + ROW * rows as f32 + if rows > 0 { 12.0 } else { 0.0 };
     let style = TextStyle::new(LABEL)
         .color(PALETTE.text)
         .baseline(Baseline::Middle);
-    for (row, item) in items.into_iter().take(fits).enumerate() {
-        let y = frame.y + ROW * (row as f32 + 0.5);
-        let (x, cx) = (frame.x, frame.x + 0.5 * SAMPLE);
-        let label = sample(canvas, item, state, (x, cx, y));
+    let (count, ramp) = arrange(items.len(), frame);
+    let col_w = column_width(frame);
+    let per_col = rows_per_column(frame);
+    for (j, item) in items.into_iter().take(count).enumerate() {
+        let x = frame.x + col_w * (j / per_col) as f32;
+        let y = frame.y + ROW * ((j % per_col) as f32 + 0.5);
+        let label = sample(canvas, item, state, (x, x + 0.5 * SAMPLE, y));
         draw_text(canvas, &label, (x + SAMPLE + 8.0, y), &style);
     }
-    if ramp_top + RAMP_HEIGHT <= frame.bottom() + 0.5 {
-        draw_ramp(canvas, Frame::new(frame.x, ramp_top, frame.w, RAMP_HEIGHT));
+    if let Some((x, y)) = ramp {
+        draw_ramp(canvas, Frame::new(x, y, col_w.min(frame.w), RAMP_HEIGHT));
     }
+}
+
+const COLUMN: f32 = 150.0;
+const RAMP_GAP: f32 = 12.0;
+
+fn columns(frame: Frame) -> usize {
+    ((frame.w / COLUMN).floor() as usize).max(1)
+}
+
+fn column_width(frame: Frame) -> f32 {
+    frame.w / columns(frame) as f32
+}
+
+fn rows_per_column(frame: Frame) -> usize {
+    ((frame.h / ROW).floor() as usize).max(1)
+}
+
+/// How many of `n` rows to draw, column by column, and where the ramp goes:
+/// below the last row if it fits there, else atop the next column. Rows are
+/// dropped from the end until the ramp fits; with no room for it, as many
+/// rows as fit and no ramp.
+fn arrange(n: usize, frame: Frame) -> (usize, Option<(f32, f32)>) {
+    let (cols, per_col, col_w) = (columns(frame), rows_per_column(frame), column_width(frame));
+    for k in (0..=n).rev() {
+        let (last_col, used) = if k == 0 {
+            (0, 0)
+        } else {
+            ((k - 1) / per_col, (k - 1) % per_col + 1)
+        };
+        if last_col >= cols {
+            continue;
+        }
+        let below = if used > 0 {
+            ROW * used as f32 + RAMP_GAP
+        } else {
+            0.0
+        };
+        if below + RAMP_HEIGHT <= frame.h {
+            let x = frame.x + col_w * last_col as f32;
+            return (k, Some((x, frame.y + below)));
+        }
+        if last_col + 1 < cols && RAMP_HEIGHT <= frame.h {
+            let x = frame.x + col_w * (last_col + 1) as f32;
+            return (k, Some((x, frame.y)));
+        }
+    }
+    (n.min(cols * per_col), None)
 }
 
 /// Draws the sample for `item` and returns its label.

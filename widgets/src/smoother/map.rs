@@ -35,12 +35,18 @@ pub(crate) fn draw_map(canvas: &mut Canvas, state: &SmootherView, lay: &Smoother
     if state.layers.ellipses {
         draw_ellipses(canvas, state, view);
     }
+    let n_sightings = state
+        .springs
+        .iter()
+        .filter(|s| s.kind == SpringKind::Sighting)
+        .count();
+    let quiet = sighting_opacity(n_sightings);
     for i in spring_order(state) {
-        draw_spring(canvas, &state.springs[i], view, false);
+        draw_spring(canvas, &state.springs[i], view, quiet, false);
     }
     if let Some(s) = state.hovered.and_then(|i| state.springs.get(i)) {
         if drawable(s) {
-            draw_spring(canvas, s, view, true);
+            draw_spring(canvas, s, view, quiet, true);
         }
     }
     for p in &state.estimate {
@@ -164,12 +170,20 @@ fn spring_order(state: &SmootherView) -> Vec<usize> {
     order
 }
 
-/// Opacity for a spring: sightings recede while calm; a robust kernel's
-/// down-weighting fades a spring towards 30%.
-fn spring_opacity(s: &Spring) -> f32 {
+/// A calm sighting's opacity: the more sightings, the quieter each one, so
+/// 176 of them read as a web and not as a wall (0.45 for ten, 0.3 for the
+/// Apartment's 176, never below 0.22).
+fn sighting_opacity(n: usize) -> f32 {
+    (4.0 / (n.max(1) as f32).sqrt()).clamp(0.22, 0.45)
+}
+
+/// Opacity for a spring: sightings recede, gaining up to 60% more as they
+/// tense to 3σ; a robust kernel's down-weighting fades any spring towards
+/// 30%.
+fn spring_opacity(s: &Spring, quiet: f32) -> f32 {
     let e = if s.e.is_nan() { 5.0 } else { s.e.abs() };
     let base = match s.kind {
-        SpringKind::Sighting => (0.45 + 0.55 * ((e - 1.0) / 2.0).clamp(0.0, 1.0)) as f32,
+        SpringKind::Sighting => quiet * (1.0 + 0.6 * ((e - 1.0) / 2.0).clamp(0.0, 1.0) as f32),
         _ => 1.0,
     };
     let w = if s.weight.is_finite() {
@@ -183,15 +197,19 @@ fn spring_opacity(s: &Spring) -> f32 {
 pub(crate) fn spring_width(s: &Spring) -> f32 {
     let w = residual_width(s.e);
     match s.kind {
-        SpringKind::Sighting => 0.7 * w,
+        SpringKind::Sighting => 0.6 * w,
         _ => w,
     }
 }
 
-fn draw_spring(canvas: &mut Canvas, s: &Spring, view: &ViewTransform, hovered: bool) {
+fn draw_spring(canvas: &mut Canvas, s: &Spring, view: &ViewTransform, quiet: f32, hovered: bool) {
     let color = with_opacity(
         residual_color(s.e),
-        if hovered { 1.0 } else { spring_opacity(s) },
+        if hovered {
+            1.0
+        } else {
+            spring_opacity(s, quiet)
+        },
     );
     let width = spring_width(s) + if hovered { 1.0 } else { 0.0 };
     let (a, b) = (view.to_css(s.from), view.to_css(s.to));
@@ -217,7 +235,7 @@ fn draw_spring(canvas: &mut Canvas, s: &Spring, view: &ViewTransform, hovered: b
         );
     }
     if s.kind == SpringKind::FalseClosure {
-        let halo = with_opacity(PALETTE.false_closure, 0.16 * spring_opacity(s));
+        let halo = with_opacity(PALETTE.false_closure, 0.16 * spring_opacity(s, quiet));
         canvas.stroke(&path, &Pen::new(halo, width + 7.0));
         canvas.stroke(&path, &Pen::new(color, width).dashed(7.0, 4.0));
         for end in [a, b] {
