@@ -245,6 +245,83 @@ pub fn small_loop() -> SmootherView {
     }
 }
 
+/// The demo at phone width: the panel becomes a strip under the map, the
+/// tensest odometry spring is hovered, ellipses are off.
+pub fn narrow_hover() -> SmootherView {
+    let mut s = small_loop();
+    s.layers.ellipses = false;
+    s.hovered = s
+        .springs
+        .iter()
+        .position(|k| k.kind == SpringKind::Odometry && k.e > 2.0);
+    s
+}
+
+/// The robust ending: under Geman–McClure the map is back on the truth, and
+/// the false closure still screams at 34.7σ with weight 0.00002 — drawn
+/// faded, because nobody is listening.
+pub fn robust_ending() -> SmootherView {
+    let mut s = small_loop();
+    for (est, truth) in s.estimate.iter_mut().zip(&s.truth) {
+        est.position = [
+            0.985 * truth.position[0] + 0.015 * est.position[0],
+            0.985 * truth.position[1] + 0.015 * est.position[1],
+        ];
+    }
+    let moved = small_loop();
+    for sp in &mut s.springs {
+        // Re-attach each spring to what it was attached to, moved.
+        let reattach = |p: [f64; 2]| -> [f64; 2] {
+            let at = |q: [f64; 2]| q[0] == p[0] && q[1] == p[1];
+            if let Some(i) = moved.estimate.iter().position(|e| at(e.position)) {
+                return s.estimate[i].position;
+            }
+            p
+        };
+        sp.from = reattach(sp.from);
+        sp.to = reattach(sp.to);
+        match sp.kind {
+            SpringKind::FalseClosure => {
+                sp.e = 34.7;
+                sp.weight = 0.00002;
+            }
+            _ => sp.e *= 0.45,
+        }
+    }
+    s.trials.extend(
+        [(112.0, true), (96.4, true), (95.9, true)]
+            .map(|(cost, accepted)| Trial { cost, accepted }),
+    );
+    s
+}
+
+/// One golden image: a name under `tests/images/`, a state and a surface.
+pub struct Case {
+    pub name: &'static str,
+    pub state: SmootherView,
+    pub width_px: u32,
+    pub height_px: u32,
+    pub dpr: f32,
+}
+
+/// The smoother's golden cases, shared by the native golden test and the
+/// wasm test that proves the same state gives the same pixels there.
+pub fn cases() -> Vec<Case> {
+    let case = |name, state, width_px, height_px, dpr| Case {
+        name,
+        state,
+        width_px,
+        height_px,
+        dpr,
+    };
+    vec![
+        case("smoother/small_loop_dpr1", small_loop(), 720, 440, 1.0),
+        case("smoother/small_loop_dpr2", small_loop(), 1440, 880, 2.0),
+        case("smoother/narrow_hover", narrow_hover(), 360, 420, 1.0),
+        case("smoother/robust_faded", robust_ending(), 720, 440, 1.0),
+    ]
+}
+
 /// Subscript digits: 12 → "₁₂".
 pub fn sub(n: usize) -> String {
     n.to_string()

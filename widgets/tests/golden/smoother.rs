@@ -1,78 +1,57 @@
 //! w15.1: the loop-closure smoother.
 
-use springs_widgets::smoother::{demo, render_smoother, SmootherView, SpringKind, Trial};
+use springs_widgets::smoother::{demo, render_smoother, SmootherView, Trial};
 
 use crate::harness::check;
 
-#[test]
-fn small_loop_dpr1() {
+fn golden(name: &str) {
+    let Some(c) = demo::cases().into_iter().find(|c| c.name == name) else {
+        panic!("no demo case {name}");
+    };
     check(
-        "smoother/small_loop_dpr1",
-        &render_smoother(&demo::small_loop(), 720, 440, 1.0),
+        c.name,
+        &render_smoother(&c.state, c.width_px, c.height_px, c.dpr),
     );
 }
 
+/// 12 poses, 3 landmarks, one false closure, ellipses on.
+#[test]
+fn small_loop_dpr1() {
+    golden("smoother/small_loop_dpr1");
+}
+
+/// The same figure at twice the resolution.
 #[test]
 fn small_loop_dpr2() {
-    check(
-        "smoother/small_loop_dpr2",
-        &render_smoother(&demo::small_loop(), 1440, 880, 2.0),
-    );
+    golden("smoother/small_loop_dpr2");
 }
 
 /// Phone width: the panel becomes a strip under the map; a hovered odometry
 /// spring is highlighted and named; ellipses off.
 #[test]
 fn narrow_with_hover() {
-    let mut s = demo::small_loop();
-    s.layers.ellipses = false;
-    s.hovered = s
-        .springs
-        .iter()
-        .position(|k| k.kind == SpringKind::Odometry && k.e > 2.0);
-    check("smoother/narrow_hover", &render_smoother(&s, 360, 420, 1.0));
+    golden("smoother/narrow_hover");
 }
 
-/// The robust ending: under Geman–McClure the map is back on the truth, and
-/// the false closure still screams at 34.7σ with weight 0.00002 — drawn
-/// faded, because nobody is listening.
+/// Under a redescending kernel the false closure is drawn faded, with its
+/// weight in the callout.
 #[test]
 fn robust_kernel_switches_the_false_closure_off() {
-    let mut s = demo::small_loop();
-    for (est, truth) in s.estimate.iter_mut().zip(&demo::small_loop().truth) {
-        est.position = [
-            0.985 * truth.position[0] + 0.015 * est.position[0],
-            0.985 * truth.position[1] + 0.015 * est.position[1],
-        ];
-    }
-    let positions: Vec<[f64; 2]> = s.estimate.iter().map(|p| p.position).collect();
-    let landmarks = s.landmarks.clone();
-    for sp in &mut s.springs {
-        // Re-attach the springs to the moved poses.
-        let snap = |p: [f64; 2]| {
-            let near = |q: &[f64; 2]| (q[0] - p[0]).powi(2) + (q[1] - p[1]).powi(2);
-            positions
-                .iter()
-                .chain(&landmarks)
-                .copied()
-                .min_by(|a, b| near(a).total_cmp(&near(b)))
-                .unwrap_or(p)
-        };
-        sp.from = snap(sp.from);
-        sp.to = snap(sp.to);
-        match sp.kind {
-            SpringKind::FalseClosure => {
-                sp.e = 34.7;
-                sp.weight = 0.00002;
-            }
-            _ => sp.e *= 0.45,
-        }
-    }
-    s.trials.extend(
-        [(112.0, true), (96.4, true), (95.9, true)]
-            .map(|(cost, accepted)| Trial { cost, accepted }),
+    golden("smoother/robust_faded");
+}
+
+#[test]
+fn every_demo_case_has_a_test() {
+    let names: Vec<&str> = demo::cases().iter().map(|c| c.name).collect();
+    assert_eq!(
+        names,
+        [
+            "smoother/small_loop_dpr1",
+            "smoother/small_loop_dpr2",
+            "smoother/narrow_hover",
+            "smoother/robust_faded"
+        ]
     );
-    check("smoother/robust_faded", &render_smoother(&s, 720, 440, 1.0));
 }
 
 #[test]
