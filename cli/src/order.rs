@@ -22,7 +22,9 @@ factorization flops (sum of squared column counts of L).
 SCENE is one of: apartment, hub, loop, chain, chain:N, synthetic:N.";
 
 pub fn run(args: &Args) -> Result<String, Failure> {
-    let seed = args.number("seed", 42u64, 0, u64::MAX).map_err(Failure::Usage)?;
+    let seed = args
+        .number("seed", 42u64, 0, u64::MAX)
+        .map_err(Failure::Usage)?;
     let problem = match (args.positionals.as_slice(), args.option("preset")) {
         ([path], None) => source::from_file(path)?,
         ([], Some(p)) => source::from_scene(source::scene(p, seed)?),

@@ -26,7 +26,9 @@ pub fn scene(name: &str, seed: u64) -> Result<Scene, Failure> {
                 .parse()
                 .map_err(|_| usage(format!("scene '{name}': '{n}' is not a size")))?;
             if !(2..=20_000).contains(&n) {
-                return Err(usage(format!("scene '{name}': size must be 2..20000, got {n}")));
+                return Err(usage(format!(
+                    "scene '{name}': size must be 2..20000, got {n}"
+                )));
             }
             (b, Some(n))
         }

@@ -42,18 +42,35 @@ fn solve_reports_and_writes_the_result() {
     assert!(stdout.contains("prior of σ = 1e-3"), "{stdout}");
     assert!(stdout.contains("J = "), "{stdout}");
     let written = std::fs::read_to_string(&out).unwrap();
-    assert_eq!(written.lines().filter(|l| l.starts_with("VERTEX_SE2")).count(), 4);
-    let (code, stdout, _) = springs(&["solve", &path, "--json", "--method", "gn", "--kernel", "huber:1"]);
+    assert_eq!(
+        written
+            .lines()
+            .filter(|l| l.starts_with("VERTEX_SE2"))
+            .count(),
+        4
+    );
+    let (code, stdout, _) = springs(&[
+        "solve", &path, "--json", "--method", "gn", "--kernel", "huber:1",
+    ]);
     assert_eq!(code, 0);
-    assert!(stdout.starts_with('{') && stdout.contains("\"final_cost\":"), "{stdout}");
+    assert!(
+        stdout.starts_with('{') && stdout.contains("\"final_cost\":"),
+        "{stdout}"
+    );
 }
 
 #[test]
 fn bad_input_exits_1_naming_file_and_line() {
-    let path = temp_file("bad.g2o", "VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0\nEDGE_SE2 0 1 1 0 0 1 0 0 abc 0 1\n");
+    let path = temp_file(
+        "bad.g2o",
+        "VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0\nEDGE_SE2 0 1 1 0 0 1 0 0 abc 0 1\n",
+    );
     let (code, _, stderr) = springs(&["solve", &path]);
     assert_eq!(code, 1);
-    assert!(stderr.contains("bad.g2o") && stderr.contains("line 3"), "{stderr}");
+    assert!(
+        stderr.contains("bad.g2o") && stderr.contains("line 3"),
+        "{stderr}"
+    );
     let (code, _, stderr) = springs(&["solve", "/no/such/file.g2o"]);
     assert_eq!(code, 1);
     assert!(stderr.contains("/no/such/file.g2o"), "{stderr}");
@@ -82,9 +99,21 @@ fn bad_arguments_exit_2() {
 fn order_prints_the_ordering_table() {
     let (code, stdout, stderr) = springs(&["order", "--preset", "hub"]);
     assert_eq!(code, 0, "{stderr}");
-    let line = |name: &str| stdout.lines().find(|l| l.starts_with(name)).unwrap().to_string();
-    assert!(line("landmarks-first").split_whitespace().nth(1) == Some("351"), "{stdout}");
-    assert!(line("poses-first").split_whitespace().nth(1) == Some("216"), "{stdout}");
+    let line = |name: &str| {
+        stdout
+            .lines()
+            .find(|l| l.starts_with(name))
+            .unwrap()
+            .to_string()
+    };
+    assert!(
+        line("landmarks-first").split_whitespace().nth(1) == Some("351"),
+        "{stdout}"
+    );
+    assert!(
+        line("poses-first").split_whitespace().nth(1) == Some("216"),
+        "{stdout}"
+    );
     let (code, stdout, _) = springs(&["order", "--preset", "loop", "--json"]);
     assert_eq!(code, 0);
     assert!(stdout.starts_with('[') && stdout.contains("\"nnz_l\""));
