@@ -32,7 +32,7 @@
 //! landmarks do not help there: each is seen only locally.)
 //!
 //! Generation is O(n): each landmark checks only the poses within ±4 of the
-//! one it was placed by. Randomness comes from [`Rng`](crate::rng::Rng)
+//! one it was placed by. Randomness comes from [`Rng`]
 //! streams of `seed`: the same `(n, seed)` gives the same scene, bit for bit,
 //! on every platform.
 //!

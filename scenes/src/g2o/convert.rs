@@ -1,71 +1,8 @@
-//! # From a pose-graph file to a factor graph, and back
+//! # From a pose-graph file to a factor graph
 //!
-//! [`to_factor_graph`] turns a [`PoseGraphFile`] into a
-//! [`FactorGraph`], its initial [`Values`] and a [`Conversion`] that
-//! remembers where every variable and factor came from; [`write_back`] puts
-//! an estimate back into the file under the original ids (what
-//! `springs solve --out RESULT.g2o` writes).
-//!
-//! ## Variables
-//!
-//! Vertex ids are arbitrary `u64`s shared by poses and points. Poses become
-//! `Key::Pose(k)` and points `Key::Landmark(k)`, `k` dense in *file order*
-//! (the k-th `VERTEX_SE2` line is `x_k`); [`VertexIds`] maps both ways.
-//!
-//! ## Factors
-//!
-//! With `Λ` the file's information matrix and `r̃ = S r`, `SᵀS = Λ`, every
-//! edge contributes `½‖r̃‖² = ½ rᵀ Λ r` to the cost:
-//!
-//! | line | factor | residual |
-//! |---|---|---|
-//! | `EDGE_SE2 i j z Λ` (TORO `EDGE2`) | [`Between`] | `r = Log(z⁻¹ xᵢ⁻¹ xⱼ)` — `z` is pose j in frame i |
-//! | `EDGE_SE2_XY i p z Λ` | [`PointObservation`] | `r = R(θᵢ)ᵀ(m_p − tᵢ) − z` — `z` is the point in body frame i |
-//! | `EDGE_PRIOR_SE2 i z Λ` | [`PosePrior`] | `r = Log(z⁻¹ xᵢ)` |
-//! | `FIX id` | [`PosePrior`] / [`LandmarkPrior`] at the vertex's initial value | σ = [`FIX_SIGMA`] = 1e-6 on every axis |
-//! | *(no `FIX`, no prior)* | [`PosePrior`] on the first pose, at its initial value | σ = [`ANCHOR_SIGMA`] = 1e-3 on x, y and θ |
-//!
-//! The last row is the gauge: a file of relative measurements only fixes the
-//! graph up to a rigid motion, so Ω would be singular along three
-//! directions. Anchoring the first pose with σ = 1e-3 is what the reference
-//! minima of the benchmark files include (M3500: ½Σ‖r̃‖² = 68.9574391).
-//! Whenever the converter adds such a factor it says so in
-//! [`Conversion::notes`].
-//!
-//! A `FIX` is *softened* to a prior with σ = 1e-6: the solver has no fixed
-//! variables, and at Λ = 10¹² I the vertex moves by ~1e-6 · (residual in σ)
-//! while the Cholesky pivots stay well above the solver's relative pivot
-//! tolerance.
-//!
-//! ## Refused
-//!
-//! A non-positive-definite information matrix, a non-finite measurement and
-//! an edge from a pose to itself are [`ConvertError`]s naming the file line
-//! (from [`PoseGraphFile::edge_lines`]). Nothing here panics on any
-//! `PoseGraphFile`, including hand-built ones with missing or duplicate ids.
-//!
-//! ```
-//! use springs_scenes::g2o::{self, FactorSource};
-//! use springs_solver::Key;
-//!
-//! let file = g2o::read("\
-//! VERTEX_SE2 10 0 0 0
-//! VERTEX_SE2 20 1.0 0.0 0.0
-//! EDGE_SE2 10 20 1.0 0.0 0.0  100 0 0 100 0 1000
-//! ")?;
-//! let c = g2o::to_factor_graph(&file).unwrap();
-//! assert_eq!(c.graph.len(), 2); // the edge and the anchor on vertex 10
-//! assert_eq!(c.conversion.ids.key(20), Some(Key::Pose(1)));
-//! assert_eq!(c.conversion.sources[1], FactorSource::Anchor { id: 10 });
-//! assert_eq!(c.conversion.anchored, Some(10));
-//! assert!(c.graph.cost(&c.values) < 1e-20); // the initial values agree with z
-//!
-//! let bad = g2o::read("VERTEX_SE2 0 0 0 0\n\nEDGE_SE2 0 0 1 0 0 1 0 0 1 0 1\n")?;
-//! let err = g2o::to_factor_graph(&bad).unwrap_err();
-//! assert_eq!(err.line, 3);
-//! assert!(err.to_string().starts_with("line 3: EDGE_SE2 joins vertex 0 to itself"));
-//! # Ok::<(), g2o::G2oError>(())
-//! ```
+//! [`to_factor_graph`] carries the conventions (ids, residuals, the gauge,
+//! what is refused) in its docs, with a runnable example;
+//! [`write_back`](super::write_back) is the way back.
 
 use std::collections::HashMap;
 
@@ -74,7 +11,7 @@ use springs_solver::factors::{Between, FactorError, LandmarkPrior, PointObservat
 use springs_solver::noise::Noise;
 use springs_solver::{FactorGraph, Key, Values};
 
-use super::convert_error::{ConvertError, ConvertErrorKind, WriteBackError};
+use super::convert_error::{ConvertError, ConvertErrorKind};
 use super::information::Information;
 use super::layout as lay;
 use super::model::{Edge, Format, PointVertex, PoseGraphFile, PoseVertex, VertexKind};
@@ -148,8 +85,71 @@ pub struct Converted {
     pub conversion: Conversion,
 }
 
-/// Converts a file into a factor graph with its initial values. See the
-/// [module docs](self) for the mapping.
+/// Converts a file into a [`FactorGraph`], its initial [`Values`] and a
+/// [`Conversion`] that remembers where every variable and factor came from.
+/// [`write_back`](super::write_back) puts an estimate back into the file
+/// under the original ids (what `springs solve --out RESULT.g2o` writes).
+///
+/// ## Variables
+///
+/// Vertex ids are arbitrary `u64`s shared by poses and points. Poses become
+/// `Key::Pose(k)` and points `Key::Landmark(k)`, `k` dense in *file order*
+/// (the k-th `VERTEX_SE2` line is `x_k`); [`VertexIds`] maps both ways.
+///
+/// ## Factors
+///
+/// With `Λ` the file's information matrix and `r̃ = S r`, `SᵀS = Λ`, every
+/// edge contributes `½‖r̃‖² = ½ rᵀ Λ r` to the cost:
+///
+/// | line | factor | residual |
+/// |---|---|---|
+/// | `EDGE_SE2 i j z Λ` (TORO `EDGE2`) | [`Between`] | `r = Log(z⁻¹ xᵢ⁻¹ xⱼ)` — `z` is pose j in frame i |
+/// | `EDGE_SE2_XY i p z Λ` | [`PointObservation`] | `r = R(θᵢ)ᵀ(m_p − tᵢ) − z` — `z` is the point in body frame i |
+/// | `EDGE_PRIOR_SE2 i z Λ` | [`PosePrior`] | `r = Log(z⁻¹ xᵢ)` |
+/// | `FIX id` | [`PosePrior`] / [`LandmarkPrior`] at the vertex's initial value | σ = [`FIX_SIGMA`] = 1e-6 on every axis |
+/// | *(no `FIX`, no prior)* | [`PosePrior`] on the first pose, at its initial value | σ = [`ANCHOR_SIGMA`] = 1e-3 on x, y and θ |
+///
+/// The last row is the gauge: a file of relative measurements only fixes the
+/// graph up to a rigid motion, so Ω would be singular along three
+/// directions. Anchoring the first pose with σ = 1e-3 is what the reference
+/// minima of the benchmark files include (M3500: ½Σ‖r̃‖² = 68.9574391).
+/// Whenever the converter adds such a factor it says so in
+/// [`Conversion::notes`].
+///
+/// A `FIX` is *softened* to a prior with σ = 1e-6: the solver has no fixed
+/// variables, and at Λ = 10¹² I the vertex moves by ~1e-6 · (residual in σ)
+/// while the Cholesky pivots stay well above the solver's relative pivot
+/// tolerance.
+///
+/// ## Refused
+///
+/// A non-positive-definite information matrix, a non-finite measurement and
+/// an edge from a pose to itself are [`ConvertError`]s naming the file line
+/// (from [`PoseGraphFile::edge_lines`]). Nothing here panics on any
+/// `PoseGraphFile`, including hand-built ones with missing or duplicate ids.
+///
+/// ```
+/// use springs_scenes::g2o::{self, FactorSource};
+/// use springs_solver::Key;
+///
+/// let file = g2o::read("\
+/// VERTEX_SE2 10 0 0 0
+/// VERTEX_SE2 20 1.0 0.0 0.0
+/// EDGE_SE2 10 20 1.0 0.0 0.0  100 0 0 100 0 1000
+/// ")?;
+/// let c = g2o::to_factor_graph(&file).unwrap();
+/// assert_eq!(c.graph.len(), 2); // the edge and the anchor on vertex 10
+/// assert_eq!(c.conversion.ids.key(20), Some(Key::Pose(1)));
+/// assert_eq!(c.conversion.sources[1], FactorSource::Anchor { id: 10 });
+/// assert_eq!(c.conversion.anchored, Some(10));
+/// assert!(c.graph.cost(&c.values) < 1e-20); // the initial values agree with z
+///
+/// let bad = g2o::read("VERTEX_SE2 0 0 0 0\n\nEDGE_SE2 0 0 1 0 0 1 0 0 1 0 1\n")?;
+/// let err = g2o::to_factor_graph(&bad).unwrap_err();
+/// assert_eq!(err.line, 3);
+/// assert!(err.to_string().starts_with("line 3: EDGE_SE2 joins vertex 0 to itself"));
+/// # Ok::<(), g2o::G2oError>(())
+/// ```
 pub fn to_factor_graph(file: &PoseGraphFile) -> Result<Converted, ConvertError> {
     let ids = vertex_ids(&file.poses, &file.points)?;
     let values = initial_values(file);
@@ -257,53 +257,6 @@ pub fn to_factor_graph(file: &PoseGraphFile) -> Result<Converted, ConvertError> 
             notes,
         },
     })
-}
-
-/// `file` with every vertex estimate replaced by `values` (keys as in
-/// `conversion`), everything else — edges, `FIX`, order — unchanged.
-/// Headings are written wrapped to (−π, π].
-pub fn write_back(
-    file: &PoseGraphFile,
-    conversion: &Conversion,
-    values: &Values,
-) -> Result<PoseGraphFile, WriteBackError> {
-    let ids = &conversion.ids;
-    if values.poses.len() != ids.poses.len() || values.landmarks.len() != ids.points.len() {
-        return Err(WriteBackError::Shape {
-            poses: values.poses.len(),
-            points: values.landmarks.len(),
-            expected_poses: ids.poses.len(),
-            expected_points: ids.points.len(),
-        });
-    }
-    let same_ids = file
-        .poses
-        .iter()
-        .map(|p| p.id)
-        .eq(ids.poses.iter().copied())
-        && file
-            .points
-            .iter()
-            .map(|p| p.id)
-            .eq(ids.points.iter().copied());
-    if !same_ids {
-        return Err(WriteBackError::OtherFile);
-    }
-    let mut out = file.clone();
-    for (v, x) in out.poses.iter_mut().zip(&values.poses) {
-        let (px, py, t) = (x.x(), x.y(), x.theta());
-        if !(px.is_finite() && py.is_finite() && t.is_finite()) {
-            return Err(WriteBackError::NonFinite { id: v.id });
-        }
-        (v.x, v.y, v.theta) = (px, py, t);
-    }
-    for (v, m) in out.points.iter_mut().zip(&values.landmarks) {
-        if !(m.x.is_finite() && m.y.is_finite()) {
-            return Err(WriteBackError::NonFinite { id: v.id });
-        }
-        (v.x, v.y) = (m.x, m.y);
-    }
-    Ok(out)
 }
 
 fn se2_tag(format: Format) -> &'static str {

@@ -11,8 +11,8 @@ use super::model::VertexKind;
 /// A file the converter refused, and the line (and edge) where that became
 /// clear.
 ///
-/// `line` is 1-based, taken from [`PoseGraphFile::edge_lines`]
-/// (super::PoseGraphFile::edge_lines); it is 0 when the file was built by hand
+/// `line` is 1-based, taken from
+/// [`PoseGraphFile::edge_lines`](super::PoseGraphFile::edge_lines); it is 0 when the file was built by hand
 /// (no line is known) or the fault is not an edge's, and then
 /// [`Display`](fmt::Display) names the edge by its index instead.
 #[derive(Debug, Clone, PartialEq)]

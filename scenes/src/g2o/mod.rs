@@ -1,7 +1,9 @@
 //! # g2o and TORO 2-D pose-graph files
 //!
-//! A pure data layer: text in, a [`PoseGraphFile`] out, and back. Turning it
-//! into a factor graph is the converter's job.
+//! A data layer — text in, a [`PoseGraphFile`] out, and back — and, on top
+//! of it, the converter: [`to_factor_graph`] makes a solver graph of a file
+//! (ids, conventions and the gauge are documented there) and
+//! [`write_back`] puts an estimate back under the file's ids.
 //!
 //! | line | meaning |
 //! |---|---|
@@ -86,10 +88,10 @@ mod parse;
 mod read;
 mod toro;
 mod write;
+mod write_back;
 
 pub use convert::{
-    to_factor_graph, write_back, Conversion, Converted, FactorSource, VertexIds, ANCHOR_SIGMA,
-    FIX_SIGMA,
+    to_factor_graph, Conversion, Converted, FactorSource, VertexIds, ANCHOR_SIGMA, FIX_SIGMA,
 };
 pub use convert_error::{ConvertError, ConvertErrorKind, WriteBackError};
 pub use error::{G2oError, G2oErrorKind, ToroWriteError, MAX_QUOTED_BYTES};
@@ -98,3 +100,4 @@ pub use model::{Edge, Format, PointVertex, PoseGraphFile, PoseVertex, VertexKind
 pub use read::{read, read_file, read_from, MAX_LINE_BYTES};
 pub use toro::write_toro;
 pub use write::write_g2o;
+pub use write_back::write_back;

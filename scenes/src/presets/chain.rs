@@ -1,9 +1,4 @@
-//! "Chain": odometry alone, with a prior — the tridiagonal case.
-//!
-//! `n` poses along a gently curving path 1 m apart, odometry `xᵢ–xᵢ₊₁`, a
-//! prior on `x₀` (at the truth, where dead reckoning starts). Ω is block tridiagonal, and eliminating chronologically
-//! creates no fill at all: when `xᵢ` goes, its only live neighbour is
-//! `xᵢ₊₁`, already adjacent. So nnz(L) = nnz(Ω) = 6n + 9(n − 1).
+//! "Chain" — see [`chain`].
 
 use springs_solver::geometry::{sin_cos, wrap_angle};
 use springs_solver::{Se2, Values};
@@ -22,13 +17,19 @@ const SIGMAS: Sigmas = Sigmas {
 /// How far the initial values start from dead reckoning (x, y, θ).
 const START_JITTER: [f64; 3] = [0.1, 0.1, 0.05];
 
-/// An odometry chain of `n` poses with a prior on the first. A chain has no
-/// redundancy, so its optimum is dead reckoning itself
+/// "Chain": odometry alone, with a prior — the tridiagonal case.
+///
+/// `n` poses along a gently curving path 1 m apart, odometry `xᵢ–xᵢ₊₁`, a
+/// prior on `x₀` (at the truth, where dead reckoning starts). Ω is block
+/// tridiagonal, and eliminating chronologically creates no fill at all: when
+/// `xᵢ` goes, its only live neighbour is `xᵢ₊₁`, already adjacent. So
+/// nnz(L) = nnz(Ω) = 6n + 9(n − 1).
+///
+/// A chain has no redundancy, so its optimum is dead reckoning itself
 /// ([`Scene::dead_reckoning`]); the initial values are dead reckoning
-/// jittered by σ = (0.1 m, 0.1 m, 0.05 rad) per pose, so an optimizer has
-/// work to do. `chain(0)` is
-/// an empty scene (no variables, no factors — a solver refuses it as
-/// empty); `chain(1)` is a single pose with its prior.
+/// jittered by σ = (0.1 m, 0.1 m, 0.05 rad) per pose, so that an optimizer
+/// has work to do. `chain(0)` is an empty scene (no variables, no factors —
+/// a solver refuses it as empty); `chain(1)` is a single pose with its prior.
 pub fn chain(n: usize) -> Scene {
     // Heading turns by 0.1·sin(i/5) rad per step: a gentle S, never a loop.
     let mut poses = Vec::with_capacity(n);

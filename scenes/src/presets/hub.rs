@@ -1,17 +1,4 @@
-//! "One landmark, seen by all": the preset on which the Schur trick is the
-//! worst ordering.
-//!
-//! Eight poses on a ring of radius 3 m, odometry `xᵢ–xᵢ₊₁` (7), the loop
-//! closure `x₇–x₀`, a prior on `x₀`, and one landmark at the centre sighted
-//! (range–bearing) from every pose. N = 8·3 + 2 = 26 unknowns.
-//!
-//! ```text
-//! landmark first:  eliminating m₀ welds all 8 poses into a clique:
-//!                  28 pose pairs − 8 ring edges = 20 fill edges, L dense:
-//!                  nnz(L) = N(N+1)/2 = 351
-//! landmark last:   x₀ … x₅ each add one edge to x₇ (x₁–x₇ … x₅–x₇) = 5 fill,
-//!                  nnz(L) = 6·30 + 21 + 12 + 3 = 216     (minimum degree: the same)
-//! ```
+//! "One landmark, seen by all" — see [`hub`].
 
 use nalgebra::Vector2;
 use springs_solver::Values;
@@ -30,7 +17,22 @@ const SIGMAS: Sigmas = Sigmas {
     prior: [0.01, 0.01, 0.005],
 };
 
-/// The "One landmark, seen by all" preset. Factor order: prior, then per
+/// "One landmark, seen by all": the preset on which the Schur trick is the
+/// worst ordering.
+///
+/// Eight poses on a ring of radius 3 m, odometry `xᵢ–xᵢ₊₁` (7), the loop
+/// closure `x₇–x₀`, a prior on `x₀`, and one landmark at the centre sighted
+/// (range–bearing) from every pose. N = 8·3 + 2 = 26 unknowns.
+///
+/// ```text
+/// landmark first:  eliminating m₀ welds all 8 poses into a clique:
+///                  28 pose pairs − 8 ring edges = 20 fill edges, L dense:
+///                  nnz(L) = N(N+1)/2 = 351
+/// landmark last:   x₀ … x₅ each add one edge to x₇ (x₁–x₇ … x₅–x₇) = 5 fill,
+///                  nnz(L) = 6·30 + 21 + 12 + 3 = 216     (minimum degree: the same)
+/// ```
+///
+/// Factor order: prior, then per
 /// pose its odometry from the previous pose and its sighting, then the loop
 /// closure.
 pub fn hub() -> Scene {

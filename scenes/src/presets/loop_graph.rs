@@ -1,21 +1,4 @@
-//! "Loop graph": a pose loop whose landmarks are each seen from two or three
-//! consecutive poses — the shape on which the Schur trick wins (exercise 4).
-//!
-//! Twenty poses on a ring of radius 4 m, odometry `xᵢ–xᵢ₊₁` (19), the loop
-//! closure `x₁₉–x₀`, a prior on `x₀`; ten landmarks on a ring of radius 6 m,
-//! landmark `mⱼ` outside pose `x₂ⱼ₊₁`, sighted from `x₂ⱼ, x₂ⱼ₊₁` and, for even
-//! j, also `x₂ⱼ₊₂` (indices mod 20).
-//!
-//! Why landmarks-first wins here: eliminating `mⱼ` first only joins poses at
-//! most two steps apart — at most one fill edge `x₂ⱼ–x₂ⱼ₊₂` per landmark, and
-//! the pose loop left behind is a narrow band. Eliminating poses first
-//! (chronological: poses in time, then landmarks) drags every landmark
-//! along: eliminating `xᵢ` joins its landmarks to `xᵢ₊₁` and to `x₁₉` (the
-//! loop closure), so by the end every landmark is tied to the last pose and
-//! to each other — a dense landmark block at the bottom of L. The rule of
-//! thumb "landmarks first" is about this shape: few observers per landmark.
-//! On [`hub`](super::hub) one landmark has eight observers and the rule
-//! fails.
+//! "Loop graph" — see [`loop_graph`].
 
 use springs_solver::{Se2, Values};
 
@@ -45,7 +28,26 @@ pub fn loop_observers(j: usize) -> Vec<usize> {
     poses
 }
 
-/// The "Loop graph" preset. Factor order: prior, then per pose its odometry
+/// "Loop graph": a pose loop whose landmarks are each seen from two or three
+/// consecutive poses — the shape on which the Schur trick wins (exercise 4).
+///
+/// Twenty poses on a ring of radius 4 m, odometry `xᵢ–xᵢ₊₁` (19), the loop
+/// closure `x₁₉–x₀`, a prior on `x₀`; ten landmarks on a ring of radius 6 m,
+/// landmark `mⱼ` outside pose `x₂ⱼ₊₁`, sighted from `x₂ⱼ, x₂ⱼ₊₁` and, for even
+/// j, also `x₂ⱼ₊₂` (indices mod 20).
+///
+/// Why landmarks-first wins here: eliminating `mⱼ` first only joins poses at
+/// most two steps apart — at most one fill edge `x₂ⱼ–x₂ⱼ₊₂` per landmark, and
+/// the pose loop left behind is a narrow band. Eliminating poses first
+/// (chronological: poses in time, then landmarks) drags every landmark
+/// along: eliminating `xᵢ` joins its landmarks to `xᵢ₊₁` and to `x₁₉` (the
+/// loop closure), so by the end every landmark is tied to the last pose and
+/// to each other — a dense landmark block at the bottom of L. The rule of
+/// thumb "landmarks first" is about this shape: few observers per landmark.
+/// On [`hub`](super::hub) one landmark has eight observers and the rule
+/// fails.
+///
+/// Factor order: prior, then per pose its odometry
 /// from the previous pose and its sightings (by landmark), then the loop
 /// closure.
 pub fn loop_graph() -> Scene {
