@@ -109,7 +109,27 @@ pub fn run(args: &Args) -> Result<String, Failure> {
         };
         gauss_newton(graph, converted.values.clone(), &config)
     }
-    .map_err(|e| Failure::Input(format!("{path}: {e}")))?;
+    .map_err(|e| {
+        // Name the file's vertex id beside the solver's key, and keep the
+        // conversion's notes (they often say what is missing).
+        let vertex = e
+            .key()
+            .and_then(|k| converted.conversion.ids.id(k))
+            .map(|id| {
+                format!(
+                    " ({} is vertex {id} in the file)",
+                    e.key().map(|k| k.to_string()).unwrap_or_default()
+                )
+            })
+            .unwrap_or_default();
+        let notes: String = converted
+            .conversion
+            .notes
+            .iter()
+            .map(|n| format!("\nnote: {n}"))
+            .collect();
+        Failure::Input(format!("{path}: {e}{vertex}{notes}"))
+    })?;
     let solve_ms = started.elapsed().as_secs_f64() * 1e3;
     let report = &solution.report;
 

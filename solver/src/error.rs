@@ -63,4 +63,17 @@ impl fmt::Display for SolverError {
     }
 }
 
+impl SolverError {
+    /// The variable the error is about, if it names one.
+    pub fn key(&self) -> Option<Key> {
+        match self {
+            SolverError::MissingVariable { key, .. }
+            | SolverError::Unconstrained { key }
+            | SolverError::MissingPrior { key }
+            | SolverError::Singular { key, .. } => Some(*key),
+            _ => None,
+        }
+    }
+}
+
 impl std::error::Error for SolverError {}
