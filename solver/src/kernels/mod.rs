@@ -1,9 +1,11 @@
-//! Robust kernels: the chapter's table, exactly.
+//! Robust kernels: the chapter's table, the escalation ladder's dynamic
+//! covariance scaling, truncated least squares, and graduated
+//! non-convexity's surrogates.
 //!
 //! Every kernel takes `e = ‖r̃‖`, the norm of the *whitened* residual, so its
-//! parameter is in sigmas. The objective is `J = Σₖ ρ(eₖ)` (for L2,
-//! `½ Σ ‖r̃ₖ‖²`), and IRLS weights each factor by `w(e) = ρ′(e)/e`, whose
-//! limit at `e → 0` is 1 for all four.
+//! parameter is in sigmas (DCS's Φ in σ²). The objective is `J = Σₖ ρ(eₖ)`
+//! (for L2, `½ Σ ‖r̃ₖ‖²`), and IRLS weights each factor by `w(e) = ρ′(e)/e`,
+//! whose limit at `e → 0` is 1 for every kernel here.
 //!
 //! | kernel | ρ(e) | w(e) |
 //! |---|---|---|
@@ -11,58 +13,32 @@
 //! | Huber(k) | ½e² if \|e\| ≤ k, else k(\|e\| − k/2) | min(1, k/\|e\|) |
 //! | Cauchy(c) | (c²/2) log(1 + e²/c²) | 1/(1 + e²/c²) |
 //! | Geman–McClure(c) | c²e² / (2(c² + e²)) | c⁴/(c² + e²)² |
+//! | DCS(Φ) | ½e² if e² ≤ Φ, else 3Φ/2 − 2Φ²/(Φ + e²) | s², s = min(1, 2Φ/(Φ + e²)) |
+//! | TLS(c) | ½ min(e², c²) | 1 if \|e\| ≤ c, else 0 |
+//! | GNC-GM(c, μ) | GM with c² → μc² | (μc²/(μc² + e²))² |
+//! | GNC-TLS(c, μ) | see [`gnc`](GncFamily) | 1, c√(μ(μ+1))/\|e\| − μ, 0 |
+//!
+//! [`dcs_scaling`] derives DCS's ρ from its switch; [`GncFamily`] has the
+//! surrogates' μ schedules; [`Location`] is w15.4's 1-D location problem.
 //!
 //! ```
 //! use springs_solver::kernels::Kernel;
 //! let gm = Kernel::geman_mcclure(1.0).unwrap();
 //! assert!((gm.weight(30.0) - 1.0 / (901.0 * 901.0)).abs() < 1e-18);
+//! assert_eq!(Kernel::from_name("dcs", 1.0).unwrap().name(), "dcs");
 //! ```
 
-use std::fmt;
+mod dcs;
+mod gnc;
+mod location;
+mod scale;
+
+pub use dcs::dcs_scaling;
+pub use gnc::{GncFamily, GM_MU_MAX, MU_STEP, TLS_MU_MAX};
+pub use location::{GncFrame, IrlsConfig, Location, LocationError, DEMO_INLIERS};
+pub use scale::{KernelError, Scale};
 
 use crate::geometry::ln_1p;
-
-/// A kernel's scale (Huber's k, Cauchy's and Geman–McClure's c), in sigmas:
-/// finite and strictly positive by construction.
-#[derive(Clone, Copy, Debug, PartialEq, PartialOrd)]
-pub struct Scale(f64);
-
-impl Scale {
-    pub fn new(value: f64) -> Result<Self, KernelError> {
-        if value.is_finite() && value > 0.0 && (value * value).is_normal() {
-            Ok(Scale(value))
-        } else {
-            Err(KernelError::BadScale { value })
-        }
-    }
-
-    pub fn get(self) -> f64 {
-        self.0
-    }
-}
-
-#[derive(Clone, Debug, PartialEq)]
-pub enum KernelError {
-    BadScale { value: f64 },
-    UnknownKernel { name: String },
-}
-
-impl fmt::Display for KernelError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            KernelError::BadScale { value } => write!(
-                f,
-                "kernel parameter {value} is not usable: it must be a finite number > 0 (in sigmas)"
-            ),
-            KernelError::UnknownKernel { name } => write!(
-                f,
-                "unknown kernel '{name}': expected l2, huber:K, cauchy:C or gm:C"
-            ),
-        }
-    }
-}
-
-impl std::error::Error for KernelError {}
 
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub enum Kernel {
@@ -71,9 +47,27 @@ pub enum Kernel {
     Huber(Scale),
     Cauchy(Scale),
     GemanMcClure(Scale),
+    /// Dynamic covariance scaling with parameter Φ (σ²).
+    Dcs(Scale),
+    /// Truncated least squares with threshold c (σ).
+    TruncatedLeastSquares(Scale),
+    /// Graduated non-convexity's Geman–McClure surrogate at μ.
+    GncGm {
+        c: Scale,
+        mu: Scale,
+    },
+    /// Graduated non-convexity's truncated-least-squares surrogate at μ.
+    GncTls {
+        c: Scale,
+        mu: Scale,
+    },
 }
 
 impl Kernel {
+    /// Every kernel [`from_name`](Self::from_name) builds, in the order
+    /// figures list them.
+    pub const NAMES: [&'static str; 6] = ["l2", "huber", "cauchy", "gm", "dcs", "tls"];
+
     pub fn huber(k: f64) -> Result<Self, KernelError> {
         Ok(Kernel::Huber(Scale::new(k)?))
     }
@@ -86,31 +80,66 @@ impl Kernel {
         Ok(Kernel::GemanMcClure(Scale::new(c)?))
     }
 
-    /// Stable short name: `l2`, `huber`, `cauchy`, `gm`.
+    /// Dynamic covariance scaling with Φ in σ² (the kink is at `√Φ` σ).
+    pub fn dcs(phi: f64) -> Result<Self, KernelError> {
+        Ok(Kernel::Dcs(Scale::new(phi)?))
+    }
+
+    pub fn truncated_least_squares(c: f64) -> Result<Self, KernelError> {
+        Ok(Kernel::TruncatedLeastSquares(Scale::new(c)?))
+    }
+
+    /// Stable short name: `l2`, `huber`, `cauchy`, `gm`, `dcs`, `tls`, and
+    /// for the surrogates `gnc-gm`, `gnc-tls`.
     pub fn name(&self) -> &'static str {
         match self {
             Kernel::L2 => "l2",
             Kernel::Huber(_) => "huber",
             Kernel::Cauchy(_) => "cauchy",
             Kernel::GemanMcClure(_) => "gm",
+            Kernel::Dcs(_) => "dcs",
+            Kernel::TruncatedLeastSquares(_) => "tls",
+            Kernel::GncGm { .. } => "gnc-gm",
+            Kernel::GncTls { .. } => "gnc-tls",
         }
     }
 
-    /// The parameter, if the kernel has one.
+    /// The parameter, if the kernel has one: k, c, Φ, or a surrogate's c.
     pub fn scale(&self) -> Option<f64> {
         match self {
             Kernel::L2 => None,
-            Kernel::Huber(s) | Kernel::Cauchy(s) | Kernel::GemanMcClure(s) => Some(s.get()),
+            Kernel::Huber(s)
+            | Kernel::Cauchy(s)
+            | Kernel::GemanMcClure(s)
+            | Kernel::Dcs(s)
+            | Kernel::TruncatedLeastSquares(s)
+            | Kernel::GncGm { c: s, .. }
+            | Kernel::GncTls { c: s, .. } => Some(s.get()),
         }
     }
 
-    /// Builds a kernel from its short name and parameter.
+    /// A surrogate's μ.
+    pub fn mu(&self) -> Option<f64> {
+        match self {
+            Kernel::GncGm { mu, .. } | Kernel::GncTls { mu, .. } => Some(mu.get()),
+            _ => None,
+        }
+    }
+
+    /// Builds a kernel from its short name and parameter. The GNC names are
+    /// refused with [`KernelError::NotAKernel`]: graduated non-convexity
+    /// is an optimizer (see `optimizer::BackEnd`), and a surrogate needs μ.
     pub fn from_name(name: &str, param: f64) -> Result<Self, KernelError> {
         match name {
             "l2" => Ok(Kernel::L2),
             "huber" => Kernel::huber(param),
             "cauchy" => Kernel::cauchy(param),
             "gm" | "geman-mcclure" => Kernel::geman_mcclure(param),
+            "dcs" => Kernel::dcs(param),
+            "tls" | "truncated" => Kernel::truncated_least_squares(param),
+            "gnc-gm" | "gnc-tls" => Err(KernelError::NotAKernel {
+                name: name.to_string(),
+            }),
             other => Err(KernelError::UnknownKernel {
                 name: other.to_string(),
             }),
@@ -133,20 +162,28 @@ impl Kernel {
                 let c2 = c * c;
                 0.5 * c2 * ln_1p(e * e / c2)
             }
-            Kernel::GemanMcClure(Scale(c)) => {
-                let c2 = c * c;
-                let e2 = e * e;
-                if e2.is_infinite() {
-                    return 0.5 * c2;
-                }
-                0.5 * c2 * e2 / (c2 + e2)
-            }
+            Kernel::GemanMcClure(Scale(c)) => gnc::gm_rho(c, 1.0, e),
+            Kernel::Dcs(Scale(phi)) => dcs::rho(phi, e),
+            Kernel::TruncatedLeastSquares(Scale(c)) => 0.5 * (e * e).min(c * c),
+            Kernel::GncGm {
+                c: Scale(c),
+                mu: Scale(mu),
+            } => gnc::gm_rho(c, mu, e),
+            Kernel::GncTls {
+                c: Scale(c),
+                mu: Scale(mu),
+            } => gnc::tls_rho(c, mu, e),
         }
     }
 
     /// The influence ρ′(e): how hard a residual of size e pulls.
     pub fn influence(&self, e: f64) -> f64 {
-        e * self.weight(e)
+        let w = self.weight(e);
+        if w == 0.0 {
+            0.0
+        } else {
+            e * w
+        }
     }
 
     /// The IRLS weight w(e) = ρ′(e)/e, with its limit w(0) = 1.
@@ -166,6 +203,22 @@ impl Kernel {
                 let q = 1.0 + (e / c) * (e / c);
                 1.0 / (q * q)
             }
+            Kernel::Dcs(Scale(phi)) => dcs::weight(phi, e),
+            Kernel::TruncatedLeastSquares(Scale(c)) => {
+                if e <= c {
+                    1.0
+                } else {
+                    0.0
+                }
+            }
+            Kernel::GncGm {
+                c: Scale(c),
+                mu: Scale(mu),
+            } => gnc::gm_weight(c, mu, e),
+            Kernel::GncTls {
+                c: Scale(c),
+                mu: Scale(mu),
+            } => gnc::tls_weight(c, mu, e),
         }
     }
 
@@ -173,83 +226,12 @@ impl Kernel {
     pub fn is_convex(&self) -> bool {
         matches!(self, Kernel::L2 | Kernel::Huber(_))
     }
+
+    /// True when the influence goes back to zero for a far outlier.
+    pub fn is_redescending(&self) -> bool {
+        !matches!(self, Kernel::L2 | Kernel::Huber(_))
+    }
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn all() -> [Kernel; 7] {
-        [
-            Kernel::L2,
-            Kernel::huber(1.0).unwrap(),
-            Kernel::huber(2.5).unwrap(),
-            Kernel::cauchy(1.0).unwrap(),
-            Kernel::cauchy(0.3).unwrap(),
-            Kernel::geman_mcclure(1.0).unwrap(),
-            Kernel::geman_mcclure(4.0).unwrap(),
-        ]
-    }
-
-    #[test]
-    fn weight_is_influence_over_e() {
-        for k in all() {
-            for e in [1e-6, 0.1, 0.5, 1.0, 1.7, 3.0, 30.0, 400.0] {
-                let w = k.weight(e);
-                assert!(
-                    (w - k.influence(e) / e).abs() <= 1e-15 * w.max(1e-300),
-                    "{k:?} {e}"
-                );
-            }
-            assert_eq!(k.weight(0.0), 1.0, "{k:?}: the limit at 0 is 1");
-            assert_eq!(k.rho(0.0), 0.0);
-        }
-    }
-
-    #[test]
-    fn influence_is_the_derivative_of_rho() {
-        for k in all() {
-            for e in [0.05f64, 0.3, 0.9, 1.4, 2.0, 3.3, 10.0, 35.0] {
-                let h = 1e-6 * e.max(1.0);
-                let numeric = (k.rho(e + h) - k.rho(e - h)) / (2.0 * h);
-                let analytic = k.influence(e);
-                assert!(
-                    (numeric - analytic).abs() <= 1e-6 * (1.0 + analytic.abs()),
-                    "{k:?} at {e}: {numeric} vs {analytic}"
-                );
-            }
-        }
-    }
-
-    #[test]
-    fn exercise_3_weights_at_thirty_sigma() {
-        // Huber(1): k/e; Cauchy(1): 1/(1 + 900); Geman–McClure(1): 1/901².
-        assert_eq!(Kernel::huber(1.0).unwrap().weight(30.0), 1.0 / 30.0);
-        assert_eq!(Kernel::cauchy(1.0).unwrap().weight(30.0), 1.0 / 901.0);
-        assert_eq!(
-            Kernel::geman_mcclure(1.0).unwrap().weight(30.0),
-            1.0 / (901.0 * 901.0)
-        );
-        assert_eq!(Kernel::L2.weight(30.0), 1.0);
-        // Huber's influence saturates at k; the redescending ones go back to 0.
-        assert_eq!(Kernel::huber(1.0).unwrap().influence(30.0), 1.0);
-        assert!(Kernel::geman_mcclure(1.0).unwrap().influence(1e3) < 1e-8);
-    }
-
-    #[test]
-    fn bad_scales_are_refused() {
-        for v in [0.0, -1.0, f64::NAN, f64::INFINITY, 1e-200] {
-            assert!(Kernel::huber(v).is_err(), "{v}");
-        }
-        assert!(Kernel::from_name("tukey", 1.0).is_err());
-        assert_eq!(Kernel::from_name("gm", 2.0).unwrap().scale(), Some(2.0));
-    }
-
-    #[test]
-    fn rho_stays_finite_for_huge_residuals() {
-        for k in all() {
-            assert!(!k.rho(1e200).is_nan());
-            assert!(k.weight(1e200).is_finite());
-        }
-    }
-}
+mod tests;
