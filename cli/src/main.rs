@@ -10,6 +10,7 @@ macro_rules! outln {
 }
 
 mod args;
+mod chapter;
 mod json;
 mod order;
 mod solve;
@@ -32,6 +33,7 @@ springs: the engine behind chapter 15's live figures, from the command line
 Usage:
   springs solve FILE.g2o [--method lm|gn] [--kernel l2|huber:K|cauchy:C|gm:C] [--json] [--out RESULT.g2o]
   springs order FILE.g2o | --preset SCENE [--seed N] [--json]
+  springs chapter [--json]
   springs help COMMAND
 
 Run `springs COMMAND --help` for a command's options.";
@@ -46,10 +48,12 @@ fn main() -> ExitCode {
         match command.as_str() {
             "solve" => (&solve::SPEC, solve::HELP, solve::run),
             "order" => (&order::SPEC, order::HELP, order::run),
+            "chapter" => (&chapter::SPEC, chapter::HELP, chapter::run),
             "help" | "--help" | "-h" => {
                 match rest.first().map(String::as_str) {
                     Some("solve") => println!("{}", solve::HELP),
                     Some("order") => println!("{}", order::HELP),
+                    Some("chapter") => println!("{}", chapter::HELP),
                     _ => println!("{HELP}"),
                 }
                 return ExitCode::SUCCESS;

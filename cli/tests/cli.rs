@@ -124,3 +124,14 @@ fn order_prints_the_ordering_table() {
     assert_eq!(code, 0);
     assert!(stdout.contains("min-degree"));
 }
+
+#[test]
+fn chapter_prints_every_number_beside_ours() {
+    let (code, stdout, stderr) = springs(&["chapter"]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(stdout.contains("worked example: final J"), "{stdout}");
+    assert!(!stdout.contains("EXACT — MISMATCH"), "{stdout}");
+    let (code, stdout, _) = springs(&["chapter", "--json"]);
+    assert_eq!(code, 0);
+    assert!(stdout.starts_with('[') && stdout.contains("\"ratio\""));
+}

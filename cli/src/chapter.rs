@@ -1,0 +1,85 @@
+//! `springs chapter`: every number the chapter cites, beside ours.
+
+use springs_scenes::chapter::chapter_numbers;
+
+use crate::args::{Args, Spec};
+use crate::{json, Failure};
+
+pub const SPEC: Spec = Spec {
+    options: &[],
+    switches: &["json", "help"],
+    max_positionals: 0,
+};
+
+pub const HELP: &str = "\
+springs chapter [--json]
+
+Every number chapter 15 cites, beside the value Springs computes on the
+default scenes (the Apartment loop, seed 42; the hub preset; the worked
+example), with the ratio. Exact numbers must match to 1e-9; the Apartment's
+come from a generator the book did not publish, so ours is calibrated to land
+close (within 25%). A note says why a number cannot match, when it cannot.";
+
+pub fn run(args: &Args) -> Result<String, Failure> {
+    let numbers = chapter_numbers().map_err(|e| Failure::Input(format!("chapter: {e}")))?;
+    let mut out = String::new();
+    if args.switch("json") {
+        let items: Vec<String> = numbers
+            .iter()
+            .map(|n| {
+                json::object(&[
+                    ("name", json::string(&n.name)),
+                    ("chapter", json::number(n.chapter)),
+                    ("ours", json::number(n.ours)),
+                    ("ratio", n.ratio().map_or("null".into(), json::number)),
+                    ("exact", n.exact.to_string()),
+                    ("agrees", n.agrees().to_string()),
+                ])
+            })
+            .collect();
+        outln!(out, "[{}]", items.join(","));
+        return Ok(out);
+    }
+    let width = numbers
+        .iter()
+        .map(|n| n.name.chars().count())
+        .max()
+        .unwrap_or(10);
+    outln!(
+        out,
+        "{:<width$}  {:>14}  {:>14}  {:>8}  {}",
+        "number",
+        "chapter",
+        "ours",
+        "ratio",
+        "kind"
+    );
+    for n in &numbers {
+        let kind = match (n.exact, n.agrees()) {
+            (true, true) => "exact",
+            (true, false) => "EXACT — MISMATCH",
+            (false, true) => "calibrated",
+            (false, false) => "calibrated, outside ±25%",
+        };
+        outln!(
+            out,
+            "{:<width$}  {:>14}  {:>14}  {:>8}  {kind}{}",
+            n.name,
+            format_number(n.chapter),
+            format_number(n.ours),
+            n.ratio().map_or("—".into(), |r| format!("{r:.3}")),
+            n.note.map_or(String::new(), |w| format!(" ({w})"))
+        );
+    }
+    Ok(out)
+}
+
+fn format_number(v: f64) -> String {
+    if v == v.trunc() && v.abs() < 1e12 {
+        format!("{v:.0}")
+    } else if v.abs() >= 0.01 {
+        format!("{v:.4}")
+    } else {
+        format!("{v:.3e}")
+    }
+}
