@@ -11,6 +11,11 @@
 //! - [`smoother`]: w15.1, the loop-closure smoother — trajectories, springs
 //!   coloured by whitened residual, the worst one labelled, the LM cost inset,
 //!   and [`smoother::hit_test`] for naming the spring under the cursor.
+//! - [`sparsity`]: w15.2, the Sparsity Scope — the graph, Ω and L side by
+//!   side, the elimination game step by step, hovers that name each block.
+//! - [`orderings`]: w15.3, the ordering comparer — four orderings' nnz(L),
+//!   fill, flops and measured time as bars, their solutions' agreement, and
+//!   nnz(L) against size on log–log axes with fitted exponents.
 //!
 //! ## Sizes and pixel ratios
 //!
@@ -46,6 +51,8 @@
 
 pub mod canvas;
 mod pixels;
+pub mod orderings;
 pub mod smoother;
+pub mod sparsity;
 
 pub use pixels::to_straight_rgba;

@@ -1,0 +1,185 @@
+//! The bar table: one row per ordering, one column per cost — nnz(L), fill
+//! edges, flops, factorization time — each bar scaled to its column's
+//! largest value, its number at its end.
+
+use crate::canvas::{
+    circle_path, draw_text, line_path, text_width, Baseline, Canvas, Frame, Pen, TextStyle, PALETTE,
+};
+use crate::sparsity::format::{count, flops, millis, percent};
+
+use super::layout::{OrderingsLayout, LABEL};
+use super::render::ordering_color;
+use super::{OrderingRow, OrderingsState};
+
+const HEADER: f32 = 26.0;
+/// Room under the rows for the best-against-worst sentence.
+const SUMMARY: f32 = 40.0;
+
+#[derive(Clone, Copy, PartialEq)]
+enum Metric {
+    NnzL,
+    Fill,
+    Flops,
+    Time,
+}
+
+const METRICS: [Metric; 4] = [Metric::NnzL, Metric::Fill, Metric::Flops, Metric::Time];
+
+impl Metric {
+    fn title(self) -> &'static str {
+        match self {
+            Metric::NnzL => "nnz($L$)",
+            Metric::Fill => "fill edges",
+            Metric::Flops => "flops",
+            Metric::Time => "factorization",
+        }
+    }
+
+    fn value(self, row: &OrderingRow) -> Option<f64> {
+        match self {
+            Metric::NnzL => Some(row.counts.nnz_l as f64),
+            Metric::Fill => Some(row.counts.fill_edges as f64),
+            Metric::Flops => Some(row.counts.flops as f64),
+            Metric::Time => row.time_ms,
+        }
+    }
+
+    fn text(self, row: &OrderingRow) -> String {
+        match self {
+            Metric::NnzL => count(row.counts.nnz_l as u64),
+            Metric::Fill => count(row.counts.fill_edges as u64),
+            Metric::Flops => flops(row.counts.flops),
+            Metric::Time => match row.time_ms {
+                Some(ms) => millis(ms),
+                None => "–".to_string(),
+            },
+        }
+    }
+
+    /// A second, quieter line under the bar.
+    fn note(self, row: &OrderingRow) -> Option<String> {
+        match self {
+            Metric::NnzL => Some(format!("{} of dense", percent(row.counts.density()))),
+            Metric::Time if !row.timeable() => Some("too big to time live".to_string()),
+            Metric::Time if row.time_ms.is_none() => Some("not measured".to_string()),
+            _ => None,
+        }
+    }
+}
+
+pub(crate) fn draw_bars(canvas: &mut Canvas, state: &OrderingsState, lay: &OrderingsLayout) {
+    let t = lay.table;
+    let rows = state.rows();
+    if rows.is_empty() || t.w < 40.0 || t.h < HEADER + 20.0 {
+        return;
+    }
+    let col_w = (t.w - lay.names) / METRICS.len() as f32;
+    let row_h = ((t.h - HEADER - SUMMARY) / rows.len() as f32).min(46.0);
+    let bar_h = (0.34 * row_h).clamp(6.0, 15.0);
+    let head = TextStyle::new(LABEL + 0.5)
+        .color(PALETTE.text)
+        .baseline(Baseline::Alphabetic);
+    let name_style = TextStyle::new(LABEL).baseline(Baseline::Middle);
+    let number = TextStyle::new(LABEL).baseline(Baseline::Middle);
+    let note = TextStyle::new(9.0)
+        .color(PALETTE.text_muted)
+        .baseline(Baseline::Top);
+
+    for (c, metric) in METRICS.iter().enumerate() {
+        let x = t.x + lay.names + c as f32 * col_w;
+        draw_text(canvas, metric.title(), (x, t.y + HEADER - 9.0), &head);
+    }
+    if let Some(rule) = line_path((t.x, t.y + HEADER - 2.0), (t.right(), t.y + HEADER - 2.0)) {
+        canvas.stroke(&rule, &Pen::new(PALETTE.rule, 0.8));
+    }
+
+    for (r, row) in rows.iter().enumerate() {
+        let y_mid = t.y + HEADER + (r as f32 + 0.42) * row_h;
+        let color = ordering_color(r);
+        if let Some(dot) = circle_path((t.x + 5.0, y_mid), 4.5) {
+            canvas.fill(&dot, color);
+        }
+        draw_text(
+            canvas,
+            row.ordering.name(),
+            (t.x + 15.0, y_mid),
+            &name_style,
+        );
+        for (c, metric) in METRICS.iter().enumerate() {
+            let x = t.x + lay.names + c as f32 * col_w;
+            let widest = rows
+                .iter()
+                .map(|rw| text_width(&metric.text(rw), LABEL))
+                .fold(0.0f32, f32::max);
+            let room = (col_w - widest - 12.0).max(8.0);
+            let max = rows
+                .iter()
+                .filter_map(|rw| metric.value(rw))
+                .fold(0.0f64, f64::max);
+            let len = match metric.value(row) {
+                Some(v) if max > 0.0 && v.is_finite() => (room as f64 * v / max) as f32,
+                _ => 0.0,
+            };
+            let bar = Frame::new(x, y_mid - 0.5 * bar_h, len.max(1.0), bar_h);
+            if metric.value(row).is_some() {
+                canvas.fill_rect(bar, color);
+            }
+            let label_x = if metric.value(row).is_some() {
+                bar.right() + 4.0
+            } else {
+                x + 4.0
+            };
+            draw_text(canvas, &metric.text(row), (label_x, y_mid), &number);
+            if let Some(n) = metric.note(row) {
+                if row_h >= 30.0 {
+                    draw_text(canvas, &n, (x, y_mid + 0.5 * bar_h + 3.0), &note);
+                }
+            }
+        }
+    }
+    let y = t.y + HEADER + rows.len() as f32 * row_h + 12.0;
+    if let Some(text) = summary(state) {
+        let style = TextStyle::new(LABEL)
+            .color(PALETTE.text)
+            .baseline(Baseline::Top);
+        crate::sparsity::fit_text(canvas, &text, (t.x, y), t.w, &style);
+    }
+}
+
+/// "min-degree against landmarks-first: 4.0× less storage, 19.9× fewer
+/// flops" — the best and worst by flops; `None` when they tie.
+fn summary(state: &OrderingsState) -> Option<String> {
+    let rows = state.rows();
+    // Ties go to the first in table order.
+    let first = rows.first()?;
+    let (mut best, mut worst) = (first, first);
+    for r in rows {
+        if r.counts.flops < best.counts.flops {
+            best = r;
+        }
+        if r.counts.flops > worst.counts.flops {
+            worst = r;
+        }
+    }
+    if worst.counts.flops == best.counts.flops || best.counts.flops == 0 || best.counts.nnz_l == 0 {
+        return Some("Every ordering costs the same here.".to_string());
+    }
+    let storage = worst.counts.nnz_l as f64 / best.counts.nnz_l as f64;
+    let work = worst.counts.flops as f64 / best.counts.flops as f64;
+    Some(format!(
+        "{} against {}: {} the storage, {} the flops.",
+        worst.ordering.name(),
+        best.ordering.name(),
+        ratio(storage),
+        ratio(work)
+    ))
+}
+
+/// `1.6×`, `19.9×`, `6 029×`.
+fn ratio(r: f64) -> String {
+    if r >= 100.0 {
+        format!("{}×", count(libm::round(r) as u64))
+    } else {
+        format!("{r:.1}×")
+    }
+}

@@ -1,0 +1,211 @@
+//! Exercise 7's plot: nnz(L) against the synthetic loop's size on log–log
+//! axes, one line per ordering, each labelled with its fitted exponent, and
+//! the size control's value marked.
+
+use tiny_skia::LineCap;
+
+use crate::canvas::{
+    circle_path, draw_text, line_path, polyline_path, text_width, with_opacity, Align, Baseline,
+    Canvas, Pen, TextStyle, PALETTE,
+};
+use crate::sparsity::format::superscript;
+
+use super::layout::{OrderingsLayout, LABEL};
+use super::render::ordering_color;
+use super::OrderingsState;
+
+/// Log-space position of `v` between `lo` and `hi`, in `[0, 1]` for values
+/// inside.
+fn t(v: f64, lo: f64, hi: f64) -> f32 {
+    ((libm::log10(v) - libm::log10(lo)) / (libm::log10(hi) - libm::log10(lo))) as f32
+}
+
+pub(crate) fn draw_loglog(canvas: &mut Canvas, state: &OrderingsState, lay: &OrderingsLayout) {
+    let f = lay.plot;
+    if f.w < 30.0 || f.h < 30.0 {
+        return;
+    }
+    let series = state.series();
+    let sizes = series.sizes();
+    let (Some(&x_lo), Some(&x_hi)) = (sizes.first(), sizes.last()) else {
+        return;
+    };
+    let (x_lo, x_hi) = (x_lo as f64, (x_hi as f64).max(x_lo as f64 * 10.0));
+    // y: whole decades around every point computed (10³–10⁸ by default).
+    let nnz = series
+        .points()
+        .iter()
+        .flat_map(|p| p.counts.iter().map(|c| c.nnz_l as f64))
+        .filter(|&v| v > 0.0);
+    let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
+    for v in nnz {
+        lo = lo.min(v);
+        hi = hi.max(v);
+    }
+    let (e_lo, e_hi) = if hi > 0.0 {
+        (
+            libm::floor(libm::log10(lo)) as i32,
+            (libm::ceil(libm::log10(hi)) as i32).max(libm::floor(libm::log10(lo)) as i32 + 1),
+        )
+    } else {
+        (3, 8)
+    };
+    let (y_lo, y_hi) = (
+        libm::pow(10.0, f64::from(e_lo)),
+        libm::pow(10.0, f64::from(e_hi)),
+    );
+    let to_px = |n: f64, v: f64| {
+        (
+            f.x + f.w * t(n, x_lo, x_hi),
+            f.bottom() - f.h * t(v, y_lo, y_hi),
+        )
+    };
+
+    let title = TextStyle::new(LABEL + 0.5).color(PALETTE.text);
+    draw_text(
+        canvas,
+        "nnz($L$) against size, log–log (exercise 7)",
+        (f.x - 36.0, f.y - 8.0),
+        &title,
+    );
+    canvas.fill_rect(f, PALETTE.background);
+    // Grid and ticks.
+    let grid = Pen::new(PALETTE.wash, 1.0).with_cap(LineCap::Butt);
+    let tick_style = TextStyle::new(9.0).color(PALETTE.text_muted);
+    for e in e_lo..=e_hi {
+        let y = f.bottom() - f.h * t(libm::pow(10.0, f64::from(e)), y_lo, y_hi);
+        if let Some(l) = line_path((f.x, y), (f.right(), y)) {
+            canvas.stroke(&l, &grid);
+        }
+        draw_text(
+            canvas,
+            &format!("10{}", superscript(e)),
+            (f.x - 5.0, y),
+            &tick_style.align(Align::Right).baseline(Baseline::Middle),
+        );
+    }
+    for &n in sizes {
+        let x = f.x + f.w * t(n as f64, x_lo, x_hi);
+        if let Some(l) = line_path((x, f.y), (x, f.bottom())) {
+            canvas.stroke(&l, &grid);
+        }
+        let label = if n >= 1000 && n % 1000 == 0 {
+            format!("{}k", n / 1000)
+        } else {
+            n.to_string()
+        };
+        draw_text(
+            canvas,
+            &label,
+            (x, f.bottom() + 4.0),
+            &tick_style.align(Align::Center).baseline(Baseline::Top),
+        );
+    }
+    draw_text(
+        canvas,
+        "poses in the synthetic loop",
+        (f.x + 0.5 * f.w, f.bottom() + 19.0),
+        &tick_style.align(Align::Center).baseline(Baseline::Top),
+    );
+    if let Some(r) = crate::canvas::rect_path(f) {
+        canvas.stroke(&r, &Pen::new(PALETTE.rule, 0.8));
+    }
+
+    // The size control's value.
+    let n = state.size() as f64;
+    let x = f.x + f.w * t(n, x_lo, x_hi).clamp(0.0, 1.0);
+    if let Some(l) = line_path((x, f.y), (x, f.bottom())) {
+        canvas.stroke(&l, &Pen::new(PALETTE.text_muted, 1.0).dashed(3.0, 3.0));
+    }
+    let marker = TextStyle::new(9.0)
+        .color(PALETTE.text_muted)
+        .align(if x > f.x + 0.8 * f.w {
+            Align::Right
+        } else {
+            Align::Left
+        })
+        .baseline(Baseline::Top)
+        .halo(2.0);
+    let dx = if x > f.x + 0.8 * f.w { -3.0 } else { 3.0 };
+    draw_text(
+        canvas,
+        &format!("$n$ = {}", state.size()),
+        (x + dx, f.bottom() - 14.0),
+        &marker,
+    );
+
+    // The lines; poses-first dashed over chronological, which it often
+    // equals exactly.
+    let orderings = series.orderings().len();
+    for k in 0..orderings {
+        let pts: Vec<(f32, f32)> = series
+            .points()
+            .iter()
+            .filter_map(|p| p.counts.get(k))
+            .zip(series.points())
+            .filter(|(c, _)| c.nnz_l > 0)
+            .map(|(c, p)| to_px(p.poses as f64, c.nnz_l as f64))
+            .collect();
+        let color = ordering_color(k);
+        let pen = if k == 2 {
+            Pen::new(color, 1.8).dashed(5.0, 4.0)
+        } else {
+            Pen::new(color, 1.8)
+        };
+        if let Some(line) = polyline_path(pts.iter().copied()) {
+            canvas.stroke(&line, &pen);
+        }
+        for &p in &pts {
+            if let Some(dot) = circle_path(p, 2.6) {
+                canvas.fill(&dot, color);
+            }
+        }
+    }
+
+    // Legend with exponents, top left inside the box.
+    let style = TextStyle::new(9.5).baseline(Baseline::Middle).halo(2.0);
+    let mut y = f.y + 11.0;
+    for k in 0..orderings {
+        let color = ordering_color(k);
+        let x0 = f.x + 8.0;
+        if let Some(l) = line_path((x0, y), (x0 + 14.0, y)) {
+            let pen = if k == 2 {
+                Pen::new(color, 1.8).dashed(4.0, 2.0)
+            } else {
+                Pen::new(color, 1.8)
+            };
+            canvas.stroke(&l, &pen);
+        }
+        let name = series.orderings()[k].name();
+        draw_text(canvas, name, (x0 + 19.0, y), &style);
+        let ex = x0 + 19.0 + text_width("landmarks-first", 9.5) + 8.0;
+        match series.exponent(k) {
+            Some(p) => {
+                let s = draw_text(canvas, "∝ $n$", (ex, y), &style);
+                let right = s.map_or(ex + 14.0, |(x, _, w, _)| x + w);
+                draw_text(
+                    canvas,
+                    &format!("{p:.2}"),
+                    (right + 1.0, y - 4.0),
+                    &TextStyle::new(8.0).baseline(Baseline::Middle).halo(2.0),
+                );
+            }
+            None => {
+                draw_text(canvas, "…", (ex, y), &style.color(PALETTE.text_muted));
+            }
+        }
+        y += 13.0;
+    }
+    if !series.is_complete() {
+        let done = series.points().len();
+        draw_text(
+            canvas,
+            &format!("computing… {done} of {} sizes", series.sizes().len()),
+            (f.right() - 6.0, f.bottom() - 8.0),
+            &TextStyle::new(9.0)
+                .color(with_opacity(PALETTE.text_muted, 1.0))
+                .align(Align::Right)
+                .halo(2.0),
+        );
+    }
+}

@@ -1,0 +1,46 @@
+//! w15.3 — the ordering comparer: for one problem, the four orderings side
+//! by side — nnz(L), fill edges, flops and the factorization time the
+//! caller measured — as bars with their numbers; the largest difference
+//! between the four solutions (machine precision: ordering never changes the
+//! answer); and exercise 7's sweep, nnz(L) against size on log–log axes with
+//! each ordering's fitted exponent.
+//!
+//! The time is the one number Rust does not make: the caller prepares a
+//! [`Factorization`] per ordering ([`OrderingsState::factorization`]),
+//! times [`Factorization::factorize_once`] with its own clock
+//! (`performance.now()` in wasm, `Instant` natively) and hands the four
+//! numbers back with [`OrderingsState::set_times`].
+//!
+//! ```
+//! use springs_widgets::orderings::{render_orderings, OrderingsState, Problem};
+//! use springs_widgets::sparsity::Preset;
+//! let mut s = OrderingsState::new(Problem::Preset(Preset::Hub)).unwrap();
+//! let nnz: Vec<usize> = s.rows().iter().map(|r| r.counts.nnz_l).collect();
+//! assert_eq!(nnz, [216, 216, 216, 351]);
+//! assert!(s.compute_agreement().unwrap() < 1e-9);
+//! s.set_times(&[0.02, 0.02, 0.02, 0.03]);
+//! let pixmap = render_orderings(&s, 960, 420, 1.0);
+//! assert_eq!((pixmap.width(), pixmap.height()), (960, 420));
+//! ```
+
+mod agreement;
+mod bars;
+mod counts;
+mod factorize;
+mod layout;
+mod loglog;
+mod problem;
+mod render;
+mod series;
+mod state;
+
+pub use agreement::{agreement, max_difference, solve_in, Agreement};
+pub use counts::{count_elimination, Counts};
+pub use factorize::Factorization;
+pub use layout::{layout, OrderingsLayout};
+pub use problem::{ParseProblemError, Problem, MAX_POSES, MIN_POSES, SYNTHETIC_SEED};
+pub use render::{ordering_color, render_orderings};
+pub use series::{fit_slope, ScalingSeries, SeriesPoint, SERIES_SIZES};
+pub use state::{
+    OrderingRow, OrderingsError, OrderingsState, COMPARED, SOLVE_FLOP_BUDGET, TIMING_FLOP_BUDGET,
+};

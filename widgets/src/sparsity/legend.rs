@@ -1,0 +1,195 @@
+//! Panel titles, the legend row (only the kinds the graph has) and the
+//! status line (the hover's sentence, else what the last step did).
+
+use springs_solver::VarKind;
+
+use crate::canvas::{draw_text, text_width, Baseline, Canvas, Frame, TextStyle, PALETTE};
+
+use super::format::count;
+use super::layout::{SparsityLayout, AXIS, LEGEND_ROW, TITLE};
+use super::style::{block_color, EMPTY_HATCH, EMPTY_TINT, PENDING_OPACITY, PENDING_TINT};
+use super::{BlockKind, SparsityState};
+
+const TITLE_SIZE: f32 = 12.0;
+const LABEL: f32 = 10.5;
+
+pub(crate) fn draw_titles(canvas: &mut Canvas, state: &SparsityState, lay: &SparsityLayout) {
+    let style = TextStyle::new(TITLE_SIZE)
+        .color(PALETTE.text)
+        .baseline(Baseline::Alphabetic);
+    let r = state.readouts();
+    let graph_title = &state.model().title;
+    let baseline = |top: f32| top - TITLE + 14.0;
+    fit_text(
+        canvas,
+        graph_title,
+        (lay.graph.x, baseline(lay.graph.y)),
+        lay.graph.w,
+        &style,
+    );
+    let omega_top = lay.omega.frame.y - AXIS;
+    fit_text(
+        canvas,
+        &format!("Ω, natural order · nnz {}", count(r.nnz_omega as u64)),
+        (lay.omega.frame.x - AXIS, baseline(omega_top)),
+        lay.omega.frame.w + AXIS,
+        &style,
+    );
+    let name = state.ordering_name();
+    let candidates = if r.step < r.steps {
+        vec![
+            format!("$L$, {name} order · step {} of {}", r.step, r.steps),
+            format!("$L$, {name} · step {} of {}", r.step, r.steps),
+            format!("$L$, {name} · {}/{}", r.step, r.steps),
+        ]
+    } else {
+        vec![format!("$L$, {name} order")]
+    };
+    let room = lay.l.frame.w + AXIS;
+    let l_title = candidates
+        .iter()
+        .find(|t| text_width(t, TITLE_SIZE) <= room)
+        .unwrap_or(&candidates[candidates.len() - 1]);
+    fit_text(
+        canvas,
+        l_title,
+        (lay.l.frame.x - AXIS, baseline(lay.l.frame.y - AXIS)),
+        room,
+        &style,
+    );
+}
+
+#[derive(Clone, Copy)]
+enum Swatch {
+    Kind(BlockKind),
+    Empty,
+    Pending,
+}
+
+pub(crate) fn draw_legend(canvas: &mut Canvas, state: &SparsityState, frame: Frame) {
+    let model = state.model();
+    let kinds: Vec<BlockKind> = model
+        .edges()
+        .filter_map(|(a, b)| model.block_kind(a, b))
+        .collect();
+    let has = |k: BlockKind| kinds.contains(&k);
+    let landmarks = model
+        .variables
+        .iter()
+        .filter(|v| v.kind() == VarKind::Landmark)
+        .count();
+    let mut items = vec![(Swatch::Kind(BlockKind::Band), "pose–pose band")];
+    if has(BlockKind::LoopClosure) {
+        items.push((Swatch::Kind(BlockKind::LoopClosure), "loop closure"));
+    }
+    if has(BlockKind::Border) {
+        items.push((Swatch::Kind(BlockKind::Border), "pose–landmark border"));
+    }
+    if landmarks >= 2 {
+        items.push((Swatch::Empty, "landmark–landmark: always 0"));
+    }
+    items.push((Swatch::Kind(BlockKind::Fill), "fill-in"));
+    if state.step() < state.steps() {
+        items.push((Swatch::Pending, "still to factor"));
+    }
+    let style = TextStyle::new(LABEL)
+        .color(PALETTE.text)
+        .baseline(Baseline::Middle);
+    let rows = ((frame.h / LEGEND_ROW).floor() as usize).max(1);
+    let mut row = 0;
+    let row_y =
+        |row: usize| frame.y + frame.h - LEGEND_ROW * (rows - row) as f32 + 0.5 * LEGEND_ROW;
+    let mut y = row_y(0);
+    let mut x = frame.x;
+    for (swatch, label) in items {
+        let w = 10.0 + 5.0 + text_width(label, LABEL) + 16.0;
+        if x + w - 16.0 > frame.right() {
+            row += 1;
+            if row >= rows {
+                break;
+            }
+            x = frame.x;
+            y = row_y(row);
+        }
+        let sq = Frame::new(x, y - 5.0, 10.0, 10.0);
+        match swatch {
+            Swatch::Kind(k) => canvas.fill_rect(sq, block_color(k)),
+            Swatch::Empty => {
+                canvas.fill_rect(sq, EMPTY_TINT);
+                hatch_swatch(canvas, sq);
+            }
+            Swatch::Pending => {
+                canvas.fill_rect(sq, PENDING_TINT);
+                let inner = sq.inset(2.0);
+                canvas.fill_rect(
+                    inner,
+                    crate::canvas::with_opacity(block_color(BlockKind::Band), PENDING_OPACITY),
+                );
+            }
+        }
+        draw_text(canvas, label, (x + 15.0, y), &style);
+        x += w;
+    }
+}
+
+fn hatch_swatch(canvas: &mut Canvas, sq: Frame) {
+    let pen = crate::canvas::Pen::new(EMPTY_HATCH, 0.8).with_cap(tiny_skia::LineCap::Butt);
+    for c in [-5.0f32, 0.0, 5.0] {
+        let y0 = (-c).max(0.0);
+        let y1 = (sq.w - c).min(sq.h);
+        if let Some(l) =
+            crate::canvas::line_path((sq.x + y0 + c, sq.y + y0), (sq.x + y1 + c, sq.y + y1))
+        {
+            canvas.stroke(&l, &pen);
+        }
+    }
+}
+
+pub(crate) fn draw_status(canvas: &mut Canvas, state: &SparsityState, frame: Frame) {
+    let text = state
+        .hover
+        .and_then(|h| state.describe(&h))
+        .unwrap_or_else(|| state.status());
+    let style = TextStyle::new(LABEL)
+        .color(PALETTE.text_muted)
+        .baseline(Baseline::Middle);
+    fit_text(
+        canvas,
+        &text,
+        (frame.x, frame.y + 0.5 * frame.h),
+        frame.w,
+        &style,
+    );
+}
+
+/// Draws `text`, cut with an ellipsis to fit in `width`.
+pub(crate) fn fit_text(
+    canvas: &mut Canvas,
+    text: &str,
+    at: (f32, f32),
+    width: f32,
+    style: &TextStyle,
+) {
+    if text_width(text, style.size) <= width {
+        draw_text(canvas, text, at, style);
+        return;
+    }
+    let chars: Vec<char> = text.chars().collect();
+    let (mut lo, mut hi) = (0usize, chars.len());
+    while lo < hi {
+        let mid = (lo + hi).div_ceil(2);
+        let s: String = chars[..mid].iter().collect::<String>() + "…";
+        if text_width(&s, style.size) <= width {
+            lo = mid;
+        } else {
+            hi = mid - 1;
+        }
+    }
+    let s: String = chars[..lo]
+        .iter()
+        .collect::<String>()
+        .trim_end()
+        .to_string()
+        + "…";
+    draw_text(canvas, &s, at, style);
+}
