@@ -11,6 +11,9 @@
 //! - [`smoother`]: w15.1, the loop-closure smoother — trajectories, springs
 //!   coloured by whitened residual, the worst one labelled, the LM cost inset,
 //!   and [`smoother::hit_test`] for naming the spring under the cursor.
+//! - [`kernels`]: w15.4, the kernel influence plot — ρ, ρ′ and w of the
+//!   robust kernels with a draggable e-marker, and the 1-D location problem
+//!   whose IRLS and GNC paths show the price of redescending.
 //! - [`sparsity`]: w15.2, the Sparsity Scope — the graph, Ω and L side by
 //!   side, the elimination game step by step, hovers that name each block.
 //! - [`orderings`]: w15.3, the ordering comparer — four orderings' nnz(L),
@@ -50,6 +53,7 @@
 #![forbid(unsafe_code)]
 
 pub mod canvas;
+pub mod kernels;
 mod pixels;
 pub mod orderings;
 pub mod smoother;

@@ -121,6 +121,15 @@ pub struct Location {
     points: Vec<f64>,
 }
 
+impl Default for Location {
+    /// [`DEMO_INLIERS`] and an outlier at 12σ.
+    fn default() -> Self {
+        Location {
+            points: DEMO_INLIERS.iter().copied().chain([12.0]).collect(),
+        }
+    }
+}
+
 impl Location {
     /// Inliers and the outlier; every value finite within ±[`MAX_ABS`].
     pub fn new(inliers: &[f64], outlier: f64) -> Result<Self, LocationError> {

@@ -1,0 +1,59 @@
+//! The legend, which is also the readout table: for each kernel its line,
+//! name and parameter, and — when shown — its ρ, ρ′ and w at the marker.
+//! A hidden kernel's entry stays, greyed, so a click can bring it back.
+
+use crate::canvas::{
+    draw_text, line_path, rect_path, Baseline, Canvas, Frame, Pen, TextStyle, PALETTE,
+};
+
+use super::axes::format_value;
+use super::layout::KernelsLayout;
+use super::state::KernelsState;
+use super::style;
+
+const NAME: f32 = 11.0;
+const VALUES: f32 = 9.5;
+
+pub(crate) fn draw_legend(canvas: &mut Canvas, state: &KernelsState, lay: &KernelsLayout) {
+    let two_lines = lay.legend.first().is_some_and(|(_, f)| f.h >= 26.0);
+    for &(k, frame) in &lay.legend {
+        let on = state.is_shown(k);
+        let mid = if two_lines {
+            frame.y + 8.0
+        } else {
+            frame.y + 0.5 * frame.h
+        };
+        // The swatch: the curve's own pen, or an empty box when hidden.
+        let (sx, sw) = (frame.x, 22.0);
+        if on {
+            if let Some(l) = line_path((sx, mid), (sx + sw, mid)) {
+                canvas.stroke(&l, &style::pen(k, 1.0));
+            }
+        } else if let Some(r) = rect_path(Frame::new(sx + 5.0, mid - 5.0, 10.0, 10.0)) {
+            canvas.stroke(&r, &Pen::new(PALETTE.rule, 1.0));
+        }
+        let ink = if on { PALETTE.text } else { PALETTE.text_muted };
+        let name_style = TextStyle::new(NAME).color(ink).baseline(Baseline::Middle);
+        let mut x = sx + sw + 6.0;
+        if let Some((_, _, w, _)) = draw_text(canvas, k.label(), (x, mid), &name_style) {
+            x += w + 5.0;
+        }
+        if let Some(p) = style::parameter(k, state.param()) {
+            let s = name_style.color(PALETTE.text_muted);
+            draw_text(canvas, &p, (x, mid), &s);
+        }
+        if on && two_lines {
+            let r = state.readout(k);
+            let text = format!(
+                "ρ {}   ρ′ {}   $w$ {}",
+                format_value(r.rho),
+                format_value(r.influence),
+                format_value(r.weight)
+            );
+            let s = TextStyle::new(VALUES)
+                .color(PALETTE.text_muted)
+                .baseline(Baseline::Middle);
+            draw_text(canvas, &text, (sx + sw + 6.0, frame.y + 23.0), &s);
+        }
+    }
+}

@@ -1,0 +1,64 @@
+//! w15.4 — the kernel influence plot, and the price of redescending.
+//!
+//! Top: ρ(e), the influence ρ′(e) and the weight w(e) = ρ′(e)/e of L2,
+//! Huber(k), Cauchy(c) and Geman–McClure(c) (DCS and TLS on request) for e
+//! from 0 to 40σ, on linear or log–log axes, with a draggable e-marker and
+//! every kernel's values at it (the legend is the readout table). Bottom:
+//! the 1-D location problem — five inliers and one outlier — whose total
+//! cost `C(x) = Σᵢ ρ(x − zᵢ)` has one minimum under a convex kernel and
+//! grows a second one on the outlier under Geman–McClure; IRLS from the
+//! dragged start descends into whichever basin it starts in, and GNC's
+//! frames anneal the surrogate from least squares to Geman–McClure and land
+//! among the inliers from the same start. Every number is the solver's
+//! (`springs_solver::kernels`); this module only draws.
+//!
+//! ## DOM contract (what the wasm layer maps to what)
+//!
+//! | control / readout | state |
+//! |---|---|
+//! | `kernel-<name>` toggle | [`KernelsState::set_shown`]`(name, on)` |
+//! | `param` slider (k = c, σ; DCS Φ = param²) | [`KernelsState::set_param`] |
+//! | `e` slider / marker drag | [`KernelsState::set_e`] |
+//! | `outlier` slider / drag | [`KernelsState::set_outlier`] |
+//! | `start` slider / drag | [`KernelsState::set_start`] |
+//! | `gnc` button | [`KernelsState::gnc_step`] per animation tick (`set_gnc(None)` stops) |
+//! | `rho-<name>`, `influence-<name>`, `weight-<name>` | [`KernelsState::readout`] |
+//! | `estimate` | [`KernelsState::estimate`] |
+//!
+//! `<name>` is the solver's kernel name: `l2`, `huber`, `cauchy`, `gm`
+//! (and `dcs`, `tls`). Format readouts with [`format_value`] to match the
+//! figure.
+//!
+//! ```
+//! use springs_widgets::kernels::{hit_test, render_kernels, KernelsState, PlotKernel, Target};
+//! let mut state = KernelsState::new();
+//! // Exercise 3: at 30σ with k = c = 1.
+//! assert_eq!(state.readout(PlotKernel::Huber).weight, 1.0 / 30.0);
+//! let pixmap = render_kernels(&state, 760, 600, 1.0);
+//! assert_eq!((pixmap.width(), pixmap.height()), (760, 600));
+//! // A press in the weight panel grabs the marker; apply it.
+//! let hit = hit_test(&state, 760, 600, 1.0, 600.0, 120.0).unwrap();
+//! assert_eq!(hit.target, Target::E);
+//! state.set(hit.target, hit.value);
+//! // GNC, frame by frame, from the bad start the figure opens with.
+//! while state.gnc_step() {}
+//! assert!(state.estimate().abs() < 0.5);
+//! ```
+
+mod axes;
+mod hit;
+mod layout;
+mod legend;
+mod location;
+mod panels;
+mod render;
+mod state;
+mod style;
+
+pub use axes::format_value;
+pub use hit::{drag_value, hit_test, Hit, OUTLIER_SLOP};
+pub use render::render_kernels;
+pub use state::{
+    Axis, KernelsState, PlotKernel, Readout, Target, E_MAX, E_MIN_LOG, MAX_PATH, OUTLIER_RANGE,
+    PARAM_RANGE, X_RANGE,
+};
