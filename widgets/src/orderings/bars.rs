@@ -5,15 +5,15 @@
 use crate::canvas::{
     circle_path, draw_text, line_path, text_width, Baseline, Canvas, Frame, Pen, TextStyle, PALETTE,
 };
-use crate::sparsity::format::{count, flops, millis, percent};
+use crate::sparsity::format::{count, flops, millis, percent, scientific};
 
 use super::layout::{OrderingsLayout, LABEL};
 use super::render::ordering_color;
 use super::{OrderingRow, OrderingsState};
 
 const HEADER: f32 = 26.0;
-/// Room under the rows for the best-against-worst sentence.
-const SUMMARY: f32 = 40.0;
+/// Room under the rows for the best-against-worst and agreement sentences.
+const SUMMARY: f32 = 44.0;
 
 #[derive(Clone, Copy, PartialEq)]
 enum Metric {
@@ -60,8 +60,9 @@ impl Metric {
     fn note(self, row: &OrderingRow) -> Option<String> {
         match self {
             Metric::NnzL => Some(format!("{} of dense", percent(row.counts.density()))),
+            Metric::Time if row.time_ms.is_some() => None,
             Metric::Time if !row.timeable() => Some("too big to time live".to_string()),
-            Metric::Time if row.time_ms.is_none() => Some("not measured".to_string()),
+            Metric::Time => Some("not measured".to_string()),
             _ => None,
         }
     }
@@ -143,6 +144,49 @@ pub(crate) fn draw_bars(canvas: &mut Canvas, state: &OrderingsState, lay: &Order
             .color(PALETTE.text)
             .baseline(Baseline::Top);
         crate::sparsity::fit_text(canvas, &text, (t.x, y), t.w, &style);
+    }
+    let texts = agreement_texts(state);
+    let fits = |s: &String| text_width(s, LABEL) <= t.w;
+    if let Some(text) = texts.iter().find(|s| fits(s)).or(texts.last()) {
+        let style = TextStyle::new(LABEL)
+            .color(PALETTE.text_muted)
+            .baseline(Baseline::Top);
+        crate::sparsity::fit_text(canvas, text, (t.x, y + 17.0), t.w, &style);
+    }
+}
+
+/// The agreement sentence, longest first: the renderer takes the first
+/// that fits.
+fn agreement_texts(state: &OrderingsState) -> Vec<String> {
+    let Some(a) = state.agreement() else {
+        return vec!["Largest difference between the solutions: not computed yet.".to_string()];
+    };
+    let n = a.num_solved();
+    let d = scientific(a.max_diff);
+    if n == state.rows().len() {
+        vec![
+            format!("Largest difference between the four solutions: {d} — the same answer."),
+            format!("Largest difference between the four solutions: {d}."),
+            format!("Solutions agree to {d}."),
+        ]
+    } else if n >= 2 {
+        let skipped: Vec<&str> = state
+            .rows()
+            .iter()
+            .zip(&a.solved)
+            .filter(|(_, &s)| !s)
+            .map(|(r, _)| r.ordering.name())
+            .collect();
+        vec![
+            format!(
+                "Largest difference between {n} solutions: {d} ({} too costly to solve live).",
+                skipped.join(", ")
+            ),
+            format!("Largest difference between {n} solutions: {d}."),
+            format!("{n} solutions agree to {d}."),
+        ]
+    } else {
+        vec!["Too large to solve live in more than one ordering.".to_string()]
     }
 }
 

@@ -1,5 +1,5 @@
 //! Where things go: the bar table and the log–log plot side by side (wide,
-//! ≥ 640 CSS px) or stacked, a title above, the agreement line below.
+//! ≥ 640 CSS px) or stacked, a title above.
 //! Shared by rendering and by anyone who needs to know where a bar is.
 
 use crate::canvas::{text_width, Dpr, Frame, MAX_SIDE_PX};
@@ -9,7 +9,6 @@ use super::OrderingsState;
 const PAD: f32 = 12.0;
 const WIDE: f32 = 640.0;
 pub(crate) const TITLE: f32 = 22.0;
-pub(crate) const FOOT: f32 = 24.0;
 /// Label size of the table and the plot.
 pub(crate) const LABEL: f32 = 10.5;
 
@@ -25,7 +24,6 @@ pub struct OrderingsLayout {
     pub names: f32,
     /// The log–log plot's axes box (ticks and labels outside it).
     pub plot: Frame,
-    pub foot: Frame,
 }
 
 /// Lays the figure out on a `width_px × height_px` device-pixel surface,
@@ -35,9 +33,8 @@ pub fn layout(_state: &OrderingsState, width_px: u32, height_px: u32, dpr: f32) 
     let w = width_px.clamp(1, MAX_SIDE_PX) as f32 / dpr.get();
     let h = height_px.clamp(1, MAX_SIDE_PX) as f32 / dpr.get();
     let title = Frame::new(PAD, PAD, w - 2.0 * PAD, TITLE);
-    let foot = Frame::new(PAD, h - FOOT - 4.0, w - 2.0 * PAD, FOOT);
     let top = title.bottom() + 6.0;
-    let bottom = foot.y - 6.0;
+    let bottom = h - PAD;
     let names = text_width("landmarks-first", LABEL) + 22.0;
     // Plot margins: tick labels left, axis title below, legend inside.
     let (left, below, above) = (40.0, 34.0, 20.0);
@@ -71,6 +68,5 @@ pub fn layout(_state: &OrderingsState, width_px: u32, height_px: u32, dpr: f32) 
         table,
         names,
         plot,
-        foot,
     }
 }

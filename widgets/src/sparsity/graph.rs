@@ -44,29 +44,34 @@ pub(crate) fn draw_graph(canvas: &mut Canvas, state: &SparsityState, lay: &Spars
             canvas.stroke(&p, &Pen::new(with_opacity(pen.color, GONE), pen.width));
         }
     }
-    // Fill made so far; the current step's drawn last, thick.
+    // Fill made so far: the dead under the live springs, the live over
+    // them (it is what is new); the current step's is drawn last, thick.
     let current = state.highlighted();
     let step = state.step();
     let e = state.elimination();
+    let mut live_fill = Vec::new();
     for f in e.fills() {
         let made = e.position(f.created_by) < step;
         let now = current.is_some_and(|c| c.variable == f.created_by);
         if !made || now {
             continue;
         }
-        let live = state.drawn_live(f.a) && state.drawn_live(f.b);
-        let color = if live {
-            with_opacity(PALETTE.fill_in, 0.85)
-        } else {
-            with_opacity(PALETTE.fill_in, 0.22)
-        };
-        if let Some(p) = line_path(at(f.a), at(f.b)) {
-            canvas.stroke(&p, &Pen::new(color, 1.3 * thin));
+        if state.drawn_live(f.a) && state.drawn_live(f.b) {
+            live_fill.push(*f);
+        } else if let Some(p) = line_path(at(f.a), at(f.b)) {
+            let pen = Pen::new(with_opacity(PALETTE.fill_in, 0.22), 1.3 * thin);
+            canvas.stroke(&p, &pen);
         }
     }
     for (a, b, pen) in &live_edges {
         if let Some(p) = line_path(at(*a), at(*b)) {
             canvas.stroke(&p, pen);
+        }
+    }
+    for f in &live_fill {
+        if let Some(p) = line_path(at(f.a), at(f.b)) {
+            let pen = Pen::new(with_opacity(PALETTE.fill_in, 0.85), 1.3 * thin);
+            canvas.stroke(&p, &pen);
         }
     }
     // Factor squares (small graphs): a factor graph, not just a graph.
@@ -174,8 +179,7 @@ fn label_spots(state: &SparsityState, lay: &SparsityLayout, named: &[usize]) -> 
         let p = pts[v];
         let out = away(p, center);
         let mut best = (f32::INFINITY, (p.0 + R, p.1));
-        for k in 0..8 {
-            let (dx, dy) = DIRECTIONS[k];
+        for &(dx, dy) in &DIRECTIONS {
             let c = (p.0 + dx * R, p.1 + dy * R);
             let mut cost = 0.0;
             for (u, &q) in pts.iter().enumerate() {
@@ -205,14 +209,15 @@ fn label_spots(state: &SparsityState, lay: &SparsityLayout, named: &[usize]) -> 
 /// The eight compass directions on screen, east first, counter-clockwise.
 const DIRECTIONS: [(f32, f32); 8] = [
     (1.0, 0.0),
-    (0.7071, -0.7071),
+    (D, -D),
     (0.0, -1.0),
-    (-0.7071, -0.7071),
+    (-D, -D),
     (-1.0, 0.0),
-    (-0.7071, 0.7071),
+    (-D, D),
     (0.0, 1.0),
-    (0.7071, 0.7071),
+    (D, D),
 ];
+const D: f32 = std::f32::consts::FRAC_1_SQRT_2;
 
 fn dist(a: (f32, f32), b: (f32, f32)) -> f32 {
     ((a.0 - b.0).powi(2) + (a.1 - b.1).powi(2)).sqrt()
