@@ -35,7 +35,8 @@ use springs_solver::symbolic::{eliminate, Elimination, GraphStructure};
 use springs_solver::{FactorGraph, Kernel, Key, SolverError, Values};
 
 use crate::apartment::{ApartmentConfig, ApartmentError, DEFAULT_SEED};
-use crate::outliers::{inject_false_closure, FalseClosure, OutlierError};
+pub use crate::outliers::{with_false_closure, KernelScope};
+use crate::outliers::{FalseClosure, OutlierError};
 use crate::scene::{pose_shifts, FactorKind, Scene, SceneError};
 
 /// One number of the chapter, and ours.
@@ -217,23 +218,44 @@ pub fn apartment_numbers(
     let scene = config.build(seed)?;
     let mut out = Vec::new();
     let c = |name: &str, chapter: f64, ours: f64| ChapterNumber::calibrated(name, chapter, ours);
-    let e = |name: &str, chapter: f64, ours: usize| ChapterNumber::exact(name, chapter, ours as f64);
+    let e =
+        |name: &str, chapter: f64, ours: usize| ChapterNumber::exact(name, chapter, ours as f64);
 
     out.push(e("factors", 232.0, scene.graph().len()));
     out.push(e("unknowns", 189.0, scene.num_unknowns()));
     out.push(e("poses", 55.0, scene.initial.poses.len()));
     out.push(e("landmarks", 12.0, scene.initial.landmarks.len()));
     out.push(e("sightings", 176.0, scene.count(FactorKind::Sighting)));
-    out.push(e("odometry factors", 54.0, scene.count(FactorKind::Odometry)));
+    out.push(e(
+        "odometry factors",
+        54.0,
+        scene.count(FactorKind::Odometry),
+    ));
 
     let dr = &scene.initial;
-    out.push(c("dead reckoning: trajectory RMSE (m)", 0.581, scene.trajectory_rmse(dr)?));
-    out.push(c("dead reckoning: final drift (m)", 1.66, scene.final_drift(dr)?));
+    out.push(c(
+        "dead reckoning: trajectory RMSE (m)",
+        0.581,
+        scene.trajectory_rmse(dr)?,
+    ));
+    out.push(c(
+        "dead reckoning: final drift (m)",
+        1.66,
+        scene.final_drift(dr)?,
+    ));
 
     let s = smooth(&scene, dr)?;
     let y = &s.values;
-    out.push(c("smoothed: trajectory RMSE (m)", 0.197, scene.trajectory_rmse(y)?));
-    out.push(c("smoothed: landmark RMSE (m)", 0.208, scene.landmark_rmse(y)?));
+    out.push(c(
+        "smoothed: trajectory RMSE (m)",
+        0.197,
+        scene.trajectory_rmse(y)?,
+    ));
+    out.push(c(
+        "smoothed: landmark RMSE (m)",
+        0.208,
+        scene.landmark_rmse(y)?,
+    ));
     out.push(c("smoothed: final drift (m)", 0.05, scene.final_drift(y)?));
     let closure = scene.indices_of(FactorKind::LoopClosure);
     let closure_e = closure
@@ -263,15 +285,28 @@ pub fn apartment_numbers(
     let room_mean = room.iter().sum::<f64>() / room.len().max(1) as f64;
     out.push(c("pose 0 moves (m)", 0.0, shifts[0]));
     out.push(c("room C poses move (m, mean)", 0.4, room_mean));
-    out.push(c("last pose moves (m)", 1.65, shifts.last().copied().unwrap_or(f64::NAN)));
+    out.push(c(
+        "last pose moves (m)",
+        1.65,
+        shifts.last().copied().unwrap_or(f64::NAN),
+    ));
 
     let structure = scene.graph().structure(dr)?;
     let table = ordering_table(&structure)?;
     let dense = structure.total_dim() * (structure.total_dim() + 1) / 2;
     out.push(e("nnz(Ω) lower triangle", 1917.0, table[0].nnz_omega));
     out.push(e("dense lower triangle", 17955.0, dense));
-    out.push(c("nnz(Ω) density (%)", 11.0, 100.0 * table[0].nnz_omega as f64 / dense as f64));
-    let names = ["min-degree", "chronological", "poses-first", "landmarks-first"];
+    out.push(c(
+        "nnz(Ω) density (%)",
+        11.0,
+        100.0 * table[0].nnz_omega as f64 / dense as f64,
+    ));
+    let names = [
+        "min-degree",
+        "chronological",
+        "poses-first",
+        "landmarks-first",
+    ];
     let nnz_l = [2563.0, 4821.0, 4821.0, 10935.0];
     let percent = [14.3, 26.9, 26.9, 60.9];
     let fill = [9.0, 480.0, 480.0, 1002.0];
@@ -279,7 +314,11 @@ pub fn apartment_numbers(
     for (k, el) in table.iter().enumerate() {
         let n = names[k];
         out.push(c(&format!("{n}: nnz(L)"), nnz_l[k], el.nnz_l as f64));
-        out.push(c(&format!("{n}: nnz(L) % of dense"), percent[k], 100.0 * el.density()));
+        out.push(c(
+            &format!("{n}: nnz(L) % of dense"),
+            percent[k],
+            100.0 * el.density(),
+        ));
         let name = format!("{n}: fill edges");
         out.push(if k == 0 {
             ChapterNumber::unreachable(&name, fill[k], el.fill_edges as f64, MIN_DEGREE_FILL)
@@ -317,36 +356,6 @@ fn unit_scale() -> springs_solver::kernels::Scale {
     springs_solver::kernels::Scale::new(1.0).expect("1 is a valid kernel scale")
 }
 
-/// Which factors a robust kernel goes on.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum KernelScope {
-    /// The loop closures, true and false (the factrs listing's choice).
-    #[default]
-    LoopClosures,
-    /// Every factor.
-    All,
-}
-
-/// `scene` with a false closure and `kernel` on the factors `scope` names;
-/// returns the scene and the false factor's index.
-pub fn with_false_closure(
-    scene: &Scene,
-    spec: &FalseClosure,
-    kernel: Kernel,
-    scope: KernelScope,
-) -> Result<(Scene, usize), OutlierError> {
-    let mut bad = scene.clone();
-    let k = inject_false_closure(&mut bad, spec)?;
-    match scope {
-        KernelScope::LoopClosures => bad.set_kernel_on(
-            &[FactorKind::LoopClosure, FactorKind::FalseLoopClosure],
-            kernel,
-        ),
-        KernelScope::All => bad.set_kernel(kernel),
-    }
-    Ok((bad, k))
-}
-
 fn robustness_numbers(
     scene: &Scene,
     spec: &FalseClosure,
@@ -364,7 +373,10 @@ fn robustness_numbers(
     for (i, (name, kernel)) in table_kernels().into_iter().enumerate() {
         let (bad, k) = with_false_closure(scene, spec, kernel, scope)?;
         let s = smooth(&bad, &bad.initial)?;
-        let e = bad.graph().factor(k).map_or(f64::NAN, |f| f.error(&s.values));
+        let e = bad
+            .graph()
+            .factor(k)
+            .map_or(f64::NAN, |f| f.error(&s.values));
         out.push(ChapterNumber::calibrated(
             &format!("robustness {name}: RMSE (m)"),
             rmse[i],

@@ -50,12 +50,12 @@ pub struct FalseClosure {
 }
 
 impl Default for FalseClosure {
-    /// The Apartment's: x3, early in the outbound corridor, confused with
-    /// x26 in room C, 1.6 m out, σ 0.05 like the true loop closure.
+    /// The Apartment's: x1, at the start of the outbound corridor, confused with
+    /// x28 in room C, 1.6 m out, σ 0.05 like the true loop closure.
     fn default() -> Self {
         FalseClosure {
-            from: 3,
-            to: 26,
+            from: 1,
+            to: 28,
             error: DEFAULT_LIE,
             sigma: 0.05,
             kernel: Kernel::L2,
@@ -88,10 +88,16 @@ impl fmt::Display for OutlierError {
                 write!(f, "pose x{pose} does not exist (the scene has {poses})")
             }
             OutlierError::SamePose { pose } => {
-                write!(f, "a false loop closure must join two poses, not x{pose} to itself")
+                write!(
+                    f,
+                    "a false loop closure must join two poses, not x{pose} to itself"
+                )
             }
             OutlierError::BadNumber { what, value } => {
-                write!(f, "the false closure's {what} is {value}, which is not usable")
+                write!(
+                    f,
+                    "the false closure's {what} is {value}, which is not usable"
+                )
             }
             OutlierError::NoFalseClosure => write!(f, "the scene has no false loop closure"),
             OutlierError::Factor(e) => write!(f, "{e}"),
@@ -143,7 +149,10 @@ pub fn inject_false_closure(scene: &mut Scene, spec: &FalseClosure) -> Result<us
 
 /// The index of the scene's (first) false closure.
 pub fn false_closure(scene: &Scene) -> Option<usize> {
-    scene.indices_of(FactorKind::FalseLoopClosure).first().copied()
+    scene
+        .indices_of(FactorKind::FalseLoopClosure)
+        .first()
+        .copied()
 }
 
 /// Changes the false closure's lie to `metres` without touching its keys.
@@ -158,4 +167,34 @@ pub fn set_false_closure_error(scene: &mut Scene, metres: f64) -> Result<(), Out
         b.delta = Se2::new(x, y, t);
     }
     Ok(())
+}
+
+/// Which factors a robust kernel goes on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum KernelScope {
+    /// The loop closures, true and false (the factrs listing's choice).
+    #[default]
+    LoopClosures,
+    /// Every factor.
+    All,
+}
+
+/// `scene` with a false closure and `kernel` on the factors `scope` names;
+/// returns the scene and the false factor's index.
+pub fn with_false_closure(
+    scene: &Scene,
+    spec: &FalseClosure,
+    kernel: Kernel,
+    scope: KernelScope,
+) -> Result<(Scene, usize), OutlierError> {
+    let mut bad = scene.clone();
+    let k = inject_false_closure(&mut bad, spec)?;
+    match scope {
+        KernelScope::LoopClosures => bad.set_kernel_on(
+            &[FactorKind::LoopClosure, FactorKind::FalseLoopClosure],
+            kernel,
+        ),
+        KernelScope::All => bad.set_kernel(kernel),
+    }
+    Ok((bad, k))
 }

@@ -257,7 +257,11 @@ impl Scene {
 
     /// `eₖ = ‖r̃ₖ‖` for every factor, in sigmas.
     pub fn factor_errors(&self, values: &Values) -> Vec<f64> {
-        self.graph.factors().iter().map(|f| f.error(values)).collect()
+        self.graph
+            .factors()
+            .iter()
+            .map(|f| f.error(values))
+            .collect()
     }
 
     /// The mean of `eₖ` over all factors, in sigmas.
@@ -398,7 +402,10 @@ mod tests {
         assert!(e[0].abs() < 1e-15 && (e[1] - 2.0).abs() < 1e-12);
         assert_eq!(s.worst_factor(&s.initial).unwrap().0, 1);
         assert!((s.mean_error(&s.initial).unwrap() - 1.0).abs() < 1e-12);
-        assert_eq!(s.landmark_rmse(&s.initial), Err(SceneError::Empty { what: "landmarks" }));
+        assert_eq!(
+            s.landmark_rmse(&s.initial),
+            Err(SceneError::Empty { what: "landmarks" })
+        );
         let shifts = pose_shifts(&s.initial, s.truth.as_ref().unwrap()).unwrap();
         assert!(shifts[0] == 0.0 && (shifts[1] - 0.3).abs() < 1e-15);
     }
@@ -419,7 +426,10 @@ mod tests {
         let mut bare = s.clone();
         bare.truth = None;
         assert_eq!(bare.final_drift(&s.initial), Err(SceneError::NoTruth));
-        assert!(matches!(s.weight(9, &s.initial), Err(SceneError::NoSuchFactor { .. })));
+        assert!(matches!(
+            s.weight(9, &s.initial),
+            Err(SceneError::NoSuchFactor { .. })
+        ));
         assert!(!SceneError::NoTruth.to_string().is_empty());
     }
 }

@@ -66,7 +66,7 @@ pub struct NoiseConfig {
 }
 
 /// The whole Apartment generator.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Default)]
 pub struct ApartmentConfig {
     pub layout: Layout,
     pub route: RouteConfig,
@@ -85,15 +85,15 @@ impl ApartmentConfig {
 impl Default for Layout {
     fn default() -> Self {
         Layout {
-            corridor_length: 15.5,
-            corridor_width: 1.65,
-            room_west: 7.25,
-            room_east: 15.5,
-            room_depth: 4.75,
-            door_c: 9.95,
-            door_c_width: 1.45,
-            door_a: 6.0,
-            door_a_width: 1.0,
+            corridor_length: 15.4,
+            corridor_width: 1.62,
+            room_west: 7.07,
+            room_east: 14.12,
+            room_depth: 5.74,
+            door_c: 9.87,
+            door_c_width: 1.23,
+            door_a: 6.13,
+            door_a_width: 0.94,
         }
     }
 }
@@ -102,11 +102,11 @@ impl Default for RouteConfig {
     fn default() -> Self {
         RouteConfig {
             poses: 55,
-            lane: 0.55,
-            home: 0.3,
-            door_offset: 0.1,
-            room_margin: 0.52,
-            corner_radius: 0.2,
+            lane: 0.61,
+            home: 0.32,
+            door_offset: 0.11,
+            room_margin: 0.55,
+            corner_radius: 0.28,
         }
     }
 }
@@ -114,8 +114,8 @@ impl Default for RouteConfig {
 impl Default for SensorConfig {
     fn default() -> Self {
         SensorConfig {
-            max_range: 8.6,
-            half_fov: 1.2,
+            max_range: 8.47,
+            half_fov: 1.28,
             clearance: 0.05,
         }
     }
@@ -133,23 +133,12 @@ impl Default for NoiseConfig {
             },
             actual: SensorSigmas {
                 prior: 0.01,
-                odometry: [0.02, 0.02, 0.006],
-                loop_closure: 0.0475,
-                range: 0.154,
-                bearing: 0.07,
+                odometry: [0.0168, 0.0168, 0.0077],
+                loop_closure: 0.044,
+                range: 0.1645,
+                bearing: 0.0631,
             },
             turn_bias: 0.035,
-        }
-    }
-}
-
-impl Default for ApartmentConfig {
-    fn default() -> Self {
-        ApartmentConfig {
-            layout: Layout::default(),
-            route: RouteConfig::default(),
-            sensor: SensorConfig::default(),
-            noise: NoiseConfig::default(),
         }
     }
 }

@@ -50,6 +50,74 @@ pub struct Layout {
     pub door_a_width: f64,
 }
 
+/// Why a layout is not a floor plan.
+#[derive(Clone, Debug, PartialEq)]
+pub enum LayoutError {
+    /// A dimension that is not a finite number > 0.
+    NotPositive { what: &'static str, value: f64 },
+    /// Two features overlap or touch along the wall they share, so a
+    /// corner would vanish or two reflectors would coincide.
+    Overlap { what: &'static str },
+}
+
+impl std::fmt::Display for LayoutError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            LayoutError::NotPositive { what, value } => {
+                write!(f, "the {what} is {value}; it must be a finite number > 0")
+            }
+            LayoutError::Overlap { what } => write!(f, "{what}"),
+        }
+    }
+}
+
+impl std::error::Error for LayoutError {}
+
+impl Layout {
+    /// Checks that every corner of the outline is a real, distinct corner:
+    /// room C lies strictly inside the corridor's length, its doorway
+    /// strictly inside its south wall, and door A strictly inside the
+    /// corridor's south wall.
+    pub fn validate(&self) -> Result<(), LayoutError> {
+        for (what, value) in [
+            ("corridor length", self.corridor_length),
+            ("corridor width", self.corridor_width),
+            ("room depth", self.room_depth),
+            ("room C doorway width", self.door_c_width),
+            ("room A doorway width", self.door_a_width),
+        ] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(LayoutError::NotPositive { what, value });
+            }
+        }
+        let inside = |lo: f64, a: f64, b: f64, hi: f64| lo < a && a < b && b < hi;
+        if !inside(0.0, self.room_west, self.room_east, self.corridor_length) {
+            return Err(LayoutError::Overlap {
+                what: "room C must lie strictly between the corridor's end walls",
+            });
+        }
+        let (c0, c1) = (
+            self.door_c - 0.5 * self.door_c_width,
+            self.door_c + 0.5 * self.door_c_width,
+        );
+        if !inside(self.room_west, c0, c1, self.room_east) {
+            return Err(LayoutError::Overlap {
+                what: "room C's doorway must lie strictly inside its south wall",
+            });
+        }
+        let (a0, a1) = (
+            self.door_a - 0.5 * self.door_a_width,
+            self.door_a + 0.5 * self.door_a_width,
+        );
+        if !inside(0.0, a0, a1, self.corridor_length) {
+            return Err(LayoutError::Overlap {
+                what: "room A's doorway must lie strictly inside the corridor's south wall",
+            });
+        }
+        Ok(())
+    }
+}
+
 /// The walls and the reflectors of a [`Layout`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct FloorPlan {
@@ -62,11 +130,18 @@ fn v(x: f64, y: f64) -> Vector2<f64> {
 }
 
 impl FloorPlan {
+    /// The plan of a layout (assumed [valid](Layout::validate)).
     pub fn new(l: &Layout) -> Self {
         let (len, h) = (l.corridor_length, 0.5 * l.corridor_width);
         let top = h + l.room_depth;
-        let (c0, c1) = (l.door_c - 0.5 * l.door_c_width, l.door_c + 0.5 * l.door_c_width);
-        let (a0, a1) = (l.door_a - 0.5 * l.door_a_width, l.door_a + 0.5 * l.door_a_width);
+        let (c0, c1) = (
+            l.door_c - 0.5 * l.door_c_width,
+            l.door_c + 0.5 * l.door_c_width,
+        );
+        let (a0, a1) = (
+            l.door_a - 0.5 * l.door_a_width,
+            l.door_a + 0.5 * l.door_a_width,
+        );
         let segments = [
             // Corridor: end walls, the south wall around door A, the north
             // wall around room C and its door.
@@ -112,7 +187,10 @@ impl FloorPlan {
             return true;
         }
         let end = from + d * ((n - clearance) / n);
-        !self.walls.iter().any(|w| segments_cross(from, &end, &w.a, &w.b))
+        !self
+            .walls
+            .iter()
+            .any(|w| segments_cross(from, &end, &w.a, &w.b))
     }
 }
 
@@ -163,7 +241,8 @@ mod tests {
         assert_eq!(p.reflectors.len(), 12);
         for r in &p.reflectors {
             let on_wall = p.walls.iter().any(|w| {
-                orient(&w.a, &w.b, r) == 0.0 && (r - w.a).norm() + (r - w.b).norm() <= (w.b - w.a).norm() + 1e-12
+                orient(&w.a, &w.b, r) == 0.0
+                    && (r - w.a).norm() + (r - w.b).norm() <= (w.b - w.a).norm() + 1e-12
             });
             assert!(on_wall, "{r:?}");
         }

@@ -50,9 +50,9 @@ mod start;
 use std::fmt;
 
 pub use config::{ApartmentConfig, NoiseConfig, RouteConfig, SensorConfig, SensorSigmas};
-pub use floor_plan::{FloorPlan, Layout, Wall};
+pub use floor_plan::{FloorPlan, Layout, LayoutError, Wall};
 pub use route::{Route, RouteError};
-pub use simulate::{simulate, visible, waypoints, Sighting, Simulation};
+pub use simulate::{simulate, visible, waypoints, Sighting, Simulation, SimulationError};
 pub use start::{initial_estimate, Start, StartError};
 
 use springs_solver::factors::{Between, FactorError, PosePrior, RangeBearing};
@@ -66,14 +66,12 @@ pub const DEFAULT_SEED: u64 = 42;
 
 /// How much further the [`bad start`](apartment_bad_start) over-reports
 /// every turn, on top of the wheels' own bias.
-pub const BAD_START_TURN_BIAS: f64 = 0.25;
+pub const BAD_START_TURN_BIAS: f64 = 0.75;
 
 /// Why a configuration does not make an Apartment.
 #[derive(Clone, Debug, PartialEq)]
 pub enum ApartmentError {
-    /// Fewer than two poses.
-    TooFewPoses { poses: usize },
-    Route(RouteError),
+    Simulation(SimulationError),
     Noise(NoiseError),
     Factor(FactorError),
     Start(StartError),
@@ -82,10 +80,7 @@ pub enum ApartmentError {
 impl fmt::Display for ApartmentError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            ApartmentError::TooFewPoses { poses } => {
-                write!(f, "the route needs at least 2 poses, not {poses}")
-            }
-            ApartmentError::Route(e) => write!(f, "route: {e}"),
+            ApartmentError::Simulation(e) => write!(f, "{e}"),
             ApartmentError::Noise(e) => write!(f, "noise: {e}"),
             ApartmentError::Factor(e) => write!(f, "factor: {e}"),
             ApartmentError::Start(e) => write!(f, "initial estimate: {e}"),
@@ -95,9 +90,9 @@ impl fmt::Display for ApartmentError {
 
 impl std::error::Error for ApartmentError {}
 
-impl From<RouteError> for ApartmentError {
-    fn from(e: RouteError) -> Self {
-        ApartmentError::Route(e)
+impl From<SimulationError> for ApartmentError {
+    fn from(e: SimulationError) -> Self {
+        ApartmentError::Simulation(e)
     }
 }
 
@@ -122,11 +117,6 @@ impl From<StartError> for ApartmentError {
 impl ApartmentConfig {
     /// Simulates the world for `seed` and builds its factor graph.
     pub fn build(&self, seed: u64) -> Result<Scene, ApartmentError> {
-        if self.route.poses < 2 {
-            return Err(ApartmentError::TooFewPoses {
-                poses: self.route.poses,
-            });
-        }
         let sim = simulate(self, seed)?;
         let n = &self.noise.assumed;
         let prior = Noise::isotropic(n.prior)?;
@@ -175,7 +165,14 @@ pub fn apartment(seed: u64) -> Scene {
 }
 
 /// The bad initialization: the same measurements chained with every turn
-/// over-reported by a further [`BAD_START_TURN_BIAS`].
+/// over-reported by a further [`BAD_START_TURN_BIAS`] (trajectory RMSE
+/// about 6 m, against 0.7 m for dead reckoning).
+///
+/// With the false closure present and a kernel on every factor
+/// ([`KernelScope::All`](crate::outliers::KernelScope::All)), L2, Huber and
+/// Cauchy land from here exactly where they land from dead reckoning;
+/// Geman–McClure, whose objective is not convex, settles into a
+/// self-consistent wrong map several metres off.
 pub fn apartment_bad_start(seed: u64) -> Values {
     initial_estimate(
         &apartment(seed),

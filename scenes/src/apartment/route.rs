@@ -208,8 +208,14 @@ mod tests {
     fn bad_waypoints_are_refused() {
         let p = Vector2::new(0.0, 0.0);
         assert_eq!(Route::new(&[p], 0.1), Err(RouteError::TooShort));
-        assert_eq!(Route::new(&[p, p], 0.1), Err(RouteError::Repeated { index: 0 }));
+        assert_eq!(
+            Route::new(&[p, p], 0.1),
+            Err(RouteError::Repeated { index: 0 })
+        );
         let w = [p, Vector2::new(0.2, 0.0), Vector2::new(0.2, 0.2)];
-        assert_eq!(Route::new(&w, 1.0), Err(RouteError::FilletTooLarge { index: 1 }));
+        assert_eq!(
+            Route::new(&w, 1.0),
+            Err(RouteError::FilletTooLarge { index: 1 })
+        );
     }
 }

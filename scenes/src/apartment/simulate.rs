@@ -19,6 +19,7 @@ use springs_solver::{LieGroup, Se2};
 
 use super::config::{ApartmentConfig, SensorConfig};
 use super::floor_plan::FloorPlan;
+use super::floor_plan::LayoutError;
 use super::route::{Route, RouteError};
 use crate::rng::Rng;
 
@@ -41,7 +42,7 @@ pub struct Simulation {
     pub odometry: Vec<[f64; 3]>,
     /// The reported `x_last⁻¹ x₀`.
     pub loop_closure: [f64; 3],
-    /// By pose, then by landmark.
+    /// By pose, then in floor-plan order of the reflectors.
     pub sightings: Vec<Sighting>,
 }
 
@@ -84,9 +85,41 @@ pub fn visible(plan: &FloorPlan, sensor: &SensorConfig, pose: &Se2, m: &Vector2<
         && plan.line_of_sight(&pose.translation(), m, sensor.clearance)
 }
 
+/// Why a configuration cannot be simulated.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SimulationError {
+    Layout(LayoutError),
+    Route(RouteError),
+    /// Fewer than two poses.
+    TooFewPoses {
+        poses: usize,
+    },
+}
+
+impl std::fmt::Display for SimulationError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SimulationError::Layout(e) => write!(f, "floor plan: {e}"),
+            SimulationError::Route(e) => write!(f, "route: {e}"),
+            SimulationError::TooFewPoses { poses } => {
+                write!(f, "the route needs at least 2 poses, not {poses}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for SimulationError {}
+
 /// Runs the world forward for one seed.
-pub fn simulate(config: &ApartmentConfig, seed: u64) -> Result<Simulation, RouteError> {
-    let route = Route::new(&waypoints(config), config.route.corner_radius)?;
+pub fn simulate(config: &ApartmentConfig, seed: u64) -> Result<Simulation, SimulationError> {
+    config.layout.validate().map_err(SimulationError::Layout)?;
+    if config.route.poses < 2 {
+        return Err(SimulationError::TooFewPoses {
+            poses: config.route.poses,
+        });
+    }
+    let route = Route::new(&waypoints(config), config.route.corner_radius)
+        .map_err(SimulationError::Route)?;
     let poses = route.sample(config.route.poses);
     let plan = FloorPlan::new(&config.layout);
 
