@@ -1,8 +1,13 @@
-//! The escalation ladder on the Apartment with the chapter's 1.6 m lie, the
-//! robust kernel on both loop closures (the factrs listing's scope):
-//! graduated non-convexity from a bad start reaches the clean map where plain
-//! Geman–McClure from the same start does not; GNC does not care where it
-//! starts; TLS and DCS reject the lie too.
+//! The escalation ladder on the Apartment with the chapter's 1.6 m lie:
+//! graduated non-convexity from the bad start reaches the clean map where
+//! plain Geman–McClure from the same start does not; GNC does not care where
+//! it starts; TLS and DCS reject the lie too.
+//!
+//! Scope: the chapter's factrs listing puts the kernel on the loop closures
+//! (`KernelScope::LoopClosures`, the true and the false one); the scene's bad
+//! start is built to trap Geman–McClure when the kernel is on every factor
+//! (`KernelScope::All`). GNC anneals whichever factors carry the kernel, so
+//! both are tested.
 //!
 //! Every test prints its numbers (`cargo test -p springs-scenes --test gnc
 //! -- --nocapture`).
@@ -14,7 +19,10 @@ use springs_scenes::chapter::{smooth, with_false_closure, KernelScope};
 use springs_scenes::outliers::FalseClosure;
 use springs_scenes::scene::{FactorKind, Scene};
 use springs_solver::kernels::GncFamily;
-use springs_solver::optimizer::{graduated_non_convexity, BackEnd, GncConfig, GncTermination};
+use springs_solver::optimizer::{
+    graduated_non_convexity, levenberg_marquardt, BackEnd, GncConfig, GncSolution, GncTermination,
+    LmConfig, Termination,
+};
 use springs_solver::{Kernel, Values};
 
 fn clean_rmse() -> f64 {
@@ -44,56 +52,95 @@ fn rmse_gm(scene: &Scene, start: &Values) -> f64 {
         .unwrap()
 }
 
-fn rmse_gnc(scene: &Scene, start: &Values) -> (f64, springs_solver::optimizer::GncSolution) {
+fn rmse_gnc(scene: &Scene, start: &Values) -> (f64, GncSolution) {
     let s = graduated_non_convexity(scene.graph(), start.clone(), &GncConfig::default()).unwrap();
     (scene.trajectory_rmse(&s.values).unwrap(), s)
 }
 
-/// The least over-reported turns (searched in steps of 0.05 from the
-/// scene's own bad start) from which plain GM lands on a map at least twice
-/// as bad as the one it finds from dead reckoning, while least squares from
-/// there still finds its dead-reckoning answer (so the start is bad for the
-/// redescending kernel, not for least squares).
-fn trapping_start(scene: &Scene, l2: &Scene) -> Option<(f64, Values)> {
-    let gm_dr = rmse_gm(scene, &scene.initial);
-    let l2_dr = rmse_gm(l2, &l2.initial);
-    (0..=20)
-        .map(|i| BAD_START_TURN_BIAS + 0.05 * f64::from(i))
-        .map(|b| (b, turn_biased(scene, b)))
-        .find(|(_, start)| {
-            rmse_gm(scene, start) > 2.0 * gm_dr && (rmse_gm(l2, start) - l2_dr).abs() < 1e-3
-        })
-}
-
+/// The contrast the scene's bad start is built for: Geman–McClure(1) on
+/// *every* factor (`KernelScope::All`), where plain GM from the bad start
+/// settles on a self-consistent wrong map. The clean graph is solved with
+/// the same kernel on every factor, from dead reckoning — GM(1) also
+/// down-weights honest 1σ residuals, so its clean map is not the L2 one.
 #[test]
-fn gnc_reaches_the_clean_map_where_gm_from_the_same_bad_start_does_not() {
-    let clean = clean_rmse();
-    // GM(2): at the time of writing GM(1)'s own optimum is 0.219 m against a
-    // clean 0.160 m (the true closure sits at 0.53σ and GM(1) weighs it 0.3);
-    // from c = 2 on the redescending optimum is within 10 % of clean.
-    let gm = Kernel::geman_mcclure(2.0).unwrap();
-    let (scene, k) = lied_to(gm);
-    let (l2, _) = lied_to(Kernel::L2);
-    let (bias, start) = trapping_start(&scene, &l2)
-        .expect("some turn bias traps plain GM while least squares survives it");
-    let plain = rmse_gm(&scene, &start);
-    let (gnc, s) = rmse_gnc(&scene, &start);
+fn gnc_from_the_bad_start_reaches_the_clean_map_where_plain_gm_does_not() {
+    let gm = Kernel::geman_mcclure(1.0).unwrap();
+    let mut clean = apartment(DEFAULT_SEED);
+    let l2_clean = rmse_gm(&clean, &clean.initial.clone());
+    clean.set_kernel(gm);
+    let clean_rmse = rmse_gm(&clean, &clean.initial.clone());
+    let (scene, k) = with_false_closure(
+        &apartment(DEFAULT_SEED),
+        &FalseClosure::default(),
+        gm,
+        KernelScope::All,
+    )
+    .unwrap();
+    let bad = apartment_bad_start(DEFAULT_SEED);
+    // Plain GM gets all the LM trials it wants: at the default cap of 100 it
+    // is still crawling (1.86 m); given room it converges, to a worse map.
+    let patient = LmConfig {
+        max_iterations: 2000,
+        ..LmConfig::default()
+    };
+    let plain = levenberg_marquardt(scene.graph(), bad.clone(), &patient).unwrap();
+    assert_ne!(plain.report.termination, Termination::MaxIterations);
+    let plain_rmse = scene.trajectory_rmse(&plain.values).unwrap();
+    let (gnc, s) = rmse_gnc(&scene, &bad);
     let r = &s.report;
     println!(
-        "GM(2) on the loop closures, every turn over-reported by a further {bias:.2}: \
-         clean {clean:.4} m | plain GM {plain:.4} m | GNC-GM {gnc:.4} m \
-         ({} outer iterations, {} LM trials, μ₀ = {:.1}); false closure w = {:.1e}",
+        "GM(1) on every factor, from the bad start (turns +{BAD_START_TURN_BIAS}): \
+         clean graph {clean_rmse:.4} m (L2: {l2_clean:.4} m) | plain GM {plain_rmse:.4} m \
+         (J {:.2}, {} LM trials) | GNC-GM {gnc:.4} m (J {:.2}, {} outer iterations, {} LM \
+         trials, μ₀ = {:.1}); false closure e = {:.1}σ, w = {:.1e}",
+        plain.report.final_cost(),
+        plain.report.iterations(),
+        scene.graph().cost(&s.values),
         r.iterations.len(),
         r.lm_trials(),
         r.mu_schedule().first().copied().unwrap_or(f64::NAN),
+        scene.graph().factors()[k].error(&s.values),
         s.weights[k],
     );
     assert_eq!(r.family, Some(GncFamily::GemanMcClure));
-    assert_eq!(r.targets.len(), 2, "the true and the false loop closure");
+    assert_eq!(
+        r.targets.len(),
+        scene.graph().len(),
+        "every factor is annealed"
+    );
     assert_eq!(r.termination, GncTermination::MuFinal);
+    assert!(gnc <= 1.1 * clean_rmse, "GNC {gnc} vs clean {clean_rmse}");
+    assert!(
+        plain_rmse > 1.1 * clean_rmse,
+        "plain GM {plain_rmse} vs clean {clean_rmse}"
+    );
+    assert!(s.weights[k] < 1e-4, "the false closure is switched off");
+    // A lower minimum of the same objective, not just a different one.
+    assert!(scene.graph().cost(&s.values) < plain.report.final_cost());
+}
+
+/// The chapter's listing: GM(1) on the loop closures only. GNC from the bad
+/// start lands within 10 % of the clean least-squares map.
+#[test]
+fn on_the_loop_closures_gnc_from_the_bad_start_matches_the_clean_map() {
+    let clean = clean_rmse();
+    let (scene, k) = lied_to(Kernel::geman_mcclure(1.0).unwrap());
+    let bad = apartment_bad_start(DEFAULT_SEED);
+    let (gnc, s) = rmse_gnc(&scene, &bad);
+    println!(
+        "GM(1) on the loop closures, from the bad start: clean {clean:.4} m | plain GM {:.4} m | \
+         GNC-GM {gnc:.4} m ({} outer iterations, {} LM trials)",
+        rmse_gm(&scene, &bad),
+        s.report.iterations.len(),
+        s.report.lm_trials()
+    );
+    assert_eq!(
+        s.report.targets.len(),
+        2,
+        "the true and the false loop closure"
+    );
     assert!(gnc <= 1.1 * clean, "GNC {gnc} vs clean {clean}");
-    assert!(plain > 1.1 * clean, "plain GM {plain} vs clean {clean}");
-    assert!(s.weights[k] < 1e-3, "the false closure is switched off");
+    assert!(s.weights[k] < 1e-4);
 }
 
 /// GNC's first solve is least squares, so where it starts does not matter
@@ -132,7 +179,7 @@ fn gnc_does_not_care_where_it_starts() {
 
 #[test]
 fn gnc_by_name_is_what_w15_1_calls() {
-    let b = BackEnd::from_name("gnc-gm", 2.0).unwrap();
+    let b = BackEnd::from_name("gnc-gm", 1.0).unwrap();
     let (scene, _) = lied_to(b.kernel());
     let s = b
         .solve(
