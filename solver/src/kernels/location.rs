@@ -75,9 +75,9 @@ impl Default for IrlsConfig {
 /// Why a location problem was refused.
 #[derive(Clone, Debug, PartialEq)]
 pub enum LocationError {
-    /// No inliers, or more than [`MAX_POINTS`] observations.
+    /// No inliers, or more than `MAX_POINTS` (64) observations.
     Count { points: usize },
-    /// An observation that is not finite or beyond ±[`MAX_ABS`].
+    /// An observation that is not finite or beyond ±`MAX_ABS` (10⁶σ).
     BadValue { index: usize, value: f64 },
 }
 
@@ -131,7 +131,7 @@ impl Default for Location {
 }
 
 impl Location {
-    /// Inliers and the outlier; every value finite within ±[`MAX_ABS`].
+    /// Inliers and the outlier; every value finite within ±`MAX_ABS` (10⁶σ).
     pub fn new(inliers: &[f64], outlier: f64) -> Result<Self, LocationError> {
         let n = inliers.len() + 1;
         if inliers.is_empty() || n > MAX_POINTS {

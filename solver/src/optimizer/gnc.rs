@@ -5,10 +5,11 @@
 //! **Which factors.** The factors whose kernel is Geman–McClure(c) or
 //! TLS(c) are *annealed*; every other factor keeps its own kernel all the
 //! way through (the paper's known inliers: priors, odometry, sightings under
-//! L2). So the robust scope is chosen where the kernel is chosen — for the
-//! Apartment, `springs_scenes::chapter::with_false_closure` with
-//! `KernelScope::LoopClosures` puts GM on the true and the false loop
-//! closure, as the chapter's factrs listing does, and GNC anneals those two.
+//! L2). So the robust scope is chosen where the kernel is chosen: for the
+//! Apartment, the scenes' `with_false_closure(…, KernelScope::LoopClosures)`
+//! puts GM on the true and the false loop closure, as the chapter's factrs
+//! listing does, and GNC anneals those two; `KernelScope::All` puts it on
+//! every factor, and GNC anneals all of them (the paper's setting).
 //! All annealed factors must share one family.
 //!
 //! **The outer loop** ([`GraduatedNonConvexity::step`] runs one iteration):
