@@ -89,7 +89,7 @@ pub(crate) fn draw_location(canvas: &mut Canvas, state: &KernelsState, lay: &Ker
     draw_axes(canvas, plot, &lay.lx, None, "estimate $x$ (σ)");
 
     let problem = state.location();
-    let n = (plot.w as usize).clamp(60, 1600) * 2;
+    let n = ((plot.w * canvas.dpr().get()) as usize).clamp(60, 3200);
     let xs = lay.lx.samples(n);
     let gnc = state.gnc().and_then(|f| {
         let frames = state.gnc_frames();

@@ -139,7 +139,7 @@ fn draw_panel(canvas: &mut Canvas, state: &KernelsState, panel: &Panel) {
     draw_axes(canvas, plot, &panel.x, Some(&y), "$e$ (σ)");
 
     // Curves: one sample per CSS pixel, clipped to the plot.
-    let n = (plot.w as usize).clamp(40, 1200) * 2;
+    let n = ((plot.w * canvas.dpr().get()) as usize).clamp(40, 2400);
     let es = panel.x.samples(n);
     // Draw the reference (L2) first, the kernel of the lesson (GM) last.
     for k in PlotKernel::ALL {
