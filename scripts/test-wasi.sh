@@ -6,4 +6,4 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 rustup target list --installed | grep -qx wasm32-wasip1 || rustup target add wasm32-wasip1
 export CARGO_TARGET_WASM32_WASIP1_RUNNER="node --no-warnings $PWD/scripts/wasi-run.mjs"
-cargo test --target wasm32-wasip1 -p springs-solver -p springs-scenes --tests -- --test-threads=1
+cargo test --no-fail-fast --target wasm32-wasip1 -p springs-solver -p springs-scenes --tests -- --test-threads=1
