@@ -235,6 +235,15 @@ impl OrderingsState {
         Ok(d)
     }
 
+    /// Installs an agreement computed elsewhere (a worker, a cache, a
+    /// test that must not depend on the last bits of a floating-point
+    /// solve); ignored unless it has one flag per ordering.
+    pub fn set_agreement(&mut self, agreement: Agreement) {
+        if agreement.solved.len() == self.rows.len() {
+            self.agreement = Some(agreement);
+        }
+    }
+
     /// The last agreement check, if any.
     pub fn agreement(&self) -> Option<&Agreement> {
         self.agreement.as_ref()
