@@ -6,15 +6,20 @@
 //! unknown counts, nnz(Ω), the hub preset) are `exact`; numbers that depend
 //! on simulated noise (RMSEs, costs, residuals) or on which pose sees which
 //! reflector (nnz(L), fill, flops) are *calibrated*: the Apartment generator
-//! was tuned so that seed 42 lands near them. A few of the chapter's numbers
-//! cannot be reached by any graph with the stated structure; those carry a
-//! `note` saying why.
+//! was tuned so that seed 42 lands near them. Two of the chapter's numbers
+//! cannot be reached at all — min-degree's 9 fill edges (impossible on a
+//! graph with the stated structure) and Geman–McClure's weight (inconsistent
+//! with its own residual); those carry a `note` saying why.
 //!
 //! How the Apartment is solved, for every number here:
 //!
 //! * Levenberg–Marquardt with [`LmConfig::default`], from dead reckoning;
 //! * "moved" is a pose's position shift from the initial estimate to the
 //!   optimum; room C's is the mean over the poses inside room C;
+//! * final drift is `‖t̂₅₄ − t₅₄‖`, the estimated last pose against the true
+//!   one (home): for dead reckoning, "finished 1.66 m from where he started";
+//! * nnz, fill and flops are the symbolic elimination's
+//!   ([`springs_solver::symbolic`]), lower triangle with the diagonal;
 //! * robustness: the [default false closure](FalseClosure::default) with
 //!   the kernel on the **loop closures only** (the true one and the false
 //!   one), as in the chapter's factrs listing; odometry and sightings stay
@@ -32,11 +37,12 @@ use springs_solver::factors::{FactorError, LinearFactor};
 use springs_solver::optimizer::{gauss_newton, levenberg_marquardt, GnConfig, LmConfig, Solution};
 use springs_solver::ordering::{Ordering, OrderingError};
 use springs_solver::symbolic::{eliminate, Elimination, GraphStructure};
-use springs_solver::{FactorGraph, Kernel, Key, SolverError, Values};
+use springs_solver::{FactorGraph, Kernel, SolverError, Values};
 
 use crate::apartment::{ApartmentConfig, ApartmentError, DEFAULT_SEED};
 pub use crate::outliers::{with_false_closure, KernelScope};
 use crate::outliers::{FalseClosure, OutlierError};
+use crate::presets;
 use crate::scene::{pose_shifts, FactorKind, Scene, SceneError};
 
 /// One number of the chapter, and ours.
@@ -398,26 +404,11 @@ fn robustness_numbers(
     Ok(out)
 }
 
-/// The "one landmark, seen by all" preset: eight poses on a loop (a prior
-/// on x0, odometry around, a closure x7–x0) and one hub landmark seen by
-/// every pose.
-///
-/// TODO(presets): switch to `presets::hub` once `scenes/src/presets/` lands;
-/// only the structure matters here, and it is the same graph.
-pub fn hub_structure() -> GraphStructure {
-    let poses = 8;
-    let mut keys: Vec<Key> = (0..poses).map(Key::Pose).collect();
-    keys.push(Key::Landmark(0));
-    let hub = poses;
-    let mut factors = vec![vec![0]];
-    factors.extend((0..poses).map(|t| vec![t, (t + 1) % poses]));
-    factors.extend((0..poses).map(|t| vec![t, hub]));
-    GraphStructure { keys, factors }
-}
-
-/// Hub first against hub last.
+/// The "One landmark, seen by all" preset ([`presets::hub`]): hub first
+/// against hub last.
 pub fn hub_numbers() -> Result<Vec<ChapterNumber>, ChapterError> {
-    let s = hub_structure();
+    let scene = presets::hub();
+    let s = scene.graph().structure(&scene.initial)?;
     let hub = s.num_variables() - 1;
     let first: Vec<usize> = std::iter::once(hub).chain(0..hub).collect();
     let last: Vec<usize> = (0..=hub).collect();

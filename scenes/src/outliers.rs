@@ -1,7 +1,9 @@
 //! One bad spring: a false loop closure, injected into a simulated scene.
 //!
-//! Place recognition that confuses two stretches of corridor reports that
-//! pose j, seen from pose i, is somewhere it is not. The lie is built from
+//! Place recognition that confuses two places reports that pose j, seen
+//! from pose i, is somewhere it is not — in the Apartment, a spot in room C
+//! (x28) mistaken for the corridor by the front door (x1), fifty-odd poses
+//! of evidence apart. The lie is built from
 //! the truth: the true relative pose `xᵢ⁻¹ xⱼ`, with its translation pushed
 //! `error` metres along pose i's heading,
 //!
@@ -14,6 +16,20 @@
 //! lie. Changing the lie later ([`set_false_closure_error`]) edits only the
 //! measurement, never the keys, so a solver's symbolic factorization (its
 //! [`Workspace`](springs_solver::optimizer::Workspace)) stays valid.
+//!
+//! ## Which factors get the kernel
+//!
+//! The chapter's robustness table is reproduced with the kernel on the
+//! loop closures only ([`KernelScope::LoopClosures`], the factrs listing's
+//! choice); odometry and sightings stay L2. Huber's pull then saturates at
+//! kσ but never stops, so the lie still bends the map about half as much
+//! as under L2, while Cauchy and Geman–McClure switch it off. With the
+//! kernel on every factor ([`KernelScope::All`]) the redescending kernels
+//! also discount the odometry's biased corners, and Cauchy comes out
+//! *better* than the clean L2 map — not what the table shows. `All` is the
+//! scope of the bad start ([`apartment_bad_start`](crate::apartment::apartment_bad_start)):
+//! from there Geman–McClure's non-convex objective settles into a wrong map,
+//! while L2, Huber and Cauchy land where they land from dead reckoning.
 //!
 //! ```
 //! use springs_scenes::apartment::apartment;

@@ -221,6 +221,23 @@ fn bad_configurations_are_refused() {
         )))
     ));
 
+    let mut c = ApartmentConfig::default();
+    c.route.lane = 2.0;
+    assert!(matches!(
+        c.build(0),
+        Err(ApartmentError::Simulation(
+            SimulationError::OffTheFloor { .. }
+        ))
+    ));
+    let mut c = ApartmentConfig::default();
+    c.route.corner_radius = f64::NAN;
+    assert!(matches!(
+        c.build(0),
+        Err(ApartmentError::Simulation(SimulationError::Route(
+            RouteError::NotFinite
+        )))
+    ));
+
     // A sensor that sees nothing leaves landmarks without a sighting: the
     // scene simply has none.
     let mut c = ApartmentConfig::default();

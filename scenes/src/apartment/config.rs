@@ -6,6 +6,14 @@
 //! geometry fixes the *structure* — which pose sees which reflector, and so
 //! every nnz(L) in the ordering table — independently of the seed; the
 //! noise and the turn bias fix the numbers.
+//!
+//! The default Apartment, in metres: a corridor 15.4 long and 1.62 wide;
+//! room C north of it from x = 7.07 to 14.12 and 5.74 deep, entered through
+//! a 1.23 m doorway centred at x = 9.87; room A's 0.94 m doorway in the
+//! south wall at x = 6.13. Rusty keeps 0.61 m right of the corridor's
+//! centre line, starts and ends at x = 0.32, goes round room C 0.55 m off
+//! its walls, and rounds every corner with a 0.28 m radius; 55 poses at
+//! equal spacing along the path make each step about 0.77 m.
 
 use super::floor_plan::Layout;
 

@@ -16,19 +16,39 @@
 //! sighting xₜ–mⱼ         (‖ᵇm‖, ∠ᵇm) − (r, β)              0.18 m, 0.085 rad
 //! ```
 //!
-//! The σ's are the chapter's factrs listing. The simulated sensors are a
-//! little better than the factors assume (`simulated_fraction`), which is
-//! why the fitted graph's mean residual is below one sigma.
+//! The σ's are the chapter's factrs listing (the odometry's 0.04 applied to
+//! each component). The simulated sensors are a little better than the
+//! factors assume — which is why the fitted graph's mean residual is below
+//! one sigma — except for the bias the factors know nothing about:
 //!
-//! Which pose sees which reflector is pure geometry — range, field of view
-//! and line of sight on the [floor plan](FloorPlan) — so the graph
-//! structure, and with it every number of the ordering table, is the same
-//! for every seed. The corner reflectors stand at the ends of the corridor
-//! and at its doorways, so each is seen from a long stretch of corridor on
+//! ```text
+//!                 assumed (factor)     actual (simulation)
+//! odometry        0.04, 0.04, 0.04     0.0168 m, 0.0168 m, 0.0077 rad   + turns over-reported by 3.5 %
+//! loop closure    0.05                 0.044
+//! range, bearing  0.18 m, 0.085 rad    0.1645 m, 0.0631 rad
+//! ```
+//!
+//! A 90° corner is over-reported by 0.055 rad, 1.4 of the assumed σ: the
+//! bias hides inside the odometry's noise model, one corner at a time, and
+//! adds up to 1.7 m of drift by the time Rusty is home.
+//!
+//! Which pose sees which reflector is pure geometry — range (8.47 m), field
+//! of view (±1.28 rad about the heading) and line of sight on the
+//! [floor plan](FloorPlan) — so the graph structure, and with it every
+//! number of the ordering table, is the same for every seed. The corner
+//! reflectors stand at the ends of the corridor, at its two doorways and in
+//! room C's corners, so most are seen from a long stretch of corridor on
 //! the way out and again on the way home: eliminating one first welds all
 //! those poses into a clique, which is why landmarks-first is the worst
 //! ordering here.
 //!
+//! The numbers in [`config`](ApartmentConfig) were calibrated against the
+//! chapter (`examples/calibrate.rs` prints every figure beside the book's):
+//! a random search over the floor plan, the route, the sensor and the
+//! actual noise, on a 1 cm / 0.1 mm grid, minimising the log-ratio to the
+//! chapter's figures for seed 42 together with their median over seeds
+//! 0–8 — so that seed 42 is a typical draw of this model, not a lucky one.
+
 //! The initial estimate is dead reckoning ([`Start`]): chained odometry,
 //! each landmark placed by its first sighting.
 //!

@@ -82,6 +82,9 @@ pub enum RouteError {
     Repeated { index: usize },
     /// A fillet does not fit on the segments around waypoint `index`.
     FilletTooLarge { index: usize },
+    /// The corner radius or a waypoint is not a finite number (the radius
+    /// must also be ≥ 0).
+    NotFinite,
 }
 
 impl std::fmt::Display for RouteError {
@@ -95,6 +98,10 @@ impl std::fmt::Display for RouteError {
                 f,
                 "the corner radius does not fit at waypoint {index}: a segment is too short"
             ),
+            RouteError::NotFinite => write!(
+                f,
+                "the corner radius and every waypoint must be finite (and the radius ≥ 0)"
+            ),
         }
     }
 }
@@ -107,6 +114,10 @@ impl Route {
     pub fn new(waypoints: &[Vector2<f64>], radius: f64) -> Result<Self, RouteError> {
         if waypoints.len() < 2 {
             return Err(RouteError::TooShort);
+        }
+        let finite = waypoints.iter().all(|w| w.x.is_finite() && w.y.is_finite());
+        if !(finite && radius.is_finite() && radius >= 0.0) {
+            return Err(RouteError::NotFinite);
         }
         let mut dirs = Vec::with_capacity(waypoints.len() - 1);
         for (i, w) in waypoints.windows(2).enumerate() {

@@ -94,6 +94,11 @@ pub enum SimulationError {
     TooFewPoses {
         poses: usize,
     },
+    /// The route would leave the floor: a lane outside the corridor, or a
+    /// loop that does not fit inside room C.
+    OffTheFloor {
+        what: &'static str,
+    },
 }
 
 impl std::fmt::Display for SimulationError {
@@ -104,11 +109,35 @@ impl std::fmt::Display for SimulationError {
             SimulationError::TooFewPoses { poses } => {
                 write!(f, "the route needs at least 2 poses, not {poses}")
             }
+            SimulationError::OffTheFloor { what } => {
+                write!(f, "the route leaves the floor: {what}")
+            }
         }
     }
 }
 
 impl std::error::Error for SimulationError {}
+
+/// The route must stay on the floor: lanes inside the corridor, home
+/// inside it, the doorway passes inside the doorway, the loop inside room C.
+fn check_route(config: &ApartmentConfig) -> Result<(), SimulationError> {
+    let (l, r) = (&config.layout, &config.route);
+    let h = 0.5 * l.corridor_width;
+    let off = |what| Err(SimulationError::OffTheFloor { what });
+    if !(r.lane > 0.0 && r.lane < h) {
+        return off("each lane must lie strictly between the corridor's centre line and a wall");
+    }
+    if !(r.home > 0.0 && r.home < l.door_c - r.door_offset) {
+        return off("home must lie in the corridor, west of room C's doorway");
+    }
+    if !(r.door_offset >= 0.0 && r.door_offset < 0.5 * l.door_c_width) {
+        return off("the passes through room C's doorway must lie inside the doorway");
+    }
+    if !(r.room_margin > 0.0 && 2.0 * r.room_margin < l.room_depth.min(l.room_east - l.room_west)) {
+        return off("the loop round room C must fit inside the room");
+    }
+    Ok(())
+}
 
 /// Runs the world forward for one seed.
 pub fn simulate(config: &ApartmentConfig, seed: u64) -> Result<Simulation, SimulationError> {
@@ -118,6 +147,7 @@ pub fn simulate(config: &ApartmentConfig, seed: u64) -> Result<Simulation, Simul
             poses: config.route.poses,
         });
     }
+    check_route(config)?;
     let route = Route::new(&waypoints(config), config.route.corner_radius)
         .map_err(SimulationError::Route)?;
     let poses = route.sample(config.route.poses);
