@@ -230,3 +230,31 @@ fn rendering_is_a_pure_function_of_state() {
     let b = render_sparsity(&s.clone(), 700, 380, 1.5);
     assert_eq!(a.data(), b.data());
 }
+
+/// Any scene, not only a preset: an empty one, one pose, a scene without
+/// ground truth (drawn at its initial values).
+#[test]
+fn scenes_from_outside_are_drawn_too() {
+    use springs_scenes::presets::chain;
+    let empty = SparsityState::from_scene(&chain(0), "empty").unwrap();
+    assert_eq!(empty.steps(), 0);
+    assert_eq!(empty.readouts().nnz_l, 0);
+    assert_eq!(empty.status(), "An empty graph.");
+    let _ = render_sparsity(&empty, 960, 420, 1.0);
+    assert_eq!(hit_test_sparsity(&empty, 960, 420, 1.0, 500.0, 200.0), None);
+
+    let one = SparsityState::from_scene(&chain(1), "one pose").unwrap();
+    assert_eq!(one.readouts().nnz_l, 6);
+    let _ = render_sparsity(&one, 960, 420, 1.0);
+
+    let mut scene = chain(12);
+    scene.truth = None;
+    let mut s = SparsityState::from_scene(&scene, "no truth").unwrap();
+    assert_eq!(s.preset(), None);
+    s.set_step(3);
+    let _ = render_sparsity(&s, 640, 300, 1.0);
+    assert_eq!(s.model().variables[5].position, {
+        let x = scene.initial.poses[5];
+        [x.x(), x.y()]
+    });
+}
