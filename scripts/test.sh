@@ -1,19 +1,29 @@
 #!/usr/bin/env bash
 # Runs every test Springs has, installing what a fresh machine (Rust, Node,
-# npm) lacks. This is the README's test command (`npm test` calls it) and the
-# one `.ci/run` runs.
+# npm) lacks: the wasm32 target, wasm-bindgen-cli at the Cargo.lock version,
+# the npm packages, Debian's chromium. This is the README's test command
+# (`npm test` calls it) and the one `.ci/run` runs. The Node and browser
+# tests run last, so their summary is the closing line.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+export PATH="$HOME/.cargo/bin:$PATH"
 
 step() { printf '\n== %s\n' "$*"; }
+as_root() {
+  if [ "$(id -u)" = 0 ]; then "$@"; elif command -v sudo >/dev/null; then sudo "$@"; else
+    echo "need root for: $*" >&2
+    return 1
+  fi
+}
+started=$(date +%s)
 
-step "toolchain: wasm32 target"
-rustup target list --installed | grep -qx wasm32-unknown-unknown \
-  || rustup target add wasm32-unknown-unknown
+step "toolchain: wasm32 target, wasm-bindgen-cli"
+bash scripts/wasm-tools.sh
 
 step "format and lints"
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets -- -D warnings
+cargo clippy -p springs-wasm --target wasm32-unknown-unknown -- -D warnings
 
 step "solver builds for wasm32"
 cargo build -p springs-solver --target wasm32-unknown-unknown
@@ -23,3 +33,30 @@ cargo test --workspace --doc
 
 step "unit and integration tests"
 cargo test --workspace --tests
+
+step "the chapter's self-checks inside wasm (Node, wasm-bindgen-test)"
+CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
+  cargo test --target wasm32-unknown-unknown -p springs-wasm --tests
+
+step "npm packages"
+# Reinstall only when node_modules is missing or package-lock.json changed.
+if ! cmp -s package-lock.json node_modules/.springs-package-lock.json; then
+  npm ci --no-audit --no-fund
+  cp package-lock.json node_modules/.springs-package-lock.json
+else
+  echo "node_modules matches package-lock.json"
+fi
+
+step "the figures' wasm package and fallback PNGs"
+bash scripts/build-wasm.sh
+bash scripts/build-figures.sh
+
+step "headless Chromium"
+if [ ! -x /usr/bin/chromium ]; then
+  as_root apt-get update -qq
+  as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium
+fi
+/usr/bin/chromium --version
+
+step "Node and browser tests ($(($(date +%s) - started)) s so far)"
+node --test tests/node tests/browser

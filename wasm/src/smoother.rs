@@ -771,6 +771,37 @@ impl Smoother {
         self.status()
     }
 
+    /// The settings, as the controls show them.
+    #[wasm_bindgen(getter)]
+    pub fn inject(&self) -> bool {
+        self.settings.inject
+    }
+
+    #[wasm_bindgen(getter)]
+    pub fn lie(&self) -> f64 {
+        self.settings.lie
+    }
+
+    #[wasm_bindgen(getter)]
+    pub fn kernel(&self) -> String {
+        self.settings.kernel.to_string()
+    }
+
+    #[wasm_bindgen(getter)]
+    pub fn kernel_param(&self) -> f64 {
+        self.settings.kernel_param
+    }
+
+    #[wasm_bindgen(getter)]
+    pub fn init(&self) -> String {
+        self.settings.start.name().to_string()
+    }
+
+    #[wasm_bindgen(getter)]
+    pub fn ellipses(&self) -> bool {
+        self.ellipses
+    }
+
     #[wasm_bindgen(getter)]
     pub fn rmse(&self) -> f64 {
         self.readouts.rmse
@@ -843,7 +874,8 @@ impl Smoother {
     }
 }
 
-#[cfg(test)]
+// Natively; inside wasm the same checks run from tests/node_selfcheck.rs.
+#[cfg(all(test, not(target_arch = "wasm32")))]
 mod tests {
     use super::*;
 

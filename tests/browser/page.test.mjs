@@ -1,0 +1,236 @@
+// The figures page in headless Chromium (Debian's, driven by playwright-core):
+// it loads cleanly, every figure reaches data-ready, canvases are drawn and
+// crisp, and w15.1 tells the chapter's story through its DOM contract.
+// Screenshots go to artifacts/.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { existsSync } from 'node:fs';
+import { mkdir, mkdtemp, rm } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+import { serve } from '../../scripts/serve.mjs';
+
+const ROOT = fileURLToPath(new URL('../../', import.meta.url));
+const ARTIFACTS = join(ROOT, 'artifacts');
+const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
+const FIGURES = ['springs-smoother', 'springs-sparsity', 'springs-orderings', 'springs-kernels'];
+
+let server;
+let context;
+let page;
+let base;
+let profile;
+const problems = [];
+
+before(async () => {
+  assert.ok(existsSync(join(ROOT, 'web/pkg/springs_wasm_bg.wasm')), 'run scripts/build-wasm.sh first');
+  assert.ok(existsSync(CHROMIUM), `no Chromium at ${CHROMIUM} (apt-get install chromium)`);
+  await mkdir(ARTIFACTS, { recursive: true });
+  server = await serve({ root: join(ROOT, 'web'), port: 0 });
+  base = `http://127.0.0.1:${server.address().port}/`;
+  profile = await mkdtemp(join(tmpdir(), 'springs-chromium-'));
+  context = await chromium.launchPersistentContext(profile, {
+    executablePath: CHROMIUM,
+    headless: true,
+    args: [
+      '--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+      '--disable-background-networking', '--disable-component-update', '--disable-sync',
+    ],
+    viewport: { width: 1100, height: 900 },
+    deviceScaleFactor: 2,
+  });
+  page = context.pages()[0] ?? (await context.newPage());
+  page.on('console', (m) => m.type() === 'error' && problems.push(`console.error: ${m.text()}`));
+  page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+  page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()} ${r.failure()?.errorText}`));
+  page.on('response', (r) => r.status() >= 400 && problems.push(`HTTP ${r.status()}: ${r.url()}`));
+  await page.goto(base, { waitUntil: 'load' });
+  await Promise.all(FIGURES.map((tag) => page.waitForSelector(`${tag}[data-ready]`, { timeout: 60_000 })));
+});
+
+after(async () => {
+  await context?.close();
+  await new Promise((ok) => (server ? server.close(ok) : ok()));
+  if (profile) await rm(profile, { recursive: true, force: true });
+});
+
+const smoother = () => page.locator('springs-smoother');
+const readout = async (id) => Number(await smoother().getByTestId(id).getAttribute('data-value'));
+/** Waits until readout `id` differs from `before`, returns the new value. */
+async function changed(id, before) {
+  await page.waitForFunction(
+    ([id, before]) => {
+      const v = document.querySelector('springs-smoother').shadowRoot
+        .querySelector(`[data-testid="${id}"]`).dataset.value;
+      return v !== '' && Number(v) !== before;
+    },
+    [id, before],
+    { timeout: 10_000 },
+  );
+  return readout(id);
+}
+
+test('the page loads with no console error or failed request', async () => {
+  await page.screenshot({ path: join(ARTIFACTS, 'figures-page.png'), fullPage: true });
+  assert.deepEqual(problems, []);
+  assert.match(await page.title(), /Chapter 15/);
+  // Figures in the chapter's order.
+  const order = await page.$$eval(FIGURES.join(','), (els) => els.map((e) => e.localName));
+  assert.deepEqual(order, FIGURES);
+});
+
+test('every canvas is drawn, crisp at devicePixelRatio 2', async () => {
+  const canvases = await page.evaluate(() =>
+    [...document.querySelectorAll('springs-smoother, springs-sparsity, springs-orderings, springs-kernels')]
+      .flatMap((el) => [...(el.shadowRoot?.querySelectorAll('canvas') ?? [])])
+      .map((c) => {
+        const { data } = c.getContext('2d').getImageData(0, 0, c.width, c.height);
+        const colours = new Set();
+        let ink = 0;
+        for (let i = 0; i < data.length; i += 4) {
+          if (data[i] < 235 || data[i + 1] < 235 || data[i + 2] < 235) ink += 1;
+          if (i % 64 === 0) colours.add((data[i] << 16) | (data[i + 1] << 8) | data[i + 2]);
+        }
+        const r = c.getBoundingClientRect();
+        return { w: c.width, h: c.height, cssW: r.width, cssH: r.height, ink: ink / (data.length / 4), colours: colours.size };
+      }));
+  assert.ok(canvases.length >= 1, 'no canvas on the page');
+  for (const c of canvases) {
+    assert.ok(c.ink > 0.02, `canvas mostly blank: ${JSON.stringify(c)}`);
+    assert.ok(c.colours > 20, `canvas nearly monochrome: ${JSON.stringify(c)}`);
+    assert.ok(Math.abs(c.w - 2 * c.cssW) <= 1 && Math.abs(c.h - 2 * c.cssH) <= 1, `not crisp: ${JSON.stringify(c)}`);
+  }
+});
+
+test('w15.1: rmse near 0.2, inject raises it threefold, Geman–McClure brings it back', async () => {
+  const fig = smoother();
+  for (const id of ['rmse', 'landmark-rmse', 'drift', 'cost', 'iterations', 'false-weight', 'false-sigma']) {
+    const el = fig.getByTestId(id);
+    assert.equal(await el.getAttribute('role'), 'status', id);
+    assert.notEqual(await el.getAttribute('data-value'), null, id);
+  }
+  const clean = await readout('rmse');
+  assert.ok(clean > 0.15 && clean < 0.25, `clean RMSE ${clean} is not near 0.2`);
+  assert.equal(await fig.getByTestId('false-weight').getAttribute('data-value'), '');
+
+  const inject = fig.getByTestId('inject');
+  assert.equal(await inject.getAttribute('aria-pressed'), 'false');
+  await inject.click();
+  const injected = await changed('rmse', clean);
+  assert.equal(await inject.getAttribute('aria-pressed'), 'true');
+  assert.ok(injected >= 3 * clean, `inject raised RMSE from ${clean} to only ${injected}`);
+  assert.equal(await readout('false-weight'), 1);
+  await page.screenshot({ path: join(ARTIFACTS, 'w15-1-injected.png'), clip: await fig.boundingBox() });
+
+  assert.deepEqual(
+    await fig.getByTestId('kernel').locator('option').evaluateAll((os) => os.map((o) => o.value)),
+    ['l2', 'huber', 'cauchy', 'gm'],
+  );
+  await fig.getByTestId('kernel').selectOption('gm');
+  const gm = await changed('rmse', injected);
+  assert.ok(Math.abs(gm - clean) <= 0.1 * clean, `Geman–McClure RMSE ${gm} vs clean ${clean}`);
+  assert.ok((await readout('false-weight')) < 0.01);
+  assert.ok((await readout('false-sigma')) > 10);
+  await page.screenshot({ path: join(ARTIFACTS, 'w15-1-geman-mcclure.png'), clip: await fig.boundingBox() });
+  assert.deepEqual(problems, []);
+});
+
+test('w15.1: keyboard — controls operate, the canvas names springs', async () => {
+  const fig = smoother();
+  await fig.getByTestId('kernel').selectOption('l2');
+  const inject = fig.getByTestId('inject');
+  if ((await inject.getAttribute('aria-pressed')) === 'true') {
+    await inject.focus();
+    await page.keyboard.press('Space');
+  }
+  assert.equal(await inject.getAttribute('aria-pressed'), 'false');
+  await inject.focus();
+  await page.keyboard.press('Enter');
+  assert.equal(await inject.getAttribute('aria-pressed'), 'true');
+  // The lie slider follows the arrow keys, live.
+  const lie = fig.getByTestId('lie');
+  const sigma = await readout('false-sigma');
+  await lie.focus();
+  await page.keyboard.press('ArrowRight');
+  assert.equal(await lie.inputValue(), '1.7');
+  assert.notEqual(await changed('false-sigma', sigma), sigma);
+  // Tab into the canvas from the page: it names the tensest spring.
+  await fig.locator('canvas').focus();
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('ArrowLeft');
+  const hint = await fig.locator('.hint').textContent();
+  assert.match(hint, /false loop closure .*e = [\d.]+σ/);
+  await page.screenshot({ path: join(ARTIFACTS, 'w15-1-keyboard-focus.png'), clip: await fig.boundingBox() });
+  await page.keyboard.press('Escape');
+  // Step from the start with the keyboard.
+  await fig.getByTestId('reset').focus();
+  await page.keyboard.press('Enter');
+  assert.equal(await readout('iterations'), 0);
+  await fig.getByTestId('step').focus();
+  await page.keyboard.press('Enter');
+  await page.keyboard.press('Enter');
+  assert.equal(await readout('iterations'), 2);
+});
+
+test('w15.1: hovering a spring names it', async () => {
+  const fig = smoother();
+  const box = await fig.locator('canvas').boundingBox();
+  let named = '';
+  // Sweep the map on a coarse grid until the pointer is on a spring.
+  outer: for (let y = 0.2; y < 0.95; y += 0.05) {
+    for (let x = 0.05; x < 0.7; x += 0.025) {
+      await page.mouse.move(box.x + box.width * x, box.y + box.height * y);
+      named = (await fig.locator('.hint').textContent()) ?? '';
+      if (named.startsWith('Spring:')) break outer;
+    }
+  }
+  assert.match(named, /^Spring: .+e = [\d.]+σ/);
+  await page.screenshot({ path: join(ARTIFACTS, 'w15-1-hover.png'), clip: await fig.boundingBox() });
+  await page.mouse.move(0, 0);
+  assert.match(await fig.locator('.hint').textContent(), /^Hover a spring/);
+});
+
+test('w15.1: a bad attribute value is refused with its message, not a crash', async () => {
+  const fig = smoother();
+  await fig.evaluate((el) => el.setAttribute('lie', '12'));
+  assert.match(await fig.locator('.status').textContent(), /lie must be between 0 and 5 m, got 12/);
+  await fig.evaluate((el) => el.setAttribute('lie', '1.6'));
+  assert.doesNotMatch(await fig.locator('.status').textContent(), /must be/);
+  assert.equal(await fig.getByTestId('lie').inputValue(), '1.6');
+  assert.deepEqual(problems, []);
+});
+
+test('w15.1: run animates one LM trial at a time, or jumps with reduced motion', async () => {
+  const fig = smoother();
+  await page.emulateMedia({ reducedMotion: 'no-preference' });
+  await fig.getByTestId('run').click();
+  await page.waitForTimeout(100);
+  const early = await readout('iterations');
+  await page.waitForFunction(
+    () => document.querySelector('springs-smoother').shadowRoot.querySelector('[data-testid=run]').textContent === 'Run',
+    null,
+    { timeout: 30_000 },
+  );
+  const final = await readout('iterations');
+  assert.ok(early < final, `run did not animate: ${early} then ${final}`);
+
+  await page.emulateMedia({ reducedMotion: 'reduce' });
+  await fig.getByTestId('reset').click();
+  assert.equal(await readout('iterations'), 0);
+  await fig.getByTestId('run').click();
+  assert.equal(await readout('iterations'), final);
+  await page.emulateMedia({ reducedMotion: 'no-preference' });
+});
+
+test('w15.1: the canvas follows its container', async () => {
+  await page.setViewportSize({ width: 420, height: 900 });
+  await page.waitForFunction(() => {
+    const c = document.querySelector('springs-smoother').shadowRoot.querySelector('canvas');
+    return Math.abs(c.width - 2 * c.getBoundingClientRect().width) <= 1 && c.width < 900;
+  });
+  await page.screenshot({ path: join(ARTIFACTS, 'figures-page-narrow.png'), fullPage: true });
+  await page.setViewportSize({ width: 1100, height: 900 });
+  assert.deepEqual(problems, []);
+});

@@ -1,0 +1,323 @@
+//! The chapter's self-checks, run *inside wasm* (Node, through
+//! wasm-bindgen-test-runner): the same arithmetic the page runs, checked on
+//! the same target.
+//!
+//! ```text
+//! CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
+//!   cargo test --target wasm32-unknown-unknown -p springs-wasm --tests
+//! ```
+//!
+//! 1. the worked example: J = 2.125 at the start, ŷ = (−0.125, 0.75, 1.625),
+//!    J = 1/32 at the end (after `solver/tests/worked_example.rs`);
+//! 2. every factor's analytic Jacobian against central differences of the
+//!    ⊞ perturbation (after `solver/tests/jacobians.rs`);
+//! 3. w = ρ′(e)/e, and ρ′ = dρ/de, for all four kernels;
+//! 4. the Schur-reduced solve equals the full solve to 1e-7 on the Apartment;
+//! 5. the figure's pixels equal the widgets' golden PNG (natively rendered).
+//!
+//! Natively the same file runs as ordinary tests (`cargo test -p springs-wasm`).
+
+use nalgebra::{Matrix2, Matrix3, Vector2};
+use springs_scenes::apartment::apartment;
+use springs_solver::factors::{
+    Bearing, Between, LandmarkPrior, LinearFactor, PointObservation, PosePrior, RangeBearing,
+};
+use springs_solver::kernels::Kernel;
+use springs_solver::linear::{linearize_graph, schur_marginalize, NormalEquations, OmegaPattern};
+use springs_solver::optimizer::{gauss_newton, GnConfig, Workspace};
+use springs_solver::ordering::Ordering;
+use springs_solver::{BlockIndex, Factor, FactorGraph, Key, Noise, Se2, Values, VarKind};
+use springs_wasm::Smoother;
+use wasm_bindgen_test::wasm_bindgen_test;
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-9
+}
+
+// 1. The worked example --------------------------------------------------
+
+/// Three scalars on a line: a prior y₀ = 0, odometry +1 and +1, a fix y₂ = 1.5.
+fn micro_chain() -> FactorGraph {
+    let mut g = FactorGraph::new();
+    let f = |vars: &[usize], coeffs: &[f64], z: f64| {
+        LinearFactor::new(vars, coeffs, z, 1.0).expect("a valid linear factor")
+    };
+    g.add(f(&[0], &[1.0], 0.0));
+    g.add(f(&[0, 1], &[-1.0, 1.0], 1.0));
+    g.add(f(&[1, 2], &[-1.0, 1.0], 1.0));
+    g.add(f(&[2], &[1.0], 1.5));
+    g
+}
+
+#[wasm_bindgen_test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+fn worked_example_cost_at_the_start_is_2_125() {
+    let g = micro_chain();
+    let y0 = Values::from_scalars(vec![0.0; 3]);
+    let structure = g.validate(&y0).unwrap();
+    let pattern = OmegaPattern::new(&structure);
+    let mut sys = NormalEquations::zeros(&pattern);
+    linearize_graph(&g, &y0, &pattern, &mut sys);
+    assert!(close(sys.cost, 2.125), "J = {}", sys.cost);
+    let omega = sys.omega_dense(&pattern);
+    let expect = [[2.0, -1.0, 0.0], [-1.0, 2.0, -1.0], [0.0, -1.0, 2.0]];
+    for (r, row) in expect.iter().enumerate() {
+        for (c, &v) in row.iter().enumerate() {
+            assert!(close(omega[(r, c)], v), "Ω[{r}][{c}] = {}", omega[(r, c)]);
+        }
+    }
+    for (got, want) in sys.b.iter().zip([1.0, 0.0, -2.5]) {
+        assert!(close(*got, want), "b = {:?}", sys.b);
+    }
+}
+
+#[wasm_bindgen_test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+fn worked_example_solution_and_final_cost() {
+    let g = micro_chain();
+    let s = gauss_newton(&g, Values::from_scalars(vec![0.0; 3]), &GnConfig::default()).unwrap();
+    let y = &s.values.scalars;
+    for (got, want) in y.iter().zip([-0.125, 0.75, 1.625]) {
+        assert!(close(*got, want), "ŷ = {y:?}");
+    }
+    assert!(close(s.report.initial_cost, 2.125));
+    assert!(
+        (s.report.final_cost() - 1.0 / 32.0).abs() < 1e-12,
+        "J = {}",
+        s.report.final_cost()
+    );
+    for f in g.factors() {
+        assert!(
+            close(f.error(&s.values), 0.125),
+            "every residual ends at ±0.125"
+        );
+    }
+}
+
+// 2. Jacobians against central differences -------------------------------
+
+fn noise3() -> Noise<3> {
+    // Correlated, so whitening mixes rows and a transposed block would show.
+    Noise::from_information(Matrix3::new(
+        400.0, 30.0, -5.0, 30.0, 250.0, 12.0, -5.0, 12.0, 900.0,
+    ))
+    .unwrap()
+}
+
+fn noise2() -> Noise<2> {
+    Noise::from_information(Matrix2::new(30.0, 4.0, 4.0, 140.0)).unwrap()
+}
+
+fn jacobian_values(headings: [f64; 3]) -> Values {
+    Values {
+        poses: vec![
+            Se2::new(0.3, -1.2, headings[0]),
+            Se2::new(2.1, 0.4, headings[1]),
+            Se2::new(-1.0, 2.5, headings[2]),
+        ],
+        landmarks: vec![Vector2::new(3.0, 1.5), Vector2::new(-2.0, -0.7)],
+        scalars: vec![0.4, -1.3],
+    }
+}
+
+/// One of every factor kind, at generic and wrap-around measurements.
+fn every_factor() -> Vec<Factor> {
+    let bearing_noise = || Noise::from_sigmas([0.05]).unwrap();
+    vec![
+        PosePrior::new(0, [0.2, -1.0, 0.4], noise3())
+            .unwrap()
+            .into(),
+        PosePrior::new(2, [-1.1, 2.4, 3.1], noise3())
+            .unwrap()
+            .into(),
+        Between::new(0, 1, [1.5, 0.9, 0.3], noise3())
+            .unwrap()
+            .into(),
+        Between::new(1, 2, [-0.4, 2.0, -3.0], noise3())
+            .unwrap()
+            .into(),
+        Between::new(2, 0, [0.1, 0.1, 3.1], noise3())
+            .unwrap()
+            .into(),
+        RangeBearing::new(0, 0, 3.0, 0.5, noise2()).unwrap().into(),
+        RangeBearing::new(2, 1, 3.2, -2.9, noise2()).unwrap().into(),
+        Bearing::new(1, 0, 0.4, bearing_noise()).unwrap().into(),
+        Bearing::new(2, 1, 3.1, bearing_noise()).unwrap().into(),
+        PointObservation::new(0, 1, [-2.0, 0.5], noise2())
+            .unwrap()
+            .into(),
+        PointObservation::new(1, 0, [0.8, 1.0], noise2())
+            .unwrap()
+            .into(),
+        LandmarkPrior::new(1, [-2.1, -0.5], noise2())
+            .unwrap()
+            .into(),
+        LinearFactor::new(&[0, 1], &[-1.0, 2.5], 0.3, 4.0)
+            .unwrap()
+            .into(),
+        LinearFactor::new(&[1], &[3.0], -1.0, 0.5).unwrap().into(),
+    ]
+}
+
+/// `v` with variable `key` retracted by `h` along tangent direction `dir`.
+fn perturbed(v: &Values, key: Key, dir: usize, h: f64) -> Values {
+    let index = BlockIndex::natural(&v.keys());
+    let id = v.id(key).unwrap();
+    let mut delta = vec![0.0; index.total()];
+    delta[index.offset(id) + dir] = h;
+    v.retract(&delta, &index)
+}
+
+fn check_jacobians(factor: &Factor, v: &Values) {
+    let lin = factor.linearize(v, true);
+    let h = 1e-6;
+    for (slot, &key) in factor.keys().iter().enumerate() {
+        for dir in 0..key.dim() {
+            let plus = factor.linearize(&perturbed(v, key, dir, h), false);
+            let minus = factor.linearize(&perturbed(v, key, dir, -h), false);
+            for row in 0..lin.dim {
+                let diff = plus.residual[row] - minus.residual[row];
+                if diff.abs() > 6.0 {
+                    continue; // a bearing crossing the ±π cut: whiten(2π) jumps
+                }
+                let numeric = diff / (2.0 * h);
+                let analytic = lin.jacobians[slot][(row, dir)];
+                let scale = 1.0 + analytic.abs().max(numeric.abs());
+                assert!(
+                    (analytic - numeric).abs() <= 1e-6 * scale,
+                    "{:?}: ∂r[{row}]/∂{key}[{dir}] analytic {analytic} vs numeric {numeric}",
+                    factor.model
+                );
+            }
+        }
+    }
+}
+
+#[wasm_bindgen_test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+fn every_factor_jacobian_matches_central_differences() {
+    let near_pi = std::f64::consts::PI - 1e-3;
+    for headings in [
+        [0.3, -1.1, 2.0],
+        [0.0, 1e-9, -1e-9],
+        [near_pi, -near_pi, 1e-3],
+        [-0.004, 0.009, -2.5],
+    ] {
+        let v = jacobian_values(headings);
+        for f in every_factor() {
+            check_jacobians(&f, &v);
+        }
+    }
+}
+
+// 3. Kernels: w = ρ′(e)/e -------------------------------------------------
+
+fn every_kernel() -> Vec<Kernel> {
+    let mut out = vec![Kernel::L2];
+    for scale in [0.3, 1.0, 2.5] {
+        out.push(Kernel::huber(scale).unwrap());
+        out.push(Kernel::cauchy(scale).unwrap());
+        out.push(Kernel::geman_mcclure(scale).unwrap());
+    }
+    out
+}
+
+#[wasm_bindgen_test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+fn weight_is_influence_over_e_for_all_four_kernels() {
+    let names: std::collections::BTreeSet<&str> = every_kernel().iter().map(|k| k.name()).collect();
+    assert_eq!(names.len(), 4, "{names:?}");
+    for k in every_kernel() {
+        assert_eq!(k.weight(0.0), 1.0, "{k:?}: w(0) = 1");
+        for e in [0.05f64, 0.3, 0.9, 1.4, 2.0, 3.3, 10.0, 35.0] {
+            let w = k.weight(e);
+            assert!(
+                (w - k.influence(e) / e).abs() <= 1e-15 * w.max(1e-300),
+                "{k:?} at {e}"
+            );
+            // ρ′ = dρ/de, by central differences.
+            let h = 1e-6 * e.max(1.0);
+            let numeric = (k.rho(e + h) - k.rho(e - h)) / (2.0 * h);
+            let analytic = k.influence(e);
+            assert!(
+                (numeric - analytic).abs() <= 1e-6 * (1.0 + analytic.abs()),
+                "{k:?} at {e}: dρ/de {numeric} vs ρ′ {analytic}"
+            );
+        }
+    }
+    // The chapter's exercise 3, at 30σ with unit scales.
+    assert_eq!(Kernel::huber(1.0).unwrap().weight(30.0), 1.0 / 30.0);
+    assert_eq!(Kernel::cauchy(1.0).unwrap().weight(30.0), 1.0 / 901.0);
+    assert_eq!(
+        Kernel::geman_mcclure(1.0).unwrap().weight(30.0),
+        1.0 / (901.0 * 901.0)
+    );
+}
+
+// 4. Schur versus the full solve ------------------------------------------
+
+#[wasm_bindgen_test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+fn schur_reduced_solve_equals_the_full_solve_on_the_apartment() {
+    let scene = apartment(42);
+    let (g, y) = (scene.graph(), &scene.initial);
+    let mut ws = Workspace::new(g, y, &Ordering::Amd).unwrap();
+    ws.linearize(g, y).unwrap();
+    let structure = ws.structure().clone();
+    let landmarks: Vec<usize> = (0..structure.num_variables())
+        .filter(|&v| structure.kind(v) == VarKind::Landmark)
+        .collect();
+    assert_eq!(landmarks.len(), 12);
+    let normal = ws.normal_equations().clone();
+    let schur = schur_marginalize(&structure, ws.pattern(), &normal, &landmarks).unwrap();
+    let delta = schur.solve(ws.pattern().index()).unwrap();
+
+    let omega = normal.omega_dense(ws.pattern());
+    let b = nalgebra::DVector::from_column_slice(&normal.b);
+    let full = omega
+        .cholesky()
+        .expect("Ω is positive definite")
+        .solve(&(-&b));
+    assert_eq!(delta.len(), 189);
+    for (a, f) in delta.iter().zip(full.iter()) {
+        assert!(
+            (a - f).abs() < 1e-7 * (1.0 + f.abs()),
+            "Schur {a} vs full {f}"
+        );
+    }
+}
+
+// 5. The facade end to end, and pixels identical to the native goldens ----
+
+#[wasm_bindgen_test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+fn the_facade_solves_injects_and_refuses_bad_input() {
+    let mut s = Smoother::apartment().unwrap();
+    let clean = s.readouts().rmse;
+    s.try_set_inject(true).unwrap();
+    assert!(s.readouts().rmse > clean);
+    s.try_set_kernel("gm").unwrap();
+    assert!(s.readouts().false_weight.unwrap() < 1e-2);
+    let e = s.try_set_lie(12.0).unwrap_err();
+    assert_eq!(e.message(), "lie must be between 0 and 5 m, got 12");
+    s.try_render(320, 200, 1.5).unwrap();
+    assert_eq!(s.pixels().len(), 320 * 200 * 4);
+}
+
+#[wasm_bindgen_test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+fn smoother_pixels_equal_the_widgets_golden_png() {
+    use springs_widgets::smoother::{demo, render_smoother};
+    let golden = tiny_skia::Pixmap::decode_png(include_bytes!(
+        "../../widgets/tests/images/smoother/small_loop_dpr1.png"
+    ))
+    .expect("the golden PNG decodes");
+    let ours = render_smoother(&demo::small_loop(), golden.width(), golden.height(), 1.0);
+    let differ = ours
+        .pixels()
+        .iter()
+        .zip(golden.pixels())
+        .filter(|(a, b)| a != b)
+        .count();
+    assert_eq!(differ, 0, "{differ} pixels differ from the native golden");
+}
