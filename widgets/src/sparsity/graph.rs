@@ -296,10 +296,10 @@ fn draw_factor_squares(canvas: &mut Canvas, state: &SparsityState, lay: &Sparsit
 
 /// Glyphs shrink on graphs too big to name every variable.
 fn glyph_scale(state: &SparsityState) -> f32 {
-    if state.model().num_variables() <= SMALL {
-        1.0
-    } else {
-        0.72
+    match state.model().num_variables() {
+        n if n <= SMALL => 1.0,
+        n if n <= 5 * SMALL => 0.72,
+        _ => 0.45,
     }
 }
 

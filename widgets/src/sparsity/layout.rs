@@ -37,6 +37,9 @@ pub struct MatrixFrame {
     pub edges: Vec<f32>,
     /// Inverse of `order`: the block position of each variable id.
     positions: Vec<usize>,
+    /// One device pixel in CSS px: the least a nonzero block is drawn as,
+    /// so a graph of thousands of variables still shows its pattern.
+    pub pixel: f32,
 }
 
 impl MatrixFrame {
@@ -71,6 +74,7 @@ impl MatrixFrame {
             order,
             edges,
             positions,
+            pixel: 1.0 / d,
         }
     }
 

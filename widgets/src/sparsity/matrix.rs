@@ -189,10 +189,9 @@ fn fill_block(
         return;
     };
     if let Some(f) = m.block(r, c) {
-        canvas.fill_rect(
-            Frame::new(f.x + gap, f.y + gap, f.w - 2.0 * gap, f.h - 2.0 * gap),
-            color,
-        );
+        let w = (f.w - 2.0 * gap).max(m.pixel);
+        let h = (f.h - 2.0 * gap).max(m.pixel);
+        canvas.fill_rect(Frame::new(f.x + gap, f.y + gap, w, h), color);
     }
 }
 
