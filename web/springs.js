@@ -33,12 +33,16 @@ const STYLE = `
 .figure { border: 1px solid var(--line); border-radius: 10px; background: #fff; overflow: hidden; }
 .stage { position: relative; width: 100%; aspect-ratio: 880 / 470; min-height: 260px; background: #fff; }
 canvas { display: block; width: 100%; height: 100%; touch-action: none; cursor: crosshair; }
+/* Until the first frame, the element's own fallback (a PNG) shows in place. */
+.fallback { position: absolute; inset: 0; display: flex; align-items: center; justify-content: center; background: #fff; }
+::slotted(img) { display: block !important; width: 100% !important; height: 100% !important; object-fit: contain; border: 0 !important; border-radius: 0 !important; }
+::slotted(:not(img)) { display: none; }
 canvas:focus-visible { outline: 3px solid var(--accent); outline-offset: -3px; }
 .hint { margin: 0; padding: 6px 14px; min-height: 2.2em; font-size: 13.5px; color: #555;
   border-top: 1px solid var(--line); background: var(--wash); }
 .hint b { color: #222; font-weight: 600; }
 .controls { display: flex; flex-wrap: wrap; gap: 10px 18px; align-items: end; padding: 12px 14px;
-  border-top: 1px solid var(--line); }
+  margin: 0; min-width: 0; border: 0; border-top: 1px solid var(--line); }
 .group { display: flex; flex-direction: column; gap: 3px; min-width: 0; }
 .group > span, .group > label { font-size: 12px; letter-spacing: .02em; text-transform: uppercase; color: #666; }
 .row { display: flex; gap: 6px; align-items: center; }
@@ -122,6 +126,7 @@ class SpringsSmoother extends HTMLElement {
   #lastStep = 0;
   #resize = null;
   #syncing = false;
+  #hovered = null;
 
   connectedCallback() {
     if (this.shadowRoot) {
@@ -171,6 +176,7 @@ class SpringsSmoother extends HTMLElement {
       console.error(e);
       return;
     }
+    ui.controls.disabled = false;
     this.#syncControls();
     this.#showReadouts();
     this.#observeSize();
@@ -224,7 +230,8 @@ class SpringsSmoother extends HTMLElement {
     ui.run = h('button', { type: 'button', 'data-testid': 'run', class: 'primary', text: 'Run' });
     ui.reset = h('button', { type: 'button', 'data-testid': 'reset', text: 'Reset' });
 
-    const controls = h('div', { class: 'controls' },
+    // Disabled until the wasm is ready.
+    const controls = h('fieldset', { class: 'controls', disabled: true, 'aria-label': 'Controls' },
       h('div', { class: 'group' }, h('span', { text: 'Inject' }), ui.inject),
       h('div', { class: 'group' }, h('label', { for: 'lie', text: 'Its error' }), h('div', { class: 'row' }, ui.lie, ui.lieOut)),
       h('div', { class: 'group' }, h('label', { for: 'kernel', text: 'Kernel on loop closures' }), ui.kernel),
@@ -252,7 +259,9 @@ class SpringsSmoother extends HTMLElement {
     ui.status = h('p', { class: 'status', 'aria-live': 'polite' });
 
     this.#wire();
-    return h('div', { class: 'figure' }, h('div', { class: 'stage' }, ui.canvas), ui.hint, controls, tiles, ui.status);
+    ui.controls = controls;
+    ui.fallback = h('div', { class: 'fallback', 'aria-hidden': 'true' }, h('slot'));
+    return h('div', { class: 'figure' }, h('div', { class: 'stage' }, ui.canvas, ui.fallback), ui.hint, controls, tiles, ui.status);
   }
 
   #wire() {
@@ -295,11 +304,15 @@ class SpringsSmoother extends HTMLElement {
     const c = ui.canvas;
     c.addEventListener('pointermove', (e) => {
       if (!this.#sm) return;
-      this.#hint(this.#sm.hover(e.offsetX, e.offsetY));
+      const named = this.#sm.hover(e.offsetX, e.offsetY) ?? null;
+      if (named === this.#hovered) return; // same spring (or none): nothing to redraw
+      this.#hovered = named;
+      this.#hint(named);
       this.#invalidate();
     });
     c.addEventListener('pointerleave', () => {
       if (!this.#sm) return;
+      this.#hovered = null;
       this.#sm.clear_focus();
       this.#hint(null);
       this.#invalidate();
@@ -333,6 +346,7 @@ class SpringsSmoother extends HTMLElement {
         return;
       }
       e.preventDefault();
+      this.#hovered = null;
       this.#invalidate();
     });
   }
@@ -474,6 +488,7 @@ class SpringsSmoother extends HTMLElement {
     this.#showReadouts();
     if (this.#running) this.#invalidate();
     if (!this.hasAttribute('data-ready')) {
+      this.#ui.fallback.remove();
       this.#syncing = true;
       this.setAttribute('data-ready', '');
       this.#syncing = false;
