@@ -31,7 +31,7 @@ const STYLE = `
 :host([hidden]) { display: none; }
 * { box-sizing: border-box; }
 .figure { border: 1px solid var(--line); border-radius: 10px; background: #fff; overflow: hidden; }
-.stage { position: relative; width: 100%; aspect-ratio: 880 / 470; min-height: 260px; background: #fff; }
+.stage { position: relative; width: 100%; aspect-ratio: 880 / 420; min-height: 260px; background: #fff; }
 canvas { display: block; width: 100%; height: 100%; touch-action: none; cursor: crosshair; }
 /* Until the first frame, the element's own fallback (a PNG) shows in place. */
 .fallback { position: absolute; inset: 0; display: flex; align-items: center; justify-content: center; background: #fff; }
@@ -51,7 +51,8 @@ button { border: 1px solid #b9b6ad; background: #fff; color: #222; border-radius
   cursor: pointer; min-height: 34px; }
 button:hover { background: var(--wash); }
 button:focus-visible, select:focus-visible, input:focus-visible { outline: 3px solid var(--accent); outline-offset: 1px; }
-button[aria-pressed="true"] { background: #fbe9df; border-color: #d55e00; color: var(--warn); font-weight: 600; }
+button[aria-pressed="true"] { background: #e7f0f7; border-color: var(--accent); color: #00507d; font-weight: 600; }
+button[data-testid="inject"][aria-pressed="true"] { background: #fbe9df; border-color: #d55e00; color: var(--warn); }
 button[data-testid="inject"][aria-pressed="true"]::before { content: "✓ "; }
 button.primary { background: var(--accent); border-color: var(--accent); color: #fff; }
 button.primary:hover { background: #005f94; }
@@ -74,7 +75,7 @@ output { font-variant-numeric: tabular-nums; min-width: 3.6em; font-size: 14px; 
 .status { margin: 0; padding: 7px 14px 9px; font-size: 13px; color: #555; }
 .error { color: var(--warn); font-weight: 600; }
 @media (max-width: 640px) {
-  .stage { aspect-ratio: 360 / 470; }
+  .stage { aspect-ratio: 360 / 440; }
   .controls { gap: 10px 14px; }
   .tilerow { grid-template-columns: repeat(4, minmax(0, 1fr)); }
   .rowname { grid-column: 1 / -1; padding-bottom: 0; font-weight: 600; }
