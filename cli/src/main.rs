@@ -13,6 +13,7 @@ mod args;
 mod chapter;
 mod json;
 mod order;
+mod render;
 mod solve;
 mod source;
 
@@ -33,6 +34,7 @@ springs: the engine behind chapter 15's live figures, from the command line
 Usage:
   springs solve FILE.g2o [--method lm|gn] [--kernel l2|huber:K|cauchy:C|gm:C] [--json] [--out RESULT.g2o]
   springs order FILE.g2o | --preset SCENE [--seed N] [--json]
+  springs render smoother|sparsity|orderings|kernels --out FILE.png [--scene S] [--seed N] [--width W --height H] [--dpr D]
   springs chapter [--json]
   springs help COMMAND
 
@@ -49,11 +51,13 @@ fn main() -> ExitCode {
             "solve" => (&solve::SPEC, solve::HELP, solve::run),
             "order" => (&order::SPEC, order::HELP, order::run),
             "chapter" => (&chapter::SPEC, chapter::HELP, chapter::run),
+            "render" => (&render::SPEC, render::HELP, render::run),
             "help" | "--help" | "-h" => {
                 match rest.first().map(String::as_str) {
                     Some("solve") => println!("{}", solve::HELP),
                     Some("order") => println!("{}", order::HELP),
                     Some("chapter") => println!("{}", chapter::HELP),
+                    Some("render") => println!("{}", render::HELP),
                     _ => println!("{HELP}"),
                 }
                 return ExitCode::SUCCESS;

@@ -135,3 +135,39 @@ fn chapter_prints_every_number_beside_ours() {
     assert_eq!(code, 0);
     assert!(stdout.starts_with('[') && stdout.contains("\"ratio\""));
 }
+
+#[test]
+fn render_writes_a_png_of_every_figure() {
+    for figure in ["smoother", "sparsity", "orderings", "kernels"] {
+        let out = temp_file(&format!("{figure}.png"), "");
+        let (code, stdout, stderr) = springs(&[
+            "render", figure, "--out", &out, "--width", "400", "--height", "300", "--dpr", "1",
+        ]);
+        assert_eq!(code, 0, "{figure}: {stderr}");
+        assert!(stdout.contains("400 × 300"), "{stdout}");
+        let bytes = std::fs::read(&out).unwrap();
+        assert!(bytes.starts_with(b"\x89PNG"), "{figure}");
+    }
+    let out = temp_file("x.png", "");
+    let (code, _, _) = springs(&[
+        "render",
+        "sparsity",
+        "--scene",
+        "hub",
+        "--ordering",
+        "landmarks-first",
+        "--out",
+        &out,
+    ]);
+    assert_eq!(code, 0);
+    assert_eq!(springs(&["render", "teapot", "--out", &out]).0, 2);
+    assert_eq!(
+        springs(&["render", "sparsity", "--scene", "moon", "--out", &out]).0,
+        2
+    );
+    assert_eq!(springs(&["render", "kernels"]).0, 2);
+    assert_eq!(
+        springs(&["render", "kernels", "--out", &out, "--width", "99999"]).0,
+        2
+    );
+}
