@@ -21,6 +21,9 @@ use std::process::ExitCode;
 
 use args::{Args, UsageError};
 
+/// A command: parsed arguments in, its report (or why not) out.
+type Command = fn(&Args) -> Result<String, Failure>;
+
 pub enum Failure {
     /// Bad arguments: exit 2.
     Usage(UsageError),
@@ -46,27 +49,26 @@ fn main() -> ExitCode {
         eprintln!("{HELP}");
         return ExitCode::from(2);
     };
-    let (spec, help, run): (&args::Spec, &str, fn(&Args) -> Result<String, Failure>) =
-        match command.as_str() {
-            "solve" => (&solve::SPEC, solve::HELP, solve::run),
-            "order" => (&order::SPEC, order::HELP, order::run),
-            "chapter" => (&chapter::SPEC, chapter::HELP, chapter::run),
-            "render" => (&render::SPEC, render::HELP, render::run),
-            "help" | "--help" | "-h" => {
-                match rest.first().map(String::as_str) {
-                    Some("solve") => println!("{}", solve::HELP),
-                    Some("order") => println!("{}", order::HELP),
-                    Some("chapter") => println!("{}", chapter::HELP),
-                    Some("render") => println!("{}", render::HELP),
-                    _ => println!("{HELP}"),
-                }
-                return ExitCode::SUCCESS;
+    let (spec, help, run): (&args::Spec, &str, Command) = match command.as_str() {
+        "solve" => (&solve::SPEC, solve::HELP, solve::run),
+        "order" => (&order::SPEC, order::HELP, order::run),
+        "chapter" => (&chapter::SPEC, chapter::HELP, chapter::run),
+        "render" => (&render::SPEC, render::HELP, render::run),
+        "help" | "--help" | "-h" => {
+            match rest.first().map(String::as_str) {
+                Some("solve") => println!("{}", solve::HELP),
+                Some("order") => println!("{}", order::HELP),
+                Some("chapter") => println!("{}", chapter::HELP),
+                Some("render") => println!("{}", render::HELP),
+                _ => println!("{HELP}"),
             }
-            other => {
-                eprintln!("springs: unknown command '{other}'\n\n{HELP}");
-                return ExitCode::from(2);
-            }
-        };
+            return ExitCode::SUCCESS;
+        }
+        other => {
+            eprintln!("springs: unknown command '{other}'\n\n{HELP}");
+            return ExitCode::from(2);
+        }
+    };
     let args = match Args::parse(rest, spec) {
         Ok(a) => a,
         Err(e) => {

@@ -52,6 +52,11 @@ pub fn run(args: &Args) -> Result<String, Failure> {
         rows.push((o.name(), eliminate(&structure, &order)));
     }
     let mut out = String::new();
+    for n in &problem.notes {
+        if !args.switch("json") {
+            outln!(out, "note: {n}");
+        }
+    }
     if args.switch("json") {
         let items: Vec<String> = rows
             .iter()
