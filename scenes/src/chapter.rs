@@ -6,10 +6,16 @@
 //! unknown counts, nnz(Ω), the hub preset) are `exact`; numbers that depend
 //! on simulated noise (RMSEs, costs, residuals) or on which pose sees which
 //! reflector (nnz(L), fill, flops) are *calibrated*: the Apartment generator
-//! was tuned so that seed 42 lands near them. Two of the chapter's numbers
-//! cannot be reached at all — min-degree's 9 fill edges (impossible on a
-//! graph with the stated structure) and Geman–McClure's weight (inconsistent
-//! with its own residual); those carry a `note` saying why.
+//! was tuned so that seed 42 lands near them. One of the chapter's numbers
+//! cannot be reached at all — Geman–McClure's weight (inconsistent with its
+//! own residual); it carries a `note` saying why.
+//!
+//! The ordering table's minimum-degree row prints as "2 563 | 14.3% | 9134 k":
+//! the fill column is 91 and the flops column 34 k (the prose says "34
+//! thousand floating-point operations under a minimum-degree ordering", and
+//! 743 k / 34 k is the "22×" it quotes). 91 is also the only reading the
+//! graph allows: the pose cycle alone needs 52 fill edges, and 2563 − 1917
+//! entries of fill need at least 72.
 //!
 //! How the Apartment is solved, for every number here:
 //!
@@ -207,9 +213,6 @@ pub fn ordering_table(structure: &GraphStructure) -> Result<Vec<Elimination>, Or
         .collect()
 }
 
-const MIN_DEGREE_FILL: &str = "impossible: the pose chain plus the x54–x0 closure is a chordless \
-     55-cycle (no factor joins two non-consecutive poses), and triangulating it alone needs \
-     52 fill edges under any ordering";
 const GM_WEIGHT: &str = "inconsistent with its own residual: Geman–McClure(1) at 34.7σ weighs \
      1/(1 + 34.7²)² ≈ 7e-7, not 2e-5";
 
@@ -315,7 +318,8 @@ pub fn apartment_numbers(
     ];
     let nnz_l = [2563.0, 4821.0, 4821.0, 10935.0];
     let percent = [14.3, 26.9, 26.9, 60.9];
-    let fill = [9.0, 480.0, 480.0, 1002.0];
+    // "9134 k" in the chapter's table is fill 91, flops 34 k (see the module doc).
+    let fill = [91.0, 480.0, 480.0, 1002.0];
     let flops = [34e3, 130e3, 130e3, 743e3];
     for (k, el) in table.iter().enumerate() {
         let n = names[k];
@@ -325,12 +329,11 @@ pub fn apartment_numbers(
             percent[k],
             100.0 * el.density(),
         ));
-        let name = format!("{n}: fill edges");
-        out.push(if k == 0 {
-            ChapterNumber::unreachable(&name, fill[k], el.fill_edges as f64, MIN_DEGREE_FILL)
-        } else {
-            c(&name, fill[k], el.fill_edges as f64)
-        });
+        out.push(c(
+            &format!("{n}: fill edges"),
+            fill[k],
+            el.fill_edges as f64,
+        ));
         out.push(c(&format!("{n}: flops"), flops[k], el.flops as f64));
     }
     out.push(c(

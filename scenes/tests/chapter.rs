@@ -38,7 +38,7 @@ fn calibrated_numbers_are_within_a_quarter() {
 fn the_unreachable_numbers_say_why_and_are_few() {
     let all = numbers();
     let noted: Vec<_> = all.iter().filter(|n| n.note.is_some()).collect();
-    assert_eq!(noted.len(), 2, "{noted:?}");
+    assert_eq!(noted.len(), 1, "{noted:?}");
     for n in noted {
         assert!(!n.exact);
         assert!(n.note.is_some_and(|w| w.len() > 40), "{}", n.name);
