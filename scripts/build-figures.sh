@@ -1,20 +1,20 @@
 #!/usr/bin/env bash
-# Renders the figures page's no-JS fallback PNGs into web/figures/ (git-ignored).
-# Uses `springs render` when the CLI has it, else the facade's example.
+# Renders the figures page's no-JS fallback PNGs into web/figures/ (git-ignored)
+# with `springs render`, the same Rust renderer that draws the live canvases.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$HOME/.cargo/bin:$PATH"
 out=web/figures
 mkdir -p "$out"
-# CSS size of the figure's canvas on the page, rendered at 2× for sharp screens.
-W=880 H=500 DPR=2
 
-if cargo run -q -p springs-cli -- render --help >/dev/null 2>&1; then
-  echo "[build-figures] springs render smoother → $out/w15-1.png"
-  cargo run -q -p springs-cli -- render smoother --scene apartment --seed 42 \
-    --width $((W * DPR)) --height $((H * DPR)) --out "$out/w15-1.png"
-else
-  # TODO(integration): drop this branch once `springs render` exists.
-  echo "[build-figures] (no 'springs render' yet) render_figure example → $out/w15-1.png"
-  cargo run -q -p springs-wasm --example render_figure -- "$out/w15-1.png" $W $H $DPR
-fi
+cargo build -q -p springs-cli
+springs=target/debug/springs
+# CSS sizes of the figures on the page, at 2× for sharp screens.
+render() { # FIGURE FILE WIDTH HEIGHT
+  "$springs" render "$1" --width "$3" --height "$4" --dpr 2 --out "$out/$2" >/dev/null
+  echo "[build-figures] springs render $1 → $out/$2"
+}
+render smoother w15-1.png 880 420
+render sparsity w15-2.png 880 440
+render orderings w15-3.png 880 440
+render kernels w15-4.png 880 440

@@ -23,7 +23,7 @@ bash scripts/wasm-tools.sh
 step "format and lints"
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets -- -D warnings
-cargo clippy -p springs-wasm --target wasm32-unknown-unknown -- -D warnings
+cargo clippy -p springs-wasm --no-deps --all-targets --target wasm32-unknown-unknown -- -D warnings
 
 step "solver builds for wasm32"
 cargo build -p springs-solver --target wasm32-unknown-unknown

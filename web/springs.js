@@ -85,8 +85,10 @@ output { font-variant-numeric: tabular-nums; min-width: 3.6em; font-size: 14px; 
 @media (max-width: 400px) {
   .tilerow { grid-template-columns: repeat(3, minmax(0, 1fr)); }
 }
-.soon { padding: 28px 18px; text-align: center; color: #555; background: var(--wash); }
-.soon strong { display: block; font-size: 17px; color: #222; margin-bottom: 4px; }
+.still { background: #fff; min-height: 80px; }
+.soon { margin: 0; padding: 9px 14px; font-size: 13.5px; color: #555; background: var(--wash);
+  border-top: 1px solid var(--line); }
+.soon strong { color: #222; font-weight: 600; }
 `;
 
 const h = (tag, attrs = {}, ...children) => {
@@ -520,16 +522,23 @@ class SpringsSmoother extends HTMLElement {
   }
 }
 
-/** w15.2–w15.4 until their issues land: a labelled placeholder. */
+/**
+ * w15.2–w15.4 until their issues land: the element's still (a PNG rendered
+ * by `springs render`), labelled as such.
+ */
 class ComingSoon extends HTMLElement {
   static figure = '';
+  static title = '';
   connectedCallback() {
     if (this.shadowRoot) return;
     const { figure, title } = this.constructor;
     this.attachShadow({ mode: 'open' }).append(
       h('style', { text: STYLE }),
-      h('div', { class: 'figure' }, h('div', { class: 'soon', role: 'note' },
-        h('strong', { text: `${figure} · ${title}` }), 'The live figure is coming soon.')),
+      h('div', { class: 'figure' },
+        h('div', { class: 'still' }, h('slot')),
+        h('p', { class: 'soon', role: 'note' },
+          h('strong', { text: `${figure} · ${title}` }),
+          ' — a still of the figure; the live version is coming soon.')),
     );
     this.setAttribute('data-ready', '');
   }
