@@ -18,6 +18,7 @@ pub const SPEC: Spec = Spec {
         "out",
         "max-iterations",
         "tolerance",
+        "lambda0",
     ],
     switches: &["json", "help"],
     max_positionals: 1,
@@ -38,6 +39,9 @@ Options:
                               poses-first, landmarks-first
   --max-iterations N          cap on linear solves (default 100)
   --tolerance T               relative decrease of J that stops (default 1e-10)
+  --lambda0 L                 LM's initial damping, relative to diag(Omega)
+                              (default 1e-3, the chapter's; 1e-5 is GTSAM's and
+                              takes M3500 from 30 trials to 12)
   --out RESULT.g2o            write the solved estimate (same ids and edges)
   --json                      print the report as JSON
 
@@ -83,6 +87,10 @@ pub fn run(args: &Args) -> Result<String, Failure> {
         .number("tolerance", 1e-10f64, 0.0, 1.0)
         .map_err(Failure::Usage)?;
 
+    let lambda0 = args
+        .number("lambda0", LmConfig::default().lambda_initial, 1e-12, 1e6)
+        .map_err(Failure::Usage)?;
+
     let started = Instant::now();
     let file = g2o::read_file(path).map_err(|e| Failure::Input(format!("{path}: {e}")))?;
     let mut converted =
@@ -96,6 +104,7 @@ pub fn run(args: &Args) -> Result<String, Failure> {
         let config = LmConfig {
             max_iterations,
             relative_tolerance: tolerance,
+            lambda_initial: lambda0,
             ordering,
             ..LmConfig::default()
         };
