@@ -39,13 +39,7 @@ CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
   cargo test --target wasm32-unknown-unknown -p springs-wasm --tests
 
 step "npm packages"
-# Reinstall only when node_modules is missing or package-lock.json changed.
-if ! cmp -s package-lock.json node_modules/.springs-package-lock.json; then
-  npm ci --no-audit --no-fund
-  cp package-lock.json node_modules/.springs-package-lock.json
-else
-  echo "node_modules matches package-lock.json"
-fi
+bash scripts/npm-deps.sh
 
 step "the figures' wasm package and fallback PNGs"
 bash scripts/build-wasm.sh
