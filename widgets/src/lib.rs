@@ -54,8 +54,8 @@
 
 pub mod canvas;
 pub mod kernels;
-mod pixels;
 pub mod orderings;
+mod pixels;
 pub mod smoother;
 pub mod sparsity;
 
