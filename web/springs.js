@@ -102,6 +102,13 @@ const h = (tag, attrs = {}, ...children) => {
   return el;
 };
 
+/** 8.7×10⁻⁷, as the figure writes small numbers. */
+const SUPERSCRIPT = { '-': '⁻', 0: '⁰', 1: '¹', 2: '²', 3: '³', 4: '⁴', 5: '⁵', 6: '⁶', 7: '⁷', 8: '⁸', 9: '⁹' };
+const scientific = (v) => {
+  const [m, e] = v.toExponential(1).split('e');
+  return `${m}×10${[...e.replace('+', '')].map((c) => SUPERSCRIPT[c]).join('')}`;
+};
+
 /** The w15.1 readouts: test id, tile name, unit, getter, formatter. */
 const READOUTS = [
   ['rmse', 'Trajectory RMSE', 'm', 'rmse', (v) => v.toFixed(3)],
@@ -109,7 +116,7 @@ const READOUTS = [
   ['drift', 'Final drift', 'm', 'drift', (v) => v.toFixed(2)],
   ['cost', 'J', '', 'cost', (v) => (v >= 1000 ? v.toFixed(0) : v.toFixed(1))],
   ['iterations', 'LM trials', '', 'iterations', (v) => String(v)],
-  ['false-weight', 'False closure weight', '', 'false_weight', (v) => (v >= 0.01 ? v.toFixed(3) : v.toExponential(1))],
+  ['false-weight', 'False closure weight', '', 'false_weight', (v) => (v >= 0.01 || v === 0 ? v.toFixed(3) : scientific(v))],
   ['false-sigma', 'False closure e', 'σ', 'false_sigma', (v) => (v >= 9.95 ? v.toFixed(0) : v.toFixed(1))],
 ];
 

@@ -122,7 +122,7 @@ test('w15.1: rmse near 0.2, inject raises it threefold, Geman–McClure brings i
   assert.equal(await inject.getAttribute('aria-pressed'), 'true');
   assert.ok(injected >= 3 * clean, `inject raised RMSE from ${clean} to only ${injected}`);
   assert.equal(await readout('false-weight'), 1);
-  await page.screenshot({ path: join(ARTIFACTS, 'w15-1-injected.png'), clip: await fig.boundingBox() });
+  await fig.screenshot({ path: join(ARTIFACTS, 'w15-1-injected.png') });
 
   assert.deepEqual(
     await fig.getByTestId('kernel').locator('option').evaluateAll((os) => os.map((o) => o.value)),
@@ -133,7 +133,7 @@ test('w15.1: rmse near 0.2, inject raises it threefold, Geman–McClure brings i
   assert.ok(Math.abs(gm - clean) <= 0.1 * clean, `Geman–McClure RMSE ${gm} vs clean ${clean}`);
   assert.ok((await readout('false-weight')) < 0.01);
   assert.ok((await readout('false-sigma')) > 10);
-  await page.screenshot({ path: join(ARTIFACTS, 'w15-1-geman-mcclure.png'), clip: await fig.boundingBox() });
+  await fig.screenshot({ path: join(ARTIFACTS, 'w15-1-geman-mcclure.png') });
   assert.deepEqual(problems, []);
 });
 
@@ -162,7 +162,7 @@ test('w15.1: keyboard — controls operate, the canvas names springs', async () 
   await page.keyboard.press('ArrowLeft');
   const hint = await fig.locator('.hint').textContent();
   assert.match(hint, /false loop closure .*e = [\d.]+σ/);
-  await page.screenshot({ path: join(ARTIFACTS, 'w15-1-keyboard-focus.png'), clip: await fig.boundingBox() });
+  await fig.screenshot({ path: join(ARTIFACTS, 'w15-1-keyboard-focus.png') });
   await page.keyboard.press('Escape');
   // Step from the start with the keyboard.
   await fig.getByTestId('reset').focus();
@@ -187,7 +187,7 @@ test('w15.1: hovering a spring names it', async () => {
     }
   }
   assert.match(named, /^Spring: .+e = [\d.]+σ/);
-  await page.screenshot({ path: join(ARTIFACTS, 'w15-1-hover.png'), clip: await fig.boundingBox() });
+  await fig.screenshot({ path: join(ARTIFACTS, 'w15-1-hover.png') });
   await page.mouse.move(0, 0);
   assert.match(await fig.locator('.hint').textContent(), /^Hover a spring/);
 });
