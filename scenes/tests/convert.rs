@@ -47,7 +47,7 @@ fn ids_map_densely_in_file_order() {
     // Three edges and the anchor on the first pose in file order.
     assert_eq!(c.graph.len(), 4);
     assert_eq!(c.conversion.anchored, Some(900));
-    let lines: Vec<_> = c.conversion.sources.iter().copied().collect();
+    let lines: Vec<_> = c.conversion.sources.to_vec();
     assert_eq!(
         lines,
         vec![
