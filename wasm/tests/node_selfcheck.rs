@@ -13,7 +13,8 @@
 //!    ⊞ perturbation (after `solver/tests/jacobians.rs`);
 //! 3. w = ρ′(e)/e, and ρ′ = dρ/de, for all four kernels;
 //! 4. the Schur-reduced solve equals the full solve to 1e-7 on the Apartment;
-//! 5. the figure's pixels equal the widgets' golden PNG (natively rendered).
+//! 5. the figure's pixels equal every one of the widgets' golden PNGs
+//!    (rendered natively), case for case from `demo::cases()`.
 //!
 //! Natively the same file runs as ordinary tests (`cargo test -p springs-wasm`).
 
@@ -304,20 +305,54 @@ fn the_facade_solves_injects_and_refuses_bad_input() {
     assert_eq!(s.pixels().len(), 320 * 200 * 4);
 }
 
+/// The widgets' golden PNGs, embedded (wasm in Node has no file system).
+const GOLDENS: [(&str, &[u8]); 4] = [
+    (
+        "smoother/small_loop_dpr1",
+        include_bytes!("../../widgets/tests/images/smoother/small_loop_dpr1.png"),
+    ),
+    (
+        "smoother/small_loop_dpr2",
+        include_bytes!("../../widgets/tests/images/smoother/small_loop_dpr2.png"),
+    ),
+    (
+        "smoother/narrow_hover",
+        include_bytes!("../../widgets/tests/images/smoother/narrow_hover.png"),
+    ),
+    (
+        "smoother/robust_faded",
+        include_bytes!("../../widgets/tests/images/smoother/robust_faded.png"),
+    ),
+];
+
 #[wasm_bindgen_test]
 #[cfg_attr(not(target_arch = "wasm32"), test)]
-fn smoother_pixels_equal_the_widgets_golden_png() {
+fn smoother_pixels_equal_the_widgets_golden_pngs() {
     use springs_widgets::smoother::{demo, render_smoother};
-    let golden = tiny_skia::Pixmap::decode_png(include_bytes!(
-        "../../widgets/tests/images/smoother/small_loop_dpr1.png"
-    ))
-    .expect("the golden PNG decodes");
-    let ours = render_smoother(&demo::small_loop(), golden.width(), golden.height(), 1.0);
-    let differ = ours
-        .pixels()
-        .iter()
-        .zip(golden.pixels())
-        .filter(|(a, b)| a != b)
-        .count();
-    assert_eq!(differ, 0, "{differ} pixels differ from the native golden");
+    for case in demo::cases() {
+        let bytes = GOLDENS
+            .iter()
+            .find(|(name, _)| *name == case.name)
+            .map(|(_, b)| *b)
+            .unwrap_or_else(|| panic!("no embedded golden for {}: add it to GOLDENS", case.name));
+        let golden = tiny_skia::Pixmap::decode_png(bytes).expect("the golden PNG decodes");
+        let ours = render_smoother(&case.state, case.width_px, case.height_px, case.dpr);
+        assert_eq!(
+            (ours.width(), ours.height()),
+            (golden.width(), golden.height()),
+            "{}",
+            case.name
+        );
+        let differ = ours
+            .pixels()
+            .iter()
+            .zip(golden.pixels())
+            .filter(|(a, b)| a != b)
+            .count();
+        assert_eq!(
+            differ, 0,
+            "{}: {differ} pixels differ from the native golden",
+            case.name
+        );
+    }
 }
