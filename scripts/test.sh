@@ -34,6 +34,9 @@ cargo test --workspace --doc
 step "unit and integration tests"
 cargo test --workspace --tests
 
+step "the solver's and scenes' tests inside wasm (wasm32-wasip1 under Node's WASI)"
+bash scripts/test-wasi.sh
+
 step "the chapter's self-checks inside wasm (Node, wasm-bindgen-test)"
 CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
   cargo test --target wasm32-unknown-unknown -p springs-wasm --tests
