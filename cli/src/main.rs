@@ -14,6 +14,7 @@ mod chapter;
 mod json;
 mod order;
 mod render;
+mod scene;
 mod solve;
 mod source;
 
@@ -38,6 +39,7 @@ Usage:
   springs solve FILE.g2o [--method lm|gn] [--kernel l2|huber:K|cauchy:C|gm:C] [--json] [--out RESULT.g2o]
   springs order FILE.g2o | --preset SCENE [--seed N] [--json]
   springs render smoother|sparsity|orderings|kernels --out FILE.png [--scene S] [--seed N] [--width W --height H] [--dpr D]
+  springs scene apartment|hub|loop|chain[:N]|synthetic:N [--seed N] --out FILE.g2o
   springs chapter [--json]
   springs help COMMAND
 
@@ -54,12 +56,14 @@ fn main() -> ExitCode {
         "order" => (&order::SPEC, order::HELP, order::run),
         "chapter" => (&chapter::SPEC, chapter::HELP, chapter::run),
         "render" => (&render::SPEC, render::HELP, render::run),
+        "scene" => (&scene::SPEC, scene::HELP, scene::run),
         "help" | "--help" | "-h" => {
             match rest.first().map(String::as_str) {
                 Some("solve") => println!("{}", solve::HELP),
                 Some("order") => println!("{}", order::HELP),
                 Some("chapter") => println!("{}", chapter::HELP),
                 Some("render") => println!("{}", render::HELP),
+                Some("scene") => println!("{}", scene::HELP),
                 _ => println!("{HELP}"),
             }
             return ExitCode::SUCCESS;

@@ -171,3 +171,29 @@ fn render_writes_a_png_of_every_figure() {
         2
     );
 }
+
+#[test]
+fn scene_writes_a_g2o_file_that_solve_reads() {
+    let out = temp_file("apartment.g2o", "");
+    let (code, stdout, stderr) = springs(&["scene", "apartment", "--seed", "42", "--out", &out]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(
+        stdout.contains("55 poses, 12 landmarks, 232 edges"),
+        "{stdout}"
+    );
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert_eq!(
+        text.lines()
+            .filter(|l| l.starts_with("EDGE_SE2_XY"))
+            .count(),
+        176
+    );
+    let (code, stdout, stderr) = springs(&["solve", &out]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(
+        !stdout.contains("note: no FIX"),
+        "the scene's own prior is kept: {stdout}"
+    );
+    assert_eq!(springs(&["scene", "moon", "--out", &out]).0, 2);
+    assert_eq!(springs(&["scene", "apartment"]).0, 2);
+}

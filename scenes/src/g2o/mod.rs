@@ -81,6 +81,7 @@
 mod convert;
 mod convert_error;
 mod error;
+mod export;
 mod information;
 mod layout;
 mod model;
@@ -95,6 +96,7 @@ pub use convert::{
 };
 pub use convert_error::{ConvertError, ConvertErrorKind, WriteBackError};
 pub use error::{G2oError, G2oErrorKind, ToroWriteError, MAX_QUOTED_BYTES};
+pub use export::{from_factor_graph, ExportError};
 pub use information::{Information, Information2, Information3};
 pub use model::{Edge, Format, PointVertex, PoseGraphFile, PoseVertex, VertexKind};
 pub use read::{read, read_file, read_from, MAX_LINE_BYTES};
