@@ -8,7 +8,7 @@ out=web/figures
 mkdir -p "$out"
 
 cargo build -q -p springs-cli
-springs=target/debug/springs
+springs="${CARGO_TARGET_DIR:-target}/debug/springs"
 # CSS sizes of the figures on the page, at 2× for sharp screens.
 render() { # FIGURE FILE WIDTH HEIGHT
   "$springs" render "$1" --width "$3" --height "$4" --dpr 2 --out "$out/$2" >/dev/null

@@ -16,10 +16,10 @@ say "cargo build -p springs-wasm --release --target wasm32-unknown-unknown"
 cargo build -p springs-wasm --release --target wasm32-unknown-unknown
 
 # Generate beside, then swap, so a running server never sees half a package.
-stage=target/springs-pkg
+stage="${CARGO_TARGET_DIR:-target}/springs-pkg"
 rm -rf "$stage"
 wasm-bindgen --target web --out-dir "$stage" \
-  target/wasm32-unknown-unknown/release/springs_wasm.wasm
+  "${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/release/springs_wasm.wasm"
 
 wasm=$stage/springs_wasm_bg.wasm
 if [ -x node_modules/.bin/wasm-opt ]; then
