@@ -6,23 +6,14 @@
 //!
 //! Times printed are of this build profile; the report quotes release.
 
-use std::path::PathBuf;
+mod common;
+
 use std::time::Instant;
+
+use common::dataset;
 
 use springs_scenes::g2o::{self, FactorSource, ANCHOR_SIGMA};
 use springs_solver::optimizer::{levenberg_marquardt, LmConfig, Termination};
-
-fn dataset(name: &str) -> Option<PathBuf> {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../shared/datasets")
-        .join(name);
-    if path.is_file() {
-        Some(path)
-    } else {
-        eprintln!("skipping: {} not found", path.display());
-        None
-    }
-}
 
 /// The config the test pins: the defaults, with a relative tolerance tight
 /// enough that the last accepted step is at the noise floor of the cost.
