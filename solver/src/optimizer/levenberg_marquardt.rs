@@ -77,6 +77,8 @@ pub struct LevenbergMarquardt {
     report: Report,
     linearized: bool,
     scaled_diagonal: Vec<f64>,
+    /// λ·D for the current trial (kept to reuse its allocation).
+    damping: Vec<f64>,
 }
 
 impl LevenbergMarquardt {
@@ -106,6 +108,7 @@ impl LevenbergMarquardt {
             report,
             linearized: false,
             scaled_diagonal: Vec::new(),
+            damping: Vec::new(),
         })
     }
 
@@ -149,23 +152,28 @@ impl LevenbergMarquardt {
         if !self.linearized {
             ws.linearize(graph, &self.values)?;
             let (lo, hi) = (self.config.min_diagonal, self.config.max_diagonal);
-            self.scaled_diagonal = ws
-                .normal
-                .diagonal(ws.pattern())
-                .into_iter()
-                .map(|d| d.clamp(lo, hi))
-                .collect();
+            let omega = &ws.normal.omega;
+            self.scaled_diagonal.clear();
+            self.scaled_diagonal.extend(
+                ws.pattern()
+                    .diagonal_slots()
+                    .iter()
+                    .map(|&s| omega[s].clamp(lo, hi)),
+            );
             self.linearized = true;
         }
         let lambda = self.lambda;
-        let add: Vec<f64> = self.scaled_diagonal.iter().map(|d| lambda * d).collect();
-        ws.solve(Some(&add))?;
+        self.damping.clear();
+        self.damping
+            .extend(self.scaled_diagonal.iter().map(|d| lambda * d));
+        let add = &self.damping;
+        ws.solve(Some(add))?;
 
         // Predicted decrease of the damped model: ½ Δᵀ(λ D Δ − b).
         let predicted: f64 = 0.5
             * ws.delta
                 .iter()
-                .zip(&add)
+                .zip(add)
                 .zip(&ws.normal.b)
                 .map(|((d, a), b)| d * (a * d - b))
                 .sum::<f64>();
