@@ -1,0 +1,97 @@
+// Shared by every figure element: the one wasm instance, the base styles,
+// a tiny DOM builder and number formatting. No figure arithmetic here.
+
+import init from '../pkg/springs_wasm.js';
+
+export * as springs from '../pkg/springs_wasm.js';
+
+/** One wasm instance per page, shared by every figure; resolves to its exports (memory). */
+let wasm = null;
+export function loadWasm() {
+  wasm ??= init();
+  return wasm;
+}
+
+export const STYLE = `
+:host { display: block; font: 15px/1.45 system-ui, -apple-system, "Segoe UI", Roboto, sans-serif;
+  color: #222; --accent: #0072b2; --line: #d9d7d0; --wash: #f6f5f1; --warn: #9c2a00; }
+:host([hidden]) { display: none; }
+* { box-sizing: border-box; }
+.figure { border: 1px solid var(--line); border-radius: 10px; background: #fff; overflow: hidden; }
+.stage { position: relative; width: 100%; aspect-ratio: 880 / 420; min-height: 260px; background: #fff; }
+canvas { display: block; width: 100%; height: 100%; touch-action: none; cursor: crosshair; }
+/* Until the first frame, the element's own fallback (a PNG) shows in place. */
+.fallback { position: absolute; inset: 0; display: flex; align-items: center; justify-content: center; background: #fff; }
+::slotted(img) { display: block !important; width: 100% !important; height: 100% !important; object-fit: contain; border: 0 !important; border-radius: 0 !important; }
+::slotted(:not(img)) { display: none; }
+canvas:focus-visible { outline: 3px solid var(--accent); outline-offset: -3px; }
+.hint { margin: 0; padding: 6px 14px; min-height: 2.2em; font-size: 13.5px; color: #555;
+  border-top: 1px solid var(--line); background: var(--wash); }
+.hint b { color: #222; font-weight: 600; }
+.controls { display: flex; flex-wrap: wrap; gap: 10px 18px; align-items: end; padding: 12px 14px;
+  margin: 0; min-width: 0; border: 0; border-top: 1px solid var(--line); }
+.group { display: flex; flex-direction: column; gap: 3px; min-width: 0; }
+.group > span, .group > label { font-size: 12px; letter-spacing: .02em; text-transform: uppercase; color: #666; }
+.row { display: flex; gap: 6px; align-items: center; }
+button, select, input { font: inherit; font-size: 14px; }
+button { border: 1px solid #b9b6ad; background: #fff; color: #222; border-radius: 7px; padding: 6px 12px;
+  cursor: pointer; min-height: 34px; }
+button:hover { background: var(--wash); }
+button:focus-visible, select:focus-visible, input:focus-visible { outline: 3px solid var(--accent); outline-offset: 1px; }
+button[aria-pressed="true"] { background: #e7f0f7; border-color: var(--accent); color: #00507d; font-weight: 600; }
+button[data-testid="inject"][aria-pressed="true"] { background: #fbe9df; border-color: #d55e00; color: var(--warn); }
+button[data-testid="inject"][aria-pressed="true"]::before { content: "✓ "; }
+button.primary { background: var(--accent); border-color: var(--accent); color: #fff; }
+button.primary:hover { background: #005f94; }
+button:disabled, select:disabled, input:disabled { opacity: .45; cursor: not-allowed; }
+select { border: 1px solid #b9b6ad; border-radius: 7px; padding: 5px 8px; background: #fff; min-height: 34px; }
+input[type=range] { width: 150px; accent-color: var(--accent); }
+output { font-variant-numeric: tabular-nums; min-width: 3.6em; font-size: 14px; }
+.tiles { border-top: 1px solid var(--line); font-variant-numeric: tabular-nums; }
+.tilerow { display: grid; grid-template-columns: 8.5em repeat(7, minmax(0, 1fr)); align-items: end;
+  border-bottom: 1px solid var(--line); }
+.tilerow > * { padding: 8px 10px; min-width: 0; }
+.tile { display: flex; flex-direction: column; gap: 1px; }
+.tile-name { font-size: 12px; line-height: 1.25; color: #666; }
+.alt .tile-name { position: absolute; width: 1px; height: 1px; overflow: hidden; clip-path: inset(50%); }
+.rowname { font-size: 13px; line-height: 1.3; color: #555; align-self: center; }
+.tiles [role=status] { font-size: 18px; font-weight: 650; white-space: nowrap; overflow: hidden; text-overflow: ellipsis; }
+.alt { background: var(--wash); }
+.alt [role=status] { font-size: 14.5px; font-weight: 500; color: #444; }
+.tiles .unit { font-size: 12px; font-weight: 400; color: #777; margin-left: 2px; }
+.status { margin: 0; padding: 7px 14px 9px; font-size: 13px; color: #555; }
+.error { color: var(--warn); font-weight: 600; }
+@media (max-width: 640px) {
+  .stage { aspect-ratio: 360 / 440; }
+  .controls { gap: 10px 14px; }
+  .tilerow { grid-template-columns: repeat(4, minmax(0, 1fr)); }
+  .rowname { grid-column: 1 / -1; padding-bottom: 0; font-weight: 600; }
+  .alt .tile-name { position: static; width: auto; height: auto; clip-path: none; }
+  .tiles [role=status] { font-size: 16px; }
+}
+@media (max-width: 400px) {
+  .tilerow { grid-template-columns: repeat(3, minmax(0, 1fr)); }
+}
+.still { background: #fff; min-height: 80px; }
+.soon { margin: 0; padding: 9px 14px; font-size: 13.5px; color: #555; background: var(--wash);
+  border-top: 1px solid var(--line); }
+.soon strong { color: #222; font-weight: 600; }
+`;
+
+export const h = (tag, attrs = {}, ...children) => {
+  const el = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) {
+    if (v === false || v == null) continue;
+    if (k === 'text') el.textContent = v;
+    else el.setAttribute(k, v === true ? '' : v);
+  }
+  el.append(...children);
+  return el;
+};
+
+/** 8.7×10⁻⁷, as the figure writes small numbers. */
+const SUPERSCRIPT = { '-': '⁻', 0: '⁰', 1: '¹', 2: '²', 3: '³', 4: '⁴', 5: '⁵', 6: '⁶', 7: '⁷', 8: '⁸', 9: '⁹' };
+export const scientific = (v) => {
+  const [m, e] = v.toExponential(1).split('e');
+  return `${m}×10${[...e.replace('+', '')].map((c) => SUPERSCRIPT[c]).join('')}`;
+};
