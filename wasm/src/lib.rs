@@ -20,8 +20,11 @@
 //! tested natively as well as inside wasm.
 
 mod error;
+mod kernels;
+mod orderings;
 mod panic_hook;
 mod smoother;
+mod sparsity;
 
 pub use error::FigureError;
 pub use smoother::{Readouts, Smoother, StartName};

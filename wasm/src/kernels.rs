@@ -1,0 +1,1 @@
+//! Placeholder: the kernels figure's facade lands here.

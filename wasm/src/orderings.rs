@@ -1,0 +1,1 @@
+//! Placeholder: the orderings figure's facade lands here.

@@ -1,0 +1,1 @@
+//! Placeholder: the sparsity figure's facade lands here.
