@@ -13,7 +13,8 @@
 //! | figure | struct | element |
 //! |---|---|---|
 //! | w15.1 the loop-closure smoother | [`Smoother`] | `<springs-smoother>` |
-//! | w15.2 sparsity, w15.3 orderings, w15.4 kernels | — (coming soon) | `<springs-sparsity>`, … |
+//! | w15.2 sparsity, w15.3 orderings | — (coming soon) | `<springs-sparsity>`, … |
+//! | w15.4 the kernel influence plot | [`Kernels`] | `<springs-kernels>` |
 //!
 //! Every exported method has a plain-Rust twin (`try_*`, or the same name
 //! on the inherent impl) that returns [`FigureError`], so the facade is
@@ -27,4 +28,5 @@ mod smoother;
 mod sparsity;
 
 pub use error::FigureError;
+pub use kernels::Kernels;
 pub use smoother::{Readouts, Smoother, StartName};
