@@ -13,7 +13,8 @@
 //! | figure | struct | element |
 //! |---|---|---|
 //! | w15.1 the loop-closure smoother | [`Smoother`] | `<springs-smoother>` |
-//! | w15.2 sparsity, w15.3 orderings | — (coming soon) | `<springs-sparsity>`, … |
+//! | w15.2 the Sparsity Scope | [`Sparsity`] | `<springs-sparsity>` |
+//! | w15.3 the ordering comparer | [`Orderings`] | `<springs-orderings>` |
 //! | w15.4 the kernel influence plot | [`Kernels`] | `<springs-kernels>` |
 //!
 //! Every exported method has a plain-Rust twin (`try_*`, or the same name
@@ -29,4 +30,7 @@ mod sparsity;
 
 pub use error::FigureError;
 pub use kernels::Kernels;
-pub use smoother::{Readouts, Smoother, StartName};
+pub use orderings::Orderings;
+pub use smoother::Smoother;
+pub use sparsity::Sparsity;
+pub use springs_widgets::smoother::{Readouts, StartName};

@@ -15,6 +15,29 @@ const HEADER: f32 = 26.0;
 /// Room under the rows for the best-against-worst and agreement sentences.
 const SUMMARY: f32 = 44.0;
 
+/// The table's grid: where the rows start, the metric columns' width and
+/// the rows' height, CSS px — `None` when the table is too small to draw.
+/// Shared by the renderer and the hit test.
+pub(crate) fn grid(state: &OrderingsState, lay: &OrderingsLayout) -> Option<Grid> {
+    let t = lay.table;
+    let rows = state.rows().len();
+    if rows == 0 || t.w < 40.0 || t.h < HEADER + 20.0 {
+        return None;
+    }
+    Some(Grid {
+        top: t.y + HEADER,
+        col_w: (t.w - lay.names) / METRICS.len() as f32,
+        row_h: ((t.h - HEADER - SUMMARY) / rows as f32).min(46.0),
+    })
+}
+
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Grid {
+    pub top: f32,
+    pub col_w: f32,
+    pub row_h: f32,
+}
+
 #[derive(Clone, Copy, PartialEq)]
 enum Metric {
     NnzL,
@@ -71,11 +94,9 @@ impl Metric {
 pub(crate) fn draw_bars(canvas: &mut Canvas, state: &OrderingsState, lay: &OrderingsLayout) {
     let t = lay.table;
     let rows = state.rows();
-    if rows.is_empty() || t.w < 40.0 || t.h < HEADER + 20.0 {
+    let Some(Grid { col_w, row_h, .. }) = grid(state, lay) else {
         return;
-    }
-    let col_w = (t.w - lay.names) / METRICS.len() as f32;
-    let row_h = ((t.h - HEADER - SUMMARY) / rows.len() as f32).min(46.0);
+    };
     let bar_h = (0.34 * row_h).clamp(6.0, 15.0);
     let head = TextStyle::new(LABEL + 0.5)
         .color(PALETTE.text)
@@ -157,7 +178,7 @@ pub(crate) fn draw_bars(canvas: &mut Canvas, state: &OrderingsState, lay: &Order
 
 /// The agreement sentence, longest first: the renderer takes the first
 /// that fits.
-fn agreement_texts(state: &OrderingsState) -> Vec<String> {
+pub(crate) fn agreement_texts(state: &OrderingsState) -> Vec<String> {
     let Some(a) = state.agreement() else {
         return vec!["Largest difference between the solutions: not computed yet.".to_string()];
     };
@@ -192,7 +213,7 @@ fn agreement_texts(state: &OrderingsState) -> Vec<String> {
 
 /// "min-degree against landmarks-first: 4.0× less storage, 19.9× fewer
 /// flops" — the best and worst by flops; `None` when they tie.
-fn summary(state: &OrderingsState) -> Option<String> {
+pub(crate) fn summary(state: &OrderingsState) -> Option<String> {
     let rows = state.rows();
     // Ties go to the first in table order.
     let first = rows.first()?;
