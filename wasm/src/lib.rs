@@ -31,6 +31,5 @@ mod sparsity;
 pub use error::FigureError;
 pub use kernels::Kernels;
 pub use orderings::Orderings;
-pub use smoother::Smoother;
+pub use smoother::{Readouts, Smoother, StartName};
 pub use sparsity::Sparsity;
-pub use springs_widgets::smoother::{Readouts, StartName};
