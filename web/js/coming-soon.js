@@ -32,7 +32,3 @@ export class SpringsOrderings extends ComingSoon {
   static figure = 'w15.3';
   static title = 'Ordering is the algorithm';
 }
-export class SpringsKernels extends ComingSoon {
-  static figure = 'w15.4';
-  static title = 'Robust kernels: ρ, influence and weight';
-}

@@ -1,0 +1,119 @@
+// Loads the built package (web/pkg, from scripts/build-wasm.sh) in Node and
+// drives w15.4 through the same API the page uses.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+
+const pkg = new URL('../../web/pkg/', import.meta.url);
+const { initSync, Kernels } = await import(new URL('springs_wasm.js', pkg));
+const { memory } = initSync({ module: readFileSync(new URL('springs_wasm_bg.wasm', pkg)) });
+
+const relClose = (got, want, tol, what) =>
+  assert.ok(Math.abs(got - want) <= tol * Math.abs(want), `${what}: ${got}, expected ${want}`);
+
+test('exercise 3: at e = 30σ with k = c = 1, w = 1, 1/30, 1/901, 1/901²', () => {
+  const k = new Kernels();
+  assert.equal(k.e, 30);
+  assert.equal(k.param, 1);
+  assert.equal(k.weight('l2'), 1);
+  relClose(k.weight('huber'), 1 / 30, 1e-12, 'Huber');
+  relClose(k.weight('cauchy'), 1 / 901, 1e-12, 'Cauchy');
+  relClose(k.weight('gm'), 1 / (901 * 901), 1e-12, 'Geman–McClure');
+  // ρ′ = e·w for every kernel, and ρ of L2 is e²/2.
+  for (const name of Kernels.kernel_names()) {
+    relClose(k.influence(name), 30 * k.weight(name), 1e-12, `influence of ${name}`);
+  }
+  relClose(k.rho('l2'), 450, 1e-12, 'ρ of L2');
+  assert.equal(Kernels.format(1 / (901 * 901)), '1.23×10⁻⁶');
+  k.free();
+});
+
+test('the marker and the parameter move every readout', () => {
+  const k = new Kernels();
+  assert.equal(k.set_e(2), 2);
+  relClose(k.weight('huber'), 1 / 2, 1e-12, 'Huber at 2σ');
+  k.set_param(2);
+  assert.equal(k.weight('huber'), 1, 'inside k the weight is 1');
+  relClose(k.weight('cauchy'), 1 / (1 + 1), 1e-12, 'Cauchy at e = c');
+  k.free();
+});
+
+test('Geman–McClure has two minima; IRLS from the bad start stays on the outlier, GNC does not', () => {
+  const k = new Kernels();
+  assert.equal(k.outlier, 12);
+  assert.equal(k.start, 9);
+  const gm = k.minima('gm');
+  assert.equal(gm.length, 2, `GM minima ${[...gm]}`);
+  assert.ok(Math.abs(gm[0]) < 0.5 && Math.abs(gm[1] - 12) < 0.5, `GM minima ${[...gm]}`);
+  for (const convex of ['l2', 'huber']) assert.equal(k.minima(convex).length, 1, convex);
+  assert.ok(Math.abs(k.estimate - 12) < 0.1, `IRLS from 9σ: ${k.estimate}`);
+  // From a good start the same kernel finds the inliers.
+  k.set_start(1);
+  assert.ok(Math.abs(k.estimate) < 0.5, `IRLS from 1σ: ${k.estimate}`);
+  k.set_start(9);
+  assert.equal(k.gnc_frame, undefined);
+  let frames = 0;
+  while (k.gnc_step()) frames += 1;
+  assert.ok(frames > 2, `GNC took ${frames} frames`);
+  assert.equal(k.gnc_frame, k.gnc_frames - 1);
+  assert.ok(Math.abs(k.estimate) < 0.5, `GNC from 9σ: ${k.estimate}`);
+  assert.match(k.describe(), /^Geman–McClure: 2 minima of C\(x\).*GNC frame/);
+  k.gnc_off();
+  assert.ok(Math.abs(k.estimate - 12) < 0.1);
+  k.gnc_finish();
+  assert.ok(Math.abs(k.estimate) < 0.5);
+  // Moving the start turns GNC's frames off.
+  k.set_start(8);
+  assert.equal(k.gnc_frame, undefined);
+  k.free();
+});
+
+test('bad input throws with a message that says what was expected', () => {
+  const k = new Kernels();
+  assert.throws(() => k.set_param(50), { message: 'param must be between 0.1 and 10 σ, got 50' });
+  assert.throws(() => k.set_param(NaN), /param must be between 0.1 and 10 σ, got NaN/);
+  assert.throws(() => k.set_e(41), /e must be between 0 and 40 σ, got 41/);
+  assert.throws(() => k.set_outlier(0), /outlier must be between 2 and 38 σ, got 0/);
+  assert.throws(() => k.set_start(-7), /start must be between -6 and 42 σ, got -7/);
+  assert.throws(() => k.set_kernel('tukey', true), /kernel must be one of l2, huber, cauchy, gm, dcs, tls, got 'tukey'/);
+  assert.throws(() => k.weight('tukey'), /got 'tukey'/);
+  assert.throws(() => k.set_axis('semilog'), /axis must be 'linear' or 'log', got 'semilog'/);
+  assert.throws(() => k.nudge('param', 1), /nudge target must be/);
+  assert.throws(() => k.render(0, 10, 1), /canvas must be between 1 and/);
+  // Still usable, and unchanged, after every refusal.
+  assert.equal(k.param, 1);
+  assert.equal(k.e, 30);
+  k.set_kernel('tls', true);
+  assert.ok(k.is_shown('tls'));
+  k.free();
+});
+
+test('renders straight RGBA into wasm memory; presses, drags and keys move the marker', () => {
+  const k = new Kernels();
+  k.render(880, 440, 1);
+  assert.equal(k.pixels_len(), 880 * 440 * 4);
+  const px = new Uint8ClampedArray(memory.buffer, k.pixels_ptr(), k.pixels_len());
+  let ink = 0;
+  for (let i = 0; i < px.length; i += 4) {
+    assert.equal(px[i + 3], 255);
+    if (px[i] < 200 || px[i + 1] < 200 || px[i + 2] < 200) ink += 1;
+  }
+  assert.ok(ink / (880 * 440) > 0.02, `mostly blank: ${ink} inked pixels`);
+  // The weight panel is top right: a press there grabs the marker.
+  assert.equal(k.press(700, 100), 'e');
+  const e = k.e;
+  assert.ok(e > 0 && e < 40 && e !== 30, `marker at ${e}`);
+  assert.ok(k.drag(780));
+  assert.ok(k.e > e);
+  k.release();
+  assert.equal(k.drag(600), false);
+  assert.equal(k.press(-5, -5), undefined);
+  const before = k.e;
+  assert.equal(k.nudge('e', -2), before - 1);
+  k.set_axis('log');
+  assert.equal(k.axis, 'log');
+  k.set_e(2);
+  relClose(k.nudge('e', 20), 20, 1e-12, 'a decade up on the log axis');
+  assert.equal(k.nudge('start', 1), 9.5);
+  k.free();
+});
