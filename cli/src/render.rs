@@ -3,6 +3,7 @@
 
 use springs_widgets::kernels::{render_kernels, KernelsState};
 use springs_widgets::orderings::{render_orderings, OrderingsState, Problem};
+use springs_widgets::smoother::SmootherFigure;
 use springs_widgets::sparsity::{render_sparsity, Preset, SparsityState};
 
 use crate::args::{Args, Spec, UsageError};
@@ -58,8 +59,8 @@ pub fn run(args: &Args) -> Result<String, Failure> {
     let pixmap = match figure.as_str() {
         "smoother" => {
             let scene = args.option("scene").unwrap_or("apartment");
-            let smoother = springs_wasm::Smoother::try_new(scene, seed as f64)
-                .map_err(|e| usage(e.to_string()))?;
+            let smoother =
+                SmootherFigure::try_new(scene, seed as f64).map_err(|e| usage(e.to_string()))?;
             smoother
                 .render_pixmap(w, h, f64::from(dpr))
                 .map_err(|e| input(&e))?

@@ -45,6 +45,7 @@ from_display!(
     springs_scenes::outliers::OutlierError,
     springs_scenes::apartment::ApartmentError,
     springs_scenes::apartment::StartError,
+    springs_widgets::smoother::SmootherError,
 );
 
 /// Only for the `#[wasm_bindgen]` methods: building a `JsError` calls into

@@ -31,5 +31,6 @@ mod sparsity;
 pub use error::FigureError;
 pub use kernels::Kernels;
 pub use orderings::Orderings;
-pub use smoother::{Readouts, Smoother, StartName};
+pub use smoother::Smoother;
 pub use sparsity::Sparsity;
+pub use springs_widgets::smoother::{Readouts, StartName};

@@ -1,0 +1,151 @@
+//! What the smoother figure refuses, and why, in words a reader of the page
+//! can act on. The wasm facade turns each into a JavaScript exception with
+//! this `Display` as its message.
+
+use std::fmt;
+
+use springs_scenes::apartment::{ApartmentError, StartError};
+use springs_scenes::g2o::{ConvertError, G2oError};
+use springs_scenes::outliers::OutlierError;
+use springs_scenes::scene::SceneError;
+use springs_solver::kernels::KernelError;
+use springs_solver::optimizer::GncError;
+use springs_solver::SolverError;
+
+/// A refused setting, or a solve that failed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SmootherError {
+    /// A number outside its range: "lie must be between 0 and 5 m, got 12".
+    OutOfRange {
+        what: &'static str,
+        value: f64,
+        lo: f64,
+        hi: f64,
+        unit: &'static str,
+    },
+    /// w15.1 runs on the Apartment only.
+    UnknownScene {
+        name: String,
+    },
+    /// Not a whole number a JavaScript number holds exactly.
+    BadSeed {
+        value: f64,
+    },
+    UnknownKernel {
+        name: String,
+    },
+    UnknownStart {
+        name: String,
+    },
+    CanvasSize {
+        width: u32,
+        height: u32,
+        max: u32,
+    },
+    /// A graph file that did not read: the reader's error names the line.
+    File(G2oError),
+    /// A graph file that read but does not make a solvable graph.
+    Convert(ConvertError),
+    Solver(SolverError),
+    Gnc(GncError),
+    Kernel(KernelError),
+    Scene(SceneError),
+    Outlier(OutlierError),
+    Apartment(ApartmentError),
+    Start(StartError),
+}
+
+impl fmt::Display for SmootherError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SmootherError::OutOfRange {
+                what,
+                value,
+                lo,
+                hi,
+                unit,
+            } => {
+                let unit = if unit.is_empty() {
+                    String::new()
+                } else {
+                    format!(" {unit}")
+                };
+                write!(f, "{what} must be between {lo} and {hi}{unit}, got {value}")
+            }
+            SmootherError::UnknownScene { name } => {
+                write!(f, "unknown scene '{name}': w15.1 runs on 'apartment'")
+            }
+            SmootherError::BadSeed { value } => write!(
+                f,
+                "seed must be a whole number between 0 and 2^53 − 1, got {value}"
+            ),
+            SmootherError::UnknownKernel { name } => write!(
+                f,
+                "kernel must be one of {}, got '{name}'",
+                super::settings::KERNELS.join(", ")
+            ),
+            SmootherError::UnknownStart { name } => {
+                write!(f, "init must be 'odometry' or 'bad', got '{name}'")
+            }
+            SmootherError::CanvasSize { width, height, max } => write!(
+                f,
+                "canvas must be between 1 and {max} device pixels on each side, got {width} × {height}"
+            ),
+            SmootherError::File(e) => write!(f, "{e}"),
+            SmootherError::Convert(e) => write!(f, "{e}"),
+            SmootherError::Solver(e) => write!(f, "{e}"),
+            SmootherError::Gnc(e) => write!(f, "{e}"),
+            SmootherError::Kernel(e) => write!(f, "{e}"),
+            SmootherError::Scene(e) => write!(f, "{e}"),
+            SmootherError::Outlier(e) => write!(f, "{e}"),
+            SmootherError::Apartment(e) => write!(f, "{e}"),
+            SmootherError::Start(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for SmootherError {}
+
+macro_rules! wrap {
+    ($($t:ty => $v:ident),* $(,)?) => {$(
+        impl From<$t> for SmootherError {
+            fn from(e: $t) -> Self {
+                SmootherError::$v(e)
+            }
+        }
+    )*};
+}
+
+wrap!(
+    G2oError => File,
+    ConvertError => Convert,
+    SolverError => Solver,
+    GncError => Gnc,
+    KernelError => Kernel,
+    SceneError => Scene,
+    OutlierError => Outlier,
+    ApartmentError => Apartment,
+    StartError => Start,
+);
+
+/// `value` when it is a finite number within `[lo, hi]`, else
+/// [`SmootherError::OutOfRange`].
+pub(crate) fn in_range(
+    what: &'static str,
+    value: f64,
+    lo: f64,
+    hi: f64,
+    unit: &'static str,
+) -> Result<f64, SmootherError> {
+    if value.is_finite() && (lo..=hi).contains(&value) {
+        Ok(value)
+    } else {
+        Err(SmootherError::OutOfRange {
+            what,
+            value,
+            lo,
+            hi,
+            unit,
+        })
+    }
+}

@@ -1,0 +1,376 @@
+//! w15.1's figure state: the Apartment scene, the settings, the solve and
+//! its replay, the readouts, and the [`SmootherView`] they draw as.
+//!
+//! Every setter validates its input, rebuilds the graph (the false closure
+//! in or out, the back end's kernel on both loop closures as in the
+//! chapter's factrs listing, the chosen start) and solves to the end, so a
+//! change is one call and the next render shows its result. `reset` goes
+//! back to the start and `step` replays the solve one step at a time (an LM
+//! trial, or for graduated non-convexity one stage of its μ schedule). The
+//! second row of stat tiles (`bad_row`) is the same graph solved from the
+//! bad start, always to the end.
+//!
+//! ```
+//! use springs_widgets::smoother::SmootherFigure;
+//! let mut fig = SmootherFigure::apartment()?;
+//! let clean = fig.readouts().rmse;
+//! fig.try_set_inject(true)?; // the 1.6 m lie on a loop closure
+//! assert!(fig.readouts().rmse > 3.0 * clean);
+//! fig.try_set_kernel("gm")?;
+//! assert!((fig.readouts().rmse - clean).abs() < 0.1 * clean);
+//! assert_eq!(
+//!     fig.try_set_lie(12.0).unwrap_err().to_string(),
+//!     "lie must be between 0 and 5 m, got 12"
+//! );
+//! let pixmap = fig.render_pixmap(720, 440, 1.0)?;
+//! assert_eq!(pixmap.width(), 720);
+//! # Ok::<(), springs_widgets::smoother::SmootherError>(())
+//! ```
+
+mod error;
+mod run;
+mod settings;
+mod text;
+mod view;
+
+#[cfg(test)]
+mod tests;
+
+pub use error::SmootherError;
+pub use settings::{
+    Settings, StartName, KERNELS, KERNEL_PARAM_MAX, KERNEL_PARAM_MIN, MAX_LIE, MAX_SEED,
+};
+
+pub(crate) use error::in_range;
+
+use std::fmt::Write as _;
+
+use springs_scenes::apartment::{initial_estimate, ApartmentConfig, FloorPlan, DEFAULT_SEED};
+use springs_scenes::scene::Scene;
+use springs_solver::{Kernel, Values};
+use tiny_skia::Pixmap;
+
+use super::{format_sigma, hit_test, render_smoother, SmootherView};
+use run::Run;
+use settings::kernel_name;
+use text::{label, plain, weight_text};
+
+/// Largest canvas side, in device pixels.
+pub const MAX_SIDE: u32 = 4096;
+
+/// What the stat tiles show, for one estimate.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Readouts {
+    /// Trajectory RMSE against the truth, m.
+    pub rmse: f64,
+    pub landmark_rmse: f64,
+    /// Distance from the estimated last pose to the true one, m.
+    pub drift: f64,
+    /// J = Σ ρ(eₖ).
+    pub cost: f64,
+    /// LM trials so far (accepted or rejected; for GNC, over every stage).
+    pub iterations: usize,
+    /// `w = ρ′(e)/e` of the false closure, when it is in the graph.
+    pub false_weight: Option<f64>,
+    /// Its whitened residual, σ.
+    pub false_sigma: Option<f64>,
+}
+
+/// w15.1: the Apartment loop, smoothed, with a false loop closure to inject
+/// and a robust back end to defend against it.
+pub struct SmootherFigure {
+    base: Scene,
+    plan: FloorPlan,
+    /// Dead reckoning and the bad start, for the base scene.
+    starts: [Values; 2],
+    settings: Settings,
+    run: Run,
+    readouts: Readouts,
+    bad_row: Readouts,
+    ellipses: bool,
+    /// The highlighted spring (hovered or focused), a factor index.
+    selected: Option<usize>,
+    /// The last render's size (device px) and pixel ratio, for hit tests.
+    frame: (u32, u32, f32),
+}
+
+impl SmootherFigure {
+    /// The scene (only `apartment`) with a seed, solved from dead reckoning.
+    pub fn try_new(scene: &str, seed: f64) -> Result<SmootherFigure, SmootherError> {
+        if scene != "apartment" {
+            return Err(SmootherError::UnknownScene {
+                name: scene.to_string(),
+            });
+        }
+        if !(seed.is_finite() && seed >= 0.0 && seed.fract() == 0.0 && seed <= MAX_SEED) {
+            return Err(SmootherError::BadSeed { value: seed });
+        }
+        let config = ApartmentConfig::default();
+        let base = config.build(seed as u64)?;
+        let plan = FloorPlan::new(&config.layout);
+        let starts = [
+            initial_estimate(&base, StartName::Odometry.start())?,
+            initial_estimate(&base, StartName::Bad.start())?,
+        ];
+        let settings = Settings::default();
+        let mut run = Run::new(&base, &settings, &starts[0])?;
+        run.run_to_end()?;
+        let readouts = run.readouts()?;
+        let mut figure = SmootherFigure {
+            base,
+            plan,
+            starts,
+            settings,
+            run,
+            readouts,
+            bad_row: readouts,
+            ellipses: false,
+            selected: None,
+            frame: (1, 1, 1.0),
+        };
+        figure.bad_row = figure.solve_bad_row(&figure.settings)?;
+        Ok(figure)
+    }
+
+    /// The book's scene and seed.
+    pub fn apartment() -> Result<SmootherFigure, SmootherError> {
+        SmootherFigure::try_new("apartment", DEFAULT_SEED as f64)
+    }
+
+    pub fn settings(&self) -> &Settings {
+        &self.settings
+    }
+
+    pub fn readouts(&self) -> &Readouts {
+        &self.readouts
+    }
+
+    pub fn bad_row(&self) -> &Readouts {
+        &self.bad_row
+    }
+
+    pub fn ellipses(&self) -> bool {
+        self.ellipses
+    }
+
+    fn start_values(&self, start: StartName) -> &Values {
+        match start {
+            StartName::Odometry => &self.starts[0],
+            StartName::Bad => &self.starts[1],
+        }
+    }
+
+    /// Applies new settings: rebuilds, solves to the end; keeps the old
+    /// settings if anything fails.
+    fn apply(&mut self, settings: Settings) -> Result<(), SmootherError> {
+        let mut run = Run::new(&self.base, &settings, self.start_values(settings.start))?;
+        run.run_to_end()?;
+        let readouts = run.readouts()?;
+        let bad_row = self.solve_bad_row(&settings)?;
+        if run.scene.graph().len() != self.run.scene.graph().len() {
+            self.selected = None;
+        }
+        self.settings = settings;
+        self.run = run;
+        self.readouts = readouts;
+        self.bad_row = bad_row;
+        Ok(())
+    }
+
+    fn solve_bad_row(&self, settings: &Settings) -> Result<Readouts, SmootherError> {
+        let mut bad = Run::new(&self.base, settings, &self.starts[1])?;
+        bad.run_to_end()?;
+        bad.readouts()
+    }
+
+    pub fn try_set_inject(&mut self, on: bool) -> Result<(), SmootherError> {
+        let settings = Settings {
+            inject: on,
+            ..self.settings.clone()
+        };
+        self.apply(settings)
+    }
+
+    /// The false closure's error, 0–[`MAX_LIE`] m.
+    pub fn try_set_lie(&mut self, metres: f64) -> Result<(), SmootherError> {
+        let lie = in_range("lie", metres, 0.0, MAX_LIE, "m")?;
+        let settings = Settings {
+            lie,
+            ..self.settings.clone()
+        };
+        self.apply(settings)
+    }
+
+    /// One of [`KERNELS`], on both loop closures.
+    pub fn try_set_kernel(&mut self, name: &str) -> Result<(), SmootherError> {
+        let settings = Settings {
+            kernel: kernel_name(name)?,
+            ..self.settings.clone()
+        };
+        self.apply(settings)
+    }
+
+    pub fn try_set_kernel_param(&mut self, value: f64) -> Result<(), SmootherError> {
+        let kernel_param = in_range(
+            "kernel parameter",
+            value,
+            KERNEL_PARAM_MIN,
+            KERNEL_PARAM_MAX,
+            "σ",
+        )?;
+        let settings = Settings {
+            kernel_param,
+            ..self.settings.clone()
+        };
+        self.apply(settings)
+    }
+
+    /// `odometry` or `bad`.
+    pub fn try_set_init(&mut self, name: &str) -> Result<(), SmootherError> {
+        let settings = Settings {
+            start: StartName::parse(name)?,
+            ..self.settings.clone()
+        };
+        self.apply(settings)
+    }
+
+    pub fn set_ellipses(&mut self, on: bool) {
+        self.ellipses = on;
+    }
+
+    /// One LM trial (one GNC stage); false once the solve has stopped.
+    pub fn try_step(&mut self) -> Result<bool, SmootherError> {
+        let stepped = self.run.step()?;
+        self.readouts = self.run.readouts()?;
+        Ok(stepped)
+    }
+
+    pub fn try_run_to_end(&mut self) -> Result<(), SmootherError> {
+        self.run.run_to_end()?;
+        self.readouts = self.run.readouts()?;
+        Ok(())
+    }
+
+    pub fn try_reset(&mut self) -> Result<(), SmootherError> {
+        self.run.reset()?;
+        self.readouts = self.run.readouts()?;
+        Ok(())
+    }
+
+    pub fn done(&self) -> bool {
+        self.run.done()
+    }
+
+    /// Whether a step is a GNC stage rather than an LM trial.
+    pub fn steps_are_stages(&self) -> bool {
+        self.run.is_gnc()
+    }
+
+    /// The figure as a premultiplied pixmap, `width × height` device
+    /// pixels at `dpr` (also what the CLI writes to PNG).
+    pub fn render_pixmap(
+        &self,
+        width: u32,
+        height: u32,
+        dpr: f64,
+    ) -> Result<Pixmap, SmootherError> {
+        let dpr = check_frame(width, height, dpr)?;
+        Ok(render_smoother(&self.view()?, width, height, dpr))
+    }
+
+    /// [`render_pixmap`](Self::render_pixmap), remembering the frame for
+    /// [`hover`](Self::hover).
+    pub fn render(&mut self, width: u32, height: u32, dpr: f64) -> Result<Pixmap, SmootherError> {
+        let pixmap = self.render_pixmap(width, height, dpr)?;
+        self.frame = (width, height, dpr as f32);
+        Ok(pixmap)
+    }
+
+    /// Highlights the spring under the CSS-pixel point (x, y) of the last
+    /// render and describes it, or clears the highlight.
+    pub fn hover(&mut self, x: f64, y: f64) -> Option<String> {
+        let view = self.view().ok()?;
+        let (w, h, dpr) = self.frame;
+        self.selected = if x.is_finite() && y.is_finite() {
+            hit_test(&view, w, h, dpr, x as f32, y as f32)
+        } else {
+            None
+        };
+        self.selected.map(|k| self.describe(k))
+    }
+
+    /// Moves the highlight `delta` places through the springs ordered from
+    /// the tensest down (from the top when nothing is highlighted), and
+    /// describes the new one.
+    pub fn focus_spring(&mut self, delta: i32) -> Option<String> {
+        let errors = self.run.errors();
+        if errors.is_empty() {
+            return None;
+        }
+        let mut ranked: Vec<usize> = (0..errors.len()).collect();
+        ranked.sort_by(|&a, &b| errors[b].total_cmp(&errors[a]));
+        let n = ranked.len() as i64;
+        let next = match self
+            .selected
+            .and_then(|k| ranked.iter().position(|&r| r == k))
+        {
+            Some(at) => (at as i64 + delta as i64).rem_euclid(n),
+            None if delta < 0 => n - 1,
+            None => 0,
+        };
+        let k = ranked[next as usize];
+        self.selected = Some(k);
+        Some(self.describe(k))
+    }
+
+    pub fn clear_focus(&mut self) {
+        self.selected = None;
+    }
+
+    /// "odometry x₁₂→x₁₃: e = 1.3σ", with the weight when the kernel is robust.
+    pub fn describe(&self, k: usize) -> String {
+        let Some(f) = self.run.graph().factor(k) else {
+            return String::new();
+        };
+        let e = f.error(self.run.values());
+        let mut s = format!("{}: {}", plain(&label(&self.run.scene, k)), format_sigma(e));
+        if f.kernel != Kernel::L2 {
+            let _ = write!(s, ", weight {}", weight_text(f.kernel.weight(e)));
+        }
+        s
+    }
+
+    /// "tensest spring: false loop closure x₃–x₂₆, e = 35σ".
+    pub fn worst(&self) -> String {
+        match self.run.scene.worst_factor(self.run.values()) {
+            Ok((k, e)) => format!(
+                "tensest spring: {}, {}",
+                plain(&label(&self.run.scene, k)),
+                format_sigma(e)
+            ),
+            Err(e) => e.to_string(),
+        }
+    }
+
+    /// Where the solve stands, in words.
+    pub fn status(&self) -> String {
+        self.run.status()
+    }
+
+    /// The figure's state: the scene and the current estimate as plain data.
+    pub fn view(&self) -> Result<SmootherView, SmootherError> {
+        view::smoother_view(&self.run, &self.plan, self.selected, self.ellipses)
+    }
+}
+
+/// Checks a canvas size and pixel ratio; the ratio as the renderer takes it.
+pub(crate) fn check_frame(width: u32, height: u32, dpr: f64) -> Result<f32, SmootherError> {
+    if !(1..=MAX_SIDE).contains(&width) || !(1..=MAX_SIDE).contains(&height) {
+        return Err(SmootherError::CanvasSize {
+            width,
+            height,
+            max: MAX_SIDE,
+        });
+    }
+    Ok(in_range("devicePixelRatio", dpr, 0.25, 8.0, "")? as f32)
+}

@@ -1,0 +1,99 @@
+//! The figure's controls as validated values: the false closure in or out
+//! and its lie, the robust back end on the loop closures, and the start.
+
+use springs_scenes::apartment::{Start, BAD_START_TURN_BIAS};
+use springs_scenes::outliers::DEFAULT_LIE;
+use springs_solver::optimizer::BackEnd;
+
+use super::error::SmootherError;
+
+/// The false closure's lie is dialled between 0 and this, in metres.
+pub const MAX_LIE: f64 = 5.0;
+/// The kernel parameter (Huber's k, the others' c) range, in σ.
+pub const KERNEL_PARAM_MIN: f64 = 0.1;
+pub const KERNEL_PARAM_MAX: f64 = 10.0;
+/// The largest seed a JavaScript number holds exactly.
+pub const MAX_SEED: f64 = 9_007_199_254_740_991.0;
+
+/// The back ends w15.1 offers on its loop closures, in menu order.
+pub const KERNELS: [&str; 4] = ["l2", "huber", "cauchy", "gm"];
+
+/// Where the optimizer starts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StartName {
+    /// Dead reckoning: the odometry chained as reported.
+    Odometry,
+    /// The chapter's bad start: every turn over-reported by a further 25 %.
+    Bad,
+}
+
+impl StartName {
+    pub fn parse(name: &str) -> Result<Self, SmootherError> {
+        match name {
+            "odometry" => Ok(StartName::Odometry),
+            "bad" => Ok(StartName::Bad),
+            other => Err(SmootherError::UnknownStart {
+                name: other.to_string(),
+            }),
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            StartName::Odometry => "odometry",
+            StartName::Bad => "bad",
+        }
+    }
+
+    pub(crate) fn start(self) -> Start {
+        match self {
+            StartName::Odometry => Start::DeadReckoning,
+            StartName::Bad => Start::BadOdometry {
+                extra_turn_bias: BAD_START_TURN_BIAS,
+            },
+        }
+    }
+}
+
+/// The figure's settings, all validated.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Settings {
+    pub inject: bool,
+    /// The false closure's error, m.
+    pub lie: f64,
+    /// One of [`KERNELS`].
+    pub kernel: &'static str,
+    /// Huber's k, the others' c (σ), DCS's Φ (σ²).
+    pub kernel_param: f64,
+    pub start: StartName,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            inject: false,
+            lie: DEFAULT_LIE,
+            kernel: "l2",
+            kernel_param: 1.0,
+            start: StartName::Odometry,
+        }
+    }
+}
+
+impl Settings {
+    /// The back end the settings name.
+    pub fn back_end(&self) -> Result<BackEnd, SmootherError> {
+        Ok(BackEnd::from_name(self.kernel, self.kernel_param)?)
+    }
+}
+
+/// The menu's own spelling of `name`, or the refusal naming the menu.
+pub(crate) fn kernel_name(name: &str) -> Result<&'static str, SmootherError> {
+    KERNELS
+        .iter()
+        .find(|k| **k == name)
+        .copied()
+        .ok_or_else(|| SmootherError::UnknownKernel {
+            name: name.to_string(),
+        })
+}
