@@ -25,6 +25,8 @@ test('exercise 3: at e = 30σ with k = c = 1, w = 1, 1/30, 1/901, 1/901²', () =
   }
   relClose(k.rho('l2'), 450, 1e-12, 'ρ of L2');
   assert.equal(Kernels.format(1 / (901 * 901)), '1.23×10⁻⁶');
+  assert.deepEqual(Kernels.kernel_names(), ['l2', 'huber', 'cauchy', 'gm', 'dcs', 'tls']);
+  assert.equal(Kernels.kernel_label('gm'), 'Geman–McClure');
   k.free();
 });
 
@@ -46,6 +48,10 @@ test('Geman–McClure has two minima; IRLS from the bad start stays on the outli
   assert.equal(gm.length, 2, `GM minima ${[...gm]}`);
   assert.ok(Math.abs(gm[0]) < 0.5 && Math.abs(gm[1] - 12) < 0.5, `GM minima ${[...gm]}`);
   for (const convex of ['l2', 'huber']) assert.equal(k.minima(convex).length, 1, convex);
+  // Cauchy is not convex: a shallow second minimum just short of the outlier.
+  const cauchy = k.minima('cauchy');
+  assert.equal(cauchy.length, 2, `Cauchy minima ${[...cauchy]}`);
+  assert.ok(cauchy[1] > 10 && cauchy[1] < 12, `Cauchy minima ${[...cauchy]}`);
   assert.ok(Math.abs(k.estimate - 12) < 0.1, `IRLS from 9σ: ${k.estimate}`);
   // From a good start the same kernel finds the inliers.
   k.set_start(1);

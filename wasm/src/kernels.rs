@@ -522,11 +522,11 @@ mod tests {
     fn two_minima_under_gm_and_gnc_finds_the_inliers() {
         let mut k = Kernels::create();
         assert_eq!(k.try_minima("gm").unwrap().len(), 2);
-        for convex in ["l2", "huber", "cauchy"] {
-            // Cauchy is not convex, but at c = 1 with the outlier at 12σ
-            // its cost still has a single minimum.
+        for convex in ["l2", "huber"] {
             assert_eq!(k.try_minima(convex).unwrap().len(), 1, "{convex}");
         }
+        // Cauchy is not convex either: a shallow second minimum near 11.4σ.
+        assert_eq!(k.try_minima("cauchy").unwrap().len(), 2);
         assert!((k.state().estimate() - 12.0).abs() < 0.1);
         let mut frames = 0;
         while k.gnc_step() {

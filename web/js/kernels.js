@@ -14,6 +14,8 @@ const GNC_PACE_MS = 260;
 
 /** The toggles and readout rows, in the figure's order. */
 const KERNELS = ['l2', 'huber', 'cauchy', 'gm', 'dcs', 'tls'];
+/** Their names on the page (the DOM is built before the wasm has loaded). */
+const LABELS = { l2: 'L2', huber: 'Huber', cauchy: 'Cauchy', gm: 'Geman–McClure', dcs: 'DCS', tls: 'TLS' };
 
 /** Sliders: test id, label, min, max, step, setter. Ranges are the facade's. */
 const SLIDERS = [
@@ -141,7 +143,7 @@ export class SpringsKernels extends HTMLElement {
     ui.kernels = {};
     const toggles = h('div', { class: 'toggles', role: 'group', 'aria-label': 'Kernels shown' });
     for (const name of KERNELS) {
-      const b = h('button', { type: 'button', 'data-testid': `kernel-${name}`, 'aria-pressed': 'false', text: springs.Kernels.kernel_label(name) });
+      const b = h('button', { type: 'button', 'data-testid': `kernel-${name}`, 'aria-pressed': 'false', text: LABELS[name] });
       ui.kernels[name] = b;
       toggles.append(b);
     }
@@ -179,7 +181,7 @@ export class SpringsKernels extends HTMLElement {
         h('th', { scope: 'col', text: 'weight w(e)' }))));
     const body = h('tbody');
     for (const name of KERNELS) {
-      const label = springs.Kernels.kernel_label(name);
+      const label = LABELS[name];
       const cells = ['rho', 'influence', 'weight'].map((q) => {
         const v = h('span', { role: 'status', 'data-testid': `${q}-${name}`, 'data-value': '', 'aria-label': `${q === 'rho' ? 'ρ' : q} of ${label}` });
         ui.values[`${q}-${name}`] = v;
