@@ -126,7 +126,7 @@ test('w15.1: rmse near 0.2, inject raises it threefold, Geman–McClure brings i
 
   assert.deepEqual(
     await fig.getByTestId('kernel').locator('option').evaluateAll((os) => os.map((o) => o.value)),
-    ['l2', 'huber', 'cauchy', 'gm'],
+    ['l2', 'huber', 'cauchy', 'gm', 'dcs', 'gnc-gm'],
   );
   await fig.getByTestId('kernel').selectOption('gm');
   const gm = await changed('rmse', injected);
@@ -134,6 +134,40 @@ test('w15.1: rmse near 0.2, inject raises it threefold, Geman–McClure brings i
   assert.ok((await readout('false-weight')) < 0.01);
   assert.ok((await readout('false-sigma')) > 10);
   await fig.screenshot({ path: join(ARTIFACTS, 'w15-1-geman-mcclure.png') });
+  assert.deepEqual(problems, []);
+});
+
+test('w15.1: the robustness ladder — dcs and gnc-gm each bring rmse back near the clean value', async () => {
+  const fig = smoother();
+  const inject = fig.getByTestId('inject');
+  await fig.getByTestId('kernel').selectOption('l2');
+  if ((await inject.getAttribute('aria-pressed')) === 'true') await inject.click();
+  const clean = await readout('rmse');
+  await inject.click();
+  let previous = await changed('rmse', clean);
+  // Measured in Chromium: clean 0.1875 m, L2 0.731, DCS 0.1878, GNC-GM 0.1913.
+  for (const kernel of ['dcs', 'gnc-gm']) {
+    await fig.getByTestId('kernel').selectOption(kernel);
+    const rmse = await changed('rmse', previous);
+    assert.ok(Math.abs(rmse - clean) <= 0.1 * clean, `${kernel}: RMSE ${rmse} vs clean ${clean}`);
+    assert.ok(Math.abs((await readout('bad-rmse')) - clean) <= 0.1 * clean, `${kernel} from the bad start`);
+    assert.ok((await readout('false-weight')) < 1e-4, `${kernel}: the false closure still pulls`);
+    previous = rmse;
+    if (kernel === 'dcs') {
+      assert.equal(await fig.locator('label[for=kernel-param]').textContent(), 'Kernel Φ');
+      assert.match(await fig.locator('output[for=kernel-param]').textContent(), /σ²$/);
+    }
+  }
+  await fig.screenshot({ path: join(ARTIFACTS, 'w15-1-gnc-gm.png') });
+  // GNC steps one stage at a time: least squares first, the lie at full weight.
+  await fig.getByTestId('reset').click();
+  assert.match(await fig.locator('.status').textContent(), /before GNC's least-squares stage/);
+  await fig.getByTestId('step').click();
+  assert.equal(await readout('false-weight'), 1);
+  assert.match(await fig.locator('.status').textContent(), /^GNC: 1 stage solved \(last μ = ∞, least squares\)/);
+  await fig.getByTestId('step').click();
+  assert.match(await fig.locator('.status').textContent(), /^GNC: 2 stages solved/);
+  assert.ok((await readout('false-weight')) < 1);
   assert.deepEqual(problems, []);
 });
 

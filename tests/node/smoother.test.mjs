@@ -58,7 +58,7 @@ test('bad input throws with a message that says what was expected', () => {
   const s = new Smoother('apartment', 42);
   assert.throws(() => s.set_lie(12), { message: 'lie must be between 0 and 5 m, got 12' });
   assert.throws(() => s.set_lie(NaN), /lie must be between 0 and 5 m/);
-  assert.throws(() => s.set_kernel('tukey'), /kernel must be one of l2, huber, cauchy, gm, got 'tukey'/);
+  assert.throws(() => s.set_kernel('tukey'), /kernel must be one of l2, huber, cauchy, gm, dcs, gnc-gm, got 'tukey'/);
   assert.throws(() => s.set_kernel_param(0), /kernel parameter must be between/);
   assert.throws(() => s.set_init('good'), /init must be 'odometry' or 'bad'/);
   assert.throws(() => s.render(0, 10, 1), /canvas must be between 1 and/);
@@ -90,5 +90,37 @@ test('renders straight RGBA into wasm memory, and names springs', () => {
   s.clear_focus();
   s.render(880, 500, 2); // memory may grow: take a fresh view
   assert.equal(new Uint8ClampedArray(memory.buffer, s.pixels_ptr(), s.pixels_len()).length, 880 * 500 * 4);
+  s.free();
+});
+
+test('the robustness ladder: dcs and gnc-gm bring the false closure back, gnc-gm replays stage by stage', () => {
+  const s = new Smoother('apartment', 42);
+  const clean = s.rmse;
+  s.set_inject(true);
+  const l2 = s.rmse;
+  for (const kernel of ['dcs', 'gnc-gm']) {
+    s.set_kernel(kernel);
+    assert.equal(s.kernel, kernel);
+    // Measured: clean 0.1875 m, L2 0.731, DCS 0.1878, GNC-GM 0.1913.
+    assert.ok(Math.abs(s.rmse - clean) <= 0.1 * clean, `${kernel}: rmse ${s.rmse} vs clean ${clean}`);
+    assert.ok(Math.abs(s.bad_rmse - clean) <= 0.1 * clean, `${kernel} from the bad start: ${s.bad_rmse}`);
+    assert.ok(s.false_weight < 1e-4, `${kernel}: weight ${s.false_weight}`);
+    assert.ok(s.is_done);
+  }
+  const [end, trials] = [s.rmse, s.iterations];
+  s.reset();
+  assert.equal(s.iterations, 0);
+  assert.match(s.status(), /before GNC's least-squares stage/);
+  assert.ok(s.step());
+  // Stage 0 is least squares: the false closure pulls at full weight.
+  assert.ok(Math.abs(s.rmse - l2) < 1e-6, `least-squares stage ${s.rmse} vs L2 ${l2}`);
+  assert.equal(s.false_weight, 1);
+  let stages = 1;
+  while (s.step()) stages += 1;
+  assert.ok(stages > 3, `${stages} stages`);
+  assert.match(s.status(), new RegExp(`^GNC converged: .*after ${stages} stages and ${trials} LM trials$`));
+  assert.equal(s.rmse, end);
+  assert.equal(s.iterations, trials);
+  assert.throws(() => s.set_kernel('gnc-tls'), /kernel must be one of/);
   s.free();
 });

@@ -147,12 +147,13 @@ impl Smoother {
         self.try_set_lie(metres).map_err(js)
     }
 
-    /// `l2`, `huber`, `cauchy` or `gm`, on both loop closures.
+    /// `l2`, `huber`, `cauchy`, `gm`, `dcs` or `gnc-gm` (graduated
+    /// non-convexity towards Geman–McClure), on both loop closures.
     pub fn set_kernel(&mut self, name: &str) -> Result<(), JsError> {
         self.try_set_kernel(name).map_err(js)
     }
 
-    /// Huber's k or the others' c, in σ.
+    /// Huber's k or the others' c, in σ; DCS's Φ, in σ².
     pub fn set_kernel_param(&mut self, value: f64) -> Result<(), JsError> {
         self.try_set_kernel_param(value).map_err(js)
     }
@@ -167,7 +168,8 @@ impl Smoother {
         self.figure.set_ellipses(on);
     }
 
-    /// One LM trial; false once the solve has stopped.
+    /// One LM trial (for `gnc-gm`, one GNC stage: an LM solve at the next
+    /// μ); false once the solve has stopped.
     pub fn step(&mut self) -> Result<bool, JsError> {
         self.try_step().map_err(js)
     }

@@ -16,8 +16,19 @@ const READOUTS = [
   ['false-sigma', 'False closure e', 'σ', 'false_sigma', (v) => (v >= 9.95 ? v.toFixed(0) : v.toFixed(1))],
 ];
 
-const KERNEL_NAMES = { l2: 'L2 (least squares)', huber: 'Huber', cauchy: 'Cauchy', gm: 'Geman–McClure' };
-const KERNEL_PARAM_NAME = { l2: 'scale', huber: 'k', cauchy: 'c', gm: 'c' };
+/** The back ends on the loop closures, in the facade's menu order. */
+const KERNEL_NAMES = {
+  l2: 'L2 (least squares)',
+  huber: 'Huber',
+  cauchy: 'Cauchy',
+  gm: 'Geman–McClure',
+  dcs: 'Dynamic covariance scaling',
+  'gnc-gm': 'GNC → Geman–McClure',
+};
+/** Each back end's parameter: its name and unit (DCS's Φ is in σ²). */
+const KERNEL_PARAM = {
+  l2: ['scale', 'σ'], huber: ['k', 'σ'], cauchy: ['c', 'σ'], gm: ['c', 'σ'], dcs: ['Φ', 'σ²'], 'gnc-gm': ['c', 'σ'],
+};
 
 export class SpringsSmoother extends HTMLElement {
   static observedAttributes = ['scene', 'seed', 'inject', 'lie', 'kernel', 'kernel-param', 'init', 'ellipses'];
@@ -314,8 +325,12 @@ export class SpringsSmoother extends HTMLElement {
     const robust = sm.kernel !== 'l2';
     ui.param.disabled = !robust;
     ui.param.value = String(sm.kernel_param);
-    ui.paramOut.textContent = robust ? `${sm.kernel_param.toFixed(1)} σ` : '—';
-    ui.paramName.textContent = robust ? `Kernel ${KERNEL_PARAM_NAME[sm.kernel]}` : 'Kernel scale';
+    const [param, unit] = KERNEL_PARAM[sm.kernel] ?? ['scale', 'σ'];
+    ui.paramOut.textContent = robust ? `${sm.kernel_param.toFixed(1)} ${unit}` : '—';
+    ui.paramName.textContent = robust ? `Kernel ${param}` : 'Kernel scale';
+    ui.param.setAttribute('aria-label', `Kernel parameter ${param} in ${unit === 'σ²' ? 'sigmas squared' : 'sigmas'}`);
+    // Graduated non-convexity steps one stage of its μ schedule at a time.
+    ui.step.title = sm.kernel === 'gnc-gm' ? 'One GNC stage: an LM solve at the next μ' : 'One LM trial';
     ui.init.value = sm.init;
     ui.ellipses.setAttribute('aria-pressed', String(sm.ellipses));
   }

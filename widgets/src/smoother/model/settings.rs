@@ -16,7 +16,7 @@ pub const KERNEL_PARAM_MAX: f64 = 10.0;
 pub const MAX_SEED: f64 = 9_007_199_254_740_991.0;
 
 /// The back ends w15.1 offers on its loop closures, in menu order.
-pub const KERNELS: [&str; 4] = ["l2", "huber", "cauchy", "gm"];
+pub const KERNELS: [&str; 6] = ["l2", "huber", "cauchy", "gm", "dcs", "gnc-gm"];
 
 /// Where the optimizer starts.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -92,3 +92,95 @@ fn render_and_hover_name_a_spring() {
     assert!(s.hover(-100.0, -100.0).is_none());
     assert!(s.worst().contains("false loop closure"));
 }
+
+/// Measured (seed 42, 1.6 m lie, parameter 1): clean 0.1875 m, L2 0.7307,
+/// GM 0.1910, DCS 0.1878, GNC-GM 0.1913 (15 stages, 42 LM trials).
+#[test]
+fn dcs_and_gnc_gm_heal_the_false_closure_from_either_start() {
+    let mut s = figure();
+    let clean = s.readouts().rmse;
+    s.try_set_inject(true).unwrap();
+    assert!(s.readouts().rmse > 3.0 * clean);
+    for kernel in ["dcs", "gnc-gm"] {
+        s.try_set_kernel(kernel).unwrap();
+        for (row, r) in [("odometry", *s.readouts()), ("bad", *s.bad_row())] {
+            assert!(
+                (r.rmse - clean).abs() <= 0.1 * clean,
+                "{kernel} from {row}: rmse {} vs clean {clean}",
+                r.rmse
+            );
+            let w = r.false_weight.unwrap();
+            assert!(w < 1e-4, "{kernel} from {row}: false closure weight {w}");
+        }
+        assert!(s.done(), "{kernel}: {}", s.status());
+    }
+    assert!(
+        s.status()
+            .starts_with("GNC converged: μ reached its final value"),
+        "{}",
+        s.status()
+    );
+}
+
+#[test]
+fn gnc_replays_stage_by_stage_from_least_squares_to_geman_mcclure() {
+    let mut s = figure();
+    s.try_set_inject(true).unwrap();
+    let l2 = s.readouts().rmse;
+    s.try_set_kernel("gnc-gm").unwrap();
+    let end = *s.readouts();
+    assert!(s.steps_are_stages());
+    s.try_reset().unwrap();
+    assert_eq!(s.readouts().iterations, 0);
+    assert!(!s.done());
+    assert_eq!(s.status(), "at the start, before GNC's least-squares stage");
+    // Stage 0 is least squares: the L2 solution, the false closure at full weight.
+    assert!(s.try_step().unwrap());
+    assert!(
+        (s.readouts().rmse - l2).abs() < 1e-6,
+        "{} vs {l2}",
+        s.readouts().rmse
+    );
+    assert_eq!(s.readouts().false_weight, Some(1.0));
+    assert!(s.status().contains("least squares"), "{}", s.status());
+    // Then the surrogates, each down-weighting the false closure further.
+    let mut weight = 1.0;
+    let mut stages = 1;
+    while s.try_step().unwrap() {
+        stages += 1;
+        let w = s.readouts().false_weight.unwrap();
+        assert!(
+            w <= weight * (1.0 + 1e-9),
+            "stage {stages}: weight {w} after {weight}"
+        );
+        weight = w;
+    }
+    assert!(stages > 3, "only {stages} stages");
+    assert!(
+        s.status().contains(&format!("after {stages} stages")),
+        "{}",
+        s.status()
+    );
+    assert_eq!(*s.readouts(), end);
+    // The inset plots every LM trial of every stage.
+    let view = s.view().unwrap();
+    assert_eq!(view.trials.len(), end.iterations);
+    assert!(!s.try_step().unwrap());
+}
+
+#[test]
+fn the_kernel_menu_names_every_back_end() {
+    let mut s = figure();
+    let e = s.try_set_kernel("tukey").unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "kernel must be one of l2, huber, cauchy, gm, dcs, gnc-gm, got 'tukey'"
+    );
+    // gnc-tls exists in the solver but is not on w15.1's menu.
+    assert!(s.try_set_kernel("gnc-tls").is_err());
+    s.try_set_kernel("dcs").unwrap();
+    assert!(!s.steps_are_stages());
+    s.try_set_inject(true).unwrap();
+    let hint = s.focus_spring(1).unwrap();
+    assert!(hint.contains(", weight "), "{hint}");
+}
