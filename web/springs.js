@@ -14,7 +14,8 @@
 // readout has role="status" and `data-value` with the raw number.
 
 import { SpringsSmoother } from './js/smoother.js';
-import { SpringsSparsity, SpringsOrderings } from './js/coming-soon.js';
+import { SpringsSparsity } from './js/sparsity.js';
+import { SpringsOrderings } from './js/orderings.js';
 import { SpringsKernels } from './js/kernels.js';
 
 for (const [tag, cls] of [

@@ -5,9 +5,12 @@
 //! for (let k = 0; k < o.count; k++) {          // the time is JavaScript's clock
 //!   if (!o.prepare(k)) continue;               // false: too big to time live
 //!   const n = o.timing_repeats(k);
-//!   const t0 = performance.now();
-//!   o.factorize(k, n);                         // n numeric factorizations, nothing else
-//!   o.record_time(k, performance.now() - t0, n);
+//!   o.factorize(k, n);                         // warm-up: let the engine tier up
+//!   for (let b = 0; b < o.timing_batches(k); b++) {
+//!     const t0 = performance.now();
+//!     o.factorize(k, n);                       // n numeric factorizations, nothing else
+//!     o.record_time(k, performance.now() - t0, n);
+//!   }
 //! }
 //! o.compute_agreement();                       // o.max_diff ≈ 1e-15
 //! while (o.advance_series()) { … }             // one size of the sweep per frame
@@ -17,13 +20,15 @@
 //! `std::time::Instant` panics on wasm32, and a figure should not own a
 //! clock anyway: Rust prepares each ordering's factorization (ordering,
 //! linearization, symbolic analysis, allocation), runs exactly `n` numeric
-//! factorizations when asked, and turns the elapsed time the page measured
-//! into the per-factorization median the bars show.
+//! factorizations when asked, and turns the elapsed times the page measured
+//! into the per-factorization time the bars show: the fastest batch, since
+//! on a shared machine interference only ever adds time.
 
 use springs_widgets::orderings::{
     hit_test_orderings, render_orderings, Factorization, OrderingsHover, OrderingsState, Problem,
     COMPARED, MAX_POSES, MIN_POSES,
 };
+use springs_widgets::sparsity::format::{count, flops, millis, scientific};
 use springs_widgets::to_straight_rgba;
 use tiny_skia::Pixmap;
 use wasm_bindgen::prelude::*;
@@ -38,6 +43,10 @@ const MAX_SIDE: u32 = 4096;
 const BATCH_FLOPS: f64 = 4e6;
 /// At most this many factorizations in one batch.
 const MAX_REPEATS: f64 = 2000.0;
+/// Timed batches per ordering: five, or two when one factorization is
+/// big enough (this many flops) to keep the page busy for a while.
+const BATCHES: u32 = 5;
+const BIG_FLOPS: u64 = 50_000_000;
 
 /// w15.3: nnz(L), fill edges, flops and the factorization time of four
 /// orderings on one problem, their solutions' agreement, and nnz(L) against
@@ -152,6 +161,16 @@ impl Orderings {
         Ok(libm::ceil(BATCH_FLOPS / flops).clamp(1.0, MAX_REPEATS) as u32)
     }
 
+    /// How many batches of ordering `k` the page should time.
+    pub fn try_timing_batches(&self, k: u32) -> Result<u32, FigureError> {
+        let k = self.index(k)?;
+        Ok(if self.state.rows()[k].counts.flops > BIG_FLOPS {
+            2
+        } else {
+            BATCHES
+        })
+    }
+
     /// Exactly `repeats` numeric factorizations of prepared ordering `k`.
     pub fn try_factorize(&mut self, k: u32, repeats: u32) -> Result<(), FigureError> {
         let k = self.index(k)?;
@@ -172,7 +191,8 @@ impl Orderings {
     }
 
     /// The page's measurement: `elapsed_ms` for `repeats` factorizations
-    /// of ordering `k`. The bar shows the median over the batches recorded.
+    /// of ordering `k`. The bar shows the fastest batch recorded, per
+    /// factorization.
     pub fn try_record_time(
         &mut self,
         k: u32,
@@ -187,7 +207,7 @@ impl Orderings {
         self.samples[k].push(elapsed / f64::from(repeats));
         let mut times = [f64::NAN; 4];
         for (t, samples) in times.iter_mut().zip(&self.samples) {
-            *t = median(samples);
+            *t = fastest(samples);
         }
         self.state.set_times(&times);
         Ok(())
@@ -263,20 +283,31 @@ impl Orderings {
         self.hovered = None;
     }
 
+    /// Readout `metric` (`nnz-l`, `fill`, `flops`, `ms`) of ordering `k`, or
+    /// `max-diff` (any `k`), written as the figure writes it; `None` when
+    /// unknown or not measured yet.
+    pub fn readout_text(&self, metric: &str, k: u32) -> Option<String> {
+        if metric == "max-diff" {
+            return self.state.max_diff().map(scientific);
+        }
+        let row = self.row(k)?;
+        Some(match metric {
+            "nnz-l" => count(row.counts.nnz_l as u64),
+            "fill" => count(row.counts.fill_edges as u64),
+            "flops" => flops(row.counts.flops),
+            "ms" => millis(row.time_ms?),
+            _ => return None,
+        })
+    }
+
     fn row(&self, k: u32) -> Option<&springs_widgets::orderings::OrderingRow> {
         self.state.rows().get(k as usize)
     }
 }
 
-/// The median of `xs`, NaN when empty.
-fn median(xs: &[f64]) -> f64 {
-    let mut v = xs.to_vec();
-    v.sort_by(f64::total_cmp);
-    match v.len() {
-        0 => f64::NAN,
-        n if n % 2 == 1 => v[n / 2],
-        n => 0.5 * (v[n / 2 - 1] + v[n / 2]),
-    }
+/// The smallest of `xs`, NaN when empty.
+fn fastest(xs: &[f64]) -> f64 {
+    xs.iter().copied().reduce(f64::min).unwrap_or(f64::NAN)
 }
 
 /// The JavaScript API. Methods taking input return `Result`, so a bad value
@@ -303,6 +334,10 @@ impl Orderings {
 
     pub fn timing_repeats(&self, k: u32) -> Result<u32, JsError> {
         self.try_timing_repeats(k).map_err(js)
+    }
+
+    pub fn timing_batches(&self, k: u32) -> Result<u32, JsError> {
+        self.try_timing_batches(k).map_err(js)
     }
 
     pub fn factorize(&mut self, k: u32, repeats: u32) -> Result<(), JsError> {
@@ -348,6 +383,11 @@ impl Orderings {
     #[wasm_bindgen(js_name = focus_row)]
     pub fn js_focus_row(&mut self, delta: i32) -> Option<String> {
         self.focus_row(delta)
+    }
+
+    #[wasm_bindgen(js_name = readout_text)]
+    pub fn js_readout_text(&self, metric: &str, k: u32) -> Option<String> {
+        self.readout_text(metric, k)
     }
 
     #[wasm_bindgen(js_name = clear_focus)]
@@ -431,7 +471,7 @@ impl Orderings {
         Some(self.row(k)?.counts.flops as f64)
     }
 
-    /// The median time of one factorization, ms; `undefined` until measured.
+    /// The time of one factorization (fastest batch), ms; `undefined` until measured.
     pub fn ms(&self, k: u32) -> Option<f64> {
         self.row(k)?.time_ms
     }
@@ -504,7 +544,11 @@ mod tests {
         o.try_record_time(0, 3.0, 2).unwrap();
         o.try_record_time(0, 1.0, 2).unwrap();
         o.try_record_time(0, 10.0, 2).unwrap();
-        assert_eq!(o.ms(0), Some(1.5), "the median per factorization");
+        assert_eq!(o.ms(0), Some(0.5), "the fastest batch, per factorization");
+        assert_eq!(o.try_timing_batches(0).unwrap(), 5);
+        assert_eq!(o.readout_text("ms", 0).as_deref(), Some("500\u{2009}µs"));
+        assert_eq!(o.readout_text("ms", 1), None);
+        assert_eq!(o.readout_text("nnz-l", 3).as_deref(), Some("351"));
         assert_eq!(o.ms(1), None);
         o.release(0);
         assert!(o.try_factorize(0, 1).is_err());

@@ -14,6 +14,7 @@
 //! is a step counter; hovers and keyboard focus name a cell or a variable
 //! with the state's own sentences.
 
+use springs_widgets::sparsity::format::{count, flops, percent};
 use springs_widgets::sparsity::{hit_test_sparsity, render_sparsity, Hover, Preset, SparsityState};
 use springs_widgets::to_straight_rgba;
 use tiny_skia::Pixmap;
@@ -182,6 +183,24 @@ impl Sparsity {
         self.state.hover = None;
     }
 
+    /// Readout `id` (the DOM's test id: `nnz-omega`, `nnz-l`, `density`,
+    /// `fill`, `flops`, `eliminated`, `written`, `fill-so-far`) written as
+    /// the figure writes numbers; `None` for an unknown id.
+    pub fn readout_text(&self, id: &str) -> Option<String> {
+        let r = self.state.readouts();
+        Some(match id {
+            "nnz-omega" => count(r.nnz_omega as u64),
+            "nnz-l" => count(r.nnz_l as u64),
+            "density" => percent(r.density),
+            "fill" => count(r.fill_edges as u64),
+            "flops" => flops(r.flops),
+            "eliminated" => format!("{} / {}", r.step, r.steps),
+            "written" => count(r.nnz_l_written as u64),
+            "fill-so-far" => count(r.fill_so_far as u64),
+            _ => return None,
+        })
+    }
+
     /// Clears the selection and the highlight (Escape).
     pub fn clear_selection(&mut self) {
         self.state.selected = None;
@@ -281,6 +300,12 @@ impl Sparsity {
     #[wasm_bindgen(js_name = clear_hover)]
     pub fn js_clear_hover(&mut self) {
         self.clear_hover()
+    }
+
+    /// A readout as the figure writes it (`10 440`, `61.5 %`, `740 k`).
+    #[wasm_bindgen(js_name = readout_text)]
+    pub fn js_readout_text(&self, id: &str) -> Option<String> {
+        self.readout_text(id)
     }
 
     #[wasm_bindgen(js_name = clear_selection)]
@@ -401,6 +426,9 @@ mod tests {
         assert_eq!(s.nnz_l_written(), s.nnz_l());
         assert_eq!(s.fill_so_far(), s.fill_edges());
         assert!(s.is_done());
+        assert_eq!(s.readout_text("nnz-l").as_deref(), Some("216"));
+        assert_eq!(s.readout_text("eliminated").as_deref(), Some("9 / 9"));
+        assert_eq!(s.readout_text("nope"), None);
         assert!(s.step_back());
         assert_eq!(s.step(), s.steps() - 1);
     }

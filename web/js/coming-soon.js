@@ -24,11 +24,3 @@ class ComingSoon extends HTMLElement {
   }
 }
 
-export class SpringsSparsity extends ComingSoon {
-  static figure = 'w15.2';
-  static title = 'Sparsity: Ω is a picture of the graph';
-}
-export class SpringsOrderings extends ComingSoon {
-  static figure = 'w15.3';
-  static title = 'Ordering is the algorithm';
-}
