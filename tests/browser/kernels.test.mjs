@@ -263,11 +263,13 @@ test('w15.4: a bad attribute value is refused with its message, not a crash', as
   await f.evaluate((el) => el.setAttribute('kernels', 'l2 tukey'));
   assert.match(await status(), /kernel must be one of .* got 'tukey'/);
   assert.equal(await f.getByTestId('kernel-gm').getAttribute('aria-pressed'), 'true', 'unchanged by the refusal');
-  await f.evaluate((el) => el.setAttribute('param', '2'));
+  await f.evaluate((el) => { el.setAttribute('param', '2'); el.setAttribute('e', '30'); });
   assert.doesNotMatch(await status(), /must be/);
   assert.equal(await f.getByTestId('param').inputValue(), '2');
   assert.equal(await readout('weight-huber'), 2 / 30);
-  await f.evaluate((el) => el.setAttribute('param', '1'));
+  await f.evaluate((el) => el.setAttribute('e', 'thirty'));
+  assert.match(await status(), /e must be between 0 and 40 σ, got NaN/);
+  await f.evaluate((el) => { el.setAttribute('param', '1'); el.setAttribute('e', '30'); });
   assert.deepEqual(problems, []);
 });
 

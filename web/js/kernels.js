@@ -31,12 +31,17 @@ const EXTRA_STYLE = `
 .toggles { display: flex; flex-wrap: wrap; gap: 6px; }
 .readouts { border-top: 1px solid var(--line); overflow-x: auto; }
 table { border-collapse: collapse; width: 100%; font-variant-numeric: tabular-nums; font-size: 14px; }
-caption { text-align: left; padding: 8px 14px 2px; font-size: 12px; letter-spacing: .02em;
-  text-transform: uppercase; color: #666; }
+caption { text-align: left; padding: 8px 14px 2px; font-size: 13px; color: #555; }
+/* Symbols (k, c, e, σ) must keep their case. */
+.group > span, .group > label { text-transform: none; font-size: 12.5px; letter-spacing: 0; }
 th, td { padding: 5px 14px; text-align: right; border-bottom: 1px solid var(--line); white-space: nowrap; }
 th { font-weight: 500; color: #555; font-size: 13px; }
-th[scope=row] { text-align: left; color: #222; }
+th[scope=row], thead th:first-child { text-align: left; color: #222; }
 tr.off td, tr.off th { color: #999; }
+@media (max-width: 640px) {
+  th, td { padding: 5px 6px; font-size: 13px; }
+  th[scope=row], thead th:first-child, caption { padding-left: 14px; }
+}
 .estimate { display: flex; gap: 10px; align-items: baseline; padding: 8px 14px; border-bottom: 1px solid var(--line); }
 .estimate [role=status] { font-size: 18px; font-weight: 650; font-variant-numeric: tabular-nums; }
 .estimate .unit { font-size: 12px; color: #777; margin-left: 2px; }
@@ -173,12 +178,12 @@ export class SpringsKernels extends HTMLElement {
     ui.values = {};
     ui.eHead = h('span');
     const table = h('table', {},
-      h('caption', {}, 'At the marker, ', ui.eHead),
+      h('caption', {}, 'Cost ρ, influence ρ′ and weight w at the marker: ', ui.eHead),
       h('thead', {}, h('tr', {},
         h('th', { scope: 'col', text: 'kernel' }),
         h('th', { scope: 'col', text: 'ρ(e)' }),
-        h('th', { scope: 'col', text: 'influence ρ′(e)' }),
-        h('th', { scope: 'col', text: 'weight w(e)' }))));
+        h('th', { scope: 'col', text: 'ρ′(e)', title: 'influence' }),
+        h('th', { scope: 'col', text: 'w(e)', title: 'weight ρ′(e)/e' }))));
     const body = h('tbody');
     for (const name of KERNELS) {
       const label = LABELS[name];

@@ -3,7 +3,7 @@
 //! A hidden kernel's entry stays, greyed, so a click can bring it back.
 
 use crate::canvas::{
-    draw_text, line_path, rect_path, Baseline, Canvas, Frame, Pen, TextStyle, PALETTE,
+    draw_text, line_path, rect_path, text_width, Baseline, Canvas, Frame, Pen, TextStyle, PALETTE,
 };
 
 use super::axes::format_value;
@@ -44,12 +44,21 @@ pub(crate) fn draw_legend(canvas: &mut Canvas, state: &KernelsState, lay: &Kerne
         }
         if on && two_lines {
             let r = state.readout(k);
-            let text = format!(
-                "ρ {}   ρ′ {}   $w$ {}",
+            let (rho, influence, weight) = (
                 format_value(r.rho),
                 format_value(r.influence),
-                format_value(r.weight)
+                format_value(r.weight),
             );
+            // Narrow entries drop the gaps, then ρ, rather than overflow.
+            let room = frame.right() - (sx + sw + 6.0);
+            let text = [
+                format!("ρ {rho}   ρ′ {influence}   $w$ {weight}"),
+                format!("ρ {rho}  ρ′ {influence}  $w$ {weight}"),
+                format!("ρ′ {influence}  $w$ {weight}"),
+            ]
+            .into_iter()
+            .find(|t| text_width(t, VALUES) <= room)
+            .unwrap_or_else(|| format!("$w$ {weight}"));
             let s = TextStyle::new(VALUES)
                 .color(PALETTE.text_muted)
                 .baseline(Baseline::Middle);
