@@ -33,6 +33,7 @@ table { width: 100%; border-collapse: collapse; border-top: 1px solid var(--line
   font-variant-numeric: tabular-nums; font-size: 14px; }
 th, td { padding: 6px 10px; text-align: right; border-bottom: 1px solid var(--line); white-space: nowrap; }
 th { font-size: 12px; font-weight: 500; letter-spacing: .02em; text-transform: uppercase; color: #666; }
+thead th:first-child { text-align: left; }
 th[scope=row] { text-align: left; text-transform: none; font-size: 13.5px; color: #333; letter-spacing: 0; }
 .swatch { display: inline-block; width: .7em; height: .7em; border-radius: 50%; margin-right: 6px; }
 .agree { display: flex; flex-wrap: wrap; gap: 4px 14px; padding: 8px 14px; font-variant-numeric: tabular-nums; }
