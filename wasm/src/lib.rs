@@ -22,6 +22,7 @@
 //! tested natively as well as inside wasm.
 
 mod error;
+mod graph_file;
 mod kernels;
 mod orderings;
 mod panic_hook;
@@ -29,6 +30,7 @@ mod smoother;
 mod sparsity;
 
 pub use error::FigureError;
+pub use graph_file::GraphFile;
 pub use kernels::Kernels;
 pub use orderings::Orderings;
 pub use smoother::Smoother;

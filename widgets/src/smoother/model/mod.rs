@@ -28,6 +28,7 @@
 //! ```
 
 mod error;
+mod file;
 mod run;
 mod settings;
 mod text;
@@ -37,6 +38,7 @@ mod view;
 mod tests;
 
 pub use error::SmootherError;
+pub use file::FileSolve;
 pub use settings::{
     Settings, StartName, KERNELS, KERNEL_PARAM_MAX, KERNEL_PARAM_MIN, MAX_LIE, MAX_SEED,
 };
