@@ -32,8 +32,8 @@ mod state;
 pub use hit::{hit_test, HIT_SLOP};
 pub use layout::{layout, SmootherLayout, MAP_MARGIN};
 pub use model::{
-    Readouts, Settings, SmootherError, SmootherFigure, StartName, KERNELS, KERNEL_PARAM_MAX,
-    KERNEL_PARAM_MIN, MAX_LIE, MAX_SEED, MAX_SIDE,
+    FileSolve, Readouts, Settings, SmootherError, SmootherFigure, StartName, KERNELS,
+    KERNEL_PARAM_MAX, KERNEL_PARAM_MIN, MAX_LIE, MAX_SEED, MAX_SIDE,
 };
 pub use render::render_smoother;
 pub use state::{format_sigma, Layers, Pose, SmootherView, Spring, SpringKind, Trial};
