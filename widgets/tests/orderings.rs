@@ -149,3 +149,34 @@ fn hostile_sizes_render_without_panicking() {
         assert!(p.width() >= 1 && p.height() >= 1);
     }
 }
+
+/// springs-solver's `count_elimination` (no L stored) against the game it
+/// replaces for the sweep, on every preset and a synthetic loop.
+#[test]
+fn counts_agree_with_the_elimination_game_on_the_presets() {
+    use springs_scenes::presets;
+    use springs_scenes::synthetic::synthetic_loop;
+    let scenes = [
+        presets::hub(),
+        presets::loop_graph(),
+        presets::chain(7),
+        apartment(DEFAULT_SEED),
+        synthetic_loop(120, 3),
+    ];
+    for scene in &scenes {
+        let s = scene.graph().structure(&scene.initial).unwrap();
+        for o in Ordering::PRESETS {
+            let order = o.variable_order(&s).unwrap();
+            let e = eliminate(&s, &order);
+            let c = count_elimination(&s, &order).unwrap();
+            assert_eq!(
+                (c.nnz_omega, c.nnz_l, c.fill_edges, c.flops),
+                (e.nnz_omega, e.nnz_l, e.fill_edges, e.flops),
+                "{} under {}",
+                scene.name,
+                o.name()
+            );
+            assert_eq!(c.density(), e.density());
+        }
+    }
+}

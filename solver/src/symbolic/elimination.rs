@@ -258,6 +258,28 @@ mod tests {
         GraphStructure { keys, factors }
     }
 
+    /// `count_elimination` walks the elimination tree without storing L;
+    /// it must count exactly what the game plays.
+    #[test]
+    fn counts_agree_with_the_game() {
+        for seed in 0..40 {
+            let n = 5 + (seed as usize % 30);
+            let s = random_structure(seed, n, 2 * n);
+            let mut state = seed ^ 0x5EED;
+            let mut order: Vec<usize> = (0..n).collect();
+            for i in (1..n).rev() {
+                order.swap(i, next(&mut state) % (i + 1));
+            }
+            let e = eliminate(&s, &order);
+            let c = crate::symbolic::count_elimination(&s, &order).unwrap();
+            assert_eq!(
+                (c.nnz_omega, c.nnz_l, c.fill_edges, c.flops, c.total_dim),
+                (e.nnz_omega, e.nnz_l, e.fill_edges, e.flops, s.total_dim()),
+                "seed {seed}"
+            );
+        }
+    }
+
     /// The fast path and the literal elimination game agree on every step:
     /// the clique, how each clique edge arose, and the fill created.
     #[test]

@@ -6,9 +6,12 @@
 //!   adjacency of the factor graph ("Ω is a picture of the graph");
 //! - [`eliminate`] → [`Elimination`] — the elimination game played along an
 //!   order: nnz(L), fill edges, flops, the block pattern of L with each block
-//!   marked original or fill, and a step-by-step trace for animation.
+//!   marked original or fill, and a step-by-step trace for animation;
+//! - [`count_elimination`] → [`EliminationCounts`] — the same counts without
+//!   storing L, in O(nnz(L)) time: for sweeps over large graphs.
 
 mod column_structure;
+mod counts;
 mod elimination;
 pub(crate) mod elimination_graph;
 mod error;
@@ -18,6 +21,7 @@ mod structure;
 mod trace;
 mod variable_graph;
 
+pub use counts::{count_elimination, EliminationCounts};
 pub use elimination::{eliminate, try_eliminate, Elimination};
 pub use error::StructureError;
 pub use pattern::{BlockOrigin, LBlock};

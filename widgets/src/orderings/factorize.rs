@@ -21,76 +21,62 @@
 //! ```
 
 use springs_scenes::scene::Scene;
-use springs_solver::linear::{FactorizeError, ScalarOrdering, SparseCholesky};
 use springs_solver::optimizer::Workspace;
-use springs_solver::ordering::{scalar_permutation, Ordering};
+use springs_solver::ordering::Ordering;
 use springs_solver::SolverError;
 
-/// Ω linearized at a scene's initial values, and a symbolic Cholesky of it
-/// in one ordering.
+/// Ω linearized at a scene's initial values, and the workspace's symbolic
+/// Cholesky of it in one ordering.
 pub struct Factorization {
     workspace: Workspace,
-    cholesky: SparseCholesky,
 }
 
 impl std::fmt::Debug for Factorization {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("Factorization")
-            .field("nnz_l", &self.cholesky.nnz_l())
+            .field("nnz_l", &self.nnz_l())
             .finish()
     }
 }
 
 impl Factorization {
-    /// Validates `scene`, orders it, linearizes at its initial values and
-    /// analyses the factor.
+    /// Validates `scene`, orders it, analyses the factor (the workspace
+    /// does all three) and linearizes at the initial values.
     pub fn prepare(scene: &Scene, ordering: &Ordering) -> Result<Self, SolverError> {
         let mut workspace = Workspace::new(scene.graph(), &scene.initial, ordering)?;
         workspace.linearize(scene.graph(), &scene.initial)?;
-        let order = ordering
-            .variable_order(workspace.structure())
-            .map_err(|e| SolverError::Ordering {
-                message: e.to_string(),
-            })?;
-        let perm = scalar_permutation(&order, workspace.structure());
-        // The workspace holds its own analysis but lends it only immutably;
-        // a second one costs the symbolic work once, here, not in the timing.
-        let cholesky = SparseCholesky::analyze(workspace.pattern(), &ScalarOrdering::Custom(perm))
-            .map_err(|e| factorize_error(&workspace, e))?;
-        Ok(Factorization {
-            workspace,
-            cholesky,
-        })
+        Ok(Factorization { workspace })
     }
 
-    /// One numeric factorization of Ω. Repeatable: time it as often as you
-    /// like.
+    /// One numeric factorization of Ω, reusing the symbolic analysis, as
+    /// every Gauss–Newton or LM step does. Repeatable: time it as often as
+    /// you like.
     pub fn factorize_once(&mut self) -> Result<(), SolverError> {
-        let omega = &self.workspace.normal_equations().omega;
-        self.cholesky
-            .factorize(self.workspace.pattern(), omega)
-            .map_err(|e| factorize_error(&self.workspace, e))
+        self.workspace.factorize()
     }
 
     /// Structural nonzeros of the factor faer builds.
     pub fn nnz_l(&self) -> usize {
-        self.cholesky.nnz_l()
+        self.workspace.cholesky().nnz_l()
     }
 }
 
-fn factorize_error(ws: &Workspace, e: FactorizeError) -> SolverError {
-    match e {
-        FactorizeError::OutOfMemory => SolverError::OutOfMemory,
-        FactorizeError::NotPositiveDefinite { scalar } => {
-            let (id, component) = ws
-                .pattern()
-                .index()
-                .variable_of_scalar(scalar)
-                .unwrap_or((0, 0));
-            match ws.structure().keys.get(id) {
-                Some(&key) => SolverError::Singular { key, component },
-                None => SolverError::OutOfMemory,
-            }
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use springs_scenes::presets;
+    use springs_solver::symbolic::eliminate;
+
+    #[test]
+    fn the_workspace_factor_has_the_symbolic_nnz_l_in_every_ordering() {
+        let scene = presets::loop_graph();
+        let s = scene.graph().structure(&scene.initial).unwrap();
+        for o in Ordering::PRESETS {
+            let mut f = Factorization::prepare(&scene, &o).unwrap();
+            f.factorize_once().unwrap();
+            f.factorize_once().unwrap();
+            let e = eliminate(&s, &o.variable_order(&s).unwrap());
+            assert_eq!(f.nnz_l(), e.nnz_l, "{}", o.name());
         }
     }
 }

@@ -25,7 +25,6 @@
 
 mod agreement;
 mod bars;
-mod counts;
 mod factorize;
 mod hit;
 mod layout;
@@ -36,13 +35,15 @@ mod series;
 mod state;
 
 pub use agreement::{agreement, max_difference, solve_in, Agreement};
-pub use counts::{count_elimination, Counts};
 pub use factorize::Factorization;
 pub use hit::{hit_test_orderings, OrderingsHover};
 pub use layout::{layout, OrderingsLayout};
 pub use problem::{ParseProblemError, Problem, MAX_POSES, MIN_POSES, SYNTHETIC_SEED};
 pub use render::{ordering_color, render_orderings};
 pub use series::{fit_slope, ScalingSeries, SeriesPoint, SERIES_SIZES};
+/// The counts live beside `eliminate` in springs-solver; the name `Counts`
+/// is the figure's.
+pub use springs_solver::symbolic::{count_elimination, EliminationCounts as Counts};
 pub use state::{
     OrderingRow, OrderingsError, OrderingsState, COMPARED, SOLVE_FLOP_BUDGET, TIMING_FLOP_BUDGET,
 };

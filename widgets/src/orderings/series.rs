@@ -10,8 +10,8 @@ use springs_scenes::synthetic::synthetic_loop;
 use springs_solver::ordering::Ordering;
 use springs_solver::OrderingError;
 
-use super::counts::{count_elimination, Counts};
 use super::problem::SYNTHETIC_SEED;
+use super::{count_elimination, Counts};
 
 /// The sizes of the sweep, in poses.
 pub const SERIES_SIZES: [usize; 7] = [50, 100, 200, 500, 1000, 2000, 5000];

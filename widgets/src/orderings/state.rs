@@ -10,10 +10,10 @@ use springs_solver::symbolic::GraphStructure;
 use springs_solver::SolverError;
 
 use super::agreement::{agreement, Agreement};
-use super::counts::{count_elimination, Counts};
 use super::factorize::Factorization;
 use super::problem::{ParseProblemError, Problem, MAX_POSES, MIN_POSES};
 use super::series::{ScalingSeries, SERIES_SIZES};
+use super::{count_elimination, Counts};
 
 /// The four orderings compared, in the chapter's table order.
 pub const COMPARED: [Ordering; 4] = [
