@@ -158,9 +158,10 @@ test('w15.4: Geman–McClure has two minima; IRLS stays on the outlier, GNC land
   assert.equal(await gnc.getAttribute('aria-pressed'), 'true');
   assert.equal(await gnc.getAttribute('data-state'), 'running');
   await page.waitForTimeout(600);
+  const during = (await status()).match(/GNC frame (\d+) of (\d+)/);
+  assert.ok(during, 'GNC frames in the status line');
+  assert.ok(Number(during[1]) > 1 && Number(during[1]) < Number(during[2]), `animating: ${during[0]}`);
   await f.screenshot({ path: join(ARTIFACTS, 'w15-4-gnc-annealing.png') });
-  const during = await status();
-  assert.match(during, /GNC frame \d+ of \d+/);
   await page.waitForFunction(
     () => document.querySelector('springs-kernels').shadowRoot.querySelector('[data-testid=gnc]').dataset.state === 'done',
     null,

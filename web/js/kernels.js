@@ -59,7 +59,7 @@ export class SpringsKernels extends HTMLElement {
   #device = null;
   #frame = 0; // pending requestAnimationFrame id
   #animating = false;
-  #lastStep = 0;
+  #timer = 0; // the pending GNC frame's setTimeout id
   #resize = null;
   #syncing = false;
   #dragging = null; // pointerId of a press that grabbed something
@@ -78,7 +78,7 @@ export class SpringsKernels extends HTMLElement {
     // Moved elements reconnect in the same task; only free a removed one.
     queueMicrotask(() => {
       if (this.isConnected) return;
-      this.#animating = false;
+      this.#stopAnimation();
       this.#resize?.disconnect();
       this.#resize = null;
       this.#k?.free();
@@ -224,14 +224,14 @@ export class SpringsKernels extends HTMLElement {
       const k = this.#k;
       if (k.gnc_frame !== undefined) {
         // On (running or landed): back to plain IRLS.
-        this.#animating = false;
+        this.#stopAnimation();
         k.gnc_off();
       } else if (matchMedia('(prefers-reduced-motion: reduce)').matches) {
         k.gnc_finish();
       } else {
         k.gnc_step();
         this.#animating = true;
-        this.#lastStep = performance.now();
+        this.#nextGncFrame();
       }
       this.#syncControls();
       this.#invalidate();
@@ -293,8 +293,26 @@ export class SpringsKernels extends HTMLElement {
   /** Runs a change that may turn GNC off (the facade does); stops the animation with it. */
   #stopGnc(f) {
     const out = f();
-    if (this.#k.gnc_frame === undefined) this.#animating = false;
+    if (this.#k.gnc_frame === undefined) this.#stopAnimation();
     return out;
+  }
+
+  /** GNC's animation: one frame every GNC_PACE_MS; the canvas redraws only when one lands. */
+  #nextGncFrame() {
+    clearTimeout(this.#timer);
+    this.#timer = setTimeout(() => this.#guard(() => {
+      if (!this.#animating) return;
+      if (this.#k.gnc_step()) this.#nextGncFrame();
+      else this.#animating = false;
+      this.#syncControls();
+      this.#invalidate();
+    }), GNC_PACE_MS);
+  }
+
+  #stopAnimation() {
+    this.#animating = false;
+    clearTimeout(this.#timer);
+    this.#timer = 0;
   }
 
   /** A settings change: apply, then readouts and controls at once, pixels on the next frame. */
@@ -402,21 +420,16 @@ export class SpringsKernels extends HTMLElement {
   }
 
   #invalidate() {
-    if (!this.#frame) this.#frame = requestAnimationFrame((t) => this.#draw(t));
+    if (!this.#frame) this.#frame = requestAnimationFrame(() => this.#draw());
   }
 
-  #draw(now) {
+  #draw() {
     this.#frame = 0;
     const k = this.#k;
     if (!k) return;
     const { w, h: hh, dpr } = this.#backing();
     if (w < 1 || hh < 1) return;
     try {
-      if (this.#animating && now - this.#lastStep >= GNC_PACE_MS) {
-        this.#lastStep = now;
-        if (!k.gnc_step()) this.#animating = false;
-        this.#syncControls();
-      }
       k.render(w, hh, dpr);
       const c = this.#ui.canvas;
       if (c.width !== w || c.height !== hh) {
@@ -427,11 +440,10 @@ export class SpringsKernels extends HTMLElement {
       const pixels = new Uint8ClampedArray(this.#memory.buffer, k.pixels_ptr(), k.pixels_len());
       c.getContext('2d').putImageData(new ImageData(pixels, w, hh), 0, 0);
     } catch (e) {
-      this.#animating = false;
+      this.#stopAnimation();
       this.#ui.error = e.message ?? String(e);
     }
     this.#showReadouts();
-    if (this.#animating) this.#invalidate();
     if (!this.hasAttribute('data-ready')) {
       this.#ui.fallback.remove();
       this.#syncing = true;
