@@ -121,5 +121,17 @@ test('renders straight RGBA into wasm memory; presses, drags and keys move the m
   k.set_e(2);
   relClose(k.nudge('e', 20), 20, 1e-12, 'a decade up on the log axis');
   assert.equal(k.nudge('start', 1), 9.5);
+  k.set_axis('linear');
+  // Find the outlier's diamond on the location axis by what a press would take.
+  let at = null;
+  for (let y = 300; y < 440 && !at; y += 1) {
+    for (let x = 0; x < 880 && !at; x += 2) if (k.hover(x, y) === 'outlier') at = [x, y];
+  }
+  assert.ok(at, 'no outlier handle on the canvas');
+  assert.equal(k.press(...at), 'outlier');
+  assert.ok(k.drag(at[0] + 100));
+  assert.ok(k.outlier > 12 + 5, `outlier dragged to ${k.outlier}`);
+  k.release();
+  assert.equal(k.start, 9.5, 'the start stayed');
   k.free();
 });

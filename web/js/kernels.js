@@ -272,6 +272,10 @@ export class SpringsKernels extends HTMLElement {
     };
     c.addEventListener('pointerup', release);
     c.addEventListener('pointercancel', release);
+    c.addEventListener('focus', () => {
+      if (this.#k && c.matches(':focus-visible')) this.#hint('e');
+    });
+    c.addEventListener('blur', () => this.#hint(null));
     c.addEventListener('keydown', (e) => {
       if (!this.#k) return;
       const big = e.shiftKey ? 10 : 1;
