@@ -3,10 +3,48 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
+import { inflateSync } from 'node:zlib';
 
 const pkg = new URL('../../web/pkg/', import.meta.url);
 const { initSync, Kernels } = await import(new URL('springs_wasm.js', pkg));
 const { memory } = initSync({ module: readFileSync(new URL('springs_wasm_bg.wasm', pkg)) });
+
+/** An 8-bit RGBA, non-interlaced PNG (what the widgets' goldens are) → { width, height, data }. */
+function decodePng(bytes) {
+  let at = 8;
+  let width = 0;
+  let height = 0;
+  const idat = [];
+  while (at < bytes.length) {
+    const len = bytes.readUInt32BE(at);
+    const type = bytes.toString('latin1', at + 4, at + 8);
+    const body = bytes.subarray(at + 8, at + 8 + len);
+    if (type === 'IHDR') {
+      width = body.readUInt32BE(0);
+      height = body.readUInt32BE(4);
+      assert.deepEqual([...body.subarray(8, 13)], [8, 6, 0, 0, 0], 'golden must be 8-bit RGBA');
+    } else if (type === 'IDAT') idat.push(body);
+    at += 12 + len;
+  }
+  const raw = inflateSync(Buffer.concat(idat));
+  const stride = width * 4;
+  const data = new Uint8Array(stride * height);
+  for (let y = 0; y < height; y += 1) {
+    const filter = raw[y * (stride + 1)];
+    const line = raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1));
+    for (let x = 0; x < stride; x += 1) {
+      const a = x >= 4 ? data[y * stride + x - 4] : 0;
+      const b = y > 0 ? data[(y - 1) * stride + x] : 0;
+      const c = x >= 4 && y > 0 ? data[(y - 1) * stride + x - 4] : 0;
+      const p = a + b - c;
+      const [pa, pb, pc] = [Math.abs(p - a), Math.abs(p - b), Math.abs(p - c)];
+      const paeth = pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+      const pred = [0, a, b, (a + b) >> 1, paeth][filter];
+      data[y * stride + x] = (line[x] + pred) & 0xff;
+    }
+  }
+  return { width, height, data };
+}
 
 const relClose = (got, want, tol, what) =>
   assert.ok(Math.abs(got - want) <= tol * Math.abs(want), `${what}: ${got}, expected ${want}`);
@@ -134,4 +172,38 @@ test('renders straight RGBA into wasm memory; presses, drags and keys move the m
   k.release();
   assert.equal(k.start, 9.5, 'the start stayed');
   k.free();
+});
+
+test('inside wasm the figure is pixel-identical to the native golden PNGs', () => {
+  const golden = (name) => decodePng(readFileSync(new URL(`../../widgets/tests/images/kernels/${name}.png`, import.meta.url)));
+  const same = (k, name, w, h, dpr) => {
+    const g = golden(name);
+    assert.deepEqual([g.width, g.height], [w, h], name);
+    k.render(w, h, dpr);
+    const px = new Uint8Array(memory.buffer, k.pixels_ptr(), k.pixels_len());
+    let differ = 0;
+    for (let i = 0; i < px.length; i += 1) if (px[i] !== g.data[i]) differ += 1;
+    assert.equal(differ, 0, `${name}: ${differ} bytes differ`);
+  };
+  const k = new Kernels();
+  same(k, 'default_dpr1', 760, 600, 1);
+  same(k, 'default_dpr2', 1520, 1200, 2);
+  // The phone-width golden: marker at 3σ, k = c = 2.
+  k.set_e(3);
+  k.set_param(2);
+  same(k, 'narrow', 360, 640, 1);
+  k.free();
+  const log = new Kernels();
+  log.set_axis('log');
+  for (const name of Kernels.kernel_names()) log.set_kernel(name, true);
+  same(log, 'log_all', 760, 600, 1);
+  log.free();
+  // GNC half way (frame count / 2, rounded down), then its last frame.
+  const gnc = new Kernels();
+  const mid = Math.floor(gnc.gnc_frames / 2);
+  while (gnc.gnc_frame === undefined || gnc.gnc_frame < mid) gnc.gnc_step();
+  same(gnc, 'gnc_mid', 760, 600, 1);
+  gnc.gnc_finish();
+  same(gnc, 'gnc_end', 760, 600, 1);
+  gnc.free();
 });
