@@ -9,6 +9,7 @@
 pub mod apartment;
 pub mod chapter;
 pub mod g2o;
+pub mod ill_conditioned;
 pub mod outliers;
 pub mod presets;
 pub mod rng;

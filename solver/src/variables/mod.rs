@@ -1,6 +1,7 @@
 //! Variables: keys, the values they take, and the block index that lays
 //! them out in the stacked tangent vector.
 
+mod digest;
 mod index;
 mod key;
 mod values;
