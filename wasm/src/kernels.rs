@@ -32,12 +32,6 @@ use crate::error::{in_range, js, FigureError};
 
 /// Largest canvas side, in device pixels.
 const MAX_SIDE: u32 = 4096;
-/// One arrow-key press moves e, the start or the outlier this far (σ) on a
-/// linear axis; on the log axis e moves by a twentieth of a decade.
-const NUDGE: f64 = 0.5;
-const LOG_NUDGE_DECADES: f64 = 0.05;
-/// Grid for counting the minima of C(x) over the estimate axis (0.01σ apart).
-const MINIMA_SAMPLES: usize = 4801;
 
 /// Every kernel name the figure knows, in its order.
 fn names() -> String {
@@ -147,40 +141,28 @@ impl Kernels {
     /// The local minima of the location problem's total cost under kernel
     /// `name`, ascending, over the estimate axis.
     pub fn try_minima(&self, name: &str) -> Result<Vec<f64>, FigureError> {
-        let k = self.state.kernel(kernel_named(name)?);
-        Ok(self
-            .state
-            .location()
-            .local_minima(&k, X_RANGE.0, X_RANGE.1, MINIMA_SAMPLES))
+        Ok(self.state.minima(kernel_named(name)?))
     }
 
     /// Moves a slider-like target (`e`, `start`, `outlier`) by `steps`
-    /// keyboard steps, clamped to its range; returns the new value.
+    /// keyboard steps ([`KernelsState::nudge`]), clamped to its range;
+    /// returns the new value.
     pub fn try_nudge(&mut self, target: &str, steps: f64) -> Result<f64, FigureError> {
         let steps = in_range("steps", steps, -1000.0, 1000.0, "")?;
-        match target {
-            "e" => {
-                let e = self.state.e();
-                let next = if self.state.axis() == Axis::Log {
-                    let from = e.max(springs_widgets::kernels::E_MIN_LOG);
-                    from * libm::pow(10.0, LOG_NUDGE_DECADES * steps)
-                } else {
-                    e + NUDGE * steps
-                };
-                Ok(self.state.set_e(next))
+        let target = match target {
+            "e" => Target::E,
+            "start" => Target::Start,
+            "outlier" => Target::Outlier,
+            other => {
+                return Err(FigureError::new(format!(
+                    "nudge target must be 'e', 'start' or 'outlier', got '{other}'"
+                )))
             }
-            "start" => {
-                self.state.set_gnc(None);
-                Ok(self.state.set_start(self.state.start() + NUDGE * steps))
-            }
-            "outlier" => {
-                self.state.set_gnc(None);
-                Ok(self.state.set_outlier(self.state.outlier() + NUDGE * steps))
-            }
-            other => Err(FigureError::new(format!(
-                "nudge target must be 'e', 'start' or 'outlier', got '{other}'"
-            ))),
+        };
+        if target != Target::E {
+            self.state.set_gnc(None);
         }
+        Ok(self.state.nudge(target, steps))
     }
 
     /// Applies a grabbed target's value; GNC off if the problem changed.
@@ -235,12 +217,8 @@ impl Kernels {
     /// "Geman–McClure: 2 minima of C(x), at 0.0667σ and 12σ · IRLS from 9σ ends at 12σ".
     pub fn describe(&self) -> String {
         let s = &self.state;
-        let focus = if s.is_shown(PlotKernel::GemanMcClure) {
-            PlotKernel::GemanMcClure
-        } else {
-            s.shown().last().copied().unwrap_or(PlotKernel::L2)
-        };
-        let minima = self.try_minima(focus.name()).unwrap_or_default();
+        let focus = s.focus();
+        let minima = s.minima(focus);
         let at: Vec<String> = minima
             .iter()
             .map(|m| format!("{}σ", format_value(*m)))

@@ -18,7 +18,7 @@
 //! |---|---|
 //! | `kernel-<name>` toggle | [`KernelsState::set_shown`]`(name, on)` |
 //! | `param` slider (k = c, σ; DCS Φ = param²) | [`KernelsState::set_param`] |
-//! | `e` slider / marker drag | [`KernelsState::set_e`] |
+//! | `e` slider / marker drag / arrow keys | [`KernelsState::set_e`], [`KernelsState::nudge`] |
 //! | `outlier` slider / drag | [`KernelsState::set_outlier`] |
 //! | `start` slider / drag | [`KernelsState::set_start`] |
 //! | `gnc` button | [`KernelsState::gnc_step`] per animation tick (`set_gnc(None)` stops) |
@@ -59,6 +59,6 @@ pub use axes::format_value;
 pub use hit::{drag_value, hit_test, Hit, OUTLIER_SLOP};
 pub use render::render_kernels;
 pub use state::{
-    Axis, KernelsState, PlotKernel, Readout, Target, E_MAX, E_MIN_LOG, MAX_PATH, OUTLIER_RANGE,
-    PARAM_RANGE, X_RANGE,
+    Axis, KernelsState, PlotKernel, Readout, Target, E_MAX, E_MIN_LOG, LOG_NUDGE_DECADES, MAX_PATH,
+    NUDGE, OUTLIER_RANGE, PARAM_RANGE, X_RANGE,
 };

@@ -140,6 +140,12 @@ pub const OUTLIER_RANGE: (f64, f64) = (2.0, 38.0);
 pub const X_RANGE: (f64, f64) = (-6.0, 42.0);
 /// IRLS paths and GNC frames are cut at this many points.
 pub const MAX_PATH: usize = 200;
+/// One keyboard step of the e-marker, the start or the outlier, in σ.
+pub const NUDGE: f64 = 0.5;
+/// One keyboard step of the e-marker on the log axis, in decades.
+pub const LOG_NUDGE_DECADES: f64 = 0.05;
+/// Grid for finding the minima of C(x) over [`X_RANGE`] (0.01σ apart).
+const MINIMA_SAMPLES: usize = 4801;
 
 /// The whole state of the w15.4 figure. Build with [`KernelsState::new`]
 /// (the chapter's defaults) and change it through the setters.
@@ -358,21 +364,57 @@ impl KernelsState {
         self.gnc_frames().len()
     }
 
+    /// The kernel the `estimate` readout follows: Geman–McClure if it is
+    /// shown, else the last shown kernel (least squares if none).
+    pub fn focus(&self) -> PlotKernel {
+        if self.is_shown(PlotKernel::GemanMcClure) {
+            PlotKernel::GemanMcClure
+        } else {
+            self.shown().last().copied().unwrap_or(PlotKernel::L2)
+        }
+    }
+
     /// The `estimate` readout: GNC's estimate at the frame shown when GNC is
-    /// on; otherwise where IRLS from the start ends under Geman–McClure if it
-    /// is shown, else under the last shown kernel (least squares if none).
+    /// on; otherwise where IRLS from the start ends under [`Self::focus`].
     pub fn estimate(&self) -> f64 {
         if let Some(f) = self.gnc() {
             if let Some(frame) = self.gnc_frames().get(f) {
                 return frame.estimate;
             }
         }
-        let focus = if self.is_shown(PlotKernel::GemanMcClure) {
-            PlotKernel::GemanMcClure
-        } else {
-            self.shown().last().copied().unwrap_or(PlotKernel::L2)
-        };
-        self.irls_path(focus).last().copied().unwrap_or(self.start)
+        self.irls_path(self.focus())
+            .last()
+            .copied()
+            .unwrap_or(self.start)
+    }
+
+    /// The local minima of the location problem's total cost under
+    /// `kernel` over the estimate axis, ascending (a 0.01σ grid, polished
+    /// by IRLS): one for a convex kernel, two for Geman–McClure with the
+    /// outlier far enough out.
+    pub fn minima(&self, kernel: PlotKernel) -> Vec<f64> {
+        self.location()
+            .local_minima(&self.kernel(kernel), X_RANGE.0, X_RANGE.1, MINIMA_SAMPLES)
+    }
+
+    /// The keyboard: moves the e-marker, the start or the outlier by
+    /// `steps` steps ([`NUDGE`]σ each; on the log axis e moves by
+    /// [`LOG_NUDGE_DECADES`] of a decade instead), clamped like the setters.
+    /// Returns the value kept; a legend entry is not nudged (NaN).
+    pub fn nudge(&mut self, target: Target, steps: f64) -> f64 {
+        if !steps.is_finite() {
+            return f64::NAN;
+        }
+        match target {
+            Target::E if self.axis == Axis::Log => {
+                let from = self.e.max(E_MIN_LOG);
+                self.set_e(from * libm::pow(10.0, LOG_NUDGE_DECADES * steps))
+            }
+            Target::E => self.set_e(self.e + NUDGE * steps),
+            Target::Start => self.set_start(self.start + NUDGE * steps),
+            Target::Outlier => self.set_outlier(self.outlier + NUDGE * steps),
+            Target::Kernel(_) => f64::NAN,
+        }
     }
 
     /// Applies a drag or click on `target` with the value the pointer
@@ -426,6 +468,23 @@ mod tests {
             assert_eq!(PlotKernel::from_name(k.name()), Ok(k));
             assert_eq!(s.kernel(k).name(), k.name());
         }
+    }
+
+    #[test]
+    fn minima_and_nudges() {
+        let mut s = KernelsState::new();
+        assert_eq!(s.minima(PlotKernel::GemanMcClure).len(), 2);
+        assert_eq!(s.minima(PlotKernel::Huber).len(), 1);
+        assert_eq!(s.focus(), PlotKernel::GemanMcClure);
+        assert_eq!(s.nudge(Target::E, -2.0), 29.0);
+        assert_eq!(s.nudge(Target::Start, 1.0), 9.5);
+        assert_eq!(s.nudge(Target::Outlier, 1e6), OUTLIER_RANGE.1);
+        assert!(s.nudge(Target::Kernel(PlotKernel::L2), 1.0).is_nan());
+        s.set_axis(Axis::Log);
+        s.set_e(2.0);
+        assert!((s.nudge(Target::E, 20.0) - 20.0).abs() < 1e-9);
+        s.set_shown("gm", false).unwrap();
+        assert_eq!(s.focus(), PlotKernel::Cauchy);
     }
 
     #[test]
