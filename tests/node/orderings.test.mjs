@@ -74,7 +74,12 @@ test('the solutions agree to machine precision', () => {
   for (const preset of ['hub', 'loop', 'apartment']) {
     const o = new Orderings(preset);
     assert.equal(o.max_diff, undefined);
+    let solves = 0;
+    while (o.advance_agreement()) solves += 1; // as the page does, one solve per task
+    assert.equal(solves, 4);
+    const stepped = o.max_diff;
     const d = o.compute_agreement();
+    assert.equal(stepped, d);
     assert.equal(o.max_diff, d);
     assert.equal(o.solved, 4);
     assert.ok(d < 1e-9, `${preset}: ${d}`);

@@ -12,7 +12,7 @@
 //!     o.record_time(k, performance.now() - t0, n);
 //!   }
 //! }
-//! o.compute_agreement();                       // o.max_diff ≈ 1e-15
+//! while (o.advance_agreement()) { … }          // one solve per task; then o.max_diff ≈ 1e-15
 //! while (o.advance_series()) { … }             // one size of the sweep per frame
 //! o.render(w, h, devicePixelRatio);
 //! ```
@@ -224,6 +224,10 @@ impl Orderings {
         self.state.compute_agreement().map_err(refused)
     }
 
+    pub fn try_advance_agreement(&mut self) -> Result<bool, FigureError> {
+        self.state.advance_agreement().map_err(refused)
+    }
+
     pub fn try_advance_series(&mut self) -> Result<bool, FigureError> {
         self.state.advance_series().map_err(refused)
     }
@@ -356,6 +360,12 @@ impl Orderings {
     /// Solves in every ordering within budget; the largest difference.
     pub fn compute_agreement(&mut self) -> Result<f64, JsError> {
         self.try_compute_agreement().map_err(js)
+    }
+
+    /// The agreement check one solve per call (the page yields between
+    /// calls); false once the comparison is in.
+    pub fn advance_agreement(&mut self) -> Result<bool, JsError> {
+        self.try_advance_agreement().map_err(js)
     }
 
     /// Computes the next size of the sweep; false once complete.
@@ -552,7 +562,14 @@ mod tests {
         assert_eq!(o.ms(1), None);
         o.release(0);
         assert!(o.try_factorize(0, 1).is_err());
+        let mut solves = 0;
+        while o.try_advance_agreement().unwrap() {
+            solves += 1;
+        }
+        assert_eq!(solves, 4);
+        let stepped = o.max_diff();
         let d = o.try_compute_agreement().unwrap();
+        assert_eq!(stepped, Some(d));
         assert!(d < 1e-9, "{d}");
         assert_eq!((o.max_diff(), o.solved()), (Some(d), 4));
         assert!(o.status().contains("Largest difference"), "{}", o.status());

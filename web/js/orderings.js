@@ -311,7 +311,8 @@ export class SpringsOrderings extends HTMLElement {
       }
       if (!live()) return; // a new problem: its own loop owns the timers now
       for (const { k } of timed) o.release(k);
-      o.compute_agreement();
+      // One solve per task: a large loop takes a second per ordering.
+      while (live() && o.advance_agreement()) await nextTask();
     } catch (e) {
       if (live()) this.#ui.error = e.message ?? String(e);
     }

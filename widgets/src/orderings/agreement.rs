@@ -62,31 +62,36 @@ pub fn agreement(
     orderings: &[Ordering],
     include: &[bool],
 ) -> Result<Agreement, SolverError> {
-    let mut solutions: Vec<Option<Values>> = Vec::with_capacity(orderings.len());
-    let mut iterations = Vec::with_capacity(orderings.len());
+    let mut solutions = Vec::with_capacity(orderings.len());
     for (k, o) in orderings.iter().enumerate() {
-        if include.get(k).copied().unwrap_or(false) {
-            let (v, it) = solve_in(scene, o)?;
-            solutions.push(Some(v));
-            iterations.push(it);
+        solutions.push(if include.get(k).copied().unwrap_or(false) {
+            Some(solve_in(scene, o)?)
         } else {
-            solutions.push(None);
-            iterations.push(0);
-        }
+            None
+        });
     }
+    Ok(compare(&solutions))
+}
+
+/// The agreement of solutions already computed (`None`: not solved), each
+/// with its iteration count, compared pairwise.
+pub fn compare(solutions: &[Option<(Values, usize)>]) -> Agreement {
     let mut max_diff = 0.0f64;
     for (i, a) in solutions.iter().enumerate() {
         for b in &solutions[i + 1..] {
-            if let (Some(a), Some(b)) = (a, b) {
+            if let (Some((a, _)), Some((b, _))) = (a, b) {
                 max_diff = max_diff.max(max_difference(a, b));
             }
         }
     }
-    Ok(Agreement {
+    Agreement {
         max_diff,
         solved: solutions.iter().map(Option::is_some).collect(),
-        iterations,
-    })
+        iterations: solutions
+            .iter()
+            .map(|s| s.as_ref().map_or(0, |(_, it)| *it))
+            .collect(),
+    }
 }
 
 /// Largest coordinate difference between two estimates of the same

@@ -34,7 +34,7 @@ mod render;
 mod series;
 mod state;
 
-pub use agreement::{agreement, max_difference, solve_in, Agreement};
+pub use agreement::{agreement, compare, max_difference, solve_in, Agreement};
 pub use factorize::Factorization;
 pub use hit::{hit_test_orderings, OrderingsHover};
 pub use layout::{layout, OrderingsLayout};

@@ -9,7 +9,9 @@ use springs_solver::ordering::{Ordering, OrderingError};
 use springs_solver::symbolic::GraphStructure;
 use springs_solver::SolverError;
 
-use super::agreement::{agreement, Agreement};
+use springs_solver::Values;
+
+use super::agreement::{agreement, compare, solve_in, Agreement};
 use super::factorize::Factorization;
 use super::problem::{ParseProblemError, Problem, MAX_POSES, MIN_POSES};
 use super::series::{ScalingSeries, SERIES_SIZES};
@@ -102,6 +104,9 @@ pub struct OrderingsState {
     structure: GraphStructure,
     rows: Vec<OrderingRow>,
     agreement: Option<Agreement>,
+    /// The solutions of an agreement check in progress, one per ordering
+    /// (`None`: not solved yet, or over the budget).
+    solving: Vec<Option<(Values, usize)>>,
     series: ScalingSeries,
 }
 
@@ -124,6 +129,7 @@ impl OrderingsState {
             structure,
             rows,
             agreement: None,
+            solving: Vec::new(),
             series: ScalingSeries::new(&COMPARED, &SERIES_SIZES),
         })
     }
@@ -172,6 +178,7 @@ impl OrderingsState {
         self.structure = structure;
         self.rows = rows;
         self.agreement = None;
+        self.solving.clear();
         Ok(())
     }
 
@@ -233,6 +240,38 @@ impl OrderingsState {
         let d = a.max_diff;
         self.agreement = Some(a);
         Ok(d)
+    }
+
+    /// The agreement check one solve at a time, so a page can stay
+    /// responsive between solves: solves the next ordering within
+    /// [`SOLVE_FLOP_BUDGET`] and returns `Ok(true)`, or, when none is left,
+    /// compares the solutions, installs the [`agreement`](Self::agreement)
+    /// and returns `Ok(false)` (also once it is there).
+    pub fn advance_agreement(&mut self) -> Result<bool, OrderingsError> {
+        if self.agreement.is_some() {
+            return Ok(false);
+        }
+        let next = self
+            .rows
+            .iter()
+            .enumerate()
+            .skip(self.solving.len())
+            .find(|(_, r)| r.counts.flops <= SOLVE_FLOP_BUDGET)
+            .map(|(k, _)| k);
+        match next {
+            Some(k) => {
+                let solution = solve_in(&self.scene, &self.rows[k].ordering)?;
+                self.solving.resize(k, None);
+                self.solving.push(Some(solution));
+                Ok(true)
+            }
+            None => {
+                self.solving.resize(self.rows.len(), None);
+                self.agreement = Some(compare(&self.solving));
+                self.solving.clear();
+                Ok(false)
+            }
+        }
     }
 
     /// Installs an agreement computed elsewhere (a worker, a cache, a
@@ -311,5 +350,27 @@ mod tests {
             s.factorization(4),
             Err(OrderingsError::NoSuchOrdering { index: 4 })
         ));
+    }
+
+    #[test]
+    fn the_agreement_one_solve_at_a_time_equals_all_at_once() {
+        let mut s = OrderingsState::new(Problem::Preset(Preset::Loop)).unwrap();
+        let mut solves = 0;
+        while s.advance_agreement().unwrap() {
+            solves += 1;
+            assert!(s.agreement().is_none());
+        }
+        assert_eq!(solves, 4);
+        let stepped = s.agreement().unwrap().clone();
+        assert!(!s.advance_agreement().unwrap(), "done stays done");
+        s.compute_agreement().unwrap();
+        assert_eq!(s.agreement(), Some(&stepped));
+        // A switch mid-way starts over.
+        s.set_problem("hub").unwrap();
+        assert!(s.advance_agreement().unwrap());
+        s.set_problem("loop").unwrap();
+        assert!(s.agreement().is_none());
+        while s.advance_agreement().unwrap() {}
+        assert_eq!(s.agreement().unwrap().num_solved(), 4);
     }
 }
