@@ -1,7 +1,13 @@
 #![forbid(unsafe_code)]
-//! Shared helpers for the benchmark programs in `src/bin/`: medians, fits.
+//! Shared helpers for the benchmark programs in `src/bin/`: medians, fits;
+//! and the side-by-side bench against the peers (`peers`): its problems,
+//! one adapter per solver, and its report.
 
 use std::time::Instant;
+
+pub mod peers;
+pub mod problems;
+pub mod report;
 
 /// Median wall time in milliseconds of `runs` calls of `f`.
 pub fn median_ms(runs: usize, mut f: impl FnMut()) -> f64 {
