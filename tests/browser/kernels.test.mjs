@@ -204,7 +204,7 @@ test('w15.4: the keyboard drives the marker', async () => {
   assert.equal(await f.getByTestId('e').inputValue(), '29');
   const w = await readout('weight-huber');
   assert.ok(Math.abs(w - 1 / 29) <= 1e-12, `weight-huber at 29σ = ${w}`);
-  assert.match(await f.locator('.hint').textContent(), /Marker: e = 29σ/);
+  assert.equal(await f.locator('.hint b').textContent(), 'marker e = 29σ');
   await page.keyboard.press('Shift+ArrowRight');
   assert.equal(await f.getByTestId('e').inputValue(), '34');
   await page.keyboard.press('Home');
@@ -246,7 +246,7 @@ test('w15.4: dragging on the canvas moves the marker and the start; log axes red
 
   const axis = f.getByTestId('axis');
   await axis.click();
-  assert.equal(await axis.getAttribute('aria-pressed'), 'true');
+  assert.equal(await axis.getAttribute('aria-pressed'), 'true', `axis not pressed; status: ${await status()}`);
   await page.waitForTimeout(200);
   const log = await canvasStats();
   assert.notEqual(log.sum, before.sum, 'the log axes redrew the canvas');

@@ -28,6 +28,8 @@ const SLIDERS = [
 const EXTRA_STYLE = `
 .stage { aspect-ratio: 880 / 440; }
 @media (max-width: 640px) { .stage { aspect-ratio: 360 / 580; } }
+.hint .live { display: block; min-height: 1.45em; white-space: nowrap; overflow: hidden; text-overflow: ellipsis; color: #333; }
+.hint .how { display: block; }
 .toggles { display: flex; flex-wrap: wrap; gap: 6px; }
 .readouts { border-top: 1px solid var(--line); overflow-x: auto; }
 table { border-collapse: collapse; width: 100%; font-variant-numeric: tabular-nums; font-size: 14px; }
@@ -63,6 +65,7 @@ export class SpringsKernels extends HTMLElement {
   #resize = null;
   #syncing = false;
   #dragging = null; // pointerId of a press that grabbed something
+  #moved = null; // what the hint names in bold: 'e', 'start', 'outlier' or null
 
   connectedCallback() {
     if (this.shadowRoot) {
@@ -142,8 +145,9 @@ export class SpringsKernels extends HTMLElement {
       'data-testid': 'canvas',
       'aria-label': 'Robust kernels: the cost ρ, the influence ρ′ and the weight w against the residual e, with a marker, and below them the total cost of a one-dimensional location problem with five inliers and one outlier. Focus and use the left and right arrow keys to move the marker, up and down to move the initial guess.',
     });
-    ui.hint = h('p', { class: 'hint', 'aria-live': 'polite' });
-    this.#hint(null);
+    ui.live = h('span', { class: 'live', 'aria-live': 'polite' });
+    ui.hint = h('p', { class: 'hint' }, ui.live, h('span', { class: 'how',
+      text: 'Drag in ρ, ρ′ or w to move the marker; in the lower plot to place the initial guess, or the ◆ to move the outlier; click a legend entry to toggle its kernel. Focused: ←/→ marker, ↑/↓ initial guess (Shift ×10).' }));
 
     ui.kernels = {};
     const toggles = h('div', { class: 'toggles', role: 'group', 'aria-label': 'Kernels shown' });
@@ -246,7 +250,7 @@ export class SpringsKernels extends HTMLElement {
           this.#dragging = e.pointerId;
           c.setPointerCapture(e.pointerId);
         }
-        this.#hint(took ?? null);
+        this.#hint(took && !took.startsWith('kernel-') ? took : null);
         this.#syncControls();
         this.#invalidate();
       });
@@ -342,19 +346,33 @@ export class SpringsKernels extends HTMLElement {
     this.#showReadouts();
   }
 
+  /**
+   * The hint's first line follows the marker, the initial guess and the
+   * outlier (the one just moved in bold); its second line, the how-to,
+   * never changes, so the controls below never jump under the pointer.
+   */
   #hint(what) {
-    const hint = this.#ui.hint;
+    this.#moved = what;
+    this.#showLive();
+  }
+
+  #showLive() {
     const k = this.#k;
+    const live = this.#ui.live;
+    if (!k) return;
     const f = (v) => springs.Kernels.format(v);
-    if (what === 'e') {
-      hint.replaceChildren(h('b', { text: 'Marker: ' }), `e = ${f(k.e)}σ`);
-    } else if (what === 'start') {
-      hint.replaceChildren(h('b', { text: 'Initial guess: ' }), `x₀ = ${f(k.start)}σ`);
-    } else if (what === 'outlier') {
-      hint.replaceChildren(h('b', { text: 'Outlier: ' }), `at ${f(k.outlier)}σ`);
-    } else {
-      hint.textContent = 'Drag in ρ, ρ′ or w to move the marker; in the lower plot to place the initial guess, or the ◆ to move the outlier. Click a legend entry to toggle its kernel. Focused: ←/→ marker, ↑/↓ initial guess (Shift ×10).';
-    }
+    const parts = [
+      ['e', `marker e = ${f(k.e)}σ`],
+      ['start', `initial guess x₀ = ${f(k.start)}σ`],
+      ['outlier', `outlier at ${f(k.outlier)}σ`],
+    ];
+    const text = parts.map(([, t]) => t).join(' · ');
+    if (live.dataset.text === `${this.#moved}|${text}`) return;
+    live.dataset.text = `${this.#moved}|${text}`;
+    live.replaceChildren(...parts.flatMap(([id, t], i) => [
+      i ? ' · ' : '',
+      id === this.#moved ? h('b', { text: t }) : t,
+    ]));
   }
 
   /** Controls show the facade's settings (attributes, presses and keys may have set them). */
@@ -468,6 +486,7 @@ export class SpringsKernels extends HTMLElement {
       el.replaceChildren(known ? f(value) : '—');
       if (known && unit) el.append(h('span', { class: 'unit', text: unit }));
     };
+    this.#showLive();
     ui.eHead.textContent = `e = ${f(k.e)}σ, k = c = ${f(k.param)}σ`;
     for (const name of KERNELS) {
       fill(ui.values[`rho-${name}`], k.rho(name));
