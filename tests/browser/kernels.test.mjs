@@ -274,6 +274,31 @@ test('w15.4: a bad attribute value is refused with its message, not a crash', as
   assert.deepEqual(problems, []);
 });
 
+test('w15.4: attributes set a new figure up; a bad one is named, the rest apply', async () => {
+  await page.evaluate(() => {
+    const el = document.createElement('springs-kernels');
+    el.id = 'extra';
+    el.setAttribute('param', '50');
+    el.setAttribute('e', '10');
+    el.setAttribute('axis', 'log');
+    el.setAttribute('kernels', 'huber gm');
+    document.querySelector('main').append(el);
+  });
+  const extra = page.locator('#extra');
+  await page.waitForSelector('#extra[data-ready]', { timeout: 30_000 });
+  assert.match(await extra.locator('.status').textContent(), /param must be between 0.1 and 10 σ, got 50/);
+  assert.equal(await extra.getByTestId('e').inputValue(), '10');
+  assert.equal(await extra.getByTestId('param').inputValue(), '1');
+  assert.equal(await extra.getByTestId('axis').getAttribute('aria-pressed'), 'true');
+  assert.equal(await extra.getByTestId('kernel-l2').getAttribute('aria-pressed'), 'false');
+  assert.equal(await extra.getByTestId('kernel-huber').getAttribute('aria-pressed'), 'true');
+  assert.equal(Number(await extra.getByTestId('weight-huber').getAttribute('data-value')), 1 / 10);
+  await extra.scrollIntoViewIfNeeded();
+  await extra.screenshot({ path: join(ARTIFACTS, 'w15-4-attributes.png') });
+  await page.evaluate(() => document.querySelector('#extra').remove());
+  assert.deepEqual(problems, []);
+});
+
 test('w15.4: the canvas follows its container', async () => {
   await page.setViewportSize({ width: 420, height: 900 });
   await page.waitForFunction(() => {

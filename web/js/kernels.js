@@ -106,9 +106,16 @@ export class SpringsKernels extends HTMLElement {
       return;
     }
     // A bad attribute shows its message; the others still apply.
+    const refused = [];
     for (const name of ATTRIBUTES) {
-      if (this.hasAttribute(name)) this.#guard(() => this.#applyAttribute(name, this.getAttribute(name)));
+      if (!this.hasAttribute(name)) continue;
+      try {
+        this.#applyAttribute(name, this.getAttribute(name));
+      } catch (e) {
+        refused.push(e.message ?? String(e));
+      }
     }
+    ui.error = refused.length ? refused.join(' · ') : null;
     ui.controls.disabled = false;
     this.#syncControls();
     this.#showReadouts();
