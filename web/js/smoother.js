@@ -2,6 +2,32 @@
 
 import { loadWasm, springs, STYLE, h, scientific } from './common.js';
 
+/** Larger files are refused before reading (the reader caps a line at 1 MiB). */
+const MAX_FILE_BYTES = 64 * 1024 * 1024;
+
+/** The file controls' own styles, beside the shared ones. */
+const FILE_STYLE = `
+.stage.dropping { outline: 3px dashed var(--accent); outline-offset: -6px; }
+/* One line of constant height whatever it shows, so progress never shifts
+   the page (a shift can resize the other figures' device-pixel boxes and
+   make them redraw on the main thread). */
+.filebar { display: flex; flex-wrap: nowrap; gap: 8px 14px; align-items: center; padding: 0 14px;
+  height: 50px; border-top: 1px solid var(--line); font-size: 13.5px; color: #555; contain: strict; }
+.filebar > * { flex: none; }
+.filebar input[type=file] { font-size: 13px; max-width: 15em; }
+.filebar progress { width: 10em; height: 0.9em; accent-color: var(--accent); }
+.filebar [hidden] { display: none; }
+.file-status { margin: 0; flex: 1 1 0 !important; min-width: 0; white-space: nowrap; overflow: hidden;
+  text-overflow: ellipsis; font-variant-numeric: tabular-nums; }
+@media (max-width: 640px) {
+  .filebar { flex-wrap: wrap; height: auto; min-height: 50px; padding: 8px 14px; contain: layout paint; }
+  .file-status { flex-basis: 100% !important; white-space: normal; }
+}
+.file-error { margin: 0; padding: 7px 14px; border-top: 1px solid var(--line); color: var(--warn);
+  font-weight: 600; font-size: 13.5px; background: #fbe9df; }
+.file-error[hidden] { display: none; }
+`;
+
 /** Milliseconds per LM trial while "run" animates: slow enough to read. */
 const RUN_PACE_MS = 450;
 
@@ -44,6 +70,8 @@ export class SpringsSmoother extends HTMLElement {
   #resize = null;
   #syncing = false;
   #hovered = null;
+  /** A reader's file: its worker, and once solved the frame it drew. */
+  #file = null;
 
   connectedCallback() {
     if (this.shadowRoot) {
@@ -51,7 +79,7 @@ export class SpringsSmoother extends HTMLElement {
       return;
     }
     const root = this.attachShadow({ mode: 'open' });
-    root.append(h('style', { text: STYLE }), this.#build());
+    root.append(h('style', { text: STYLE }), h('style', { text: FILE_STYLE }), this.#build());
     this.#boot();
   }
 
@@ -60,6 +88,7 @@ export class SpringsSmoother extends HTMLElement {
     queueMicrotask(() => {
       if (this.isConnected) return;
       this.#stop();
+      this.#closeFile();
       this.#resize?.disconnect();
       this.#resize = null;
       this.#sm?.free();
@@ -175,10 +204,23 @@ export class SpringsSmoother extends HTMLElement {
       row('alt', h('div', { class: 'rowname', text: 'from the bad start' }), ui.bad, 'bad-', ', from the bad start'));
     ui.status = h('p', { class: 'status', 'aria-live': 'polite' });
 
+    // A reader's own g2o / TORO file: picked here or dropped on the map.
+    ui.file = h('input', { type: 'file', accept: '.g2o,.graph,.txt', 'data-testid': 'file', id: 'file',
+      'aria-label': 'Open a g2o or TORO pose-graph file' });
+    ui.progress = h('progress', { 'data-testid': 'progress', max: '1', hidden: true, 'aria-label': 'Solving the file' });
+    ui.cancel = h('button', { type: 'button', 'data-testid': 'cancel', hidden: true, text: 'Cancel' });
+    ui.back = h('button', { type: 'button', 'data-testid': 'apartment', hidden: true, text: 'Back to the Apartment' });
+    ui.fileStatus = h('p', { class: 'file-status', role: 'status', 'data-testid': 'file-status', 'data-state': '',
+      text: 'Or drop a .g2o or TORO .graph file on the map: it is solved in the background.' });
+    ui.fileError = h('p', { class: 'file-error', role: 'alert', 'data-testid': 'file-error', hidden: true });
+    const filebar = h('div', { class: 'filebar' },
+      h('label', { for: 'file', text: 'Your pose graph' }), ui.file, ui.progress, ui.cancel, ui.back, ui.fileStatus);
+
+    ui.fallback = h('div', { class: 'fallback', 'aria-hidden': 'true' }, h('slot'));
+    ui.stage = h('div', { class: 'stage' }, ui.canvas, ui.fallback);
     this.#wire();
     ui.controls = controls;
-    ui.fallback = h('div', { class: 'fallback', 'aria-hidden': 'true' }, h('slot'));
-    return h('div', { class: 'figure' }, h('div', { class: 'stage' }, ui.canvas, ui.fallback), ui.hint, controls, tiles, ui.status);
+    return h('div', { class: 'figure' }, ui.stage, ui.hint, controls, filebar, ui.fileError, tiles, ui.status);
   }
 
   #wire() {
@@ -193,18 +235,21 @@ export class SpringsSmoother extends HTMLElement {
       ui.ellipses.setAttribute('aria-pressed', String(ui.ellipses.getAttribute('aria-pressed') !== 'true'));
     }));
     ui.step.addEventListener('click', () => this.#guard(() => {
+      this.#leaveFileView();
       this.#stop();
       if (this.#sm.is_done) this.#sm.reset();
       this.#sm.step();
       this.#invalidate();
     }));
     ui.reset.addEventListener('click', () => this.#guard(() => {
+      this.#leaveFileView();
       this.#stop();
       this.#sm.reset();
       this.#invalidate();
     }));
     ui.run.addEventListener('click', () => this.#guard(() => {
       if (this.#running) return this.#stop();
+      this.#leaveFileView();
       this.#sm.reset();
       if (matchMedia('(prefers-reduced-motion: reduce)').matches) {
         this.#sm.run_to_end();
@@ -218,9 +263,35 @@ export class SpringsSmoother extends HTMLElement {
       this.#invalidate();
     }));
 
+    ui.file.addEventListener('change', () => {
+      const [file] = ui.file.files;
+      if (file) this.#openFile(file);
+      ui.file.value = ''; // the same file again is a new change
+    });
+    ui.cancel.addEventListener('click', () => {
+      const name = this.#file?.name;
+      this.#closeFile();
+      this.#fileState('cancelled', name ? `Cancelled: ${name} was not solved.` : 'Cancelled.');
+    });
+    ui.back.addEventListener('click', () => this.#closeFile());
+    ui.stage.addEventListener('dragover', (e) => {
+      if (![...(e.dataTransfer?.types ?? [])].includes('Files')) return;
+      e.preventDefault();
+      e.dataTransfer.dropEffect = 'copy';
+      ui.stage.classList.add('dropping');
+    });
+    ui.stage.addEventListener('dragleave', () => ui.stage.classList.remove('dropping'));
+    ui.stage.addEventListener('drop', (e) => {
+      ui.stage.classList.remove('dropping');
+      const file = e.dataTransfer?.files?.[0];
+      if (!file) return;
+      e.preventDefault();
+      if (this.#sm) this.#openFile(file);
+    });
+
     const c = ui.canvas;
     c.addEventListener('pointermove', (e) => {
-      if (!this.#sm) return;
+      if (!this.#sm || this.#file?.frame) return;
       const named = this.#sm.hover(e.offsetX, e.offsetY) ?? null;
       if (named === this.#hovered) return; // same spring (or none): nothing to redraw
       this.#hovered = named;
@@ -235,7 +306,7 @@ export class SpringsSmoother extends HTMLElement {
       this.#invalidate();
     });
     c.addEventListener('focus', () => {
-      if (!this.#sm || !c.matches(':focus-visible')) return;
+      if (!this.#sm || this.#file?.frame || !c.matches(':focus-visible')) return;
       this.#hint(this.#sm.focus_spring(1));
       this.#invalidate();
     });
@@ -246,7 +317,7 @@ export class SpringsSmoother extends HTMLElement {
       this.#invalidate();
     });
     c.addEventListener('keydown', (e) => {
-      if (!this.#sm) return;
+      if (!this.#sm || this.#file?.frame) return;
       const moves = { ArrowRight: 1, ArrowDown: 1, ArrowLeft: -1, ArrowUp: -1, PageDown: 10, PageUp: -10 };
       if (e.key in moves) {
         this.#hint(this.#sm.focus_spring(moves[e.key]));
@@ -271,6 +342,7 @@ export class SpringsSmoother extends HTMLElement {
   /** A settings change: stop any animation, apply (it re-solves), redraw. */
   #change(apply) {
     this.#guard(() => {
+      this.#leaveFileView();
       this.#stop();
       apply();
       this.#syncControls();
@@ -293,6 +365,119 @@ export class SpringsSmoother extends HTMLElement {
       this.#invalidate();
     }
     this.#showReadouts();
+  }
+
+  /**
+   * Solves a reader's file in a worker (web/js/worker.js): progress and a
+   * cancel button while it runs, then its drawing replaces the Apartment's
+   * until any control, or "Back to the Apartment", brings the figure back.
+   */
+  #openFile(file) {
+    const ui = this.#ui;
+    this.#closeFile();
+    this.#stop();
+    ui.fileError.hidden = true;
+    if (file.size > MAX_FILE_BYTES) {
+      this.#fileFailed(`${file.name} is ${(file.size / 1048576).toFixed(0)} MB; files up to ${MAX_FILE_BYTES / 1048576} MB are read.`);
+      return;
+    }
+    let worker;
+    try {
+      worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+    } catch (e) {
+      this.#fileFailed(`Could not start the file solver: ${e.message ?? e}`);
+      return;
+    }
+    this.#file = { worker, name: file.name, summary: file.name, frame: null, requested: null };
+    worker.onmessage = ({ data }) => this.#onWorker(worker, data);
+    worker.onerror = (e) => {
+      e.preventDefault();
+      if (this.#file?.worker === worker) this.#fileFailed(`${file.name}: ${e.message || 'the file solver stopped'}`);
+    };
+    ui.progress.hidden = false;
+    ui.progress.removeAttribute('value'); // indeterminate while reading
+    ui.progress.dataset.value = '0';
+    ui.cancel.hidden = false;
+    this.#fileState('reading', `Reading ${file.name}…`);
+    const { w, h: hh, dpr } = this.#backing();
+    this.#file.requested = `${w}×${hh}@${dpr}`;
+    worker.postMessage({ type: 'solve', file, width: Math.max(w, 1), height: Math.max(hh, 1), dpr });
+  }
+
+  #onWorker(worker, msg) {
+    const f = this.#file;
+    const ui = this.#ui;
+    if (!f || f.worker !== worker) return; // a closed file's late message
+    switch (msg.type) {
+      case 'phase':
+        this.#fileState(msg.state, msg.text);
+        break;
+      case 'parsed':
+        f.summary = msg.summary;
+        ui.progress.value = 0;
+        this.#fileState('solving', `${msg.summary} · ${msg.status}`);
+        break;
+      case 'progress':
+      case 'solved':
+        ui.progress.value = msg.progress;
+        ui.progress.dataset.value = String(msg.progress);
+        ui.fileStatus.dataset.iterations = String(msg.iterations);
+        ui.fileStatus.dataset.cost = String(msg.cost);
+        if (msg.type === 'solved') {
+          ui.cancel.hidden = true;
+          this.#fileState('drawing', `${f.summary} · ${msg.status} · drawing…`);
+          f.status = msg.status;
+        } else {
+          this.#fileState('solving', `${f.summary} · ${msg.status}`);
+        }
+        break;
+      case 'frame':
+        f.frame = new ImageData(msg.pixels, msg.width, msg.height);
+        ui.back.hidden = false;
+        this.#hint(null);
+        this.#fileState('drawn', `${f.summary} · ${f.status ?? ''}`);
+        this.#invalidate();
+        break;
+      case 'error':
+        this.#fileFailed(msg.message);
+        break;
+    }
+  }
+
+  #fileState(state, text) {
+    const el = this.#ui.fileStatus;
+    el.dataset.state = state;
+    el.textContent = text;
+    el.title = text; // the line may be cut short with an ellipsis
+  }
+
+  /** The reader's message (with its line number) in the alert, and the Apartment back. */
+  #fileFailed(message) {
+    this.#closeFile();
+    this.#ui.fileError.textContent = message;
+    this.#ui.fileError.hidden = false;
+    this.#fileState('error', 'The file was not solved: see the message below.');
+  }
+
+  /** Stops the worker (cancelling a solve) and shows the Apartment again. */
+  #closeFile() {
+    const f = this.#file;
+    if (!f) return;
+    f.worker.terminate();
+    this.#file = null;
+    const ui = this.#ui;
+    ui.progress.hidden = true;
+    ui.cancel.hidden = true;
+    ui.back.hidden = true;
+    delete ui.fileStatus.dataset.iterations;
+    delete ui.fileStatus.dataset.cost;
+    this.#fileState('', 'Or drop a .g2o or TORO .graph file on the map: it is solved in the background.');
+    this.#invalidate();
+  }
+
+  /** A control was used: a shown file gives way to the Apartment. */
+  #leaveFileView() {
+    if (this.#file?.frame) this.#closeFile();
   }
 
   #stop() {
@@ -388,6 +573,23 @@ export class SpringsSmoother extends HTMLElement {
     if (!sm) return;
     const { w, h: hh, dpr } = this.#backing();
     if (w < 1 || hh < 1) return;
+    const file = this.#file?.frame ? this.#file : null;
+    if (file) {
+      // The worker draws; here only its pixels are put. A new size asks it again.
+      const size = `${w}×${hh}@${dpr}`;
+      if (file.requested !== size && (file.frame.width !== w || file.frame.height !== hh)) {
+        file.requested = size;
+        file.worker.postMessage({ type: 'render', width: w, height: hh, dpr });
+      }
+      const c = this.#ui.canvas;
+      if (c.width !== file.frame.width || c.height !== file.frame.height) {
+        c.width = file.frame.width;
+        c.height = file.frame.height;
+      }
+      c.getContext('2d').putImageData(file.frame, 0, 0);
+      this.#showReadouts();
+      return;
+    }
     try {
       if (this.#running && now - this.#lastStep >= RUN_PACE_MS) {
         this.#lastStep = now;
