@@ -123,8 +123,10 @@ pub struct Converted {
 ///
 /// ## Refused
 ///
-/// A non-positive-definite information matrix, a non-finite measurement and
-/// an edge from a pose to itself are [`ConvertError`]s naming the file line
+/// A non-positive-definite information matrix, a non-finite measurement, an
+/// edge whose cost at the initial estimate overflows to infinity (a
+/// measurement of 1e300 m, an information entry of 1e300) and an edge from
+/// a pose to itself are [`ConvertError`]s naming the file line
 /// (from [`PoseGraphFile::edge_lines`]). Nothing here panics on any
 /// `PoseGraphFile`, including hand-built ones with missing or duplicate ids.
 ///
@@ -204,6 +206,18 @@ pub fn to_factor_graph(file: &PoseGraphFile) -> Result<Converted, ConvertError> 
                 let f = PosePrior::new(i, [x, y, theta], noise);
                 graph.add(f.map_err(|e| fail(factor_error(tag, e)))?);
             }
+        }
+        // A finite but huge measurement or information (1e300) overflows
+        // ½‖r̃‖² to infinity: no step can be judged, so name the line here
+        // rather than let the solver refuse "the cost" of the whole graph.
+        let cost = graph.factors().last().map_or(0.0, |f| f.cost(&values));
+        if !cost.is_finite() {
+            let tag = match edge {
+                Edge::Se2 { .. } => se2_tag(file.format),
+                Edge::Se2Xy { .. } => lay::EDGE_SE2_XY,
+                Edge::PriorSe2 { .. } => lay::EDGE_PRIOR_SE2,
+            };
+            return Err(fail(ConvertErrorKind::CostOverflow { tag, cost }));
         }
         sources.push(FactorSource::Edge { index: k, line });
     }

@@ -60,6 +60,10 @@ pub enum ConvertErrorKind {
     DuplicateVertex { id: u64 },
     /// A vertex's initial estimate is NaN or infinite (a hand-built file).
     NonFiniteVertex { id: u64 },
+    /// The edge's cost `½‖r̃‖²` at the file's initial estimate is not a
+    /// finite number: its measurement or information is so large (1e300)
+    /// that the square overflows, and no solver step could be judged.
+    CostOverflow { tag: &'static str, cost: f64 },
     /// Any other refusal of the solver's factor constructor.
     Factor {
         tag: &'static str,
@@ -125,6 +129,11 @@ impl fmt::Display for ConvertErrorKind {
             NonFiniteVertex { id } => {
                 write!(f, "vertex {id} has an initial estimate that is not finite")
             }
+            CostOverflow { tag, cost } => write!(
+                f,
+                "{tag}'s cost at the initial estimate is {cost}: its measurement or information \
+                 is too large for double precision (the square overflows)"
+            ),
             Factor { tag, error } => write!(f, "{tag} refused: {error}"),
         }
     }
