@@ -128,10 +128,12 @@ test('city10000.g2o solves in a worker with progress, the page never blocks over
   assert.match(await status.textContent(), /city10000\.g2o: 10000 poses, \d+ factors · converged/);
   assert.equal(await fig().getByTestId('cancel').isVisible(), false);
   assert.notEqual(await canvasPrint(), apartment, 'the canvas still shows the Apartment');
+  assert.match(await fig().locator('canvas').getAttribute('aria-label'), /^city10000\.g2o: 10000 poses/);
   await fig().screenshot({ path: join(ARTIFACTS, 'w15-1-city10000.png') });
   // Back to the Apartment: the figure works as before.
   await fig().getByTestId('apartment').click();
   assert.equal(await fileState(), '');
+  assert.match(await fig().locator('canvas').getAttribute('aria-label'), /^The Apartment loop/);
   const clean = await readout('rmse');
   await fig().getByTestId('inject').click();
   await page.waitForFunction((clean) => Number(document.querySelector('springs-smoother').shadowRoot

@@ -2,6 +2,8 @@
 
 import { loadWasm, springs, STYLE, h, scientific } from './common.js';
 
+const APARTMENT_LABEL = 'The Apartment loop as springs: the estimate, dead reckoning, ground truth, landmarks and every factor coloured by its residual. Focus and use the arrow keys to name springs, tensest first.';
+
 /** Larger files are refused before reading (the reader caps a line at 1 MiB). */
 const MAX_FILE_BYTES = 64 * 1024 * 1024;
 
@@ -149,7 +151,7 @@ export class SpringsSmoother extends HTMLElement {
     ui.canvas = h('canvas', {
       tabindex: '0',
       role: 'img',
-      'aria-label': 'The Apartment loop as springs: the estimate, dead reckoning, ground truth, landmarks and every factor coloured by its residual. Focus and use the arrow keys to name springs, tensest first.',
+      'aria-label': APARTMENT_LABEL,
     });
     ui.hint = h('p', { class: 'hint', 'aria-live': 'polite' });
     this.#hint(null);
@@ -433,6 +435,7 @@ export class SpringsSmoother extends HTMLElement {
         break;
       case 'frame':
         f.frame = new ImageData(msg.pixels, msg.width, msg.height);
+        ui.canvas.setAttribute('aria-label', `${f.summary}, solved: the estimate with every factor as a spring coloured by its residual, and J per LM trial.`);
         ui.back.hidden = false;
         this.#hint(null);
         this.#fileState('drawn', `${f.summary} · ${f.status ?? ''}`);
@@ -466,6 +469,7 @@ export class SpringsSmoother extends HTMLElement {
     f.worker.terminate();
     this.#file = null;
     const ui = this.#ui;
+    if (f.frame) ui.canvas.setAttribute('aria-label', APARTMENT_LABEL);
     ui.progress.hidden = true;
     ui.cancel.hidden = true;
     ui.back.hidden = true;
