@@ -7,6 +7,12 @@
 //! number ("e = 35σ"). Truth and dead reckoning sit faint behind the estimate;
 //! an inset plots J per Levenberg–Marquardt trial on a log scale.
 //!
+//! The picture is [`render_smoother`] of a [`SmootherView`] (plain data).
+//! The figure's state behind it — the Apartment, the settings, the solve
+//! (LM, or graduated non-convexity stage by stage) and its replay, the
+//! readouts — is [`SmootherFigure`]; a reader's own g2o/TORO file is a
+//! [`FileSolve`]. The wasm facade and the CLI both drive these.
+//!
 //! ```
 //! use springs_widgets::smoother::{demo, hit_test, render_smoother};
 //! let state = demo::small_loop();

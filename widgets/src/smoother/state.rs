@@ -1,5 +1,5 @@
-//! What the smoother figure shows: plain data, filled by the wasm and CLI
-//! layers from a solved scene. Nothing here knows about factor graphs; a
+//! What the smoother figure shows: plain data, filled by the figure's model
+//! (`SmootherFigure`, `FileSolve`) from a solved scene or file. Nothing here knows about factor graphs; a
 //! spring is two endpoints, a kind, a whitened residual and a name.
 
 /// A planar pose: position in metres, heading in radians counter-clockwise
