@@ -152,3 +152,51 @@ fn parallel_bearings_leave_omega_singular_at_the_landmark() {
     );
     assert!(e.to_string().contains("m0"));
 }
+
+#[test]
+fn non_symmetric_or_non_finite_information_is_refused() {
+    let mut m = Matrix3::identity();
+    m[(0, 2)] = 0.5; // m[(2, 0)] stays 0
+    assert_eq!(
+        Noise::from_information(m),
+        Err(NoiseError::NotSymmetric { row: 0, col: 2 })
+    );
+    let mut m = Matrix3::identity();
+    m[(1, 1)] = f64::NAN;
+    assert_eq!(
+        Noise::from_information(m),
+        Err(NoiseError::NonFinite { row: 1, col: 1 })
+    );
+    for sigma in [0.0, -1.0, f64::INFINITY, f64::NAN, 1e-320] {
+        assert!(
+            matches!(
+                Noise::<3>::isotropic(sigma),
+                Err(NoiseError::BadSigma { index: 0, .. })
+            ),
+            "σ = {sigma}"
+        );
+    }
+    let e = Noise::from_information(Matrix3::zeros()).unwrap_err();
+    assert!(e.to_string().contains("not positive definite"), "{e}");
+}
+
+#[test]
+fn a_measurement_of_1e300_stops_the_solve_before_any_step() {
+    // Finite, so the factor takes it; ½‖r̃‖² overflows, so no step could be
+    // judged. (From a file, the converter names the edge's line instead.)
+    let mut g = FactorGraph::new();
+    let n = Noise::isotropic(0.1).unwrap();
+    g.add(PosePrior::new(0, [0.0; 3], n).unwrap());
+    g.add(Between::new(0, 1, [1e300, 0.0, 0.0], n).unwrap());
+    let v = Values {
+        poses: vec![Se2::new(0.0, 0.0, 0.0); 2],
+        ..Values::new()
+    };
+    for e in [
+        levenberg_marquardt(&g, v.clone(), &LmConfig::default()).unwrap_err(),
+        gauss_newton(&g, v, &GnConfig::default()).unwrap_err(),
+    ] {
+        assert!(matches!(e, SolverError::NonFinite { .. }), "{e}");
+        assert!(e.to_string().contains("not a finite number"), "{e}");
+    }
+}
