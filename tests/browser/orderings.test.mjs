@@ -154,3 +154,22 @@ test('w15.3 follows its container: narrow and crisp', async () => {
   await page.setViewportSize({ width: 1100, height: 900 });
   assert.deepEqual(problems, []);
 });
+
+test('w15.3 embedding attributes: a synthetic loop of a chosen size', async () => {
+  await page.evaluate(() => {
+    const el = document.createElement('springs-orderings');
+    el.id = 'embedded';
+    el.setAttribute('preset', 'synthetic');
+    el.setAttribute('size', '300');
+    document.body.append(el);
+  });
+  await page.waitForSelector('#embedded[data-ready]', { timeout: 30_000 });
+  const el = page.locator('#embedded');
+  assert.equal(await el.getByTestId('preset').inputValue(), 'synthetic');
+  assert.equal(await el.getByTestId('size').inputValue(), '300');
+  const md = Number(await el.getByTestId('nnz-l-min-degree').getAttribute('data-value'));
+  const ch = Number(await el.getByTestId('nnz-l-chronological').getAttribute('data-value'));
+  assert.ok(md > 0 && md < ch, `min-degree ${md}, chronological ${ch}`);
+  await page.evaluate(() => document.getElementById('embedded').remove());
+  assert.deepEqual(problems, []);
+});

@@ -219,3 +219,27 @@ test('w15.2 follows its container: narrow and crisp', async () => {
   await page.setViewportSize({ width: 1100, height: 900 });
   assert.deepEqual(problems, []);
 });
+
+test('w15.2 embedding attributes pick the preset, the ordering and the step', async () => {
+  await page.evaluate(() => {
+    const el = document.createElement('springs-sparsity');
+    el.id = 'embedded-step';
+    el.setAttribute('preset', 'loop');
+    el.setAttribute('ordering', 'landmarks-first');
+    el.setAttribute('step', '3');
+    document.body.append(el);
+  });
+  await page.waitForSelector('#embedded-step[data-ready]', { timeout: 30_000 });
+  const el = page.locator('#embedded-step');
+  assert.equal(await el.getByTestId('preset').inputValue(), 'loop');
+  assert.equal(await el.getByTestId('ordering').inputValue(), 'landmarks-first');
+  assert.equal(Number(await el.getByTestId('eliminated').getAttribute('data-value')), 3);
+  assert.match(await el.locator('.status').textContent(), /^Step 3 of 30: eliminated m/);
+  await el.evaluate((e) => e.setAttribute('step', '30'));
+  assert.equal(
+    await el.getByTestId('written').getAttribute('data-value'),
+    await el.getByTestId('nnz-l').getAttribute('data-value'),
+  );
+  await page.evaluate(() => document.getElementById('embedded-step').remove());
+  assert.deepEqual(problems, []);
+});
