@@ -1,32 +1,150 @@
-//! Where one LM iteration's time goes on a g2o file: linearize, factorize,
-//! solve, cost. `cargo run --release -p springs-bench --bin breakdown -- FILE`
+//! Where an LM solve's time goes: the full solve (with and without building
+//! the workspace), and one iteration's phases — linearize, factorize, solve,
+//! retract, cost — on the Apartment scene and the g2o datasets.
+//!
+//! ```text
+//! cargo run --release -p springs-bench --bin breakdown [-- OPTIONS]
+//!   --only NAME      apartment | m3500 | city10000 | a g2o path (default: all three)
+//!   --runs N         timed repetitions per measurement (default 9)
+//!   --solve-only     run N full LM solves and nothing else (for callgrind / dhat)
+//!   --lambda0 X      LM's initial damping (default: the chapter's 1e-3)
+//!   --ordering NAME  amd | min-degree (default: amd, the solver's default)
+//! ```
 
 use springs_bench::median_ms;
+use springs_scenes::apartment::{apartment, DEFAULT_SEED};
 use springs_scenes::g2o;
-use springs_solver::optimizer::Workspace;
-use springs_solver::Ordering;
+use springs_solver::optimizer::{LevenbergMarquardt, LmConfig, Workspace};
+use springs_solver::{FactorGraph, Ordering, Values};
+
+struct Problem {
+    name: String,
+    graph: FactorGraph,
+    values: Values,
+}
+
+fn load(name: &str) -> Problem {
+    let path = match name {
+        "apartment" => {
+            let s = apartment(DEFAULT_SEED);
+            return Problem {
+                name: name.into(),
+                graph: s.graph().clone(),
+                values: s.initial.clone(),
+            };
+        }
+        "m3500" => "../shared/datasets/M3500.g2o".to_string(),
+        "city10000" => "../shared/datasets/city10000.g2o".to_string(),
+        other => other.to_string(),
+    };
+    let path = if std::path::Path::new(&path).exists() {
+        path
+    } else {
+        // Run from the workspace root rather than bench/.
+        path.trim_start_matches("../")
+            .replacen("shared", "../shared", 1)
+    };
+    let file = g2o::read_file(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let c = g2o::to_factor_graph(&file).unwrap_or_else(|e| panic!("{path}: {e}"));
+    Problem {
+        name: name.into(),
+        graph: c.graph,
+        values: c.values,
+    }
+}
+
+fn arg<T: std::str::FromStr>(args: &[String], flag: &str) -> Option<T> {
+    args.iter()
+        .position(|a| a == flag)
+        .and_then(|i| args.get(i + 1))
+        .and_then(|s| s.parse().ok())
+}
 
 fn main() {
-    let path = std::env::args()
-        .nth(1)
-        .unwrap_or_else(|| "../shared/datasets/M3500.g2o".into());
-    let file = g2o::read_file(&path).expect("readable file");
-    let c = g2o::to_factor_graph(&file).expect("convertible file");
-    for o in [Ordering::Amd, Ordering::MinimumDegree] {
-        let t_ws = median_ms(3, || {
-            Workspace::new(&c.graph, &c.values, &o).expect("workspace");
-        });
-        let mut ws = Workspace::new(&c.graph, &c.values, &o).expect("workspace");
-        let t_lin = median_ms(9, || ws.linearize(&c.graph, &c.values).expect("linearize"));
-        let t_fac = median_ms(9, || ws.factorize().expect("factorize"));
-        let t_cost = median_ms(9, || {
-            std::hint::black_box(c.graph.cost(&c.values));
-        });
-        println!(
-            "{path} {}: workspace {t_ws:.2} ms, linearize {t_lin:.2} ms, factorize {t_fac:.2} ms, cost {t_cost:.2} ms, nnz(L) {}, supernodal {}",
-            o.name(),
-            ws.cholesky().nnz_l(),
-            ws.cholesky().is_supernodal()
-        );
+    let args: Vec<String> = std::env::args().collect();
+    let runs: usize = arg(&args, "--runs").unwrap_or(9);
+    let lambda0: f64 = arg(&args, "--lambda0").unwrap_or(LmConfig::default().lambda_initial);
+    let ordering = match arg::<String>(&args, "--ordering").as_deref() {
+        Some("min-degree") => Ordering::MinimumDegree,
+        _ => Ordering::Amd,
+    };
+    let names: Vec<String> = match arg::<String>(&args, "--only") {
+        Some(n) => vec![n],
+        None => ["apartment", "m3500", "city10000"]
+            .map(String::from)
+            .to_vec(),
+    };
+    let config = LmConfig {
+        lambda_initial: lambda0,
+        ordering: ordering.clone(),
+        ..LmConfig::default()
+    };
+    let solve_only = args.iter().any(|a| a == "--solve-only");
+
+    for name in &names {
+        let p = load(name);
+        if solve_only {
+            let mut ws = Workspace::new(&p.graph, &p.values, &ordering).expect("workspace");
+            for _ in 0..runs {
+                let lm = LevenbergMarquardt::new(&p.graph, &ws, p.values.clone(), config.clone())
+                    .expect("lm");
+                let s = lm.run(&p.graph, &mut ws).expect("solve");
+                std::hint::black_box(s);
+            }
+            continue;
+        }
+        report(&p, &ordering, &config, runs);
     }
+}
+
+fn report(p: &Problem, ordering: &Ordering, config: &LmConfig, runs: usize) {
+    let (graph, values) = (&p.graph, &p.values);
+    let t_ws = median_ms(runs, || {
+        std::hint::black_box(Workspace::new(graph, values, ordering).expect("workspace"));
+    });
+    let mut ws = Workspace::new(graph, values, ordering).expect("workspace");
+    let mut solution = None;
+    let t_full = median_ms(runs, || {
+        let mut ws = Workspace::new(graph, values, ordering).expect("workspace");
+        let lm = LevenbergMarquardt::new(graph, &ws, values.clone(), config.clone()).expect("lm");
+        solution = Some(lm.run(graph, &mut ws).expect("solve"));
+    });
+    let t_reuse = median_ms(runs, || {
+        let lm = LevenbergMarquardt::new(graph, &ws, values.clone(), config.clone()).expect("lm");
+        std::hint::black_box(lm.run(graph, &mut ws).expect("solve"));
+    });
+    let s = solution.expect("at least one run");
+    let trials = s.report.trials.len();
+    let accepted = s.report.trials.iter().filter(|t| t.accepted).count();
+    let t_lin = median_ms(runs, || ws.linearize(graph, values).expect("linearize"));
+    let t_fac = median_ms(runs, || ws.factorize().expect("factorize"));
+    let t_cost = median_ms(runs, || {
+        std::hint::black_box(graph.cost(values));
+    });
+    let t_retract = median_ms(runs, || {
+        let delta = vec![0.0; ws.pattern().dim()];
+        std::hint::black_box(values.retract(&delta, ws.pattern().index()));
+    });
+    println!(
+        "{} ({} unknowns, {} factors, {}, λ₀ = {:e}): J = {:.9}, {trials} trials ({accepted} accepted)",
+        p.name,
+        ws.pattern().dim(),
+        graph.len(),
+        ordering.name(),
+        config.lambda_initial,
+        graph.cost(&s.values),
+    );
+    println!(
+        "  full solve {t_full:.3} ms (workspace {t_ws:.3} ms; solve reusing it {t_reuse:.3} ms, {:.3} ms/trial)",
+        t_reuse / trials.max(1) as f64
+    );
+    println!(
+        "  one of each: linearize {t_lin:.3} ms, factorize {t_fac:.3} ms, cost {t_cost:.3} ms, retract {t_retract:.3} ms"
+    );
+    println!(
+        "  nnz(Ω) {}, nnz(L) {}, supernodal {}",
+        ws.pattern().nnz(),
+        ws.cholesky().nnz_l(),
+        ws.cholesky().is_supernodal()
+    );
 }

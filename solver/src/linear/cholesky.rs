@@ -26,6 +26,15 @@ use super::OmegaPattern;
 /// Relative pivot below which Ω is treated as singular: `L_jj² < tol·Ω_jj`.
 pub const PIVOT_TOLERANCE: f64 = 1e-13;
 
+/// Unknowns from which the supernodal factorization is always chosen.
+///
+/// faer's own rule (flops per nonzero of L) keeps M3500 (10,500 unknowns,
+/// pose-graph flops ≈ 20 per nonzero) simplicial, yet its supernodal
+/// factorization runs it in half the instructions (callgrind: 53.4 M →
+/// 26.0 M per factorization). The Apartment (189 unknowns) stays simplicial
+/// (0.50 M vs 0.37 M, not worth changing its figures' numbers).
+pub const SUPERNODAL_MIN_DIM: usize = 2000;
+
 /// How to permute scalars before factoring.
 #[derive(Clone, Debug, PartialEq)]
 pub enum ScalarOrdering {
@@ -63,11 +72,20 @@ impl std::fmt::Debug for SparseCholesky {
 
 impl SparseCholesky {
     /// Symbolic analysis of Ω's pattern under `ordering`.
+    ///
+    /// Past [`SUPERNODAL_MIN_DIM`] unknowns the supernodal factorization is
+    /// used; below it faer chooses by its flop ratio (simplicial for every
+    /// chapter scene).
     pub fn analyze(
         pattern: &OmegaPattern,
         ordering: &ScalarOrdering,
     ) -> Result<Self, FactorizeError> {
-        Self::analyze_with(pattern, ordering, SupernodalThreshold::AUTO)
+        let threshold = if pattern.dim() >= SUPERNODAL_MIN_DIM {
+            SupernodalThreshold::FORCE_SUPERNODAL
+        } else {
+            SupernodalThreshold::AUTO
+        };
+        Self::analyze_with(pattern, ordering, threshold)
     }
 
     /// As [`analyze`](Self::analyze), choosing simplicial or supernodal

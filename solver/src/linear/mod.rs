@@ -7,6 +7,8 @@ mod pattern;
 mod schur;
 
 pub use assemble::{linearize_graph, NormalEquations};
-pub use cholesky::{FactorizeError, ScalarOrdering, SparseCholesky, PIVOT_TOLERANCE};
+pub use cholesky::{
+    FactorizeError, ScalarOrdering, SparseCholesky, PIVOT_TOLERANCE, SUPERNODAL_MIN_DIM,
+};
 pub use pattern::OmegaPattern;
 pub use schur::{schur_marginalize, SchurComplement};

@@ -45,6 +45,7 @@ pub fn gauss_newton_with(
     }
     let mut report = Report::new(cost, ws.pattern().nnz(), ws.cholesky().nnz_l());
     report.termination = Termination::MaxIterations;
+    report.trials.reserve(config.max_iterations.min(1000));
     for iteration in 1..=config.max_iterations {
         if cost <= config.absolute_tolerance {
             report.termination = Termination::ZeroCost;

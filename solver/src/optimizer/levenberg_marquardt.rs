@@ -27,6 +27,9 @@ use crate::graph::FactorGraph;
 use crate::ordering::Ordering;
 use crate::variables::Values;
 
+/// Trials whose log is reserved up front (a larger cap grows it as usual).
+const MAX_RESERVED_TRIALS: usize = 1000;
+
 #[derive(Clone, Debug, PartialEq)]
 pub struct LmConfig {
     /// Cap on trials (linear solves), accepted or rejected.
@@ -95,11 +98,15 @@ impl LevenbergMarquardt {
                 what: "the cost at the initial estimate",
             });
         }
-        let report = Report::new(
+        let mut report = Report::new(
             cost,
             workspace.pattern().nnz(),
             workspace.cholesky().nnz_l(),
         );
+        // No reallocation of the trial log inside the iteration loop.
+        report
+            .trials
+            .reserve(config.max_iterations.min(MAX_RESERVED_TRIALS));
         Ok(LevenbergMarquardt {
             lambda: config.lambda_initial,
             config,

@@ -86,7 +86,11 @@ impl Values {
     /// `y ⊞ Δ` into `out` (which is overwritten), `Δ` laid out by `index`.
     /// Poses retract through SE(2); landmarks and scalars add.
     pub fn retract_into(&self, delta: &[f64], index: &BlockIndex, out: &mut Values) {
-        out.clone_from(self);
+        // Field by field: `Vec::clone_from` reuses `out`'s buffers, where the
+        // derived `Values::clone_from` would allocate new ones every trial.
+        out.poses.clone_from(&self.poses);
+        out.landmarks.clone_from(&self.landmarks);
+        out.scalars.clone_from(&self.scalars);
         let p = self.poses.len();
         let l = self.landmarks.len();
         for (i, x) in out.poses.iter_mut().enumerate() {
