@@ -138,6 +138,41 @@ pub fn markdown_table(rows: &[Row]) -> String {
     s
 }
 
+/// Ours with another label (e.g. `LM λ₀=1e-10`) against one peer's row
+/// with method `against` on the same problem.
+pub fn markdown_versus(rows: &[Row], label: &str, peer: &str, against: &str) -> String {
+    let mut s = String::new();
+    s.push_str(
+        "| problem | ours: iterations | ours: final ½Σ‖r̃‖² | ours: total ms | ours: ms / iteration | peer: iterations | ours/peer total | ours/peer per iteration | \\|ΔJ\\|/J |\n\
+         |---|---:|---:|---:|---:|---:|---:|---:|---:|\n",
+    );
+    for o in rows
+        .iter()
+        .filter(|r| r.method == label && r.solver == "springs")
+    {
+        let Some(p) = rows
+            .iter()
+            .find(|r| r.problem == o.problem && r.method == against && r.solver == peer)
+        else {
+            continue;
+        };
+        let _ = writeln!(
+            s,
+            "| {} | {} | {:.9} | {} | {} | {} | {:.3} | {:.3} | {:.1e} |",
+            o.problem,
+            o.iterations,
+            o.cost,
+            ms(o.total_ms),
+            ms(o.per_iteration_ms()),
+            p.iterations,
+            o.total_ms / p.total_ms,
+            o.per_iteration_ms() / p.per_iteration_ms(),
+            relative(o.cost, p.cost)
+        );
+    }
+    s
+}
+
 /// Our solver natively and in wasm, side by side.
 pub fn markdown_wasm(native: &[Row], wasm: &[Row]) -> String {
     let mut s = String::new();

@@ -12,7 +12,7 @@
 //! peers --wasm wasm.tsv              # adds the wasm-vs-native table and targets
 //! ```
 //! Options: `--runs N` (timed rounds, at least 5; small problems get more),
-//! `--no-memory`. `bash scripts/bench.sh` runs both builds and rewrites
+//! `--no-memory`, `--only TEXT` (problems whose name contains it). `bash scripts/bench.sh` runs both builds and rewrites
 //! BENCHMARKS.md.
 
 use std::process::ExitCode;
@@ -22,13 +22,19 @@ use springs_bench::peers::springs::Springs;
 use springs_bench::peers::{Method, Outcome, PeerError, Prepared, Rule};
 use springs_bench::problems::{all_problems, Problem};
 use springs_bench::report::{
-    markdown_peaks, markdown_table, markdown_targets, markdown_wasm, Peak, Row,
+    markdown_peaks, markdown_table, markdown_targets, markdown_versus, markdown_wasm, Peak, Row,
 };
 
 /// Wall-time budget per (problem, method) that decides how many rounds
 /// beyond the minimum the small problems get.
 const ROUND_BUDGET_MS: f64 = 1500.0;
 const MAX_ROUNDS: usize = 200;
+/// factrs's initial LM damping (a private constant of its `LevenMarquardt`).
+const FACTRS_LAMBDA: f64 = 1e-10;
+const LM_FACTRS_LAMBDA: &str = "LM λ₀=1e-10";
+/// Warm-up per solver: this many milliseconds or solves, whichever first.
+const WARM_MS: f64 = 300.0;
+const WARM_MAX: usize = 100;
 
 struct Options {
     runs: usize,
@@ -38,6 +44,7 @@ struct Options {
     memory: bool,
     wasm: Option<String>,
     peak: Option<(String, String)>,
+    only: Option<String>,
 }
 
 fn parse(args: &[String]) -> Result<Options, String> {
@@ -49,6 +56,7 @@ fn parse(args: &[String]) -> Result<Options, String> {
         memory: true,
         wasm: None,
         peak: None,
+        only: None,
     };
     let mut it = args.iter();
     while let Some(a) = it.next() {
@@ -70,6 +78,7 @@ fn parse(args: &[String]) -> Result<Options, String> {
             "--ours-only" => o.ours_only = true,
             "--no-memory" => o.memory = false,
             "--wasm" => o.wasm = Some(value("--wasm")?),
+            "--only" => o.only = Some(value("--only")?),
             "--peak" => {
                 let solver = value("--peak")?;
                 let problem = value("--peak")?;
@@ -135,26 +144,43 @@ fn median(mut t: Vec<f64>) -> f64 {
 
 /// Every solver on one problem with one method: a warm-up solve each, then
 /// interleaved timed rounds.
-fn bench(problem: &Problem, method: Method, opts: &Options, rule: &Rule) -> Vec<Row> {
+fn bench(
+    problem: &Problem,
+    method: Method,
+    opts: &Options,
+    rule: &Rule,
+    label: &str,
+    ours_only: bool,
+) -> Vec<Row> {
     let mut solvers: Vec<Box<dyn Prepared + '_>> = Vec::new();
-    for s in prepare(problem, opts.ours_only) {
+    for s in prepare(problem, ours_only) {
         match s {
             Ok(s) => solvers.push(s),
             Err(e) => eprintln!("{}: skipped: {e}", problem.name),
         }
     }
+    // Warm-up: each solver solves until it has spent WARM_MS or WARM_MAX
+    // solves (at least one), so a JIT (V8 for wasm) has tiered the code up
+    // before any timed round; the last warm-up time sizes the rounds.
     let mut outcomes: Vec<Option<Outcome>> = Vec::new();
     let mut warm = 0.0;
     for s in solvers.iter_mut() {
-        let (out, t) = timed(s.as_mut(), method, rule);
-        warm += t;
-        match out {
-            Ok(o) => outcomes.push(Some(o)),
-            Err(e) => {
-                eprintln!("{} {}: {e}", problem.name, method.name());
-                outcomes.push(None);
+        let (mut spent, mut n, mut last) = (0.0, 0, 0.0);
+        let mut outcome = None;
+        while n == 0 || (spent < WARM_MS && n < WARM_MAX && outcome.is_some()) {
+            let (out, t) = timed(s.as_mut(), method, rule);
+            (spent, n, last) = (spent + t, n + 1, t);
+            match out {
+                Ok(o) => outcome = Some(o),
+                Err(e) => {
+                    eprintln!("{} {}: {e}", problem.name, method.name());
+                    outcome = None;
+                    break;
+                }
             }
         }
+        warm += last;
+        outcomes.push(outcome);
     }
     let rounds = ((ROUND_BUDGET_MS / warm.max(1e-3)) as usize).clamp(opts.runs, MAX_ROUNDS);
     let mut times = vec![Vec::with_capacity(rounds); solvers.len()];
@@ -177,7 +203,7 @@ fn bench(problem: &Problem, method: Method, opts: &Options, rule: &Rule) -> Vec<
             let o = o?;
             Some(Row {
                 problem: problem.name.clone(),
-                method: method.name().to_string(),
+                method: label.to_string(),
                 solver: s.name().to_string(),
                 iterations: o.iterations,
                 cost: problem.graph.cost(&o.values),
@@ -264,9 +290,31 @@ fn run(opts: &Options) -> Result<(), String> {
                 continue;
             }
         };
+        if opts
+            .only
+            .as_ref()
+            .is_some_and(|o| !p.name.contains(o.as_str()))
+        {
+            continue;
+        }
         eprintln!("{}: {}", p.name, p.size());
-        for method in [Method::LevenbergMarquardt, Method::GaussNewton] {
-            let r = bench(&p, method, opts, &rule);
+        // Ours again with factrs's fixed λ₀ = 1e-10 (beside the shared 1e-3).
+        let factrs_lambda = Rule {
+            lambda_initial: FACTRS_LAMBDA,
+            ..rule
+        };
+        let runs = [
+            (Method::LevenbergMarquardt, rule, "LM", opts.ours_only),
+            (Method::GaussNewton, rule, "GN", opts.ours_only),
+            (
+                Method::LevenbergMarquardt,
+                factrs_lambda,
+                LM_FACTRS_LAMBDA,
+                true,
+            ),
+        ];
+        for (method, rule, label, ours_only) in runs {
+            let r = bench(&p, method, opts, &rule, label, ours_only);
             for row in &r {
                 eprintln!(
                     "  {} {:<12} {:>4} it  J = {:.9}  {} ms",
@@ -309,7 +357,19 @@ fn run(opts: &Options) -> Result<(), String> {
         rule.relative_tolerance, rule.max_iterations, rule.lambda_initial
     );
     println!("### Ours against the peers (native, one thread)\n");
-    println!("{}", markdown_table(&rows));
+    let main: Vec<Row> = rows
+        .iter()
+        .filter(|r| r.method != LM_FACTRS_LAMBDA)
+        .cloned()
+        .collect();
+    println!("{}", markdown_table(&main));
+    println!(
+        "### Ours with factrs's λ₀ = 1e-10 against factrs's LM\n\nfactrs fixes its initial damping at 1e-10 (it cannot be set), so this is ours run the way factrs runs; not interleaved with factrs (the factrs column is its row above).\n"
+    );
+    println!(
+        "{}",
+        markdown_versus(&rows, LM_FACTRS_LAMBDA, "factrs", "LM")
+    );
     if !wasm.is_empty() {
         println!("### Ours in wasm32-wasip1 (Node's WASI) against ours native\n");
         println!("{}", markdown_wasm(&rows, &wasm));
