@@ -83,7 +83,7 @@ fn truth(rows: usize, columns: usize) -> Values {
     let mut v = Values::new();
     for r in 0..rows {
         for c in 0..columns {
-            let (x, theta) = if r % 2 == 0 {
+            let (x, theta) = if r.is_multiple_of(2) {
                 (c as f64, 0.0)
             } else {
                 ((columns - 1 - c) as f64, std::f64::consts::PI)
@@ -96,7 +96,7 @@ fn truth(rows: usize, columns: usize) -> Values {
 
 /// Index of the pose at row `r`, column `c` of the grid (x = c).
 fn at(columns: usize, r: usize, c: usize) -> usize {
-    r * columns + if r % 2 == 0 { c } else { columns - 1 - c }
+    r * columns + if r.is_multiple_of(2) { c } else { columns - 1 - c }
 }
 
 fn measure(truth: &Values, i: usize, j: usize, cfg: &IllConditioned, rng: &mut Rng) -> [f64; 3] {

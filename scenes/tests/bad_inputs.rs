@@ -98,11 +98,11 @@ fn non_symmetric_information_cannot_be_written_in_a_file() {
         panic!("an SE(2) edge")
     };
     let m = information.matrix();
-    for r in 0..3 {
-        for c in 0..3 {
-            assert_eq!(m[r][c], m[c][r]);
-        }
-    }
+    let transposed: Vec<Vec<f64>> = (0..3)
+        .map(|c| m.iter().map(|row| row[c]).collect())
+        .collect();
+    let rows: Vec<Vec<f64>> = m.iter().map(|row| row.to_vec()).collect();
+    assert_eq!(rows, transposed);
 }
 
 #[test]
@@ -215,7 +215,6 @@ fn a_file_with_no_prior_is_anchored_at_its_first_pose_and_says_so() {
 #[test]
 fn a_false_closure_of_a_million_metres_is_survived() {
     let clean = apartment(42);
-    let truth = clean.truth.clone().unwrap();
     let spec = FalseClosure {
         error: 1e6,
         ..FalseClosure::default()
@@ -260,5 +259,4 @@ fn a_false_closure_of_a_million_metres_is_survived() {
         );
         assert!(bad.weight(k2, &s.values).unwrap() < 1e-9);
     }
-    let _ = truth;
 }
