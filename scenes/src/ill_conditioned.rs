@@ -96,7 +96,12 @@ fn truth(rows: usize, columns: usize) -> Values {
 
 /// Index of the pose at row `r`, column `c` of the grid (x = c).
 fn at(columns: usize, r: usize, c: usize) -> usize {
-    r * columns + if r.is_multiple_of(2) { c } else { columns - 1 - c }
+    r * columns
+        + if r.is_multiple_of(2) {
+            c
+        } else {
+            columns - 1 - c
+        }
 }
 
 fn measure(truth: &Values, i: usize, j: usize, cfg: &IllConditioned, rng: &mut Rng) -> [f64; 3] {
