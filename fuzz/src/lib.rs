@@ -110,7 +110,10 @@ pub fn solve_checked(graph: &FactorGraph, values: Values) -> Option<Solution> {
 fn solve_checked_with(graph: &FactorGraph, values: Values, config: &LmConfig) -> Option<Solution> {
     match levenberg_marquardt(graph, values, config) {
         Ok(s) => {
-            assert!(s.values.all_finite(), "a non-finite estimate left the solver");
+            assert!(
+                s.values.all_finite(),
+                "a non-finite estimate left the solver"
+            );
             let history = s.report.cost_history();
             for pair in history.windows(2) {
                 assert!(
@@ -122,7 +125,11 @@ fn solve_checked_with(graph: &FactorGraph, values: Values, config: &LmConfig) ->
             }
             let cost = s.report.final_cost();
             assert!(cost.is_finite(), "final cost {cost}");
-            assert_eq!(graph.cost(&s.values), cost, "reported cost is not the estimate's");
+            assert_eq!(
+                graph.cost(&s.values),
+                cost,
+                "reported cost is not the estimate's"
+            );
             Some(s)
         }
         Err(e) => {
@@ -237,7 +244,9 @@ fn decode_graph(b: &mut Bytes) -> (FactorGraph, Values) {
     let scalars = usize::from((header / 45) % 4);
     let mut values = Values::new();
     for _ in 0..poses {
-        values.poses.push(Se2::new(b.number(), b.number(), b.number()));
+        values
+            .poses
+            .push(Se2::new(b.number(), b.number(), b.number()));
     }
     for _ in 0..landmarks {
         values.landmarks.push(Vector2::new(b.number(), b.number()));
@@ -292,7 +301,9 @@ fn decode_factor(b: &mut Bytes, poses: usize, landmarks: usize, scalars: usize) 
             } else {
                 (vec![s], vec![b.number()])
             };
-            LinearFactor::new(&vars, &coeffs, b.number(), b.number()).ok()?.into()
+            LinearFactor::new(&vars, &coeffs, b.number(), b.number())
+                .ok()?
+                .into()
         }
         _ => {
             // A kind the graph has no variables for: consume a byte so the

@@ -22,7 +22,11 @@ fn corpus(target: &str) -> Vec<Vec<u8>> {
         .iter()
         .map(|p| std::fs::read(p).unwrap_or_else(|e| panic!("{}: {e}", p.display())))
         .collect();
-    assert!(inputs.len() >= 3, "{}: the seed corpus is missing", dir.display());
+    assert!(
+        inputs.len() >= 3,
+        "{}: the seed corpus is missing",
+        dir.display()
+    );
     inputs
 }
 
