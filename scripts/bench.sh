@@ -24,6 +24,7 @@ say "cargo build --release -p springs-bench --bin peers (native and wasm32-wasip
 cargo build --release -p springs-bench --bin peers
 cargo build --release -p springs-bench --bin peers --target wasm32-wasip1
 
+load_before=$(cut -d' ' -f1-3 /proc/loadavg)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
@@ -34,6 +35,7 @@ node --no-warnings scripts/wasi-run.mjs "$target/wasm32-wasip1/release/peers.was
 say "native: ours, factrs, tiny-solver (RAYON_NUM_THREADS=1; the bench also pins rayon and faer)"
 RAYON_NUM_THREADS=1 "$target/release/peers" --wasm "$tmp/wasm.tsv" "${quick[@]}" >"$tmp/tables.md"
 
+load_after=$(cut -d' ' -f1-3 /proc/loadavg)
 cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//')
 cores=$(grep -c '^processor' /proc/cpuinfo)
 {
@@ -45,6 +47,7 @@ cores=$(grep -c '^processor' /proc/cpuinfo)
   echo "## Machine"
   echo
   echo "- CPU: $cpu, $cores logical cores (shared with other work while this ran)"
+  echo "- Load average (1, 5, 15 min) before the runs: $load_before; after: $load_after. Times are wall-clock, so a load above the core count inflates every one of them; ours and the peers run interleaved, so the ratios are less affected than the absolute times (the *fastest run* column is the least disturbed)"
   echo "- OS: \`$(uname -srmo)\`"
   echo "- Rust: \`$(rustc -V)\`, release profile (LTO, one codegen unit)"
   echo "- Node: \`$(node -v)\` (wasm32-wasip1 through \`node:wasi\`)"

@@ -18,6 +18,8 @@ pub struct Row {
     pub own_cost: Option<f64>,
     /// Median wall time of a whole solve, ms.
     pub total_ms: f64,
+    /// Fastest of the runs, ms: the least disturbed by other work.
+    pub min_ms: f64,
     /// Runs behind the median.
     pub runs: usize,
 }
@@ -30,7 +32,7 @@ impl Row {
     /// The row as one tab-separated line.
     pub fn to_tsv(&self) -> String {
         format!(
-            "{}\t{}\t{}\t{}\t{:e}\t{}\t{:e}\t{}",
+            "{}\t{}\t{}\t{}\t{:e}\t{}\t{:e}\t{:e}\t{}",
             self.problem,
             self.method,
             self.solver,
@@ -38,6 +40,7 @@ impl Row {
             self.cost,
             self.own_cost.map_or("-".to_string(), |c| format!("{c:e}")),
             self.total_ms,
+            self.min_ms,
             self.runs
         )
     }
@@ -46,7 +49,7 @@ impl Row {
     /// not one.
     pub fn from_tsv(line: &str) -> Option<Row> {
         let f: Vec<&str> = line.trim_end().split('\t').collect();
-        if f.len() != 8 {
+        if f.len() != 9 {
             return None;
         }
         Some(Row {
@@ -61,7 +64,8 @@ impl Row {
                 Some(f[5].parse().ok()?)
             },
             total_ms: f[6].parse().ok()?,
-            runs: f[7].parse().ok()?,
+            min_ms: f[7].parse().ok()?,
+            runs: f[8].parse().ok()?,
         })
     }
 }
@@ -106,8 +110,8 @@ fn ours<'r>(rows: &'r [Row], problem: &str, method: &str) -> Option<&'r Row> {
 pub fn markdown_table(rows: &[Row]) -> String {
     let mut s = String::new();
     s.push_str(
-        "| problem | method | solver | iterations | final ½Σ‖r̃‖² | own ½Σ‖r̃‖² | total ms | ms / iteration | ours/peer total | ours/peer per iteration | \\|ΔJ\\|/J |\n\
-         |---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n",
+        "| problem | method | solver | iterations | final ½Σ‖r̃‖² | own ½Σ‖r̃‖² | total ms | ms / iteration | fastest run ms | runs | ours/peer total | ours/peer per iteration | \\|ΔJ\\|/J |\n\
+         |---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
     );
     for r in rows {
         let base = ours(rows, &r.problem, &r.method);
@@ -121,7 +125,7 @@ pub fn markdown_table(rows: &[Row]) -> String {
         };
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {} | {:.9} | {} | {} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {} | {:.9} | {} | {} | {} | {} | {} | {} | {} | {} |",
             r.problem,
             r.method,
             r.solver,
@@ -130,6 +134,8 @@ pub fn markdown_table(rows: &[Row]) -> String {
             r.own_cost.map_or("".into(), |c| format!("{c:.9}")),
             ms(r.total_ms),
             ms(r.per_iteration_ms()),
+            ms(r.min_ms),
+            r.runs,
             ratio,
             ratio_it,
             agree
@@ -310,6 +316,7 @@ mod tests {
             cost: 68.957_439_124,
             own_cost: Some(68.9),
             total_ms: 41.25,
+            min_ms: 40.5,
             runs: 5,
         };
         assert_eq!(Row::from_tsv(&r.to_tsv()), Some(r.clone()));

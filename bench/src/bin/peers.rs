@@ -209,6 +209,7 @@ fn bench(
                 cost: problem.graph.cost(&o.values),
                 own_cost: o.own_cost,
                 total_ms: median(t.clone()),
+                min_ms: t.iter().copied().fold(f64::INFINITY, f64::min),
                 runs: t.len(),
             })
         })
@@ -353,7 +354,7 @@ fn run(opts: &Options) -> Result<(), String> {
         Vec::new()
     };
     println!(
-        "Stopping rule (every solver): relative decrease < {:e}, at most {} iterations; LM λ₀ = {:e} (ours, tiny-solver; factrs fixes its own at 1e-10). Times are medians of the rounds given in the last column of the TSV (at least 5), ours and the peers interleaved.\n",
+        "Stopping rule (every solver): relative decrease < {:e}, at most {} iterations; LM λ₀ = {:e} (ours, tiny-solver; factrs fixes its own at 1e-10). Times are medians over the timed runs (at least 5, after a warm-up), ours and the peers interleaved.\n",
         rule.relative_tolerance, rule.max_iterations, rule.lambda_initial
     );
     println!("### Ours against the peers (native, one thread)\n");
