@@ -33,6 +33,7 @@ pub use error::FigureError;
 pub use graph_file::GraphFile;
 pub use kernels::Kernels;
 pub use orderings::Orderings;
+pub use panic_hook::{describe as describe_panic, last_panic};
 pub use smoother::Smoother;
 pub use sparsity::Sparsity;
 pub use springs_widgets::smoother::{Readouts, StartName};
