@@ -58,7 +58,11 @@ mod imp {
         pub type PanicListener;
 
         #[wasm_bindgen(method, catch, js_name = call)]
-        fn call(this: &PanicListener, this_arg: &JsValue, message: &str) -> Result<JsValue, JsValue>;
+        fn call(
+            this: &PanicListener,
+            this_arg: &JsValue,
+            message: &str,
+        ) -> Result<JsValue, JsValue>;
     }
 
     thread_local! {
