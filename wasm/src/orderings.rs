@@ -69,10 +69,26 @@ fn refused(e: impl std::fmt::Display) -> FigureError {
     FigureError::new(e.to_string())
 }
 
+/// `synthetic:<poses>` out of range is refused, as the size control refuses
+/// it, rather than clamped by the name's parser.
+fn check_named_size(name: &str) -> Result<(), FigureError> {
+    match name
+        .trim()
+        .strip_prefix("synthetic:")
+        .map(|n| n.trim().parse::<usize>())
+    {
+        Some(Ok(poses)) if !(MIN_POSES..=MAX_POSES).contains(&poses) => Err(FigureError::new(
+            format!("size must be between {MIN_POSES} and {MAX_POSES} poses, got {poses}"),
+        )),
+        _ => Ok(()),
+    }
+}
+
 /// The plain-Rust API, tested natively.
 impl Orderings {
     pub fn try_new(preset: &str) -> Result<Orderings, FigureError> {
         crate::panic_hook::install();
+        check_named_size(preset)?;
         let problem: Problem = preset.parse().map_err(refused)?;
         Ok(Orderings {
             state: OrderingsState::new(problem).map_err(refused)?,
@@ -102,6 +118,7 @@ impl Orderings {
     /// control's value) or `synthetic:<poses>`.
     pub fn try_set_preset(&mut self, name: &str) -> Result<(), FigureError> {
         // The state clears its times and agreement on any switch.
+        check_named_size(name)?;
         self.state.set_problem(name).map_err(refused)?;
         self.changed();
         Ok(())
@@ -588,6 +605,11 @@ mod tests {
         assert!(o.try_set_size(5001.0).is_err());
         assert!(o.try_set_size(100.5).is_err());
         assert!(o.try_set_size(f64::NAN).is_err());
+        assert_eq!(
+            o.try_set_preset("synthetic:5001").unwrap_err().message(),
+            "size must be between 50 and 5000 poses, got 5001"
+        );
+        assert!(Orderings::try_new("synthetic:49").is_err());
         assert!(o
             .try_set_preset("metis")
             .unwrap_err()
