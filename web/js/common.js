@@ -1,15 +1,105 @@
 // Shared by every figure element: the one wasm instance, the base styles,
 // a tiny DOM builder and number formatting. No figure arithmetic here.
 
-import init from '../pkg/springs_wasm.js';
+import init, * as springs from '../pkg/springs_wasm.js';
 
-export * as springs from '../pkg/springs_wasm.js';
+export { springs };
 
 /** One wasm instance per page, shared by every figure; resolves to its exports (memory). */
 let wasm = null;
 export function loadWasm() {
-  wasm ??= init();
+  wasm ??= init().then((exports) => {
+    // The panic hook hands its message over just before the trap.
+    springs.on_panic?.((message) => { lastPanic = message; });
+    return exports;
+  });
   return wasm;
+}
+
+/** The message of a panic whose trap no figure has reported yet. */
+let lastPanic = null;
+
+/** wasm-bindgen's own refusals once an object is dead (freed, or trapped mid-call). */
+const BROKEN = /null pointer passed to rust|recursive use of an object detected|attempted to take ownership of Rust value while it was borrowed/;
+
+/**
+ * Why a wasm call left its figure unusable — a trap (a Rust panic, with the
+ * hook's message; or "unreachable", "memory access out of bounds") or a dead
+ * object — or null for an ordinary refusal (a JsError naming a bad input),
+ * which the figure shows and survives.
+ */
+export function wasmFailure(e) {
+  if (e instanceof WebAssembly.RuntimeError) {
+    const message = lastPanic ?? e.message;
+    lastPanic = null;
+    return message;
+  }
+  if (e instanceof Error && BROKEN.test(e.message)) return e.message;
+  return null;
+}
+
+/**
+ * Every element's wasm figure goes through this: `guarded(new springs.X(…),
+ * ui.status, () => { this.#x = null; })`. Calls and getters pass through;
+ * refusals are rethrown as they are. The first trap or dead-object error
+ * stops the figure: "This figure stopped: <message>" replaces its status
+ * line (role=alert), the canvas dims, the controls are disabled, `onStop`
+ * runs (drop the handle), and every later use throws that same error.
+ */
+export function guarded(figure, status, onStop = () => {}) {
+  let stopped = null;
+  const fail = (e) => {
+    const message = wasmFailure(e);
+    if (message === null) return e;
+    if (!stopped) {
+      stopped = new Error(`This figure stopped: ${message}`);
+      console.error(stopped.message, e);
+      showStopped(status, stopped.message);
+      onStop();
+    }
+    return stopped;
+  };
+  const wrappers = new Map(); // method → its guarded twin
+  return new Proxy(figure, {
+    get(target, prop) {
+      if (stopped) {
+        if (prop === 'free') return () => {}; // a trapped object cannot be freed safely
+        throw stopped;
+      }
+      let value;
+      try {
+        value = Reflect.get(target, prop, target);
+      } catch (e) {
+        throw fail(e);
+      }
+      if (typeof value !== 'function') return value;
+      let wrapper = wrappers.get(value);
+      if (!wrapper) {
+        wrapper = (...args) => {
+          if (stopped) throw stopped;
+          try {
+            return value.apply(target, args);
+          } catch (e) {
+            throw fail(e);
+          }
+        };
+        wrappers.set(value, wrapper);
+      }
+      return wrapper;
+    },
+  });
+}
+
+/** The stopped figure's alert, in place of its status line. */
+function showStopped(status, text) {
+  if (!status) return;
+  const alert = h('p', { class: 'status stopped', role: 'alert', 'data-testid': 'stopped', text });
+  status.hidden = true;
+  status.after(alert);
+  const root = status.getRootNode();
+  status.closest('.figure')?.classList.add('stopped');
+  for (const el of root.querySelectorAll?.('fieldset, button, select, input') ?? []) el.disabled = true;
+  root.querySelector?.('canvas')?.setAttribute('aria-label', text);
 }
 
 export const STYLE = `
@@ -61,6 +151,8 @@ output { font-variant-numeric: tabular-nums; min-width: 3.6em; font-size: 14px; 
 .tiles .unit { font-size: 12px; font-weight: 400; color: #777; margin-left: 2px; }
 .status { margin: 0; padding: 7px 14px 9px; font-size: 13px; color: #555; }
 .error { color: var(--warn); font-weight: 600; }
+.stopped.status { color: var(--warn); font-weight: 600; background: #fbe9df; border-top: 1px solid var(--line); }
+.figure.stopped canvas { opacity: .35; }
 @media (max-width: 640px) {
   .stage { aspect-ratio: 360 / 440; }
   .controls { gap: 10px 14px; }

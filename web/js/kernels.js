@@ -7,7 +7,7 @@
 // how far a key moves the marker) comes from the wasm Kernels facade; this
 // file owns the DOM, the events and the animation loop.
 
-import { loadWasm, springs, STYLE, h } from './common.js';
+import { loadWasm, springs, STYLE, h, guarded } from './common.js';
 
 /** Milliseconds per GNC frame while it animates: slow enough to watch μ fall. */
 const GNC_PACE_MS = 260;
@@ -99,7 +99,7 @@ export class SpringsKernels extends HTMLElement {
     try {
       const exports = await loadWasm();
       this.#memory = exports.memory;
-      this.#k = new springs.Kernels();
+      this.#k = guarded(new springs.Kernels(), ui.status, () => { this.#k = null; });
     } catch (e) {
       ui.status.replaceChildren(h('span', { class: 'error', text: `This figure could not start: ${e.message ?? e}` }));
       console.error(e);

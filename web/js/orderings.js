@@ -10,7 +10,7 @@
 // clock. It times Rust's numeric factorizations with performance.now() and
 // hands the elapsed time back.
 
-import { loadWasm, springs, STYLE, h } from './common.js';
+import { loadWasm, springs, STYLE, h, guarded } from './common.js';
 
 const PRESETS = [
   ['loop', 'Loop graph'],
@@ -94,7 +94,7 @@ export class SpringsOrderings extends HTMLElement {
       const exports = await loadWasm();
       this.#memory = exports.memory;
       // Start from a good preset, so a bad attribute is a message, not a dead figure.
-      this.#o = new springs.Orderings('hub');
+      this.#o = guarded(new springs.Orderings('hub'), this.#ui.status, () => { this.#o = null; });
     } catch (e) {
       this.#ui.status.replaceChildren(h('span', { class: 'error', text: `This figure could not start: ${e.message ?? e}` }));
       console.error(e);

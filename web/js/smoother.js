@@ -1,6 +1,6 @@
 // w15.1 the loop-closure smoother: <springs-smoother>.
 
-import { loadWasm, springs, STYLE, h, scientific } from './common.js';
+import { loadWasm, springs, STYLE, h, scientific, guarded } from './common.js';
 
 const APARTMENT_LABEL = 'The Apartment loop as springs: the estimate, dead reckoning, ground truth, landmarks and every factor coloured by its residual. Focus and use the arrow keys to name springs, tensest first.';
 
@@ -115,7 +115,7 @@ export class SpringsSmoother extends HTMLElement {
       const exports = await loadWasm();
       this.#memory = exports.memory;
       const seed = Number(this.getAttribute('seed') ?? 42);
-      this.#sm = new springs.Smoother(this.getAttribute('scene') ?? 'apartment', seed);
+      this.#sm = guarded(new springs.Smoother(this.getAttribute('scene') ?? 'apartment', seed), ui.status, () => { this.#sm = null; });
       for (const name of ['inject', 'lie', 'kernel', 'kernel-param', 'init', 'ellipses']) {
         if (this.hasAttribute(name)) this.#applyAttribute(name, this.getAttribute(name));
       }

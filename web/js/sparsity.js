@@ -7,7 +7,7 @@
 // (0…n: how far the elimination game is played). Rust owns the numbers, the
 // sentences and the pixels; this file owns the DOM, the events and the play loop.
 
-import { loadWasm, springs, STYLE, h } from './common.js';
+import { loadWasm, springs, STYLE, h, guarded } from './common.js';
 
 const PRESETS = [
   ['loop', 'Loop graph'],
@@ -98,7 +98,7 @@ export class SpringsSparsity extends HTMLElement {
       const exports = await loadWasm();
       this.#memory = exports.memory;
       // Always start from a good preset, so a bad attribute is a message, not a dead figure.
-      this.#sp = new springs.Sparsity('hub');
+      this.#sp = guarded(new springs.Sparsity('hub'), this.#ui.status, () => { this.#sp = null; });
     } catch (e) {
       this.#ui.status.replaceChildren(h('span', { class: 'error', text: `This figure could not start: ${e.message ?? e}` }));
       console.error(e);
