@@ -1,4 +1,6 @@
 #![no_main]
 #![forbid(unsafe_code)]
 
-libfuzzer_sys::fuzz_target!(|data: &[u8]| springs_fuzz::solve_bytes(data));
+libfuzzer_sys::fuzz_target!(|data: &[u8]| {
+    springs_fuzz::solve_bytes(data);
+});

@@ -33,8 +33,24 @@ pub const MAX_FACTORS: usize = 256;
 /// Trial cap of the one solve.
 pub const MAX_TRIALS: usize = 12;
 
+/// How far an input got; the replay test checks that inputs reach every
+/// stage, not only the first refusal.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Outcome {
+    /// The reader refused it.
+    Unreadable,
+    /// The converter refused the file.
+    Unconvertible,
+    /// Read and converted, but over the size bounds: not solved.
+    TooBig,
+    /// The solver refused it (a typed error).
+    Refused,
+    /// Solved: a finite estimate, every accepted step downhill.
+    Solved,
+}
+
 /// The reader, the round trip, the converter and (small files) a solve.
-pub fn g2o_reader(data: &[u8]) {
+pub fn g2o_reader(data: &[u8]) -> Outcome {
     let streamed = g2o::read_from(data);
     if let Ok(text) = std::str::from_utf8(data) {
         assert_eq!(streamed, g2o::read(text), "read and read_from disagree");
@@ -43,7 +59,7 @@ pub fn g2o_reader(data: &[u8]) {
         Ok(file) => file,
         Err(e) => {
             assert!(!e.to_string().is_empty());
-            return;
+            return Outcome::Unreadable;
         }
     };
     let again = g2o::read(&g2o::write_g2o(&file)).expect("write_g2o's output reads back");
@@ -56,15 +72,19 @@ pub fn g2o_reader(data: &[u8]) {
         Ok(c) => c,
         Err(e) => {
             assert!(!e.to_string().is_empty());
-            return;
+            return Outcome::Unconvertible;
         }
     };
     if converted.values.num_variables() > MAX_VERTICES || converted.graph.len() > MAX_FACTORS {
-        return;
+        return Outcome::TooBig;
     }
-    if let Some(solution) = solve_checked(&converted.graph, converted.values) {
-        g2o::write_back(&file, &converted.conversion, &solution.values)
-            .expect("an estimate of the converted graph writes back into its file");
+    match solve_checked(&converted.graph, converted.values) {
+        Some(solution) => {
+            g2o::write_back(&file, &converted.conversion, &solution.values)
+                .expect("an estimate of the converted graph writes back into its file");
+            Outcome::Solved
+        }
+        None => Outcome::Refused,
     }
 }
 
@@ -76,7 +96,7 @@ fn assert_same_content(a: &g2o::PoseGraphFile, b: &g2o::PoseGraphFile) {
 }
 
 /// A graph decoded from the bytes, then one solve.
-pub fn solve_bytes(data: &[u8]) {
+pub fn solve_bytes(data: &[u8]) -> Outcome {
     let mut bytes = Bytes(data);
     let (ordering, schur) = match bytes.u8() % 5 {
         0 => (Ordering::Amd, false),
@@ -91,7 +111,10 @@ pub fn solve_bytes(data: &[u8]) {
         schur,
         ..lm_config()
     };
-    solve_checked_with(&graph, values, &config);
+    match solve_checked_with(&graph, values, &config) {
+        Some(_) => Outcome::Solved,
+        None => Outcome::Refused,
+    }
 }
 
 fn lm_config() -> LmConfig {

@@ -7,6 +7,9 @@
 
 use std::path::{Path, PathBuf};
 
+use std::collections::HashMap;
+
+use springs_fuzz::Outcome;
 use springs_scenes::rng::Rng;
 
 fn corpus(target: &str) -> Vec<Vec<u8>> {
@@ -71,29 +74,101 @@ fn mutate(rng: &mut Rng, seeds: &[Vec<u8>]) -> Vec<u8> {
     v
 }
 
-fn run(target: &str, f: fn(&[u8]), seed: u64) {
+/// Runs the corpus and generated inputs; returns how many reached each
+/// outcome.
+/// A text file changed token by token or line by line, so most mutants
+/// still read and reach the converter and the solver.
+fn mutate_text(rng: &mut Rng, text: &str) -> Vec<u8> {
+    const TOKENS: &[&str] = &[
+        "0",
+        "1",
+        "2",
+        "3",
+        "7",
+        "-1",
+        "0.5",
+        "-0.0",
+        "1e300",
+        "1e-300",
+        "1e12",
+        "nan",
+        "inf",
+        "18446744073709551615",
+        "EDGE_SE2",
+        "EDGE2",
+        "VERTEX_XY",
+        "FIX",
+        "#",
+    ];
+    let pick = |rng: &mut Rng, n: usize| (rng.next_u64() % n.max(1) as u64) as usize;
+    let mut lines: Vec<Vec<String>> = text
+        .lines()
+        .map(|l| l.split_whitespace().map(str::to_owned).collect())
+        .collect();
+    for _ in 0..1 + pick(rng, 3) {
+        if lines.is_empty() {
+            break;
+        }
+        let at = pick(rng, lines.len());
+        match pick(rng, 4) {
+            0 | 1 if !lines[at].is_empty() => {
+                let k = pick(rng, lines[at].len());
+                lines[at][k] = TOKENS[pick(rng, TOKENS.len())].to_owned();
+            }
+            2 => {
+                let line = lines[at].clone();
+                lines.insert(pick(rng, lines.len() + 1), line);
+            }
+            _ => {
+                lines.remove(at);
+            }
+        }
+    }
+    let joined: Vec<String> = lines.iter().map(|l| l.join(" ")).collect();
+    joined.join("\n").into_bytes()
+}
+
+fn run(target: &str, f: fn(&[u8]) -> Outcome, seed: u64) -> HashMap<Outcome, usize> {
     let seeds = corpus(target);
+    let mut seen = HashMap::new();
     for s in &seeds {
-        f(s);
+        *seen.entry(f(s)).or_insert(0) += 1;
     }
     let mut rng = Rng::new(seed);
     for i in 0..cases() {
-        let input = if i % 4 == 0 {
-            let n = (rng.next_u64() % 512) as usize;
-            (0..n).map(|_| (rng.next_u64() & 0xff) as u8).collect()
-        } else {
-            mutate(&mut rng, &seeds)
+        let text_seed = &seeds[(rng.next_u64() % seeds.len() as u64) as usize];
+        let input = match (i % 4, std::str::from_utf8(text_seed)) {
+            (0, _) => {
+                let n = (rng.next_u64() % 512) as usize;
+                (0..n).map(|_| (rng.next_u64() & 0xff) as u8).collect()
+            }
+            (1, _) | (_, Err(_)) => mutate(&mut rng, &seeds),
+            (_, Ok(text)) => mutate_text(&mut rng, text),
         };
-        f(&input);
+        *seen.entry(f(&input)).or_insert(0) += 1;
     }
+    println!("{target}: {seen:?}");
+    seen
 }
 
 #[test]
 fn g2o_reader_survives_its_corpus_and_mutations() {
-    run("g2o_reader", springs_fuzz::g2o_reader, 0x6720_6f31);
+    let seen = run("g2o_reader", springs_fuzz::g2o_reader, 0x6720_6f31);
+    for stage in [Outcome::Unreadable, Outcome::Unconvertible, Outcome::Solved] {
+        assert!(
+            seen.get(&stage).copied().unwrap_or(0) >= 20,
+            "{stage:?}: {seen:?}"
+        );
+    }
 }
 
 #[test]
 fn solve_bytes_survives_its_corpus_and_mutations() {
-    run("solve_bytes", springs_fuzz::solve_bytes, 0x736f_6c76);
+    let seen = run("solve_bytes", springs_fuzz::solve_bytes, 0x736f_6c76);
+    for stage in [Outcome::Refused, Outcome::Solved] {
+        assert!(
+            seen.get(&stage).copied().unwrap_or(0) >= 20,
+            "{stage:?}: {seen:?}"
+        );
+    }
 }
