@@ -29,8 +29,20 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
 say "wasm32-wasip1 under Node's WASI: ours only"
-node --no-warnings scripts/wasi-run.mjs "$target/wasm32-wasip1/release/peers.wasm" \
-  --ours-only --tsv "${quick[@]}" >"$tmp/wasm.tsv"
+# Node 20's WASI segfaults now and then (see scripts/test-wasi.sh), often
+# only at exit, after the bench's closing "# end" line: a run that printed it
+# is complete whatever the status; otherwise try once more, keep the longest.
+touch "$tmp/wasm.tsv"
+for attempt in 1 2; do
+  rc=0
+  node --no-warnings scripts/wasi-run.mjs "$target/wasm32-wasip1/release/peers.wasm" \
+    --ours-only --tsv "${quick[@]}" >"$tmp/wasm.$attempt.tsv" || rc=$?
+  [ "$rc" -eq 0 ] || say "node exited with status $rc (attempt $attempt)"
+  if [ "$(wc -l <"$tmp/wasm.$attempt.tsv")" -gt "$(wc -l <"$tmp/wasm.tsv")" ]; then
+    cp "$tmp/wasm.$attempt.tsv" "$tmp/wasm.tsv"
+  fi
+  grep -qx '# end' "$tmp/wasm.tsv" && break
+done
 
 say "native: ours, factrs, tiny-solver (RAYON_NUM_THREADS=1; the bench also pins rayon and faer)"
 RAYON_NUM_THREADS=1 "$target/release/peers" --wasm "$tmp/wasm.tsv" "${quick[@]}" >"$tmp/tables.md"

@@ -333,6 +333,9 @@ fn run(opts: &Options) -> Result<(), String> {
         }
     }
     if opts.tsv {
+        // Tells scripts/bench.sh the run is complete (Node's WASI may still
+        // crash at exit).
+        println!("# end");
         return Ok(());
     }
     let wasm: Vec<Row> = match &opts.wasm {
