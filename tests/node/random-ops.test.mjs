@@ -79,7 +79,14 @@ function size() {
   const r = rand();
   if (r < 0.7) return [int(1, MAX_W), int(1, MAX_H), pick([1, 2, 0.25, 8, 1.5, 3.7])];
   if (r < 0.8) return [pick([1, 4096]), 1, pick([1, 8])];
-  return [pick([0, 1, 10000, 4097, -1, NaN, 2 ** 32 + 10]), pick([0, 1, 10000, 50]), pick([1, NaN, 0, -2, Infinity, 8.01, 0.2])];
+  return [pick([0, 1, 10000, 4097, -1, NaN, 2 ** 32 + 10, 100.5]), pick([0, 1, 10000, 50]), pick([1, NaN, 0, -2, Infinity, 8.01, 0.2])];
+}
+
+/** A render at a random size: refused, or exactly w × h pixels (never a wrapped size). */
+function render(fig) {
+  const [w, h, dpr] = size();
+  fig.render(w, h, dpr);
+  assert.equal(fig.pixels_len(), w * h * 4, `render(${w}, ${h}, ${dpr}) drew another size`);
 }
 
 const G2O = [
@@ -127,7 +134,7 @@ const figures = {
       [10, 'step', (s) => s.step()],
       [1, 'run_to_end', (s) => s.run_to_end()],
       [6, 'reset', (s) => s.reset()],
-      [6, 'render', (s) => s.render(...size())],
+      [6, 'render', (s) => render(s)],
       [10, 'hover', (s) => s.hover(coordinate(), coordinate())],
       [8, 'focus_spring', (s) => s.focus_spring(chance(0.8) ? pick([1, -1, 10, -10]) : pick([2 ** 31 - 1, -(2 ** 31), 0, NaN, 1e20]))],
       [4, 'clear_focus', (s) => s.clear_focus()],
@@ -149,7 +156,7 @@ const figures = {
       [8, 'step_back', (s) => s.step_back()],
       [3, 'reset', (s) => s.reset()],
       [6, 'set_step', (s) => s.set_step(number(0, s.steps, true))],
-      [6, 'render', (s) => s.render(...size())],
+      [6, 'render', (s) => render(s)],
       [10, 'hover', (s) => s.hover(coordinate(), coordinate())],
       [8, 'click', (s) => s.click(coordinate(), coordinate())],
       [6, 'focus_variable', (s) => s.focus_variable(chance(0.8) ? pick([1, -1]) : pick([2 ** 31 - 1, -(2 ** 31), 0, 1e20]))],
@@ -173,7 +180,7 @@ const figures = {
       [3, 'release', (o) => o.release(index(o.count))],
       [2, 'advance_agreement', (o) => o.advance_agreement()],
       [2, 'advance_series', (o) => o.advance_series()],
-      [6, 'render', (o) => o.render(...size())],
+      [6, 'render', (o) => render(o)],
       [10, 'hover', (o) => o.hover(coordinate(), coordinate())],
       [6, 'focus_row', (o) => o.focus_row(chance(0.8) ? pick([1, -1]) : pick([2 ** 31 - 1, -(2 ** 31), 0, 1e20]))],
       [2, 'clear_focus', (o) => o.clear_focus()],
@@ -197,7 +204,7 @@ const figures = {
       [4, 'set_axis', (k) => k.set_axis(name(['linear', 'log']))],
       [6, 'nudge', (k) => k.nudge(name(['e', 'start', 'outlier']), number(-1000, 1000))],
       [6, 'gnc', (k) => (chance(0.7) ? k.gnc_step() : chance(0.5) ? k.gnc_finish() : k.gnc_off())],
-      [6, 'render', (k) => k.render(...size())],
+      [6, 'render', (k) => render(k)],
       [8, 'press', (k) => k.press(coordinate(), coordinate())],
       [8, 'drag', (k) => k.drag(coordinate())],
       [3, 'release', (k) => k.release()],
@@ -215,7 +222,7 @@ const figures = {
     remake: () => (chance(0.5) ? new GraphFile(name(['square.g2o', 'square.graph']), G2O) : new GraphFile('bad.g2o', badG2o())),
     ops: [
       [6, 'step', (g) => g.step()],
-      [4, 'render', (g) => g.render(...size())],
+      [4, 'render', (g) => render(g)],
       [4, 'readouts', (g) => [g.progress, g.is_done, g.iterations, g.max_iterations, g.cost, g.initial_cost, g.poses,
         g.landmarks, g.factors, g.summary(), g.status(), g.notes()]],
     ],
@@ -268,6 +275,7 @@ function once(i) {
   try {
     call();
   } catch (e) {
+    if (e instanceof assert.AssertionError) throw e;
     t[1] += 1;
     assertClean(e, where);
     assertRenders(live[key], where);

@@ -76,3 +76,34 @@ pub(crate) fn in_range(
         )))
     }
 }
+
+/// A canvas side from JavaScript, for the `u32` the renderers take. The
+/// exported `render`s take `f64`: a `u32` parameter would be wrapped modulo
+/// 2³² by wasm-bindgen, silently (2³² + 10 → 10, −1 → 4294967295, 1.5 → 1).
+pub(crate) fn side(what: &str, value: f64) -> Result<u32, FigureError> {
+    if value.is_finite() && value.fract() == 0.0 && (0.0..=f64::from(u32::MAX)).contains(&value) {
+        Ok(value as u32)
+    } else {
+        Err(FigureError(format!(
+            "canvas {what} must be a whole number of device pixels, got {value}"
+        )))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_side_is_a_whole_number_not_a_wrapped_one() {
+        assert_eq!(side("width", 640.0), Ok(640));
+        assert_eq!(side("width", 0.0), Ok(0), "the renderer names the range");
+        for bad in [-1.0, 1.5, f64::NAN, f64::INFINITY, 4294967306.0] {
+            assert!(side("width", bad).is_err(), "{bad}");
+        }
+        assert_eq!(
+            side("height", 4294967306.0).unwrap_err().message(),
+            "canvas height must be a whole number of device pixels, got 4294967306"
+        );
+    }
+}

@@ -16,7 +16,7 @@ use springs_widgets::smoother::FileSolve;
 use springs_widgets::to_straight_rgba;
 use wasm_bindgen::prelude::*;
 
-use crate::error::{js, FigureError};
+use crate::error::{js, side, FigureError};
 
 /// A pose-graph file, read and being solved by Levenberg–Marquardt.
 #[wasm_bindgen]
@@ -68,8 +68,10 @@ impl GraphFile {
     }
 
     /// Draws the graph into the pixel buffer: `width × height` device pixels.
-    pub fn render(&mut self, width: u32, height: u32, dpr: f64) -> Result<(), JsError> {
-        self.try_render(width, height, dpr).map_err(js)
+    pub fn render(&mut self, width: f64, height: f64, dpr: f64) -> Result<(), JsError> {
+        let (w, h) = (side("width", width), side("height", height));
+        self.try_render(w.map_err(js)?, h.map_err(js)?, dpr)
+            .map_err(js)
     }
 
     /// Where the straight-alpha RGBA pixels of the last render start.

@@ -28,7 +28,7 @@ use springs_widgets::to_straight_rgba;
 use tiny_skia::Pixmap;
 use wasm_bindgen::prelude::*;
 
-use crate::error::{in_range, js, FigureError};
+use crate::error::{in_range, js, side, FigureError};
 
 /// Largest canvas side, in device pixels.
 const MAX_SIDE: u32 = 4096;
@@ -418,8 +418,10 @@ impl Kernels {
     }
 
     /// Draws into the pixel buffer: `width × height` device pixels at `dpr`.
-    pub fn render(&mut self, width: u32, height: u32, dpr: f64) -> Result<(), JsError> {
-        self.try_render(width, height, dpr).map_err(js)
+    pub fn render(&mut self, width: f64, height: f64, dpr: f64) -> Result<(), JsError> {
+        let (w, h) = (side("width", width), side("height", height));
+        self.try_render(w.map_err(js)?, h.map_err(js)?, dpr)
+            .map_err(js)
     }
 
     /// Where the straight-alpha RGBA pixels of the last render start in wasm memory.

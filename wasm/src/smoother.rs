@@ -17,7 +17,7 @@ use springs_widgets::smoother::{Readouts, SmootherFigure};
 use springs_widgets::to_straight_rgba;
 use wasm_bindgen::prelude::*;
 
-use crate::error::{js, FigureError};
+use crate::error::{js, side, FigureError};
 
 /// w15.1: the Apartment loop, smoothed by Levenberg–Marquardt, with a false
 /// loop closure to inject and a robust kernel to defend against it.
@@ -189,8 +189,10 @@ impl Smoother {
     }
 
     /// Draws into the pixel buffer: `width × height` device pixels at `dpr`.
-    pub fn render(&mut self, width: u32, height: u32, dpr: f64) -> Result<(), JsError> {
-        self.try_render(width, height, dpr).map_err(js)
+    pub fn render(&mut self, width: f64, height: f64, dpr: f64) -> Result<(), JsError> {
+        let (w, h) = (side("width", width), side("height", height));
+        self.try_render(w.map_err(js)?, h.map_err(js)?, dpr)
+            .map_err(js)
     }
 
     /// Where the straight-alpha RGBA pixels of the last render start in wasm memory.
