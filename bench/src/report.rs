@@ -179,6 +179,42 @@ pub fn markdown_versus(rows: &[Row], label: &str, peer: &str, against: &str) -> 
     s
 }
 
+/// Ours at two iteration counts (labels `a`, `b`): the marginal cost of an
+/// iteration, `(T_a − T_b)/(n_a − n_b)`, and what is left, the one-time
+/// setup (ordering, symbolic analysis, workspace). An estimate: the two
+/// runs' iterations are not all alike (rejected LM trials skip the
+/// relinearization).
+pub fn markdown_setup(rows: &[Row], a: &str, b: &str) -> String {
+    let mut s = String::from(
+        "| problem | iterations | total ms | iterations | total ms | ≈ ms per extra iteration | ≈ setup ms |\n|---|---:|---:|---:|---:|---:|---:|\n",
+    );
+    for ra in rows
+        .iter()
+        .filter(|r| r.method == a && r.solver == "springs")
+    {
+        let Some(rb) = ours(rows, &ra.problem, b) else {
+            continue;
+        };
+        if ra.iterations == rb.iterations {
+            continue;
+        }
+        let marginal = (ra.total_ms - rb.total_ms) / (ra.iterations as f64 - rb.iterations as f64);
+        let setup = rb.total_ms - rb.iterations as f64 * marginal;
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} | {} | {} | {} |",
+            ra.problem,
+            ra.iterations,
+            ms(ra.total_ms),
+            rb.iterations,
+            ms(rb.total_ms),
+            ms(marginal),
+            ms(setup)
+        );
+    }
+    s
+}
+
 /// Our solver natively and in wasm, side by side.
 pub fn markdown_wasm(native: &[Row], wasm: &[Row]) -> String {
     let mut s = String::new();

@@ -22,7 +22,8 @@ use springs_bench::peers::springs::Springs;
 use springs_bench::peers::{Method, Outcome, PeerError, Prepared, Rule};
 use springs_bench::problems::{all_problems, Problem};
 use springs_bench::report::{
-    markdown_peaks, markdown_table, markdown_targets, markdown_versus, markdown_wasm, Peak, Row,
+    markdown_peaks, markdown_setup, markdown_table, markdown_targets, markdown_versus,
+    markdown_wasm, Peak, Row,
 };
 
 /// Wall-time budget per (problem, method) that decides how many rounds
@@ -374,6 +375,10 @@ fn run(opts: &Options) -> Result<(), String> {
         "{}",
         markdown_versus(&rows, LM_FACTRS_LAMBDA, "factrs", "LM")
     );
+    println!(
+        "### Where our time goes: setup against iterations\n\nOurs LM at λ₀ = 1e-3 and at λ₀ = 1e-10 reach the same minimum in different numbers of iterations; the difference in time per difference in iterations estimates one iteration, the rest of the total is the one-time setup (ordering, symbolic factorization, workspace). Per-iteration figures above include that setup, spread over the iterations, as they do for the peers.\n"
+    );
+    println!("{}", markdown_setup(&rows, "LM", LM_FACTRS_LAMBDA));
     if !wasm.is_empty() {
         println!("### Ours in wasm32-wasip1 (Node's WASI) against ours native\n");
         println!("{}", markdown_wasm(&rows, &wasm));
