@@ -4,7 +4,9 @@
 # installed, starting from the committed seed corpus (copied, so CI never
 # writes into fuzz/corpus). On a machine without them it replays the corpus
 # plus a few thousand generated inputs through the same target functions in
-# an ordinary `cargo test` on stable (fuzz/tests/replay.rs) instead.
+# an ordinary `cargo test` on stable (fuzz/tests/replay.rs) instead; the
+# replay always runs. FUZZ_SECONDS=0 runs the replay only. The first
+# libFuzzer build (release, coverage-instrumented faer) takes minutes.
 #
 # The 10-minute runs stay out of CI:
 #   cargo +nightly fuzz run g2o_reader  -- -max_total_time=600
@@ -18,7 +20,9 @@ targets=(g2o_reader solve_bytes)
 # The replay always runs: it is quick and needs nothing but stable Rust.
 cargo test --manifest-path fuzz/Cargo.toml --no-default-features --test replay
 
-if rustup run nightly rustc --version >/dev/null 2>&1 && cargo fuzz --version >/dev/null 2>&1; then
+if [ "$seconds" = 0 ]; then
+  echo "fuzz-short: FUZZ_SECONDS=0; ran the corpus replay only"
+elif rustup run nightly rustc --version >/dev/null 2>&1 && cargo fuzz --version >/dev/null 2>&1; then
   work="$(mktemp -d)"
   trap 'rm -rf "$work"' EXIT
   for t in "${targets[@]}"; do
