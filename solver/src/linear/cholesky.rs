@@ -21,10 +21,15 @@ use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
 use faer::{Conj, MatMut, Par, Side};
 
+use super::block_cholesky::BlockCholesky;
 use super::OmegaPattern;
 
 /// Relative pivot below which Ω is treated as singular: `L_jj² < tol·Ω_jj`.
 pub const PIVOT_TOLERANCE: f64 = 1e-13;
+
+/// Unknowns from which faer's supernodal factorization replaces our block
+/// factorization (measured: city10000's 30,000 unknowns, faer supernodal).
+pub const BLOCK_MAX_DIM: usize = 20_000;
 
 /// Unknowns from which the supernodal factorization is always chosen.
 ///
@@ -52,13 +57,25 @@ pub enum FactorizeError {
 }
 
 pub struct SparseCholesky {
-    symbolic: SymbolicCholesky<usize>,
-    l_values: Vec<f64>,
-    scratch: MemBuffer,
+    backend: Backend,
     /// Elimination position → natural scalar.
     perm_fwd: Vec<usize>,
     nnz_l: usize,
     factored: bool,
+}
+
+enum Backend {
+    /// Our 3×3-block up-looking factorization (variable orderings).
+    Block {
+        chol: BlockCholesky,
+        work: Vec<[f64; 3]>,
+    },
+    /// faer's simplicial or supernodal factorization.
+    Faer {
+        symbolic: SymbolicCholesky<usize>,
+        l_values: Vec<f64>,
+        scratch: MemBuffer,
+    },
 }
 
 impl std::fmt::Debug for SparseCholesky {
@@ -73,13 +90,18 @@ impl std::fmt::Debug for SparseCholesky {
 impl SparseCholesky {
     /// Symbolic analysis of Ω's pattern under `ordering`.
     ///
-    /// Past [`SUPERNODAL_MIN_DIM`] unknowns the supernodal factorization is
-    /// used; below it faer chooses by its flop ratio (simplicial for every
-    /// chapter scene).
+    /// A variable ordering below [`BLOCK_MAX_DIM`] unknowns is factored by
+    /// our block code; otherwise faer's, supernodal past
+    /// [`SUPERNODAL_MIN_DIM`] unknowns and chosen by faer's flop ratio below.
     pub fn analyze(
         pattern: &OmegaPattern,
         ordering: &ScalarOrdering,
     ) -> Result<Self, FactorizeError> {
+        if pattern.dim() < BLOCK_MAX_DIM {
+            if let Some(chol) = Self::analyze_block(pattern, ordering) {
+                return Ok(chol);
+            }
+        }
         let threshold = if pattern.dim() >= SUPERNODAL_MIN_DIM {
             SupernodalThreshold::FORCE_SUPERNODAL
         } else {
@@ -88,8 +110,27 @@ impl SparseCholesky {
         Self::analyze_with(pattern, ordering, threshold)
     }
 
-    /// As [`analyze`](Self::analyze), choosing simplicial or supernodal
-    /// factorization explicitly.
+    /// Our block factorization, when `ordering` keeps each variable's
+    /// scalars together (`None` for faer's scalar AMD).
+    pub fn analyze_block(pattern: &OmegaPattern, ordering: &ScalarOrdering) -> Option<Self> {
+        let ScalarOrdering::Custom(fwd) = ordering else {
+            return None;
+        };
+        let chol = BlockCholesky::analyze(pattern, fwd)?;
+        let nnz_l = chol.nnz_l();
+        Some(SparseCholesky {
+            backend: Backend::Block {
+                chol,
+                work: Vec::with_capacity(pattern.index().num_variables()),
+            },
+            perm_fwd: fwd.clone(),
+            nnz_l,
+            factored: false,
+        })
+    }
+
+    /// As [`analyze`](Self::analyze) with faer's factorization, choosing
+    /// simplicial or supernodal explicitly.
     pub fn analyze_with(
         pattern: &OmegaPattern,
         ordering: &ScalarOrdering,
@@ -127,9 +168,11 @@ impl SparseCholesky {
         ]);
         let scratch = MemBuffer::try_new(req).map_err(|_| FactorizeError::OutOfMemory)?;
         Ok(SparseCholesky {
-            l_values: vec![0.0; symbolic.len_val()],
-            symbolic,
-            scratch,
+            backend: Backend::Faer {
+                l_values: vec![0.0; symbolic.len_val()],
+                symbolic,
+                scratch,
+            },
             perm_fwd,
             nnz_l,
             factored: false,
@@ -146,8 +189,23 @@ impl SparseCholesky {
         &self.perm_fwd
     }
 
+    /// True for faer's supernodal factorization.
     pub fn is_supernodal(&self) -> bool {
-        matches!(self.symbolic.raw(), SymbolicCholeskyRaw::Supernodal(_))
+        match &self.backend {
+            Backend::Faer { symbolic, .. } => {
+                matches!(symbolic.raw(), SymbolicCholeskyRaw::Supernodal(_))
+            }
+            Backend::Block { .. } => false,
+        }
+    }
+
+    /// Which factorization runs: "block", "simplicial" or "supernodal".
+    pub fn method(&self) -> &'static str {
+        match &self.backend {
+            Backend::Block { .. } => "block",
+            Backend::Faer { .. } if self.is_supernodal() => "supernodal",
+            Backend::Faer { .. } => "simplicial",
+        }
     }
 
     /// Numeric factorization of Ω (values in `pattern`'s slots).
@@ -157,11 +215,23 @@ impl SparseCholesky {
         omega: &[f64],
     ) -> Result<(), FactorizeError> {
         self.factored = false;
+        let (symbolic, l_values, scratch) = match &mut self.backend {
+            Backend::Block { chol, .. } => {
+                chol.factorize(omega)?;
+                self.factored = true;
+                return Ok(());
+            }
+            Backend::Faer {
+                symbolic,
+                l_values,
+                scratch,
+            } => (symbolic, l_values, scratch),
+        };
         let n = pattern.dim();
         let a = SparseColMatRef::new(pattern.symbolic(), omega);
-        let stack = MemStack::new(&mut self.scratch);
-        let result = self.symbolic.factorize_numeric_llt::<f64>(
-            &mut self.l_values,
+        let stack = MemStack::new(scratch);
+        let result = symbolic.factorize_numeric_llt::<f64>(
+            l_values,
             a,
             Side::Upper,
             Default::default(),
@@ -186,10 +256,10 @@ impl SparseCholesky {
             }
             Ok(())
         };
-        match self.symbolic.raw() {
+        match symbolic.raw() {
             SymbolicCholeskyRaw::Simplicial(sym) => {
                 for (k, &start) in sym.col_ptr()[..n].iter().enumerate() {
-                    check(k, self.l_values[start])?;
+                    check(k, l_values[start])?;
                 }
             }
             SymbolicCholeskyRaw::Supernodal(sym) => {
@@ -200,7 +270,7 @@ impl SparseCholesky {
                     let nrows = ncols + sym.supernode(s).pattern().len();
                     let base = sym.col_ptr_for_val()[s];
                     for j in 0..ncols {
-                        check(begin + j, self.l_values[base + j * nrows + j])?;
+                        check(begin + j, l_values[base + j * nrows + j])?;
                     }
                 }
             }
@@ -213,8 +283,19 @@ impl SparseCholesky {
     pub fn solve_in_place(&mut self, rhs: &mut [f64]) {
         assert!(self.factored, "solve needs a successful factorization");
         let n = rhs.len();
-        let llt = LltRef::new(&self.symbolic, &self.l_values);
-        let stack = MemStack::new(&mut self.scratch);
+        let (symbolic, l_values, scratch) = match &mut self.backend {
+            Backend::Block { chol, work } => {
+                chol.solve_in_place(rhs, work);
+                return;
+            }
+            Backend::Faer {
+                symbolic,
+                l_values,
+                scratch,
+            } => (symbolic, l_values, scratch),
+        };
+        let llt = LltRef::new(symbolic, l_values);
+        let stack = MemStack::new(scratch);
         llt.solve_in_place_with_conj(
             Conj::No,
             MatMut::from_column_major_slice_mut(rhs, n, 1),
@@ -227,8 +308,19 @@ impl SparseCholesky {
     pub fn solve_many_in_place(&mut self, rhs: &mut [f64], k: usize) {
         assert!(self.factored, "solve needs a successful factorization");
         let n = self.perm_fwd.len();
-        let llt = LltRef::new(&self.symbolic, &self.l_values);
-        let req = self.symbolic.solve_in_place_scratch::<f64>(k, Par::Seq);
+        let symbolic = match &mut self.backend {
+            Backend::Block { chol, work } => {
+                for col in rhs.chunks_exact_mut(n.max(1)).take(k) {
+                    chol.solve_in_place(col, work);
+                }
+                return;
+            }
+            Backend::Faer {
+                symbolic, l_values, ..
+            } => LltRef::new(symbolic, l_values),
+        };
+        let llt = symbolic;
+        let req = llt.symbolic().solve_in_place_scratch::<f64>(k, Par::Seq);
         let mut buf = MemBuffer::new(req);
         llt.solve_in_place_with_conj(
             Conj::No,

@@ -2,6 +2,7 @@
 //! complement.
 
 mod assemble;
+mod block_cholesky;
 mod cholesky;
 mod pattern;
 mod schur;

@@ -1,0 +1,588 @@
+//! Block sparse Cholesky over the variables' 3×3 blocks: symbolic once,
+//! numeric per iteration, up-looking (one block row of L at a time).
+//!
+//! Every variable here has at most [`MAX_DIM`](crate::factors::MAX_DIM) = 3
+//! scalars, so each block of L is stored as a zero-padded 3×3 array (the
+//! padded diagonal of `L_KK` is 1): the inner loops are fixed-size and
+//! unrolled, with no index lookups per scalar. The row patterns of L, the
+//! slot each entry lands in, and where every value of Ω is scattered are
+//! all computed once by [`BlockCholesky::analyze`], so a factorization
+//! touches no index structure it has to build and allocates nothing.
+//!
+//! It needs an elimination order that keeps each variable's scalars
+//! together (any variable ordering does); faer's scalar AMD does not, and
+//! goes through faer.
+
+use super::cholesky::{FactorizeError, PIVOT_TOLERANCE};
+use super::OmegaPattern;
+
+/// A zero-padded 3×3 block, column-major: `b[r + 3c]`.
+type Block = [f64; 9];
+
+const ZERO: Block = [0.0; 9];
+
+#[derive(Clone, Debug)]
+pub(crate) struct BlockCholesky {
+    /// Scalars of each block, in elimination order.
+    dims: Vec<usize>,
+    /// Natural offset of each block's first scalar, in elimination order.
+    offsets: Vec<usize>,
+    /// Off-diagonal blocks of L by block column, rows increasing.
+    col_ptr: Vec<usize>,
+    rows: Vec<u32>,
+    /// Row K of L: `(J, slot)` for every J < K with `L_KJ ≠ 0`, J increasing.
+    row_ptr: Vec<usize>,
+    row_cols: Vec<u32>,
+    row_slots: Vec<u32>,
+    /// Block column K of Ω: `(target in x, slot in Ω's values)`.
+    scatter_ptr: Vec<usize>,
+    scatter: Vec<(u32, u32)>,
+    /// Ω's diagonal slot of each scalar of each block (for the pivot test).
+    diag_slots: Vec<[usize; 3]>,
+    /// Numeric values: `L_IJ` (rows I's scalars, columns J's) and `L_KK`.
+    values: Vec<Block>,
+    diagonal: Vec<Block>,
+    /// Dense accumulator, one block per block row (kept zero between rows).
+    x: Vec<Block>,
+}
+
+impl BlockCholesky {
+    /// Symbolic analysis when `perm_fwd` (elimination position → natural
+    /// scalar) keeps every variable's scalars consecutive and in order;
+    /// `None` otherwise.
+    pub fn analyze(pattern: &OmegaPattern, perm_fwd: &[usize]) -> Option<Self> {
+        let index = pattern.index();
+        let n = pattern.dim();
+        let nb = index.num_variables();
+        if perm_fwd.len() != n {
+            return None;
+        }
+        // Scalar → (variable, component), once (`variable_of_scalar` scans).
+        let mut owner = vec![(0usize, 0usize); n];
+        for v in 0..nb {
+            for q in 0..index.dim(v) {
+                *owner.get_mut(index.offset(v) + q)? = (v, q);
+            }
+        }
+        let owner_of = |s: usize| owner.get(s).copied();
+        // Block order: position K → natural variable.
+        let mut order = Vec::with_capacity(nb);
+        let mut k = 0;
+        while k < n {
+            let (v, comp) = owner_of(perm_fwd[k])?;
+            let d = index.dim(v);
+            if comp != 0 || d == 0 || d > 3 || k + d > n {
+                return None;
+            }
+            for q in 0..d {
+                if perm_fwd[k + q] != index.offset(v) + q {
+                    return None;
+                }
+            }
+            order.push(v);
+            k += d;
+        }
+        if order.len() != nb {
+            return None;
+        }
+        let mut position = vec![usize::MAX; nb];
+        for (p, &v) in order.iter().enumerate() {
+            position[v] = p;
+        }
+
+        // Where each stored entry of Ω (natural upper triangle) goes: block
+        // column max(P(a), P(c)), block row min, local (row, column).
+        let col_ptr_s = pattern.col_ptr();
+        let row_idx = pattern.row_idx();
+        let mut per_col: Vec<Vec<(u32, u32)>> = vec![Vec::new(); nb];
+        let mut upper: Vec<Vec<usize>> = vec![Vec::new(); nb];
+        for c in 0..n {
+            let (vc, qc) = owner_of(c)?;
+            for (s, &r) in row_idx
+                .iter()
+                .enumerate()
+                .take(col_ptr_s[c + 1])
+                .skip(col_ptr_s[c])
+            {
+                let (vr, qr) = owner_of(r)?;
+                let (pr, pc) = (position[vr], position[vc]);
+                let s = u32::try_from(s).ok()?;
+                if pr == pc {
+                    // Diagonal block: keep both triangles of the accumulator.
+                    let base = 9 * pc;
+                    per_col[pc].push(((base + qr + 3 * qc) as u32, s));
+                    if qr != qc {
+                        per_col[pc].push(((base + qc + 3 * qr) as u32, s));
+                    }
+                } else if pr < pc {
+                    per_col[pc].push(((9 * pr + qr + 3 * qc) as u32, s));
+                    upper[pc].push(pr);
+                } else {
+                    per_col[pr].push(((9 * pc + qc + 3 * qr) as u32, s));
+                    upper[pr].push(pc);
+                }
+            }
+        }
+        for list in &mut upper {
+            list.sort_unstable();
+            list.dedup();
+        }
+
+        // Elimination tree (Liu, with path compression) and row patterns
+        // of L (the reach of each column's upper entries in the tree).
+        let mut parent = vec![usize::MAX; nb];
+        let mut ancestor = vec![usize::MAX; nb];
+        for (k, list) in upper.iter().enumerate() {
+            for &i in list {
+                let mut i = i;
+                while ancestor[i] != usize::MAX && ancestor[i] != k {
+                    let next = ancestor[i];
+                    ancestor[i] = k;
+                    i = next;
+                }
+                if ancestor[i] == usize::MAX {
+                    ancestor[i] = k;
+                    parent[i] = k;
+                }
+            }
+        }
+        let mut mark = vec![usize::MAX; nb];
+        let mut row_ptr = Vec::with_capacity(nb + 1);
+        let mut row_cols: Vec<u32> = Vec::new();
+        row_ptr.push(0);
+        let mut counts = vec![0usize; nb];
+        let mut reach = Vec::new();
+        for k in 0..nb {
+            mark[k] = k;
+            reach.clear();
+            for &i in &upper[k] {
+                let mut i = i;
+                while mark[i] != k {
+                    mark[i] = k;
+                    reach.push(i);
+                    i = parent[i];
+                    if i == usize::MAX {
+                        return None;
+                    }
+                }
+            }
+            reach.sort_unstable();
+            for &j in &reach {
+                counts[j] += 1;
+                row_cols.push(j as u32);
+            }
+            row_ptr.push(row_cols.len());
+        }
+        let mut col_ptr = Vec::with_capacity(nb + 1);
+        col_ptr.push(0);
+        for &c in &counts {
+            col_ptr.push(col_ptr[col_ptr.len() - 1] + c);
+        }
+        let total = col_ptr[nb];
+        let mut rows = vec![0u32; total];
+        let mut fill = col_ptr[..nb].to_vec();
+        let mut row_slots = Vec::with_capacity(row_cols.len());
+        for k in 0..nb {
+            for &j in &row_cols[row_ptr[k]..row_ptr[k + 1]] {
+                let slot = fill[j as usize];
+                fill[j as usize] += 1;
+                rows[slot] = k as u32;
+                row_slots.push(u32::try_from(slot).ok()?);
+            }
+        }
+
+        let mut scatter_ptr = Vec::with_capacity(nb + 1);
+        let mut scatter = Vec::with_capacity(pattern.nnz() * 2);
+        scatter_ptr.push(0);
+        for list in &per_col {
+            scatter.extend_from_slice(list);
+            scatter_ptr.push(scatter.len());
+        }
+        let dims: Vec<usize> = order.iter().map(|&v| index.dim(v)).collect();
+        let offsets: Vec<usize> = order.iter().map(|&v| index.offset(v)).collect();
+        let diag = pattern.diagonal_slots();
+        let diag_slots = offsets
+            .iter()
+            .zip(&dims)
+            .map(|(&o, &d)| {
+                let mut s = [0; 3];
+                for (q, slot) in s.iter_mut().enumerate().take(d) {
+                    *slot = diag[o + q];
+                }
+                s
+            })
+            .collect();
+        Some(BlockCholesky {
+            values: vec![ZERO; total],
+            diagonal: vec![ZERO; nb],
+            x: vec![ZERO; nb],
+            dims,
+            offsets,
+            col_ptr,
+            rows,
+            row_ptr,
+            row_cols,
+            row_slots,
+            scatter_ptr,
+            scatter,
+            diag_slots,
+        })
+    }
+
+    /// Structural nonzeros of L in scalars, lower triangle with diagonal.
+    pub fn nnz_l(&self) -> usize {
+        let mut nnz = 0;
+        for (j, &dj) in self.dims.iter().enumerate() {
+            nnz += dj * (dj + 1) / 2;
+            for &i in &self.rows[self.col_ptr[j]..self.col_ptr[j + 1]] {
+                nnz += dj * self.dims[i as usize];
+            }
+        }
+        nnz
+    }
+
+    /// Numeric factorization of Ω (values in the pattern's slots).
+    pub fn factorize(&mut self, omega: &[f64]) -> Result<(), FactorizeError> {
+        let nb = self.dims.len();
+        let mut tolerance_failure = None;
+        for k in 0..nb {
+            for &(t, s) in &self.scatter[self.scatter_ptr[k]..self.scatter_ptr[k + 1]] {
+                let (t, s) = (t as usize, s as usize);
+                self.x[t / 9][t % 9] += omega[s];
+            }
+            let mut d = std::mem::replace(&mut self.x[k], ZERO);
+            for p in self.row_ptr[k]..self.row_ptr[k + 1] {
+                let j = self.row_cols[p] as usize;
+                let slot = self.row_slots[p] as usize;
+                // y = L_JJ⁻¹ x_J, then every x_I below J in column J.
+                let mut y = std::mem::replace(&mut self.x[j], ZERO);
+                forward_3(&self.diagonal[j], &mut y);
+                for q in self.col_ptr[j]..slot {
+                    let i = self.rows[q] as usize;
+                    sub_mul(&mut self.x[i], &self.values[q], &y);
+                }
+                sub_tmul(&mut d, &y, &y);
+                self.values[slot] = transpose(&y);
+            }
+            let dk = self.dims[k];
+            match chol_3(&mut d, dk) {
+                Ok(()) => {}
+                Err(q) => {
+                    return Err(FactorizeError::NotPositiveDefinite {
+                        scalar: self.offsets[k] + q,
+                    })
+                }
+            }
+            if tolerance_failure.is_none() {
+                for q in 0..dk {
+                    let l = d[q + 3 * q];
+                    let healthy =
+                        l.is_finite() && l * l > PIVOT_TOLERANCE * omega[self.diag_slots[k][q]];
+                    if !healthy {
+                        tolerance_failure = Some(self.offsets[k] + q);
+                        break;
+                    }
+                }
+            }
+            self.diagonal[k] = d;
+        }
+        match tolerance_failure {
+            Some(scalar) => Err(FactorizeError::NotPositiveDefinite { scalar }),
+            None => Ok(()),
+        }
+    }
+
+    /// Solves `Ω x = rhs` in place (natural scalar order) with the last
+    /// factorization; `work` holds one block per variable.
+    pub fn solve_in_place(&self, rhs: &mut [f64], work: &mut Vec<[f64; 3]>) {
+        let nb = self.dims.len();
+        work.clear();
+        work.extend(self.offsets.iter().zip(&self.dims).map(|(&o, &d)| {
+            let mut v = [0.0; 3];
+            v[..d].copy_from_slice(&rhs[o..o + d]);
+            v
+        }));
+        // L y = b.
+        for j in 0..nb {
+            let yj = lower_solve(&self.diagonal[j], work[j]);
+            work[j] = yj;
+            for q in self.col_ptr[j]..self.col_ptr[j + 1] {
+                let i = self.rows[q] as usize;
+                let l = &self.values[q];
+                let wi = &mut work[i];
+                for c in 0..3 {
+                    for (r, w) in wi.iter_mut().enumerate() {
+                        *w -= l[r + 3 * c] * yj[c];
+                    }
+                }
+            }
+        }
+        // Lᵀ x = y.
+        for j in (0..nb).rev() {
+            let mut v = work[j];
+            for q in self.col_ptr[j]..self.col_ptr[j + 1] {
+                let i = self.rows[q] as usize;
+                let l = &self.values[q];
+                let xi = &work[i];
+                for (c, vc) in v.iter_mut().enumerate() {
+                    for (r, x) in xi.iter().enumerate() {
+                        *vc -= l[r + 3 * c] * x;
+                    }
+                }
+            }
+            work[j] = upper_solve(&self.diagonal[j], v);
+        }
+        for ((&o, &d), v) in self.offsets.iter().zip(&self.dims).zip(work.iter()) {
+            rhs[o..o + d].copy_from_slice(&v[..d]);
+        }
+    }
+}
+
+/// `y ← L⁻¹ y` for lower-triangular `L`, each of y's three columns.
+#[inline(always)]
+fn forward_3(l: &Block, y: &mut Block) {
+    for c in 0..3 {
+        let col = &mut y[3 * c..3 * c + 3];
+        col[0] /= l[0];
+        col[1] = (col[1] - l[1] * col[0]) / l[4];
+        col[2] = (col[2] - l[2] * col[0] - l[5] * col[1]) / l[8];
+    }
+}
+
+#[inline(always)]
+fn lower_solve(l: &Block, mut v: [f64; 3]) -> [f64; 3] {
+    v[0] /= l[0];
+    v[1] = (v[1] - l[1] * v[0]) / l[4];
+    v[2] = (v[2] - l[2] * v[0] - l[5] * v[1]) / l[8];
+    v
+}
+
+#[inline(always)]
+fn upper_solve(l: &Block, mut v: [f64; 3]) -> [f64; 3] {
+    // Lᵀ v = b, Lᵀ upper triangular.
+    v[2] /= l[8];
+    v[1] = (v[1] - l[5] * v[2]) / l[4];
+    v[0] = (v[0] - l[1] * v[1] - l[2] * v[2]) / l[0];
+    v
+}
+
+/// `x ← x − A·Y` where `A` holds `L_IJ` stored as (I rows, J columns), and
+/// `Y = L_JJ⁻¹ x_J` (J rows, K columns).
+#[inline(always)]
+fn sub_mul(x: &mut Block, a: &Block, y: &Block) {
+    for c in 0..3 {
+        for k in 0..3 {
+            let ykc = y[k + 3 * c];
+            for r in 0..3 {
+                x[r + 3 * c] -= a[r + 3 * k] * ykc;
+            }
+        }
+    }
+}
+
+/// `d ← d − Yᵀ Y`.
+#[inline(always)]
+fn sub_tmul(d: &mut Block, y: &Block, z: &Block) {
+    for c in 0..3 {
+        for r in 0..3 {
+            let mut s = 0.0;
+            for k in 0..3 {
+                s += y[k + 3 * r] * z[k + 3 * c];
+            }
+            d[r + 3 * c] -= s;
+        }
+    }
+}
+
+#[inline(always)]
+fn transpose(y: &Block) -> Block {
+    let mut t = ZERO;
+    for c in 0..3 {
+        for r in 0..3 {
+            t[c + 3 * r] = y[r + 3 * c];
+        }
+    }
+    t
+}
+
+/// Dense Cholesky of the leading `dim × dim` part of `d` in place (lower
+/// triangle; the padding becomes the identity). `Err(q)`: pivot q is not
+/// positive.
+#[inline(always)]
+fn chol_3(d: &mut Block, dim: usize) -> Result<(), usize> {
+    for c in 0..3 {
+        if c >= dim {
+            for r in 0..3 {
+                d[r + 3 * c] = if r == c { 1.0 } else { 0.0 };
+                d[c + 3 * r] = if r == c { 1.0 } else { 0.0 };
+            }
+            continue;
+        }
+        let mut p = d[c + 3 * c];
+        for k in 0..c {
+            p -= d[c + 3 * k] * d[c + 3 * k];
+        }
+        let positive = p > 0.0 && p.is_finite();
+        if !positive {
+            return Err(c);
+        }
+        let l = p.sqrt();
+        d[c + 3 * c] = l;
+        for r in c + 1..dim {
+            let mut s = d[r + 3 * c];
+            for k in 0..c {
+                s -= d[r + 3 * k] * d[c + 3 * k];
+            }
+            d[r + 3 * c] = s / l;
+        }
+        // Clear the upper triangle so the block is purely lower.
+        for r in 0..c {
+            d[r + 3 * c] = 0.0;
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use faer::sparse::linalg::SupernodalThreshold;
+    use nalgebra::Vector2;
+
+    use crate::factors::{Between, PointObservation, PosePrior};
+    use crate::linear::{ScalarOrdering, SparseCholesky};
+    use crate::optimizer::Workspace;
+    use crate::{FactorGraph, Noise, Ordering, Se2, SolverError, Values};
+
+    /// A loop of poses with landmarks seen from several of them, started
+    /// off the truth so Ω has no special structure.
+    fn scene(with_prior: bool) -> (FactorGraph, Values) {
+        let n = 9;
+        let mut g = FactorGraph::new();
+        let noise = Noise::from_sigmas([0.1, 0.2, 0.05]).unwrap();
+        if with_prior {
+            g.add(PosePrior::new(0, [0.0; 3], noise).unwrap());
+        }
+        for i in 0..n {
+            let j = (i + 1) % n;
+            g.add(Between::new(i, j, [1.0, 0.1 * i as f64, 0.7], noise).unwrap());
+        }
+        let pn = Noise::from_sigmas([0.3, 0.1]).unwrap();
+        for m in 0..3 {
+            for i in (m..n).step_by(3) {
+                g.add(PointObservation::new(i, m, [1.0, 0.5 - m as f64], pn).unwrap());
+            }
+        }
+        let values = Values {
+            poses: (0..n)
+                .map(|i| Se2::new(i as f64 * 0.9, (i * i) as f64 * 0.1, 0.3 * i as f64))
+                .collect(),
+            landmarks: (0..3)
+                .map(|m| Vector2::new(m as f64, 2.0 - m as f64))
+                .collect(),
+            scalars: Vec::new(),
+        };
+        (g, values)
+    }
+
+    #[test]
+    fn block_factorization_solves_as_faer_does_for_every_ordering() {
+        let (g, values) = scene(true);
+        for ordering in [
+            Ordering::Amd,
+            Ordering::MinimumDegree,
+            Ordering::Chronological,
+            Ordering::LandmarksFirst,
+            Ordering::PosesFirst,
+        ] {
+            let mut ws = Workspace::new(&g, &values, &ordering).unwrap();
+            assert_eq!(ws.cholesky().method(), "block");
+            ws.linearize(&g, &values).unwrap();
+            let perm = ScalarOrdering::Custom(ws.cholesky().permutation().to_vec());
+            let omega = ws.normal_equations().omega.clone();
+            let mut faer = SparseCholesky::analyze_with(
+                ws.pattern(),
+                &perm,
+                SupernodalThreshold::FORCE_SIMPLICIAL,
+            )
+            .unwrap();
+            assert_eq!(faer.nnz_l(), ws.cholesky().nnz_l(), "{ordering:?}");
+            let mut block = SparseCholesky::analyze_block(ws.pattern(), &perm).unwrap();
+            assert_eq!(block.nnz_l(), faer.nnz_l(), "{ordering:?}");
+            faer.factorize(ws.pattern(), &omega).unwrap();
+            block.factorize(ws.pattern(), &omega).unwrap();
+            let n = ws.pattern().dim();
+            let rhs: Vec<f64> = (0..n).map(|i| ((i * 7) % 5) as f64 - 2.0).collect();
+            let (mut a, mut b) = (rhs.clone(), rhs.clone());
+            faer.solve_in_place(&mut a);
+            block.solve_in_place(&mut b);
+            let scale = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            for (x, y) in a.iter().zip(&b) {
+                assert!((x - y).abs() <= 1e-10 * scale, "{ordering:?}: {x} vs {y}");
+            }
+            // Two right-hand sides at once give the same columns.
+            let mut two = [rhs.clone(), rhs.iter().map(|v| -v).collect()].concat();
+            block.solve_many_in_place(&mut two, 2);
+            for (k, (x, y)) in two[..n].iter().zip(&b).enumerate() {
+                assert_eq!(x, y, "column 0, scalar {k}");
+                assert_eq!(-two[n + k], *y, "column 1, scalar {k}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_factorization_after_a_failed_one_is_clean() {
+        let (g, values) = scene(true);
+        let mut ws = Workspace::new(&g, &values, &Ordering::MinimumDegree).unwrap();
+        ws.linearize(&g, &values).unwrap();
+        let good = ws.normal_equations().omega.clone();
+        let perm = ScalarOrdering::Custom(ws.cholesky().permutation().to_vec());
+        let mut block = SparseCholesky::analyze_block(ws.pattern(), &perm).unwrap();
+        let mut bad = good.clone();
+        for &s in ws.pattern().diagonal_slots() {
+            bad[s] = -1.0;
+        }
+        assert!(block.factorize(ws.pattern(), &bad).is_err());
+        block.factorize(ws.pattern(), &good).unwrap();
+        let mut again = SparseCholesky::analyze_block(ws.pattern(), &perm).unwrap();
+        again.factorize(ws.pattern(), &good).unwrap();
+        let n = ws.pattern().dim();
+        let (mut a, mut b) = (vec![1.0; n], vec![1.0; n]);
+        block.solve_in_place(&mut a);
+        again.solve_in_place(&mut b);
+        assert_eq!(a, b);
+    }
+
+    #[test]
+    fn a_gauge_freedom_names_the_variable() {
+        // No prior: validation refuses it before any factorization...
+        let (g, values) = scene(false);
+        assert!(matches!(
+            Workspace::new(&g, &values, &Ordering::MinimumDegree),
+            Err(SolverError::MissingPrior { .. })
+        ));
+        // ...and the factorization itself reports the first dependent pivot.
+        let (g, values) = scene(true);
+        let mut ws = Workspace::new(&g, &values, &Ordering::Chronological).unwrap();
+        ws.linearize(&g, &values).unwrap();
+        let perm = ScalarOrdering::Custom(ws.cholesky().permutation().to_vec());
+        let mut block = SparseCholesky::analyze_block(ws.pattern(), &perm).unwrap();
+        let mut omega = ws.normal_equations().omega.clone();
+        // Zero the first pose's heading row and column: a zero pivot.
+        let n = ws.pattern().dim();
+        let (col_ptr, row_idx) = (ws.pattern().col_ptr(), ws.pattern().row_idx());
+        for c in 0..n {
+            for (v, &r) in omega[col_ptr[c]..col_ptr[c + 1]]
+                .iter_mut()
+                .zip(&row_idx[col_ptr[c]..col_ptr[c + 1]])
+            {
+                if c == 2 || r == 2 {
+                    *v = 0.0;
+                }
+            }
+        }
+        assert_eq!(
+            block.factorize(ws.pattern(), &omega),
+            Err(crate::linear::FactorizeError::NotPositiveDefinite { scalar: 2 })
+        );
+    }
+}
