@@ -21,6 +21,7 @@ const { Smoother, Sparsity, Orderings, Kernels, GraphFile } = springs;
 const SEED = (process.env.SPRINGS_SEED ? Number(process.env.SPRINGS_SEED) : 20261215) >>> 0;
 const OPS = Number(process.env.SPRINGS_OPS ?? 10_000);
 const WARMUP = Math.min(2_000, Math.floor(OPS / 5));
+const EVENTS = 200_000;
 
 /** Panics reported by the hook (there must be none). */
 const panics = [];
@@ -315,5 +316,37 @@ test(`${OPS} random UI operations: refusals, never a trap; memory stops growing`
   }
   // wasm memory never shrinks, so "stops growing" is: equal after warm-up.
   assert.equal(end, warm, `wasm memory grew after warm-up: ${warm} → ${end} bytes`);
+});
+
+// The calls a page makes per pointer move and per frame, many times over:
+// each returns a string, an option or a refusal (a JsError). The heap keeps
+// ~25 MB free after the warm-up's peak, so this catches a leak of a few
+// hundred bytes a call (checked: one 5 KB figure kept every 20 calls is caught).
+test(`per-event calls leak nothing: ${EVENTS} hovers, readouts and refusals`, () => {
+  const { smoother: sm, sparsity: sp, orderings: o, kernels: k, graphFile: g } = live;
+  const calls = [
+    () => sp.hover(uniform(0, 700), uniform(0, 400)), () => sp.readout_text('density'), () => sp.status(),
+    () => o.hover(uniform(0, 700), uniform(0, 400)), () => o.readout_text('nnz-l', 1), () => o.status(),
+    () => k.hover(uniform(0, 700), uniform(0, 400)), () => k.describe(), () => k.rho('cauchy'),
+    () => sm.status(), () => sm.worst(), () => sm.focus_spring(1), () => g.summary(), () => g.status(),
+    () => sm.set_lie(NaN), () => sp.set_ordering('metis'), () => o.prepare(9), () => k.set_param(50),
+    () => k.render(10000, 1, 1), () => Kernels.format(uniform(-1e6, 1e6)),
+  ];
+  for (let i = 0; i < 2 * calls.length; i++) try { calls[i % calls.length](); } catch {} // warm
+  const before = memory.buffer.byteLength;
+  let refused = 0;
+  const start = performance.now();
+  for (let i = 0; i < EVENTS; i++) {
+    try {
+      calls[i % calls.length]();
+    } catch (e) {
+      assertClean(e, `per-event call ${i % calls.length}`);
+      refused += 1;
+    }
+  }
+  const after = memory.buffer.byteLength;
+  console.log(`# ${EVENTS} per-event calls in ${((performance.now() - start) / 1000).toFixed(1)} s, ${refused} refused; wasm memory ${before} → ${after} bytes`);
+  assert.ok(refused > 0, 'the refusals ran');
+  assert.equal(after, before, 'wasm memory grew over per-event calls');
   for (const fig of Object.values(live)) fig.free();
 });
