@@ -251,15 +251,16 @@ impl BlockCholesky {
                 self.x[t / 9][t % 9] += omega[s];
             }
             let mut d = std::mem::replace(&mut self.x[k], ZERO);
-            for p in self.row_ptr[k]..self.row_ptr[k + 1] {
-                let j = self.row_cols[p] as usize;
-                let slot = self.row_slots[p] as usize;
-                // y = L_JJ⁻¹ x_J, then every x_I below J in column J.
+            let row = self.row_ptr[k]..self.row_ptr[k + 1];
+            for (&j, &slot) in self.row_cols[row.clone()].iter().zip(&self.row_slots[row]) {
+                let (j, slot) = (j as usize, slot as usize);
+                // y = L_JJ⁻¹ x_J, then every x_I below J (and above K) in
+                // column J.
                 let mut y = std::mem::replace(&mut self.x[j], ZERO);
                 forward_3(&self.diagonal[j], &mut y);
-                for q in self.col_ptr[j]..slot {
-                    let i = self.rows[q] as usize;
-                    sub_mul(&mut self.x[i], &self.values[q], &y);
+                let above = self.col_ptr[j]..slot;
+                for (&i, l) in self.rows[above.clone()].iter().zip(&self.values[above]) {
+                    sub_mul(&mut self.x[i as usize], l, &y);
                 }
                 sub_tmul(&mut d, &y, &y);
                 self.values[slot] = transpose(&y);
