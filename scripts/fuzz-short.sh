@@ -18,9 +18,8 @@ seconds="${FUZZ_SECONDS:-25}"
 targets=(g2o_reader solve_bytes)
 
 # The replay always runs: it is quick and needs nothing but stable Rust. It
-# shares the main target directory, so faer and nalgebra are not rebuilt.
-CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$PWD/target}" \
-  cargo test --manifest-path fuzz/Cargo.toml --no-default-features --test replay
+# builds in fuzz/target (its own workspace), not in the main target dir.
+cargo test --manifest-path fuzz/Cargo.toml --no-default-features --test replay
 
 if [ "$seconds" = 0 ]; then
   echo "fuzz-short: FUZZ_SECONDS=0; ran the corpus replay only"
