@@ -34,6 +34,9 @@ cargo test --workspace --doc
 step "unit and integration tests"
 cargo test --workspace --tests
 
+step "fuzz targets: corpus replay, and a short libFuzzer run where nightly and cargo-fuzz exist"
+bash scripts/fuzz-short.sh
+
 step "the solver's and scenes' tests inside wasm (wasm32-wasip1 under Node's WASI)"
 bash scripts/test-wasi.sh
 
