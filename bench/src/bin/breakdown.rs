@@ -33,16 +33,9 @@ fn load(name: &str) -> Problem {
                 values: s.initial.clone(),
             };
         }
-        "m3500" => "../shared/datasets/M3500.g2o".to_string(),
-        "city10000" => "../shared/datasets/city10000.g2o".to_string(),
+        "m3500" => dataset("M3500.g2o"),
+        "city10000" => dataset("city10000.g2o"),
         other => other.to_string(),
-    };
-    let path = if std::path::Path::new(&path).exists() {
-        path
-    } else {
-        // Run from the workspace root rather than bench/.
-        path.trim_start_matches("../")
-            .replacen("shared", "../shared", 1)
     };
     let file = g2o::read_file(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
     let c = g2o::to_factor_graph(&file).unwrap_or_else(|e| panic!("{path}: {e}"));
@@ -51,6 +44,16 @@ fn load(name: &str) -> Problem {
         graph: c.graph,
         values: c.values,
     }
+}
+
+/// `shared/datasets/NAME` beside the workspace, run from its root or from
+/// `bench/`.
+fn dataset(name: &str) -> String {
+    ["../shared/datasets", "../../shared/datasets"]
+        .iter()
+        .map(|d| format!("{d}/{name}"))
+        .find(|p| std::path::Path::new(p).exists())
+        .unwrap_or_else(|| format!("../shared/datasets/{name}"))
 }
 
 fn arg<T: std::str::FromStr>(args: &[String], flag: &str) -> Option<T> {
@@ -142,9 +145,9 @@ fn report(p: &Problem, ordering: &Ordering, config: &LmConfig, runs: usize) {
         "  one of each: linearize {t_lin:.3} ms, factorize {t_fac:.3} ms, cost {t_cost:.3} ms, retract {t_retract:.3} ms"
     );
     println!(
-        "  nnz(Ω) {}, nnz(L) {}, supernodal {}",
+        "  nnz(Ω) {}, nnz(L) {}, factorization {}",
         ws.pattern().nnz(),
         ws.cholesky().nnz_l(),
-        ws.cholesky().is_supernodal()
+        ws.cholesky().method()
     );
 }
