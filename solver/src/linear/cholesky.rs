@@ -28,8 +28,11 @@ use super::OmegaPattern;
 pub const PIVOT_TOLERANCE: f64 = 1e-13;
 
 /// Unknowns from which faer's supernodal factorization replaces our block
-/// factorization (measured: city10000's 30,000 unknowns, faer supernodal).
-pub const BLOCK_MAX_DIM: usize = 20_000;
+/// factorization. On city10000 (30,000 unknowns) the two take the same
+/// instructions (callgrind: 142 M vs 140 M per factorization) but ours runs
+/// in 11–17 ms against faer's 21–24 ms here, so the block code covers every
+/// dataset we have; past this size dense supernodes should win.
+pub const BLOCK_MAX_DIM: usize = 200_000;
 
 /// Unknowns from which the supernodal factorization is always chosen.
 ///
