@@ -90,9 +90,32 @@ pub(crate) fn side(what: &str, value: f64) -> Result<u32, FigureError> {
     }
 }
 
+/// A count or an index from JavaScript: a whole number that fits a `u32`.
+/// wasm-bindgen would wrap a `u32` parameter modulo 2³² (2³² + 1 → 1) and
+/// truncate 1.5 to 1, so the facade takes `f64` and checks.
+pub(crate) fn whole(what: &str, value: f64) -> Result<u32, FigureError> {
+    if value.is_finite() && value.fract() == 0.0 && (0.0..=f64::from(u32::MAX)).contains(&value) {
+        Ok(value as u32)
+    } else {
+        Err(FigureError(format!(
+            "{what} must be a whole number from 0 to {}, got {value}",
+            u32::MAX
+        )))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn an_index_is_a_whole_number_not_a_wrapped_one() {
+        assert_eq!(whole("ordering index", 3.0).ok(), Some(3));
+        for bad in [4294967296.0, -1.0, 1.5, f64::NAN, f64::INFINITY] {
+            let e = whole("ordering index", bad).err().map(|e| e.to_string());
+            assert!(e.is_some_and(|e| e.starts_with("ordering index must be a whole number")));
+        }
+    }
 
     #[test]
     fn a_side_is_a_whole_number_not_a_wrapped_one() {

@@ -33,7 +33,7 @@ use springs_widgets::to_straight_rgba;
 use tiny_skia::Pixmap;
 use wasm_bindgen::prelude::*;
 
-use crate::error::{in_range, js, side, FigureError};
+use crate::error::{in_range, js, side, whole, FigureError};
 
 /// Largest canvas side, in device pixels.
 const MAX_SIDE: u32 = 4096;
@@ -321,6 +321,12 @@ impl Orderings {
         })
     }
 
+    /// Row `k` for an index from JavaScript: `None` unless a whole number
+    /// in range (a `u32` parameter would wrap 2³² to 0 silently).
+    fn js_row(&self, k: f64) -> Option<&springs_widgets::orderings::OrderingRow> {
+        self.row(whole("ordering index", k).ok()?)
+    }
+
     fn row(&self, k: u32) -> Option<&springs_widgets::orderings::OrderingRow> {
         self.state.rows().get(k as usize)
     }
@@ -349,29 +355,38 @@ impl Orderings {
         self.try_set_size(poses).map_err(js)
     }
 
-    pub fn prepare(&mut self, k: u32) -> Result<bool, JsError> {
-        self.try_prepare(k).map_err(js)
+    pub fn prepare(&mut self, k: f64) -> Result<bool, JsError> {
+        self.try_prepare(whole("ordering index", k).map_err(js)?)
+            .map_err(js)
     }
 
-    pub fn timing_repeats(&self, k: u32) -> Result<u32, JsError> {
-        self.try_timing_repeats(k).map_err(js)
+    pub fn timing_repeats(&self, k: f64) -> Result<u32, JsError> {
+        self.try_timing_repeats(whole("ordering index", k).map_err(js)?)
+            .map_err(js)
     }
 
-    pub fn timing_batches(&self, k: u32) -> Result<u32, JsError> {
-        self.try_timing_batches(k).map_err(js)
+    pub fn timing_batches(&self, k: f64) -> Result<u32, JsError> {
+        self.try_timing_batches(whole("ordering index", k).map_err(js)?)
+            .map_err(js)
     }
 
-    pub fn factorize(&mut self, k: u32, repeats: u32) -> Result<(), JsError> {
+    pub fn factorize(&mut self, k: f64, repeats: f64) -> Result<(), JsError> {
+        let k = whole("ordering index", k).map_err(js)?;
+        let repeats = whole("repeats", repeats).map_err(js)?;
         self.try_factorize(k, repeats).map_err(js)
     }
 
-    pub fn record_time(&mut self, k: u32, elapsed_ms: f64, repeats: u32) -> Result<(), JsError> {
+    pub fn record_time(&mut self, k: f64, elapsed_ms: f64, repeats: f64) -> Result<(), JsError> {
+        let k = whole("ordering index", k).map_err(js)?;
+        let repeats = whole("repeats", repeats).map_err(js)?;
         self.try_record_time(k, elapsed_ms, repeats).map_err(js)
     }
 
     #[wasm_bindgen(js_name = release)]
-    pub fn js_release(&mut self, k: u32) {
-        self.release(k)
+    pub fn js_release(&mut self, k: f64) {
+        if let Ok(k) = whole("ordering index", k) {
+            self.release(k)
+        }
     }
 
     /// Solves in every ordering within budget; the largest difference.
@@ -415,8 +430,8 @@ impl Orderings {
     }
 
     #[wasm_bindgen(js_name = readout_text)]
-    pub fn js_readout_text(&self, metric: &str, k: u32) -> Option<String> {
-        self.readout_text(metric, k)
+    pub fn js_readout_text(&self, metric: &str, k: f64) -> Option<String> {
+        self.readout_text(metric, whole("ordering index", k).ok()?)
     }
 
     #[wasm_bindgen(js_name = clear_focus)]
@@ -480,34 +495,34 @@ impl Orderings {
     }
 
     /// Ordering `k`'s stable name (`min-degree`, …).
-    pub fn ordering_name(&self, k: u32) -> Option<String> {
-        Some(self.row(k)?.ordering.name().to_string())
+    pub fn ordering_name(&self, k: f64) -> Option<String> {
+        Some(self.js_row(k)?.ordering.name().to_string())
     }
 
-    pub fn nnz_l(&self, k: u32) -> Option<f64> {
-        Some(self.row(k)?.counts.nnz_l as f64)
+    pub fn nnz_l(&self, k: f64) -> Option<f64> {
+        Some(self.js_row(k)?.counts.nnz_l as f64)
     }
 
-    pub fn density(&self, k: u32) -> Option<f64> {
-        Some(self.row(k)?.counts.density())
+    pub fn density(&self, k: f64) -> Option<f64> {
+        Some(self.js_row(k)?.counts.density())
     }
 
-    pub fn fill_edges(&self, k: u32) -> Option<f64> {
-        Some(self.row(k)?.counts.fill_edges as f64)
+    pub fn fill_edges(&self, k: f64) -> Option<f64> {
+        Some(self.js_row(k)?.counts.fill_edges as f64)
     }
 
-    pub fn flops(&self, k: u32) -> Option<f64> {
-        Some(self.row(k)?.counts.flops as f64)
+    pub fn flops(&self, k: f64) -> Option<f64> {
+        Some(self.js_row(k)?.counts.flops as f64)
     }
 
     /// The time of one factorization (fastest batch), ms; `undefined` until measured.
-    pub fn ms(&self, k: u32) -> Option<f64> {
-        self.row(k)?.time_ms
+    pub fn ms(&self, k: f64) -> Option<f64> {
+        self.js_row(k)?.time_ms
     }
 
     /// Whether ordering `k` is cheap enough to time live.
-    pub fn timeable(&self, k: u32) -> bool {
-        self.row(k).is_some_and(|r| r.timeable())
+    pub fn timeable(&self, k: f64) -> bool {
+        self.js_row(k).is_some_and(|r| r.timeable())
     }
 
     /// The largest difference between the solutions; `undefined` until computed.
@@ -533,7 +548,8 @@ impl Orderings {
     }
 
     /// The fitted exponent of nnz(L) ∝ nᵖ for ordering `k`, once two sizes are in.
-    pub fn exponent(&self, k: u32) -> Option<f64> {
+    pub fn exponent(&self, k: f64) -> Option<f64> {
+        let k = whole("ordering index", k).ok()?;
         self.state.series().exponent(k as usize)
     }
 }
@@ -543,7 +559,9 @@ mod tests {
     use super::*;
 
     fn names(o: &Orderings) -> Vec<String> {
-        (0..o.count()).filter_map(|k| o.ordering_name(k)).collect()
+        (0..o.count())
+            .filter_map(|k| o.ordering_name(f64::from(k)))
+            .collect()
     }
 
     #[test]
@@ -558,9 +576,9 @@ mod tests {
                 "landmarks-first"
             ]
         );
-        assert_eq!((o.nnz_l(3), o.fill_edges(3)), (Some(351.0), Some(20.0)));
-        assert_eq!((o.nnz_l(2), o.fill_edges(2)), (Some(216.0), Some(5.0)));
-        assert_eq!(o.ms(0), None);
+        assert_eq!((o.nnz_l(3.0), o.fill_edges(3.0)), (Some(351.0), Some(20.0)));
+        assert_eq!((o.nnz_l(2.0), o.fill_edges(2.0)), (Some(216.0), Some(5.0)));
+        assert_eq!(o.ms(0.0), None);
         assert!(o
             .try_factorize(0, 1)
             .unwrap_err()
@@ -573,12 +591,12 @@ mod tests {
         o.try_record_time(0, 3.0, 2).unwrap();
         o.try_record_time(0, 1.0, 2).unwrap();
         o.try_record_time(0, 10.0, 2).unwrap();
-        assert_eq!(o.ms(0), Some(0.5), "the fastest batch, per factorization");
+        assert_eq!(o.ms(0.0), Some(0.5), "the fastest batch, per factorization");
         assert_eq!(o.try_timing_batches(0).unwrap(), 5);
         assert_eq!(o.readout_text("ms", 0).as_deref(), Some("500\u{2009}µs"));
         assert_eq!(o.readout_text("ms", 1), None);
         assert_eq!(o.readout_text("nnz-l", 3).as_deref(), Some("351"));
-        assert_eq!(o.ms(1), None);
+        assert_eq!(o.ms(1.0), None);
         o.release(0);
         assert!(o.try_factorize(0, 1).is_err());
         let mut solves = 0;
@@ -632,10 +650,10 @@ mod tests {
     #[test]
     fn the_sweep_fits_exponents() {
         let mut o = Orderings::try_new("loop").unwrap();
-        assert_eq!(o.exponent(0), None);
+        assert_eq!(o.exponent(0.0), None);
         assert!(o.try_advance_series().unwrap());
         assert!(o.try_advance_series().unwrap());
-        let md = o.exponent(0).unwrap();
+        let md = o.exponent(0.0).unwrap();
         assert!(md > 0.8 && md < 1.3, "{md}");
         assert_eq!(o.series_points(), 2);
         assert!(!o.series_complete());

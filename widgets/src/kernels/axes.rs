@@ -242,13 +242,12 @@ pub fn format_value(v: f64) -> String {
         };
         return format!("{sign}{s}");
     }
-    let mut k = libm::floor(libm::log10(a)) as i32;
-    let mut m = a / libm::pow(10.0, f64::from(k));
-    if format!("{m:.2}") == "10.00" {
-        k += 1;
-        m /= 10.0;
-    }
-    let m = format!("{m:.2}");
+    // std's exponent formatting is exact for every double, subnormals
+    // included (dividing by 10^k overflows to ∞ below 1e-308), and rounds
+    // 9.999e5 up to 1.00e6 by itself.
+    let text = format!("{a:.2e}");
+    let (m, k) = text.split_once('e').unwrap_or((text.as_str(), "0"));
+    let k: i32 = k.parse().unwrap_or(0);
     let m = m.trim_end_matches('0').trim_end_matches('.');
     format!("{sign}{m}×10{}", superscript(k))
 }
@@ -269,6 +268,14 @@ mod tests {
         assert!(y.px(0.0) > 1e4, "zero drops far below a log axis");
         let bad = AxisMap::new(f64::NAN, 1.0, true, 0.0, 1.0);
         assert_eq!((bad.value(0.0), bad.value(1.0)), (1.0, 10.0));
+    }
+
+    #[test]
+    fn labels_every_double_even_subnormals() {
+        assert_eq!(format_value(5e-324), "4.94×10⁻³²⁴");
+        assert_eq!(format_value(-2.5e-7), "−2.5×10⁻⁷");
+        assert_eq!(format_value(9.999e5), "1×10⁶");
+        assert_eq!(format_value(f64::MAX), "1.8×10³⁰⁸");
     }
 
     #[test]
