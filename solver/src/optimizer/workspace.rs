@@ -19,7 +19,8 @@ pub struct Workspace {
     pattern: OmegaPattern,
     cholesky: SparseCholesky,
     pub(crate) normal: NormalEquations,
-    pub(crate) damped: Vec<f64>,
+    /// Ω's diagonal saved while a trial damps it in place.
+    saved_diagonal: Vec<f64>,
     pub(crate) delta: Vec<f64>,
     pub(crate) trial: Values,
     schur: bool,
@@ -61,7 +62,7 @@ impl Workspace {
         })?;
         Ok(Workspace {
             normal: NormalEquations::zeros(&pattern),
-            damped: vec![0.0; pattern.nnz()],
+            saved_diagonal: vec![0.0; pattern.dim()],
             delta: vec![0.0; pattern.dim()],
             trial: values.clone(),
             schur: false,
@@ -139,16 +140,33 @@ impl Workspace {
     /// Solves `(Ω + D) Δ = −b` into `self.delta`, where `D` is added to the
     /// diagonal (`None`: undamped).
     pub(crate) fn solve(&mut self, diagonal_add: Option<&[f64]>) -> Result<(), SolverError> {
-        self.damped.copy_from_slice(&self.normal.omega);
-        if let Some(add) = diagonal_add {
-            for (&slot, &d) in self.pattern.diagonal_slots().iter().zip(add) {
-                self.damped[slot] += d;
-            }
+        let Some(add) = diagonal_add else {
+            return self.solve_current();
+        };
+        // Damp Ω's diagonal in place and put the saved values back after the
+        // solve (bit for bit), rather than copying all of Ω every trial.
+        let slots = self.pattern.diagonal_slots();
+        let omega = &mut self.normal.omega;
+        for ((&slot, &d), saved) in slots.iter().zip(add).zip(&mut self.saved_diagonal) {
+            let v = &mut omega[slot];
+            *saved = *v;
+            *v += d;
         }
+        let result = self.solve_current();
+        let slots = self.pattern.diagonal_slots();
+        let omega = &mut self.normal.omega;
+        for (&slot, &v) in slots.iter().zip(&self.saved_diagonal) {
+            omega[slot] = v;
+        }
+        result
+    }
+
+    /// Solves `Ω Δ = −b` with `Ω` as it stands in `self.normal`.
+    fn solve_current(&mut self) -> Result<(), SolverError> {
         if self.schur {
             return self.solve_schur();
         }
-        if let Err(e) = self.cholesky.factorize(&self.pattern, &self.damped) {
+        if let Err(e) = self.cholesky.factorize(&self.pattern, &self.normal.omega) {
             return Err(self.factorize_error(e));
         }
         for (d, b) in self.delta.iter_mut().zip(&self.normal.b) {
@@ -170,7 +188,7 @@ impl Workspace {
             .filter(|&v| self.structure.kind(v) == VarKind::Landmark)
             .collect();
         let damped = NormalEquations {
-            omega: self.damped.clone(),
+            omega: self.normal.omega.clone(),
             b: self.normal.b.clone(),
             cost: self.normal.cost,
         };
