@@ -79,20 +79,60 @@ pub fn linearize_graph(
                 .copy_from(&lin.jacobians[layout.block[1]]);
         }
         let wj = j * w;
-        let h: SMatrix<f64, 6, 6> = wj.transpose() * j;
-        let g: SVector<f64, 6> = wj.transpose() * lin.residual;
+        let r = &lin.residual;
 
         let slots = pattern.factor_slots(k);
-        let len = layout.len();
-        let mut s = 0;
-        for l2 in 0..len {
-            for l1 in 0..=l2 {
-                out.omega[slots[s] as usize] += h[(l1, l2)];
-                s += 1;
-            }
-            let (v, comp) = layout.scalar(l2);
-            out.b[index.offset(v) + comp] += g[l2];
+        let d0 = layout.dims[0];
+        let off = [
+            index.offset(layout.vars[0]),
+            index.offset(layout.vars[layout.arity - 1]),
+        ];
+        // Compile-time sizes per factor shape: the loops unroll and the
+        // slot list is bounds-checked once.
+        let (omega, b) = (&mut out.omega, &mut out.b);
+        match layout.len() {
+            6 => scatter::<6>(&wj, &j, r, slots, d0, off, omega, b),
+            5 => scatter::<5>(&wj, &j, r, slots, d0, off, omega, b),
+            4 => scatter::<4>(&wj, &j, r, slots, d0, off, omega, b),
+            3 => scatter::<3>(&wj, &j, r, slots, d0, off, omega, b),
+            2 => scatter::<2>(&wj, &j, r, slots, d0, off, omega, b),
+            _ => scatter::<1>(&wj, &j, r, slots, d0, off, omega, b),
         }
     }
     out.cost = cost;
+}
+
+/// Adds a factor's `N × N` local `w JᵀJ` (upper triangle only, in its slot
+/// order) to Ω and its `w Jᵀr̄` to b. Local scalar `l` is component `l` of
+/// the first variable below `d0`, else component `l − d0` of the second.
+///
+/// Each entry is summed over the three rows in the order nalgebra's
+/// `wjᵀ * j` uses, so Ω is bit-for-bit the full product's upper triangle.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn scatter<const N: usize>(
+    wj: &SMatrix<f64, 3, 6>,
+    j: &SMatrix<f64, 3, 6>,
+    r: &SVector<f64, 3>,
+    slots: &[u32],
+    d0: usize,
+    off: [usize; 2],
+    omega: &mut [f64],
+    b: &mut [f64],
+) {
+    let slots = &slots[..N * (N + 1) / 2];
+    let mut s = 0;
+    for l2 in 0..N {
+        for l1 in 0..=l2 {
+            let h = wj[(0, l1)] * j[(0, l2)] + wj[(1, l1)] * j[(1, l2)] + wj[(2, l1)] * j[(2, l2)];
+            omega[slots[s] as usize] += h;
+            s += 1;
+        }
+        let i = if l2 < d0 {
+            off[0] + l2
+        } else {
+            off[1] + l2 - d0
+        };
+        b[i] += wj[(0, l2)] * r[0] + wj[(1, l2)] * r[1] + wj[(2, l2)] * r[2];
+    }
 }
