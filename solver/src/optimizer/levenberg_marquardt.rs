@@ -79,6 +79,13 @@ pub struct LevenbergMarquardt {
     lambda: f64,
     report: Report,
     linearized: bool,
+    /// The workspace already holds the linearization at `values`, made
+    /// when the accepted trial was evaluated (still to be checked).
+    prelinearized: bool,
+    /// Evaluate the next trial point by linearizing it (cost and
+    /// linearization from one pass) rather than by its cost alone: chosen
+    /// after an accepted trial, when the next is likely accepted too.
+    fuse_next: bool,
     scaled_diagonal: Vec<f64>,
     /// λ·D for the current trial (kept to reuse its allocation).
     damping: Vec<f64>,
@@ -114,6 +121,8 @@ impl LevenbergMarquardt {
             cost,
             report,
             linearized: false,
+            prelinearized: false,
+            fuse_next: true,
             scaled_diagonal: Vec::new(),
             damping: Vec::new(),
         })
@@ -157,7 +166,12 @@ impl LevenbergMarquardt {
             return Ok(None);
         }
         if !self.linearized {
-            ws.linearize(graph, &self.values)?;
+            if self.prelinearized {
+                self.prelinearized = false;
+                ws.check_linearization()?;
+            } else {
+                ws.linearize(graph, &self.values)?;
+            }
             let (lo, hi) = (self.config.min_diagonal, self.config.max_diagonal);
             let omega = &ws.normal.omega;
             self.scaled_diagonal.clear();
@@ -186,7 +200,12 @@ impl LevenbergMarquardt {
                 .sum::<f64>();
         let step_norm = ws.delta.iter().map(|d| d * d).sum::<f64>().sqrt();
         ws.retract_trial(&self.values);
-        let trial_cost = graph.cost(&ws.trial);
+        let fused = self.fuse_next;
+        let trial_cost = if fused {
+            ws.linearize_trial(graph)
+        } else {
+            graph.cost(&ws.trial)
+        };
         if trial_cost.is_nan() {
             return Err(SolverError::NonFinite {
                 what: "the cost after a step",
@@ -208,12 +227,17 @@ impl LevenbergMarquardt {
             gain_ratio,
         };
         self.report.trials.push(trial);
+        self.fuse_next = accepted;
 
         if accepted {
             let decrease = (self.cost - trial_cost) / self.cost;
             std::mem::swap(&mut self.values, &mut ws.trial);
             self.cost = trial_cost;
             self.linearized = false;
+            if fused {
+                ws.adopt_trial_linearization();
+                self.prelinearized = true;
+            }
             let factor = (1.0 - (2.0 * gain_ratio - 1.0).powi(3)).max(1.0 / 3.0);
             self.lambda = (self.lambda * factor).max(self.config.lambda_min);
             if decrease < self.config.relative_tolerance {

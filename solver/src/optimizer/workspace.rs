@@ -19,6 +19,9 @@ pub struct Workspace {
     pattern: OmegaPattern,
     cholesky: SparseCholesky,
     pub(crate) normal: NormalEquations,
+    /// The linearization at `trial`, when an optimizer evaluates a trial
+    /// point by linearizing it (its cost comes from the same pass).
+    trial_normal: NormalEquations,
     /// Ω's diagonal saved while a trial damps it in place.
     saved_diagonal: Vec<f64>,
     pub(crate) delta: Vec<f64>,
@@ -62,6 +65,7 @@ impl Workspace {
         })?;
         Ok(Workspace {
             normal: NormalEquations::zeros(&pattern),
+            trial_normal: NormalEquations::zeros(&pattern),
             saved_diagonal: vec![0.0; pattern.dim()],
             delta: vec![0.0; pattern.dim()],
             trial: values.clone(),
@@ -113,6 +117,27 @@ impl Workspace {
     /// Linearizes at `values` into the workspace's normal equations.
     pub fn linearize(&mut self, graph: &FactorGraph, values: &Values) -> Result<(), SolverError> {
         linearize_graph(graph, values, &self.pattern, &mut self.normal);
+        self.check_linearization()
+    }
+
+    /// Linearizes at `trial` into a spare buffer, leaving the current normal
+    /// equations alone, and returns the cost there: bit for bit
+    /// `graph.cost(trial)` (same residuals, same summation order).
+    pub(crate) fn linearize_trial(&mut self, graph: &FactorGraph) -> f64 {
+        linearize_graph(graph, &self.trial, &self.pattern, &mut self.trial_normal);
+        self.trial_normal.cost
+    }
+
+    /// Makes the last [`linearize_trial`](Self::linearize_trial) the
+    /// current linearization (after the trial was accepted; not checked —
+    /// call [`check_linearization`](Self::check_linearization) before use).
+    pub(crate) fn adopt_trial_linearization(&mut self) {
+        std::mem::swap(&mut self.normal, &mut self.trial_normal);
+    }
+
+    /// The checks [`linearize`](Self::linearize) makes: a finite cost,
+    /// Jacobians and residuals.
+    pub(crate) fn check_linearization(&self) -> Result<(), SolverError> {
         if !self.normal.cost.is_finite() {
             return Err(SolverError::NonFinite {
                 what: "the cost at the current estimate",
