@@ -47,6 +47,11 @@ done
 say "native: ours, factrs, tiny-solver (RAYON_NUM_THREADS=1; the bench also pins rayon and faer)"
 RAYON_NUM_THREADS=1 "$target/release/peers" --wasm "$tmp/wasm.tsv" "${quick[@]}" >"$tmp/tables.md"
 
+say "the figures' bundle and the first figure in headless Chromium (scripts/first-figure.mjs)"
+bash scripts/npm-deps.sh >&2
+bash scripts/build-wasm.sh >&2
+node scripts/first-figure.mjs 5 >"$tmp/web.txt"
+
 load_after=$(cut -d' ' -f1-3 /proc/loadavg)
 cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//')
 cores=$(grep -c '^processor' /proc/cpuinfo)
@@ -90,5 +95,13 @@ cores=$(grep -c '^processor' /proc/cpuinfo)
   echo "means ours is faster."
   echo
   cat "$tmp/tables.md"
+  echo
+  echo "## The bundle and the first figure"
+  echo
+  echo "\`scripts/build-wasm.sh\` (release, LTO, one codegen unit, \`wasm-opt -O3\` from npm's binaryen), then"
+  echo "\`node scripts/first-figure.mjs 5\`: navigation → w15.1 \`data-ready\` (wasm fetched and compiled, the"
+  echo "Apartment solved, the first frame drawn) in headless Chromium with a cold profile per run."
+  echo
+  sed 's/^/- /' "$tmp/web.txt"
 } >BENCHMARKS.md
 say "wrote BENCHMARKS.md"
