@@ -92,34 +92,57 @@ impl BlockCholesky {
 
         // Where each stored entry of Ω (natural upper triangle) goes: block
         // column max(P(a), P(c)), block row min, local (row, column).
+        // Two passes (count, then place) so the scatter list is laid out
+        // per block column without a growing vector per column.
         let col_ptr_s = pattern.col_ptr();
         let row_idx = pattern.row_idx();
-        let mut per_col: Vec<Vec<(u32, u32)>> = vec![Vec::new(); nb];
+        let mut scatter_ptr = vec![0usize; nb + 1];
         let mut upper: Vec<Vec<usize>> = vec![Vec::new(); nb];
         for c in 0..n {
             let (vc, qc) = owner_of(c)?;
-            for (s, &r) in row_idx
-                .iter()
-                .enumerate()
-                .take(col_ptr_s[c + 1])
-                .skip(col_ptr_s[c])
-            {
+            for &r in row_idx.get(*col_ptr_s.get(c)?..*col_ptr_s.get(c + 1)?)? {
                 let (vr, qr) = owner_of(r)?;
                 let (pr, pc) = (position[vr], position[vc]);
-                let s = u32::try_from(s).ok()?;
+                if pr == pc {
+                    scatter_ptr[pc + 1] += if qr != qc { 2 } else { 1 };
+                } else {
+                    let (lo, hi) = if pr < pc { (pr, pc) } else { (pc, pr) };
+                    scatter_ptr[hi + 1] += 1;
+                    // Off-diagonal blocks are stored whole: one entry each.
+                    if qr == 0 && qc == 0 {
+                        upper[hi].push(lo);
+                    }
+                }
+            }
+        }
+        for k in 0..nb {
+            scatter_ptr[k + 1] += scatter_ptr[k];
+        }
+        let mut next = scatter_ptr[..nb].to_vec();
+        let mut scatter = vec![(0u32, 0u32); scatter_ptr[nb]];
+        let mut place = |col: usize, t: usize, s: u32| -> Option<()> {
+            *scatter.get_mut(next[col])? = (u32::try_from(t).ok()?, s);
+            next[col] += 1;
+            Some(())
+        };
+        for c in 0..n {
+            let (vc, qc) = owner_of(c)?;
+            let (start, end) = (*col_ptr_s.get(c)?, *col_ptr_s.get(c + 1)?);
+            for (s, &r) in row_idx.get(start..end)?.iter().enumerate() {
+                let (vr, qr) = owner_of(r)?;
+                let (pr, pc) = (position[vr], position[vc]);
+                let s = u32::try_from(start + s).ok()?;
                 if pr == pc {
                     // Diagonal block: keep both triangles of the accumulator.
                     let base = 9 * pc;
-                    per_col[pc].push(((base + qr + 3 * qc) as u32, s));
+                    place(pc, base + qr + 3 * qc, s)?;
                     if qr != qc {
-                        per_col[pc].push(((base + qc + 3 * qr) as u32, s));
+                        place(pc, base + qc + 3 * qr, s)?;
                     }
                 } else if pr < pc {
-                    per_col[pc].push(((9 * pr + qr + 3 * qc) as u32, s));
-                    upper[pc].push(pr);
+                    place(pc, 9 * pr + qr + 3 * qc, s)?;
                 } else {
-                    per_col[pr].push(((9 * pc + qc + 3 * qr) as u32, s));
-                    upper[pr].push(pc);
+                    place(pr, 9 * pc + qc + 3 * qr, s)?;
                 }
             }
         }
@@ -191,13 +214,6 @@ impl BlockCholesky {
             }
         }
 
-        let mut scatter_ptr = Vec::with_capacity(nb + 1);
-        let mut scatter = Vec::with_capacity(pattern.nnz() * 2);
-        scatter_ptr.push(0);
-        for list in &per_col {
-            scatter.extend_from_slice(list);
-            scatter_ptr.push(scatter.len());
-        }
         let dims: Vec<usize> = order.iter().map(|&v| index.dim(v)).collect();
         let offsets: Vec<usize> = order.iter().map(|&v| index.offset(v)).collect();
         let diag = pattern.diagonal_slots();
