@@ -39,15 +39,6 @@ impl LocalLayout {
     pub fn len(&self) -> usize {
         self.dims[..self.arity].iter().sum()
     }
-
-    /// Local scalar `l` → (variable id, component).
-    pub fn scalar(&self, l: usize) -> (usize, usize) {
-        if l < self.dims[0] {
-            (self.vars[0], l)
-        } else {
-            (self.vars[1], l - self.dims[0])
-        }
-    }
 }
 
 impl OmegaPattern {
@@ -107,25 +98,40 @@ impl OmegaPattern {
             }
         }
 
-        let position = |a: usize, c: usize, p: usize, q: usize| -> usize {
+        // Rows above variable a's within column c's list (a ≤ c).
+        let rows_before = |a: usize, c: usize| -> usize {
             let list = &upper[c];
             let k = list
                 .binary_search(&a)
                 .expect("pattern holds every factor pair");
-            let before: usize = list[..k].iter().map(|&v| index.dim(v)).sum();
-            col_ptr[index.offset(c) + q] + before + p
+            list[..k].iter().map(|&v| index.dim(v)).sum()
         };
 
-        let mut slots = Vec::new();
+        let mut slots =
+            Vec::with_capacity(locals.iter().map(|l| l.len() * (l.len() + 1) / 2).sum());
         let mut slot_start = Vec::with_capacity(locals.len() + 1);
         slot_start.push(0);
         for layout in &locals {
+            // One search per block pair (b₁ ≤ b₂), not per scalar entry.
+            let (v0, v1) = (layout.vars[0], layout.vars[layout.arity - 1]);
+            let before = [
+                [rows_before(v0, v0), rows_before(v0, v1)],
+                [0, rows_before(v1, v1)],
+            ];
+            let block_of = |l: usize| -> (usize, usize) {
+                if l < layout.dims[0] {
+                    (0, l)
+                } else {
+                    (1, l - layout.dims[0])
+                }
+            };
             let len = layout.len();
             for l2 in 0..len {
+                let (b2, q) = block_of(l2);
+                let column = col_ptr[index.offset(layout.vars[b2]) + q];
                 for l1 in 0..=l2 {
-                    let (v1, p) = layout.scalar(l1);
-                    let (v2, q) = layout.scalar(l2);
-                    slots.push(position(v1, v2, p, q) as u32);
+                    let (b1, p) = block_of(l1);
+                    slots.push((column + before[b1][b2] + p) as u32);
                 }
             }
             slot_start.push(slots.len());
