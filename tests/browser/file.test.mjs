@@ -6,47 +6,17 @@
 // line number, and the figure works afterwards.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { existsSync } from 'node:fs';
-import { mkdir, mkdtemp, rm } from 'node:fs/promises';
-import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
-import { serve } from '../../scripts/serve.mjs';
+import { ARTIFACTS, ROOT, openPage } from './launch.mjs';
 
-const ROOT = fileURLToPath(new URL('../../', import.meta.url));
-const ARTIFACTS = join(ROOT, 'artifacts');
-const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
 const CITY = join(ROOT, '../shared/datasets/city10000.g2o');
 
-let server;
-let context;
 let page;
-let profile;
-const problems = [];
+let close;
+let problems = [];
 
 before(async () => {
-  assert.ok(existsSync(join(ROOT, 'web/pkg/springs_wasm_bg.wasm')), 'run scripts/build-wasm.sh first');
-  assert.ok(existsSync(CHROMIUM), `no Chromium at ${CHROMIUM} (apt-get install chromium)`);
-  await mkdir(ARTIFACTS, { recursive: true });
-  server = await serve({ root: join(ROOT, 'web'), port: 0 });
-  profile = await mkdtemp(join(tmpdir(), 'springs-chromium-'));
-  context = await chromium.launchPersistentContext(profile, {
-    executablePath: CHROMIUM,
-    headless: true,
-    args: [
-      '--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-      '--disable-background-networking', '--disable-component-update', '--disable-sync',
-    ],
-    viewport: { width: 1100, height: 900 },
-    deviceScaleFactor: 2,
-  });
-  page = context.pages()[0] ?? (await context.newPage());
-  page.on('console', (m) => m.type() === 'error' && problems.push(`console.error: ${m.text()}`));
-  page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
-  page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()} ${r.failure()?.errorText}`));
-  page.on('response', (r) => r.status() >= 400 && problems.push(`HTTP ${r.status()}: ${r.url()}`));
-  await page.goto(`http://127.0.0.1:${server.address().port}/`, { waitUntil: 'load' });
+  ({ page, problems, close } = await openPage());
   // Every figure booted, so their start-up work is not counted below.
   await page.waitForFunction(() => [...document.querySelectorAll('main *')]
     .filter((el) => el.localName.startsWith('springs-'))
@@ -54,9 +24,7 @@ before(async () => {
 });
 
 after(async () => {
-  await context?.close();
-  await new Promise((ok) => (server ? server.close(ok) : ok()));
-  if (profile) await rm(profile, { recursive: true, force: true });
+  await close?.();
 });
 
 const fig = () => page.locator('springs-smoother');

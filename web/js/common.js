@@ -187,3 +187,61 @@ export const scientific = (v) => {
   const [m, e] = v.toExponential(1).split('e');
   return `${m}×10${[...e.replace('+', '')].map((c) => SUPERSCRIPT[c]).join('')}`;
 };
+
+/**
+ * A canvas's size in CSS and device pixels, kept current by a
+ * ResizeObserver and a devicePixelRatio watch; `onChange` runs whenever
+ * either moves (resizing, zooming, moving to another screen).
+ */
+export class CanvasSize {
+  /** CSS pixels of the canvas's content box. */
+  css = { w: 0, h: 0 };
+  #device = null;
+  #observer;
+
+  constructor(canvas, onChange) {
+    this.#observer = new ResizeObserver(([entry]) => {
+      const css = entry.contentBoxSize?.[0];
+      this.css = css ? { w: css.inlineSize, h: css.blockSize } : { w: canvas.clientWidth, h: canvas.clientHeight };
+      this.#device = entry.devicePixelContentBoxSize?.[0] ?? null;
+      onChange();
+    });
+    try {
+      this.#observer.observe(canvas, { box: 'device-pixel-content-box' });
+    } catch {
+      this.#observer.observe(canvas); // Safari: no device-pixel-content-box
+    }
+    const watchDpr = () => {
+      matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`).addEventListener('change', () => {
+        if (!this.#observer) return;
+        watchDpr();
+        onChange();
+      }, { once: true });
+    };
+    watchDpr();
+  }
+
+  /**
+   * The canvas's backing size in device pixels. The browser's own
+   * device-pixel box is exact (it knows how the CSS box snaps to pixels),
+   * but it is only trusted when it agrees with CSS size × devicePixelRatio:
+   * emulated pixel ratios (headless, devtools) report it unscaled.
+   */
+  backing() {
+    const dpr = window.devicePixelRatio || 1;
+    const { w, h } = this.css;
+    let bw = Math.round(w * dpr);
+    let bh = Math.round(h * dpr);
+    const d = this.#device;
+    if (d && Math.abs(d.inlineSize - w * dpr) < 1.5 && Math.abs(d.blockSize - h * dpr) < 1.5) {
+      bw = d.inlineSize;
+      bh = d.blockSize;
+    }
+    return { w: Math.min(bw, 4096), h: Math.min(bh, 4096), dpr };
+  }
+
+  disconnect() {
+    this.#observer?.disconnect();
+    this.#observer = null;
+  }
+}

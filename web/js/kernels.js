@@ -7,7 +7,7 @@
 // how far a key moves the marker) comes from the wasm Kernels facade; this
 // file owns the DOM, the events and the animation loop.
 
-import { loadWasm, springs, STYLE, h, guarded } from './common.js';
+import { loadWasm, springs, STYLE, h, guarded, CanvasSize } from './common.js';
 
 /** Milliseconds per GNC frame while it animates: slow enough to watch μ fall. */
 const GNC_PACE_MS = 260;
@@ -57,12 +57,10 @@ export class SpringsKernels extends HTMLElement {
   #k = null; // the wasm Kernels
   #memory = null;
   #ui = {};
-  #css = { w: 0, h: 0 };
-  #device = null;
+  #size = null; // CanvasSize of the canvas
   #frame = 0; // pending requestAnimationFrame id
   #animating = false;
   #timer = 0; // the pending GNC frame's setTimeout id
-  #resize = null;
   #syncing = false;
   #dragging = null; // pointerId of a press that grabbed something
   #moved = null; // what the hint names in bold: 'e', 'start', 'outlier' or null
@@ -82,8 +80,8 @@ export class SpringsKernels extends HTMLElement {
     queueMicrotask(() => {
       if (this.isConnected) return;
       this.#stopAnimation();
-      this.#resize?.disconnect();
-      this.#resize = null;
+      this.#size?.disconnect();
+      this.#size = null;
       this.#k?.free();
       this.#k = null;
     });
@@ -119,7 +117,7 @@ export class SpringsKernels extends HTMLElement {
     ui.controls.disabled = false;
     this.#syncControls();
     this.#showReadouts();
-    this.#observeSize();
+    this.#size ??= new CanvasSize(this.#ui.canvas, () => this.#invalidate());
     this.#invalidate();
   }
 
@@ -406,48 +404,6 @@ export class SpringsKernels extends HTMLElement {
     ui.gnc.textContent = { off: 'Run GNC', running: 'Stop GNC', done: 'GNC off' }[state];
   }
 
-  #observeSize() {
-    if (this.#resize) return;
-    const c = this.#ui.canvas;
-    this.#resize = new ResizeObserver(([entry]) => {
-      const css = entry.contentBoxSize?.[0];
-      this.#css = css ? { w: css.inlineSize, h: css.blockSize } : { w: c.clientWidth, h: c.clientHeight };
-      this.#device = entry.devicePixelContentBoxSize?.[0] ?? null;
-      this.#invalidate();
-    });
-    try {
-      this.#resize.observe(c, { box: 'device-pixel-content-box' });
-    } catch {
-      this.#resize.observe(c); // Safari: no device-pixel-content-box
-    }
-    // Zooming or moving to another screen changes devicePixelRatio.
-    const watchDpr = () => {
-      matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`).addEventListener('change', () => {
-        watchDpr();
-        this.#invalidate();
-      }, { once: true });
-    };
-    watchDpr();
-  }
-
-  /**
-   * The canvas's backing size in device pixels: the browser's device-pixel
-   * box when it agrees with CSS size × devicePixelRatio (emulated ratios
-   * report it unscaled), else that product, rounded.
-   */
-  #backing() {
-    const dpr = window.devicePixelRatio || 1;
-    const { w, h } = this.#css;
-    let bw = Math.round(w * dpr);
-    let bh = Math.round(h * dpr);
-    const d = this.#device;
-    if (d && Math.abs(d.inlineSize - w * dpr) < 1.5 && Math.abs(d.blockSize - h * dpr) < 1.5) {
-      bw = d.inlineSize;
-      bh = d.blockSize;
-    }
-    return { w: Math.min(bw, 4096), h: Math.min(bh, 4096), dpr };
-  }
-
   #invalidate() {
     if (!this.#frame) this.#frame = requestAnimationFrame(() => this.#draw());
   }
@@ -456,7 +412,7 @@ export class SpringsKernels extends HTMLElement {
     this.#frame = 0;
     const k = this.#k;
     if (!k) return;
-    const { w, h: hh, dpr } = this.#backing();
+    const { w, h: hh, dpr } = this.#size?.backing() ?? { w: 0, h: 0, dpr: 1 };
     if (w < 1 || hh < 1) return;
     try {
       k.render(w, hh, dpr);

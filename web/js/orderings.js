@@ -10,7 +10,7 @@
 // clock. It times Rust's numeric factorizations with performance.now() and
 // hands the elapsed time back.
 
-import { loadWasm, springs, STYLE, h, guarded } from './common.js';
+import { loadWasm, springs, STYLE, h, guarded, CanvasSize } from './common.js';
 
 const PRESETS = [
   ['loop', 'Loop graph'],
@@ -55,10 +55,8 @@ export class SpringsOrderings extends HTMLElement {
   #o = null; // the wasm Orderings
   #memory = null;
   #ui = {};
-  #css = { w: 0, h: 0 };
-  #device = null;
+  #size = null; // CanvasSize of the canvas
   #frame = 0;
-  #resize = null;
   #syncing = false;
   #hovered = null;
   #measuring = -1; // the generation being measured
@@ -77,8 +75,8 @@ export class SpringsOrderings extends HTMLElement {
   disconnectedCallback() {
     queueMicrotask(() => {
       if (this.isConnected) return;
-      this.#resize?.disconnect();
-      this.#resize = null;
+      this.#size?.disconnect();
+      this.#size = null;
       this.#o?.free();
       this.#o = null;
     });
@@ -108,7 +106,7 @@ export class SpringsOrderings extends HTMLElement {
     });
     this.#ui.controls.disabled = false;
     this.#syncControls();
-    this.#observeSize();
+    this.#size ??= new CanvasSize(this.#ui.canvas, () => this.#invalidate());
     this.#invalidate();
   }
 
@@ -341,43 +339,6 @@ export class SpringsOrderings extends HTMLElement {
     this.#sweeping = false;
   }
 
-  #observeSize() {
-    if (this.#resize) return;
-    const c = this.#ui.canvas;
-    this.#resize = new ResizeObserver(([entry]) => {
-      const css = entry.contentBoxSize?.[0];
-      this.#css = css ? { w: css.inlineSize, h: css.blockSize } : { w: c.clientWidth, h: c.clientHeight };
-      this.#device = entry.devicePixelContentBoxSize?.[0] ?? null;
-      this.#invalidate();
-    });
-    try {
-      this.#resize.observe(c, { box: 'device-pixel-content-box' });
-    } catch {
-      this.#resize.observe(c);
-    }
-    const watchDpr = () => {
-      matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`).addEventListener('change', () => {
-        watchDpr();
-        this.#invalidate();
-      }, { once: true });
-    };
-    watchDpr();
-  }
-
-  /** Backing size in device pixels (see smoother.js: the device box only when it agrees with CSS × dpr). */
-  #backing() {
-    const dpr = window.devicePixelRatio || 1;
-    const { w, h } = this.#css;
-    let bw = Math.round(w * dpr);
-    let bh = Math.round(h * dpr);
-    const d = this.#device;
-    if (d && Math.abs(d.inlineSize - w * dpr) < 1.5 && Math.abs(d.blockSize - h * dpr) < 1.5) {
-      bw = d.inlineSize;
-      bh = d.blockSize;
-    }
-    return { w: Math.min(bw, 4096), h: Math.min(bh, 4096), dpr };
-  }
-
   #invalidate() {
     if (!this.#frame) this.#frame = requestAnimationFrame(() => this.#draw());
   }
@@ -386,7 +347,7 @@ export class SpringsOrderings extends HTMLElement {
     this.#frame = 0;
     const o = this.#o;
     if (!o) return;
-    const { w, h: hh, dpr } = this.#backing();
+    const { w, h: hh, dpr } = this.#size?.backing() ?? { w: 0, h: 0, dpr: 1 };
     if (w < 1 || hh < 1) return;
     try {
       o.render(w, hh, dpr);

@@ -1,6 +1,6 @@
 // w15.1 the loop-closure smoother: <springs-smoother>.
 
-import { loadWasm, springs, STYLE, h, scientific, guarded } from './common.js';
+import { loadWasm, springs, STYLE, h, scientific, guarded, CanvasSize } from './common.js';
 
 const APARTMENT_LABEL = 'The Apartment loop as springs: the estimate, dead reckoning, ground truth, landmarks and every factor coloured by its residual. Focus and use the arrow keys to name springs, tensest first.';
 
@@ -64,12 +64,10 @@ export class SpringsSmoother extends HTMLElement {
   #sm = null; // the wasm Smoother
   #memory = null;
   #ui = {};
-  #css = { w: 0, h: 0 };
-  #device = null;
+  #size = null; // CanvasSize of the canvas
   #frame = 0; // pending requestAnimationFrame id
   #running = false;
   #lastStep = 0;
-  #resize = null;
   #syncing = false;
   #hovered = null;
   /** A reader's file: its worker, and once solved the frame it drew. */
@@ -91,8 +89,8 @@ export class SpringsSmoother extends HTMLElement {
       if (this.isConnected) return;
       this.#stop();
       this.#closeFile();
-      this.#resize?.disconnect();
-      this.#resize = null;
+      this.#size?.disconnect();
+      this.#size = null;
       this.#sm?.free();
       this.#sm = null;
     });
@@ -127,7 +125,7 @@ export class SpringsSmoother extends HTMLElement {
     ui.controls.disabled = false;
     this.#syncControls();
     this.#showReadouts();
-    this.#observeSize();
+    this.#size ??= new CanvasSize(this.#ui.canvas, () => this.#invalidate());
     this.#invalidate();
   }
 
@@ -401,7 +399,7 @@ export class SpringsSmoother extends HTMLElement {
     ui.progress.dataset.value = '0';
     ui.cancel.hidden = false;
     this.#fileState('reading', `Reading ${file.name}…`);
-    const { w, h: hh, dpr } = this.#backing();
+    const { w, h: hh, dpr } = this.#size?.backing() ?? { w: 0, h: 0, dpr: 1 };
     this.#file.requested = `${w}×${hh}@${dpr}`;
     worker.postMessage({ type: 'solve', file, width: Math.max(w, 1), height: Math.max(hh, 1), dpr });
   }
@@ -524,49 +522,6 @@ export class SpringsSmoother extends HTMLElement {
     ui.ellipses.setAttribute('aria-pressed', String(sm.ellipses));
   }
 
-  #observeSize() {
-    if (this.#resize) return;
-    const c = this.#ui.canvas;
-    this.#resize = new ResizeObserver(([entry]) => {
-      const css = entry.contentBoxSize?.[0];
-      this.#css = css ? { w: css.inlineSize, h: css.blockSize } : { w: c.clientWidth, h: c.clientHeight };
-      this.#device = entry.devicePixelContentBoxSize?.[0] ?? null;
-      this.#invalidate();
-    });
-    try {
-      this.#resize.observe(c, { box: 'device-pixel-content-box' });
-    } catch {
-      this.#resize.observe(c); // Safari: no device-pixel-content-box
-    }
-    // Zooming or moving to another screen changes devicePixelRatio.
-    const watchDpr = () => {
-      matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`).addEventListener('change', () => {
-        watchDpr();
-        this.#invalidate();
-      }, { once: true });
-    };
-    watchDpr();
-  }
-
-  /**
-   * The canvas's backing size in device pixels. The browser's own
-   * device-pixel box is exact (it knows how the CSS box snaps to pixels),
-   * but it is only trusted when it agrees with CSS size × devicePixelRatio:
-   * emulated pixel ratios (headless, devtools) report it unscaled.
-   */
-  #backing() {
-    const dpr = window.devicePixelRatio || 1;
-    const { w, h } = this.#css;
-    let bw = Math.round(w * dpr);
-    let bh = Math.round(h * dpr);
-    const d = this.#device;
-    if (d && Math.abs(d.inlineSize - w * dpr) < 1.5 && Math.abs(d.blockSize - h * dpr) < 1.5) {
-      bw = d.inlineSize;
-      bh = d.blockSize;
-    }
-    return { w: Math.min(bw, 4096), h: Math.min(bh, 4096), dpr };
-  }
-
   #invalidate() {
     if (!this.#frame) this.#frame = requestAnimationFrame((t) => this.#draw(t));
   }
@@ -575,7 +530,7 @@ export class SpringsSmoother extends HTMLElement {
     this.#frame = 0;
     const sm = this.#sm;
     if (!sm) return;
-    const { w, h: hh, dpr } = this.#backing();
+    const { w, h: hh, dpr } = this.#size?.backing() ?? { w: 0, h: 0, dpr: 1 };
     if (w < 1 || hh < 1) return;
     const file = this.#file?.frame ? this.#file : null;
     if (file) {

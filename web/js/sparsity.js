@@ -7,7 +7,7 @@
 // (0…n: how far the elimination game is played). Rust owns the numbers, the
 // sentences and the pixels; this file owns the DOM, the events and the play loop.
 
-import { loadWasm, springs, STYLE, h, guarded } from './common.js';
+import { loadWasm, springs, STYLE, h, guarded, CanvasSize } from './common.js';
 
 const PRESETS = [
   ['loop', 'Loop graph'],
@@ -55,12 +55,10 @@ export class SpringsSparsity extends HTMLElement {
   #sp = null; // the wasm Sparsity
   #memory = null;
   #ui = {};
-  #css = { w: 0, h: 0 };
-  #device = null;
+  #size = null; // CanvasSize of the canvas
   #frame = 0;
   #playing = false;
   #lastStep = 0;
-  #resize = null;
   #syncing = false;
   #hovered = null;
 
@@ -78,8 +76,8 @@ export class SpringsSparsity extends HTMLElement {
     queueMicrotask(() => {
       if (this.isConnected) return;
       this.#stop();
-      this.#resize?.disconnect();
-      this.#resize = null;
+      this.#size?.disconnect();
+      this.#size = null;
       this.#sp?.free();
       this.#sp = null;
     });
@@ -111,7 +109,7 @@ export class SpringsSparsity extends HTMLElement {
     });
     this.#ui.controls.disabled = false;
     this.#syncControls();
-    this.#observeSize();
+    this.#size ??= new CanvasSize(this.#ui.canvas, () => this.#invalidate());
     this.#invalidate();
   }
 
@@ -301,43 +299,6 @@ export class SpringsSparsity extends HTMLElement {
     }
   }
 
-  #observeSize() {
-    if (this.#resize) return;
-    const c = this.#ui.canvas;
-    this.#resize = new ResizeObserver(([entry]) => {
-      const css = entry.contentBoxSize?.[0];
-      this.#css = css ? { w: css.inlineSize, h: css.blockSize } : { w: c.clientWidth, h: c.clientHeight };
-      this.#device = entry.devicePixelContentBoxSize?.[0] ?? null;
-      this.#invalidate();
-    });
-    try {
-      this.#resize.observe(c, { box: 'device-pixel-content-box' });
-    } catch {
-      this.#resize.observe(c);
-    }
-    const watchDpr = () => {
-      matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`).addEventListener('change', () => {
-        watchDpr();
-        this.#invalidate();
-      }, { once: true });
-    };
-    watchDpr();
-  }
-
-  /** Backing size in device pixels (see smoother.js: the device box only when it agrees with CSS × dpr). */
-  #backing() {
-    const dpr = window.devicePixelRatio || 1;
-    const { w, h } = this.#css;
-    let bw = Math.round(w * dpr);
-    let bh = Math.round(h * dpr);
-    const d = this.#device;
-    if (d && Math.abs(d.inlineSize - w * dpr) < 1.5 && Math.abs(d.blockSize - h * dpr) < 1.5) {
-      bw = d.inlineSize;
-      bh = d.blockSize;
-    }
-    return { w: Math.min(bw, 4096), h: Math.min(bh, 4096), dpr };
-  }
-
   #invalidate() {
     if (!this.#frame) this.#frame = requestAnimationFrame((t) => this.#draw(t));
   }
@@ -351,7 +312,7 @@ export class SpringsSparsity extends HTMLElement {
     this.#frame = 0;
     const sp = this.#sp;
     if (!sp) return;
-    const { w, h: hh, dpr } = this.#backing();
+    const { w, h: hh, dpr } = this.#size?.backing() ?? { w: 0, h: 0, dpr: 1 };
     if (w < 1 || hh < 1) return;
     try {
       if (this.#playing && now - this.#lastStep >= this.#playPace()) {
