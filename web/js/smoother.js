@@ -432,7 +432,8 @@ export class SpringsSmoother extends HTMLElement {
         }
         break;
       case 'frame':
-        f.frame = new ImageData(msg.pixels, msg.width, msg.height);
+        f.frame?.close?.();
+        f.frame = msg.bitmap;
         ui.canvas.setAttribute('aria-label', `${f.summary}, solved: the estimate with every factor as a spring coloured by its residual, and J per LM trial.`);
         ui.back.hidden = false;
         this.#hint(null);
@@ -465,6 +466,7 @@ export class SpringsSmoother extends HTMLElement {
     const f = this.#file;
     if (!f) return;
     f.worker.terminate();
+    f.frame?.close?.();
     this.#file = null;
     const ui = this.#ui;
     if (f.frame) ui.canvas.setAttribute('aria-label', APARTMENT_LABEL);
@@ -545,7 +547,9 @@ export class SpringsSmoother extends HTMLElement {
         c.width = file.frame.width;
         c.height = file.frame.height;
       }
-      c.getContext('2d').putImageData(file.frame, 0, 0);
+      const ctx = c.getContext('2d');
+      ctx.clearRect(0, 0, c.width, c.height);
+      ctx.drawImage(file.frame, 0, 0);
       this.#showReadouts();
       return;
     }

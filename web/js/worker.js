@@ -1,12 +1,12 @@
 // w15.1's file solver, off the main thread: reads a dropped or picked g2o /
 // TORO file, solves it one Levenberg–Marquardt trial at a time with the same
 // wasm package the page uses (GraphFile), posts progress between trials,
-// then draws the solved graph and posts its pixels (transferred, not copied).
+// then draws the solved graph and posts it as an ImageBitmap (transferred).
 //
 // In:  { type: 'solve', file, width, height, dpr } · { type: 'render', width, height, dpr }
 // Out: { type: 'phase', state, text } · { type: 'parsed', summary, notes }
 //      { type: 'progress', progress, iterations, cost, status }
-//      { type: 'solved', progress, iterations, cost, status } · { type: 'frame', width, height, pixels }
+//      { type: 'solved', progress, iterations, cost, status } · { type: 'frame', width, height, bitmap }
 //      { type: 'error', message }
 import init, { GraphFile } from '../pkg/springs_wasm.js';
 
@@ -34,14 +34,17 @@ async function solve({ file, width, height, dpr }) {
     post({ type: 'progress', progress: graph.progress, iterations: graph.iterations, cost: graph.cost, status: graph.status() });
   }
   post({ type: 'solved', progress: graph.progress, iterations: graph.iterations, cost: graph.cost, status: graph.status() });
-  render({ width, height, dpr });
+  await render({ width, height, dpr });
 }
 
-function render({ width, height, dpr }) {
+async function render({ width, height, dpr }) {
   graph.render(width, height, dpr);
-  // A copy out of wasm memory, so its buffer can be transferred.
-  const pixels = new Uint8ClampedArray(wasm.memory.buffer, graph.pixels_ptr(), graph.pixels_len()).slice();
-  post({ type: 'frame', width, height, pixels }, [pixels.buffer]);
+  // An ImageBitmap made here and transferred: the page only draws it, so
+  // not even converting a 6 MB frame to the canvas's format happens on the
+  // main thread. The view over wasm memory is read before any await.
+  const pixels = new Uint8ClampedArray(wasm.memory.buffer, graph.pixels_ptr(), graph.pixels_len());
+  const bitmap = await createImageBitmap(new ImageData(pixels.slice(), width, height));
+  post({ type: 'frame', width, height, bitmap }, [bitmap]);
 }
 
 self.onmessage = ({ data }) => {
