@@ -128,7 +128,11 @@ test('cancel stops the worker mid-solve and leaves the Apartment working', async
   assert.deepEqual(problems, []);
 });
 
+/** Resolves after two animation frames: any redraw already asked for has landed. */
+const framesLanded = () => page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
+
 test('a malformed file shows the reader\'s error with its line number, and the figure still works', async () => {
+  await framesLanded(); // the previous test's last step may still be on its way to the canvas
   const before = await canvasPrint();
   await fig().getByTestId('file').setInputFiles({
     name: 'broken.g2o',
@@ -141,6 +145,7 @@ test('a malformed file shows the reader\'s error with its line number, and the f
   assert.equal(await alert.isVisible(), true);
   assert.match(await alert.textContent(), /^broken\.g2o: line 3: EDGE_SE2 .*'zero'/);
   assert.equal(await fig().getByTestId('progress').isVisible(), false);
+  await framesLanded();
   assert.equal(await canvasPrint(), before, 'a refused file changed the canvas');
   // The controls still solve: the Apartment from dead reckoning, converged.
   await fig().getByTestId('init').selectOption('bad');
