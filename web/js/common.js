@@ -245,3 +245,20 @@ export class CanvasSize {
     this.#observer = null;
   }
 }
+
+/**
+ * Draws `figure` (a wasm facade with render / pixels_ptr / pixels_len) into
+ * `canvas` at `w × h` device pixels: Rust renders into wasm memory, the
+ * canvas's backing store follows the size, and the straight-alpha pixels
+ * are put. The view over wasm memory is made fresh each time: growing
+ * memory detaches old ones. Throws what `render` throws.
+ */
+export function paint(canvas, figure, memory, w, h, dpr) {
+  figure.render(w, h, dpr);
+  if (canvas.width !== w || canvas.height !== h) {
+    canvas.width = w;
+    canvas.height = h;
+  }
+  const pixels = new Uint8ClampedArray(memory.buffer, figure.pixels_ptr(), figure.pixels_len());
+  canvas.getContext('2d').putImageData(new ImageData(pixels, w, h), 0, 0);
+}

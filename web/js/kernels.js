@@ -7,7 +7,7 @@
 // how far a key moves the marker) comes from the wasm Kernels facade; this
 // file owns the DOM, the events and the animation loop.
 
-import { loadWasm, springs, STYLE, h, guarded, CanvasSize } from './common.js';
+import { loadWasm, springs, STYLE, h, guarded, CanvasSize, paint } from './common.js';
 
 /** Milliseconds per GNC frame while it animates: slow enough to watch μ fall. */
 const GNC_PACE_MS = 260;
@@ -415,15 +415,7 @@ export class SpringsKernels extends HTMLElement {
     const { w, h: hh, dpr } = this.#size?.backing() ?? { w: 0, h: 0, dpr: 1 };
     if (w < 1 || hh < 1) return;
     try {
-      k.render(w, hh, dpr);
-      const c = this.#ui.canvas;
-      if (c.width !== w || c.height !== hh) {
-        c.width = w;
-        c.height = hh;
-      }
-      // A fresh view every frame: growing wasm memory detaches old ones.
-      const pixels = new Uint8ClampedArray(this.#memory.buffer, k.pixels_ptr(), k.pixels_len());
-      c.getContext('2d').putImageData(new ImageData(pixels, w, hh), 0, 0);
+      paint(this.#ui.canvas, k, this.#memory, w, hh, dpr);
     } catch (e) {
       this.#stopAnimation();
       this.#ui.error = e.message ?? String(e);

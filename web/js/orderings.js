@@ -10,7 +10,7 @@
 // clock. It times Rust's numeric factorizations with performance.now() and
 // hands the elapsed time back.
 
-import { loadWasm, springs, STYLE, h, guarded, CanvasSize } from './common.js';
+import { loadWasm, springs, STYLE, h, guarded, CanvasSize, paint } from './common.js';
 
 const PRESETS = [
   ['loop', 'Loop graph'],
@@ -350,14 +350,7 @@ export class SpringsOrderings extends HTMLElement {
     const { w, h: hh, dpr } = this.#size?.backing() ?? { w: 0, h: 0, dpr: 1 };
     if (w < 1 || hh < 1) return;
     try {
-      o.render(w, hh, dpr);
-      const c = this.#ui.canvas;
-      if (c.width !== w || c.height !== hh) {
-        c.width = w;
-        c.height = hh;
-      }
-      const pixels = new Uint8ClampedArray(this.#memory.buffer, o.pixels_ptr(), o.pixels_len());
-      c.getContext('2d').putImageData(new ImageData(pixels, w, hh), 0, 0);
+      paint(this.#ui.canvas, o, this.#memory, w, hh, dpr);
     } catch (e) {
       this.#ui.error = e.message ?? String(e);
       this.#syncControls();

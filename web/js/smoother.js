@@ -1,6 +1,6 @@
 // w15.1 the loop-closure smoother: <springs-smoother>.
 
-import { loadWasm, springs, STYLE, h, scientific, guarded, CanvasSize } from './common.js';
+import { loadWasm, springs, STYLE, h, scientific, guarded, CanvasSize, paint } from './common.js';
 
 const APARTMENT_LABEL = 'The Apartment loop as springs: the estimate, dead reckoning, ground truth, landmarks and every factor coloured by its residual. Focus and use the arrow keys to name springs, tensest first.';
 
@@ -558,15 +558,7 @@ export class SpringsSmoother extends HTMLElement {
         this.#lastStep = now;
         if (!sm.step()) this.#stop();
       }
-      sm.render(w, hh, dpr);
-      const c = this.#ui.canvas;
-      if (c.width !== w || c.height !== hh) {
-        c.width = w;
-        c.height = hh;
-      }
-      // A fresh view every frame: growing wasm memory detaches old ones.
-      const pixels = new Uint8ClampedArray(this.#memory.buffer, sm.pixels_ptr(), sm.pixels_len());
-      c.getContext('2d').putImageData(new ImageData(pixels, w, hh), 0, 0);
+      paint(this.#ui.canvas, sm, this.#memory, w, hh, dpr);
     } catch (e) {
       this.#stop();
       this.#ui.error = e.message ?? String(e);

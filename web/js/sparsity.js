@@ -7,7 +7,7 @@
 // (0…n: how far the elimination game is played). Rust owns the numbers, the
 // sentences and the pixels; this file owns the DOM, the events and the play loop.
 
-import { loadWasm, springs, STYLE, h, guarded, CanvasSize } from './common.js';
+import { loadWasm, springs, STYLE, h, guarded, CanvasSize, paint } from './common.js';
 
 const PRESETS = [
   ['loop', 'Loop graph'],
@@ -320,14 +320,7 @@ export class SpringsSparsity extends HTMLElement {
         if (!sp.step_forward() || sp.is_done) this.#stop();
         this.#syncControls();
       }
-      sp.render(w, hh, dpr);
-      const c = this.#ui.canvas;
-      if (c.width !== w || c.height !== hh) {
-        c.width = w;
-        c.height = hh;
-      }
-      const pixels = new Uint8ClampedArray(this.#memory.buffer, sp.pixels_ptr(), sp.pixels_len());
-      c.getContext('2d').putImageData(new ImageData(pixels, w, hh), 0, 0);
+      paint(this.#ui.canvas, sp, this.#memory, w, hh, dpr);
     } catch (e) {
       this.#stop();
       this.#ui.error = e.message ?? String(e);
