@@ -6,7 +6,8 @@
 //! cargo run --release -p springs-bench --bin breakdown [-- OPTIONS]
 //!   --only NAME      apartment | m3500 | city10000 | a g2o path (default: all three)
 //!   --runs N         timed repetitions per measurement (default 9)
-//!   --solve-only     run N full LM solves and nothing else (for callgrind / dhat)
+//!   --solve-only     run N LM solves reusing one workspace and nothing else (for callgrind / dhat)
+//!   --full-only      run N LM solves, each building its workspace, and nothing else
 //!   --lambda0 X      LM's initial damping (default: the chapter's 1e-3)
 //!   --ordering NAME  amd | min-degree (default: amd, the solver's default)
 //! ```
@@ -83,9 +84,19 @@ fn main() {
         ..LmConfig::default()
     };
     let solve_only = args.iter().any(|a| a == "--solve-only");
+    let full_only = args.iter().any(|a| a == "--full-only");
 
     for name in &names {
         let p = load(name);
+        if full_only {
+            for _ in 0..runs {
+                let mut ws = Workspace::new(&p.graph, &p.values, &ordering).expect("workspace");
+                let lm = LevenbergMarquardt::new(&p.graph, &ws, p.values.clone(), config.clone())
+                    .expect("lm");
+                std::hint::black_box(lm.run(&p.graph, &mut ws).expect("solve"));
+            }
+            continue;
+        }
         if solve_only {
             let mut ws = Workspace::new(&p.graph, &p.values, &ordering).expect("workspace");
             for _ in 0..runs {

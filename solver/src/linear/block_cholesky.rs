@@ -42,6 +42,9 @@ pub(crate) struct BlockCholesky {
     /// Numeric values: `L_IJ` (rows I's scalars, columns J's) and `L_KK`.
     values: Vec<Block>,
     diagonal: Vec<Block>,
+    /// `L_KK⁻¹` (lower triangular), so that the inner loop multiplies
+    /// instead of dividing.
+    inverse: Vec<Block>,
     /// Dense accumulator, one block per block row (kept zero between rows).
     x: Vec<Block>,
 }
@@ -231,6 +234,7 @@ impl BlockCholesky {
         Some(BlockCholesky {
             values: vec![ZERO; total],
             diagonal: vec![ZERO; nb],
+            inverse: vec![ZERO; nb],
             x: vec![ZERO; nb],
             dims,
             offsets,
@@ -272,8 +276,7 @@ impl BlockCholesky {
                 let (j, slot) = (j as usize, slot as usize);
                 // y = L_JJ⁻¹ x_J, then every x_I below J (and above K) in
                 // column J.
-                let mut y = std::mem::replace(&mut self.x[j], ZERO);
-                forward_3(&self.diagonal[j], &mut y);
+                let y = lower_mul(&self.inverse[j], &std::mem::replace(&mut self.x[j], ZERO));
                 let above = self.col_ptr[j]..slot;
                 for (&i, l) in self.rows[above.clone()].iter().zip(&self.values[above]) {
                     sub_mul(&mut self.x[i as usize], l, &y);
@@ -301,6 +304,7 @@ impl BlockCholesky {
                     }
                 }
             }
+            self.inverse[k] = lower_inverse(&d);
             self.diagonal[k] = d;
         }
         match tolerance_failure {
@@ -355,15 +359,29 @@ impl BlockCholesky {
     }
 }
 
-/// `y ← L⁻¹ y` for lower-triangular `L`, each of y's three columns.
+/// `L⁻¹` of a lower-triangular block with a positive diagonal (the
+/// padding's identity stays the identity).
 #[inline(always)]
-fn forward_3(l: &Block, y: &mut Block) {
+fn lower_inverse(l: &Block) -> Block {
+    let (m00, m11, m22) = (1.0 / l[0], 1.0 / l[4], 1.0 / l[8]);
+    let m10 = -(l[1] * m00) * m11;
+    let m21 = -(l[5] * m11) * m22;
+    let m20 = -(l[2] * m00 + l[5] * m10) * m22;
+    [m00, m10, m20, 0.0, m11, m21, 0.0, 0.0, m22]
+}
+
+/// `M x` for lower-triangular `M`, each of x's three columns (no
+/// dependent chain: the columns' rows are independent products).
+#[inline(always)]
+fn lower_mul(m: &Block, x: &Block) -> Block {
+    let mut y = ZERO;
     for c in 0..3 {
-        let col = &mut y[3 * c..3 * c + 3];
-        col[0] /= l[0];
-        col[1] = (col[1] - l[1] * col[0]) / l[4];
-        col[2] = (col[2] - l[2] * col[0] - l[5] * col[1]) / l[8];
+        let (x0, x1, x2) = (x[3 * c], x[3 * c + 1], x[3 * c + 2]);
+        y[3 * c] = m[0] * x0;
+        y[3 * c + 1] = m[1] * x0 + m[4] * x1;
+        y[3 * c + 2] = m[2] * x0 + m[5] * x1 + m[8] * x2;
     }
+    y
 }
 
 #[inline(always)]
