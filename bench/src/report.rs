@@ -242,6 +242,30 @@ pub fn markdown_wasm(native: &[Row], wasm: &[Row]) -> String {
     s
 }
 
+/// Ours on the Apartment from scratch against a re-solve with the
+/// workspace kept (method `kept`), native and, when measured, wasm.
+pub fn markdown_kept(native: &[Row], wasm: &[Row], kept: &str) -> String {
+    let mut s = String::from(
+        "| build | iterations | from scratch ms | workspace kept ms | kept / scratch | same J |\n|---|---:|---:|---:|---:|---|\n",
+    );
+    for (label, rows) in [("native", native), ("wasm32", wasm)] {
+        if let (Some(full), Some(k)) =
+            (ours(rows, "Apartment", "LM"), ours(rows, "Apartment", kept))
+        {
+            let _ = writeln!(
+                s,
+                "| {label} | {} | {} | {} | {:.2} | {} |",
+                k.iterations,
+                ms(full.total_ms),
+                ms(k.total_ms),
+                k.total_ms / full.total_ms,
+                if k.cost == full.cost { "yes" } else { "**no**" }
+            );
+        }
+    }
+    s
+}
+
 /// Peak memory per solver.
 pub fn markdown_peaks(peaks: &[Peak]) -> String {
     let mut s = String::new();
@@ -270,7 +294,7 @@ fn verdict(ok: bool) -> &'static str {
 }
 
 /// The targets, each with the measured figure and met / missed.
-pub fn markdown_targets(native: &[Row], wasm: &[Row], peaks: &[Peak]) -> String {
+pub fn markdown_targets(native: &[Row], wasm: &[Row], peaks: &[Peak], kept: &str) -> String {
     let mut s = String::from("| target | measured | verdict |\n|---|---|---|\n");
     let mut line = |target: String, measured: String, ok: Option<bool>| {
         let v = ok.map_or("not measured", verdict);
@@ -310,6 +334,17 @@ pub fn markdown_targets(native: &[Row], wasm: &[Row], peaks: &[Peak]) -> String 
         let t = total(rows, problem);
         line(
             format!("{problem} LM total ≤ {} ms ({label})", ms(limit)),
+            t.map_or("—".into(), |t| format!("{} ms", ms(t))),
+            t.map(|t| t <= limit),
+        );
+    }
+    for (limit, rows, label) in [(0.2, native, "native"), (1.0, wasm, "wasm")] {
+        let t = ours(rows, "Apartment", kept).map(|r| r.total_ms);
+        line(
+            format!(
+                "Apartment LM re-solve, workspace kept (w15.1 per input) ≤ {} ms ({label})",
+                ms(limit)
+            ),
             t.map_or("—".into(), |t| format!("{} ms", ms(t))),
             t.map(|t| t <= limit),
         );

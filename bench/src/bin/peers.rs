@@ -22,8 +22,8 @@ use springs_bench::peers::springs::Springs;
 use springs_bench::peers::{Method, Outcome, PeerError, Prepared, Rule};
 use springs_bench::problems::{all_problems, Problem};
 use springs_bench::report::{
-    markdown_peaks, markdown_setup, markdown_table, markdown_targets, markdown_versus,
-    markdown_wasm, Peak, Row,
+    markdown_kept, markdown_peaks, markdown_setup, markdown_table, markdown_targets,
+    markdown_versus, markdown_wasm, Peak, Row,
 };
 
 /// Wall-time budget per (problem, method) that decides how many rounds
@@ -33,6 +33,8 @@ const MAX_ROUNDS: usize = 200;
 /// factrs's initial LM damping (a private constant of its `LevenMarquardt`).
 const FACTRS_LAMBDA: f64 = 1e-10;
 const LM_FACTRS_LAMBDA: &str = "LM λ₀=1e-10";
+/// Ours on the Apartment, LM re-run with the first solve's workspace kept.
+const LM_KEPT: &str = "LM, workspace kept";
 /// Warm-up per solver: this many milliseconds or solves, whichever first.
 const WARM_MS: f64 = 300.0;
 const WARM_MAX: usize = 100;
@@ -123,8 +125,13 @@ fn peers(_: &Problem) -> Vec<Ready<'_>> {
     Vec::new()
 }
 
-fn prepare(problem: &Problem, ours_only: bool) -> Vec<Ready<'_>> {
-    let mut v: Vec<Ready<'_>> = vec![Ok(Box::new(Springs::new(problem)))];
+fn prepare(problem: &Problem, ours_only: bool, keep_workspace: bool) -> Vec<Ready<'_>> {
+    let ours = if keep_workspace {
+        Springs::keeping_workspace(problem)
+    } else {
+        Springs::new(problem)
+    };
+    let mut v: Vec<Ready<'_>> = vec![Ok(Box::new(ours))];
     if !ours_only {
         v.extend(peers(problem));
     }
@@ -154,7 +161,7 @@ fn bench(
     ours_only: bool,
 ) -> Vec<Row> {
     let mut solvers: Vec<Box<dyn Prepared + '_>> = Vec::new();
-    for s in prepare(problem, ours_only) {
+    for s in prepare(problem, ours_only, label == LM_KEPT) {
         match s {
             Ok(s) => solvers.push(s),
             Err(e) => eprintln!("{}: skipped: {e}", problem.name),
@@ -231,7 +238,7 @@ fn peak_child(solver: &str, problem: &str) -> Result<(), String> {
     let p = springs_bench::problems::problem_by_name(problem)
         .ok_or_else(|| format!("unknown problem {problem:?}"))?
         .map_err(|e| e.to_string())?;
-    let mut prepared = prepare(&p, false)
+    let mut prepared = prepare(&p, false, false)
         .into_iter()
         .filter_map(Result::ok)
         .find(|s| s.name() == solver)
@@ -305,7 +312,7 @@ fn run(opts: &Options) -> Result<(), String> {
             lambda_initial: FACTRS_LAMBDA,
             ..rule
         };
-        let runs = [
+        let mut runs = vec![
             (Method::LevenbergMarquardt, rule, "LM", opts.ours_only),
             (Method::GaussNewton, rule, "GN", opts.ours_only),
             (
@@ -315,6 +322,9 @@ fn run(opts: &Options) -> Result<(), String> {
                 true,
             ),
         ];
+        if p.name == "Apartment" {
+            runs.push((Method::LevenbergMarquardt, rule, LM_KEPT, true));
+        }
         for (method, rule, label, ours_only) in runs {
             let r = bench(&p, method, opts, &rule, label, ours_only);
             for row in &r {
@@ -364,7 +374,7 @@ fn run(opts: &Options) -> Result<(), String> {
     println!("### Ours against the peers (native, one thread)\n");
     let main: Vec<Row> = rows
         .iter()
-        .filter(|r| r.method != LM_FACTRS_LAMBDA)
+        .filter(|r| r.method != LM_FACTRS_LAMBDA && r.method != LM_KEPT)
         .cloned()
         .collect();
     println!("{}", markdown_table(&main));
@@ -379,6 +389,10 @@ fn run(opts: &Options) -> Result<(), String> {
         "### Where our time goes: setup against iterations\n\nOurs LM at λ₀ = 1e-3 and at λ₀ = 1e-10 reach the same minimum in different numbers of iterations; the difference in time per difference in iterations estimates one iteration, the rest of the total is the one-time setup (ordering, symbolic factorization, workspace). Per-iteration figures above include that setup, spread over the iterations, as they do for the peers.\n"
     );
     println!("{}", markdown_setup(&rows, "LM", LM_FACTRS_LAMBDA));
+    println!(
+        "### w15.1's path: the Apartment re-solved with its workspace kept\n\nThe figure re-solves on every input; a slider or a kernel change keeps the graph's topology, so it keeps the ordering, Ω's pattern and the symbolic factorization of the last solve (widgets/src/smoother/model/workspaces.rs) and each input costs an LM run without the setup. The same LM from the same start, bit for bit the same estimate.\n"
+    );
+    println!("{}", markdown_kept(&rows, &wasm, LM_KEPT));
     if !wasm.is_empty() {
         println!("### Ours in wasm32-wasip1 (Node's WASI) against ours native\n");
         println!("{}", markdown_wasm(&rows, &wasm));
@@ -388,7 +402,7 @@ fn run(opts: &Options) -> Result<(), String> {
         println!("{}", markdown_peaks(&memory));
     }
     println!("### Targets (issue 8)\n");
-    println!("{}", markdown_targets(&rows, &wasm, &memory));
+    println!("{}", markdown_targets(&rows, &wasm, &memory, LM_KEPT));
     Ok(())
 }
 

@@ -33,6 +33,7 @@ mod run;
 mod settings;
 mod text;
 mod view;
+mod workspaces;
 
 #[cfg(test)]
 mod tests;
@@ -56,6 +57,7 @@ use super::{format_sigma, hit_test, render_smoother, SmootherView};
 use run::Run;
 use settings::kernel_name;
 use text::{label, plain, weight_text};
+use workspaces::Workspaces;
 
 /// Largest canvas side, in device pixels.
 pub const MAX_SIDE: u32 = 4096;
@@ -94,6 +96,8 @@ pub struct SmootherFigure {
     selected: Option<usize>,
     /// The last render's size (device px) and pixel ratio, for hit tests.
     frame: (u32, u32, f32),
+    /// Symbolic analyses of earlier solves, reused while the topology holds.
+    workspaces: Workspaces,
 }
 
 impl SmootherFigure {
@@ -115,7 +119,8 @@ impl SmootherFigure {
             initial_estimate(&base, StartName::Bad.start())?,
         ];
         let settings = Settings::default();
-        let mut run = Run::new(&base, &settings, &starts[0])?;
+        let mut workspaces = Workspaces::default();
+        let mut run = Run::new(&base, &settings, &starts[0], &mut workspaces)?;
         run.run_to_end()?;
         let readouts = run.readouts()?;
         let mut figure = SmootherFigure {
@@ -129,8 +134,10 @@ impl SmootherFigure {
             ellipses: false,
             selected: None,
             frame: (1, 1, 1.0),
+            workspaces,
         };
-        figure.bad_row = figure.solve_bad_row(&figure.settings)?;
+        let settings = figure.settings.clone();
+        figure.bad_row = figure.solve_bad_row(&settings)?;
         Ok(figure)
     }
 
@@ -155,17 +162,14 @@ impl SmootherFigure {
         self.ellipses
     }
 
-    fn start_values(&self, start: StartName) -> &Values {
-        match start {
-            StartName::Odometry => &self.starts[0],
-            StartName::Bad => &self.starts[1],
-        }
-    }
-
     /// Applies new settings: rebuilds, solves to the end; keeps the old
     /// settings if anything fails.
     fn apply(&mut self, settings: Settings) -> Result<(), SmootherError> {
-        let mut run = Run::new(&self.base, &settings, self.start_values(settings.start))?;
+        let start = match settings.start {
+            StartName::Odometry => &self.starts[0],
+            StartName::Bad => &self.starts[1],
+        };
+        let mut run = Run::new(&self.base, &settings, start, &mut self.workspaces)?;
         run.run_to_end()?;
         let readouts = run.readouts()?;
         let bad_row = self.solve_bad_row(&settings)?;
@@ -173,16 +177,22 @@ impl SmootherFigure {
             self.selected = None;
         }
         self.settings = settings;
-        self.run = run;
+        if let Some(old) = std::mem::replace(&mut self.run, run).into_workspace() {
+            self.workspaces.give(old);
+        }
         self.readouts = readouts;
         self.bad_row = bad_row;
         Ok(())
     }
 
-    fn solve_bad_row(&self, settings: &Settings) -> Result<Readouts, SmootherError> {
-        let mut bad = Run::new(&self.base, settings, &self.starts[1])?;
+    fn solve_bad_row(&mut self, settings: &Settings) -> Result<Readouts, SmootherError> {
+        let mut bad = Run::new(&self.base, settings, &self.starts[1], &mut self.workspaces)?;
         bad.run_to_end()?;
-        bad.readouts()
+        let readouts = bad.readouts();
+        if let Some(ws) = bad.into_workspace() {
+            self.workspaces.give(ws);
+        }
+        readouts
     }
 
     pub fn try_set_inject(&mut self, on: bool) -> Result<(), SmootherError> {

@@ -16,6 +16,7 @@ use springs_solver::{FactorGraph, Values};
 
 use super::error::SmootherError;
 use super::settings::Settings;
+use super::workspaces::Workspaces;
 use super::Readouts;
 
 /// The optimizer behind a run.
@@ -28,16 +29,21 @@ enum Solve {
 }
 
 impl Solve {
-    fn new(graph: &FactorGraph, start: &Values, back_end: BackEnd) -> Result<Solve, SmootherError> {
+    fn new(
+        graph: &FactorGraph,
+        start: &Values,
+        back_end: BackEnd,
+        workspaces: &mut Workspaces,
+    ) -> Result<Solve, SmootherError> {
         if back_end.is_gnc() {
             let gnc = GraduatedNonConvexity::new(graph, start.clone(), GncConfig::default())?;
             return Ok(Solve::Gnc(Box::new(gnc)));
         }
         let config = LmConfig::default();
-        let workspace = Workspace::new(graph, start, &config.ordering)?;
+        let workspace = workspaces.take(graph, start, &config.ordering)?;
         let lm = LevenbergMarquardt::new(graph, &workspace, start.clone(), config)?;
         Ok(Solve::Lm {
-            workspace: Box::new(workspace),
+            workspace,
             lm: Box::new(lm),
         })
     }
@@ -52,10 +58,13 @@ pub(crate) struct Run {
 }
 
 impl Run {
+    /// Builds the run's graph and its solver, taking a kept workspace when
+    /// one matches the graph's topology.
     pub(crate) fn new(
         base: &Scene,
         settings: &Settings,
         start: &Values,
+        workspaces: &mut Workspaces,
     ) -> Result<Run, SmootherError> {
         let mut scene = base.clone();
         let false_factor = if settings.inject {
@@ -74,7 +83,7 @@ impl Run {
             &[FactorKind::LoopClosure, FactorKind::FalseLoopClosure],
             back_end.kernel(),
         );
-        let solve = Solve::new(scene.graph(), start, back_end)?;
+        let solve = Solve::new(scene.graph(), start, back_end, workspaces)?;
         Ok(Run {
             scene,
             false_factor,
@@ -96,10 +105,19 @@ impl Run {
                 )?;
             }
             Solve::Gnc(_) => {
-                self.solve = Solve::new(self.scene.graph(), &self.start, self.back_end)?;
+                let mut none = Workspaces::default();
+                self.solve = Solve::new(self.scene.graph(), &self.start, self.back_end, &mut none)?;
             }
         }
         Ok(())
+    }
+
+    /// The run's LM workspace, for the next run to reuse.
+    pub(crate) fn into_workspace(self) -> Option<Box<Workspace>> {
+        match self.solve {
+            Solve::Lm { workspace, .. } => Some(workspace),
+            Solve::Gnc(_) => None,
+        }
     }
 
     /// One LM trial, or one GNC stage; false once the solve has stopped.

@@ -184,3 +184,34 @@ fn the_kernel_menu_names_every_back_end() {
     let hint = s.focus_spring(1).unwrap();
     assert!(hint.contains(", weight "), "{hint}");
 }
+
+/// Reusing a kept workspace must not show in the result: the same settings
+/// reached through a detour of earlier solves (whose workspaces the later
+/// ones take) give bit-identical estimates and readouts to a fresh figure.
+#[test]
+fn a_reused_workspace_gives_the_fresh_solve_bit_for_bit() {
+    let mut detour = figure();
+    detour.try_set_inject(true).unwrap();
+    detour.try_set_kernel("cauchy").unwrap();
+    detour.try_set_lie(0.4).unwrap();
+    detour.try_set_init("bad").unwrap();
+    detour.try_set_inject(false).unwrap();
+    detour.try_set_inject(true).unwrap();
+    detour.try_set_kernel("gm").unwrap();
+    detour.try_set_lie(2.5).unwrap();
+    detour.try_set_init("odometry").unwrap();
+    assert!(!detour.workspaces.is_empty(), "the detour kept workspaces");
+
+    let mut fresh = figure();
+    fresh.workspaces = Workspaces::default();
+    fresh.try_set_lie(2.5).unwrap();
+    fresh.workspaces = Workspaces::default();
+    fresh.try_set_kernel("gm").unwrap();
+    fresh.workspaces = Workspaces::default();
+    fresh.try_set_inject(true).unwrap();
+
+    assert_eq!(detour.settings, fresh.settings);
+    assert_eq!(detour.readouts(), fresh.readouts());
+    assert_eq!(detour.bad_row, fresh.bad_row);
+    assert_eq!(detour.run.values().digest(), fresh.run.values().digest());
+}
