@@ -18,6 +18,8 @@ const KEEP: usize = 4;
 
 #[derive(Default)]
 pub(crate) struct Workspaces {
+    /// Boxed: each moves between a run and this list as a pointer.
+    #[allow(clippy::vec_box)]
     kept: Vec<Box<Workspace>>,
 }
 
