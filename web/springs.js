@@ -12,17 +12,35 @@
 // DOM contract (tests rely on it): the element gets `data-ready` once its
 // first frame is drawn; controls and readouts carry `data-testid`; every
 // readout has role="status" and `data-value` with the raw number.
+//
+// Start-up: this file has no static imports, so it runs the moment it
+// arrives: it asks for the .wasm at once and for every module at once (one
+// round trip, not one per level of imports), and the download of the wasm
+// overlaps the modules'. A page can start both even earlier with
+// <link rel="modulepreload"> and <link rel="preload" as="fetch" crossorigin>
+// (web/index.html does). Figures then start one at a time, the one on
+// screen first (common.js, startTurn).
 
-import { SpringsSmoother } from './js/smoother.js';
-import { SpringsSparsity } from './js/sparsity.js';
-import { SpringsOrderings } from './js/orderings.js';
-import { SpringsKernels } from './js/kernels.js';
+// The same URL and request mode as the wasm-bindgen loader's own fetch, so
+// a page's <link rel="preload" as="fetch" crossorigin> serves it.
+const wasm = fetch(new URL('pkg/springs_wasm_bg.wasm', import.meta.url));
+wasm.catch(() => {}); // a failed download is reported by the figures, not as an unhandled rejection
+
+const [common, smoother, sparsity, orderings, kernels] = await Promise.all([
+  import('./js/common.js'),
+  import('./js/smoother.js'),
+  import('./js/sparsity.js'),
+  import('./js/orderings.js'),
+  import('./js/kernels.js'),
+  import('./pkg/springs_wasm.js'),
+]);
+common.provideWasm(wasm);
 
 for (const [tag, cls] of [
-  ['springs-smoother', SpringsSmoother],
-  ['springs-sparsity', SpringsSparsity],
-  ['springs-orderings', SpringsOrderings],
-  ['springs-kernels', SpringsKernels],
+  ['springs-smoother', smoother.SpringsSmoother],
+  ['springs-sparsity', sparsity.SpringsSparsity],
+  ['springs-orderings', orderings.SpringsOrderings],
+  ['springs-kernels', kernels.SpringsKernels],
 ]) {
   if (!customElements.get(tag)) customElements.define(tag, cls);
 }

@@ -5,16 +5,147 @@ import init, * as springs from '../pkg/springs_wasm.js';
 
 export { springs };
 
+/** The .wasm response springs.js asked for before the modules arrived, if any. */
+let early = null;
+/** springs.js hands over its early request for the .wasm (a promise of a Response). */
+export function provideWasm(response) {
+  early ??= response;
+}
+
 /** One wasm instance per page, shared by every figure; resolves to its exports (memory). */
 let wasm = null;
 export function loadWasm() {
-  wasm ??= init().then((exports) => {
+  wasm ??= init(early ? { module_or_path: early } : undefined).then((exports) => {
     // The panic hook hands its message over just before the trap.
     springs.on_panic?.((message) => { lastPanic = message; });
     return exports;
   });
   return wasm;
 }
+
+/**
+ * A figure's start: the page's one wasm instance, and the figure's turn.
+ * Figures start one at a time, so the one in front of the reader is
+ * interactive first and the others do not compete with it for the main
+ * thread: a figure on screen (or within half a screen of it) starts as soon
+ * as the start before it is done, the first in the page first; one further
+ * away waits until the page is idle. Resolves to `{ exports, done }`: call
+ * `done()` once the first frame is drawn (or there was nothing to draw: a
+ * hidden figure), and the next figure starts. If the wasm failed to load,
+ * the turn is given back and the failure thrown.
+ */
+export async function startFigure(el) {
+  const [loaded, done] = await Promise.all([
+    loadWasm().then((exports) => ({ exports }), (error) => ({ error })),
+    startTurn(el),
+  ]);
+  if (loaded.error) {
+    done();
+    throw loaded.error;
+  }
+  return { exports: loaded.exports, done };
+}
+
+/** Figures waiting for their turn: element → { near, resolve, promise }. */
+const waiting = new Map();
+/** Whether a figure is starting now. */
+let starting = false;
+let idleAsked = false;
+let nearObserver = null;
+
+function startTurn(el) {
+  let entry = waiting.get(el);
+  if (!entry) {
+    let resolve;
+    const promise = new Promise((ok) => { resolve = ok; });
+    entry = { near: false, resolve, promise };
+    waiting.set(el, entry);
+    nearObserver ??= new IntersectionObserver((entries) => {
+      for (const e of entries) {
+        const w = waiting.get(e.target);
+        if (w) w.near = e.isIntersecting;
+      }
+      nextStart();
+    }, { rootMargin: '50% 0px' });
+    nearObserver.observe(el); // its first report (after layout) calls nextStart
+  }
+  return entry.promise;
+}
+
+/** The waiting figures in page order (a removed one gives up its place). */
+function inPageOrder() {
+  for (const [el, entry] of waiting) {
+    if (!el.isConnected) {
+      waiting.delete(el);
+      nearObserver.unobserve(el);
+      entry.resolve(() => {});
+    }
+  }
+  return [...waiting.keys()].sort((a, b) =>
+    (a.compareDocumentPosition(b) & Node.DOCUMENT_POSITION_FOLLOWING ? -1 : 1));
+}
+
+/** Starts the next figure, if none is starting: a near one now, else one when idle. */
+function nextStart() {
+  if (starting) return;
+  const order = inPageOrder();
+  const next = order.find((el) => waiting.get(el).near);
+  if (next) {
+    grant(next);
+  } else if (order.length && !idleAsked) {
+    idleAsked = true;
+    const later = () => {
+      idleAsked = false;
+      if (starting) return;
+      const [first] = inPageOrder();
+      if (first) grant(first);
+    };
+    if (typeof requestIdleCallback === 'function') requestIdleCallback(later, { timeout: 1000 });
+    else setTimeout(later, 200); // Safari before 18: no requestIdleCallback
+  }
+}
+
+function grant(el) {
+  const entry = waiting.get(el);
+  waiting.delete(el);
+  nearObserver.unobserve(el);
+  starting = true;
+  let released = false;
+  entry.resolve(() => {
+    if (released) return;
+    released = true;
+    starting = false;
+    nextStart();
+  });
+}
+
+/**
+ * Resolves once `el` is on screen (at once if it is): work a reader only
+ * sees there (w15.3's timing batches and size sweep) waits for it, and
+ * pauses while the figure is scrolled away.
+ */
+export function whenVisible(el) {
+  let entry = visibility.get(el);
+  if (!entry) {
+    entry = { visible: false, known: false, waiters: [] };
+    visibility.set(el, entry);
+    visibleObserver ??= new IntersectionObserver((entries) => {
+      for (const e of entries) {
+        const v = visibility.get(e.target);
+        if (!v) continue;
+        v.known = true;
+        v.visible = e.isIntersecting;
+        if (v.visible) for (const ok of v.waiters.splice(0)) ok();
+      }
+    });
+    visibleObserver.observe(el);
+  }
+  if (entry.known && entry.visible) return Promise.resolve();
+  return new Promise((ok) => entry.waiters.push(ok));
+}
+
+const visibility = new WeakMap();
+let visibleObserver = null;
 
 /** The message of a panic whose trap no figure has reported yet. */
 let lastPanic = null;
@@ -190,21 +321,33 @@ export const scientific = (v) => {
 
 /**
  * A canvas's size in CSS and device pixels, kept current by a
- * ResizeObserver and a devicePixelRatio watch; `onChange` runs whenever
- * either moves (resizing, zooming, moving to another screen).
+ * ResizeObserver and a devicePixelRatio watch; `onChange` runs whenever the
+ * backing size moves (resizing, zooming, moving to another screen). The size
+ * is known at once (measured on construction), so a figure can draw its
+ * first frame without waiting for the observer; the observer's first report
+ * then redraws only if it disagrees.
  */
 export class CanvasSize {
   /** CSS pixels of the canvas's content box. */
   css = { w: 0, h: 0 };
   #device = null;
   #observer;
+  /** The backing size last handed out: what the canvas was drawn at. */
+  #last = null;
 
   constructor(canvas, onChange) {
+    const box = canvas.getBoundingClientRect();
+    this.css = { w: box.width, h: box.height };
+    const changed = () => {
+      const before = this.#last;
+      const now = this.#compute();
+      if (!before || now.w !== before.w || now.h !== before.h || now.dpr !== before.dpr) onChange();
+    };
     this.#observer = new ResizeObserver(([entry]) => {
       const css = entry.contentBoxSize?.[0];
       this.css = css ? { w: css.inlineSize, h: css.blockSize } : { w: canvas.clientWidth, h: canvas.clientHeight };
       this.#device = entry.devicePixelContentBoxSize?.[0] ?? null;
-      onChange();
+      changed();
     });
     try {
       this.#observer.observe(canvas, { box: 'device-pixel-content-box' });
@@ -228,6 +371,11 @@ export class CanvasSize {
    * emulated pixel ratios (headless, devtools) report it unscaled.
    */
   backing() {
+    this.#last = this.#compute();
+    return this.#last;
+  }
+
+  #compute() {
     const dpr = window.devicePixelRatio || 1;
     const { w, h } = this.css;
     let bw = Math.round(w * dpr);

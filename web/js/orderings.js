@@ -10,7 +10,7 @@
 // clock. It times Rust's numeric factorizations with performance.now() and
 // hands the elapsed time back.
 
-import { loadWasm, springs, STYLE, h, guarded, CanvasSize, paint } from './common.js';
+import { startFigure, whenVisible, springs, STYLE, h, guarded, CanvasSize, paint } from './common.js';
 
 const PRESETS = [
   ['loop', 'Loop graph'],
@@ -48,6 +48,15 @@ th[scope=row] { text-align: left; text-transform: none; font-size: 13.5px; color
 const SWATCH = { 'min-degree': '#0072b2', chronological: '#e69f00', 'poses-first': '#cc79a7', 'landmarks-first': '#009e73' };
 
 const nextTask = () => new Promise((ok) => setTimeout(ok, 0));
+/**
+ * The next piece of background work runs a task later, and only while the
+ * figure is on screen: timing batches a reader cannot see would only
+ * compete with the figure they are using (and be disturbed by it).
+ */
+const nextSlice = async (el) => {
+  await nextTask();
+  await whenVisible(el);
+};
 
 export class SpringsOrderings extends HTMLElement {
   static observedAttributes = ['preset', 'size'];
@@ -58,6 +67,7 @@ export class SpringsOrderings extends HTMLElement {
   #size = null; // CanvasSize of the canvas
   #frame = 0;
   #syncing = false;
+  #booting = false;
   #hovered = null;
   #measuring = -1; // the generation being measured
   #sweeping = false;
@@ -88,26 +98,42 @@ export class SpringsOrderings extends HTMLElement {
   }
 
   async #boot() {
+    if (this.#booting) return; // moved while starting: that start carries on
+    this.#booting = true;
+    let done = () => {};
     try {
-      const exports = await loadWasm();
-      this.#memory = exports.memory;
-      // Start from a good preset, so a bad attribute is a message, not a dead figure.
-      this.#o = guarded(new springs.Orderings('hub'), this.#ui.status, () => { this.#o = null; });
-    } catch (e) {
-      this.#ui.status.replaceChildren(h('span', { class: 'error', text: `This figure could not start: ${e.message ?? e}` }));
-      console.error(e);
-      return;
-    }
-    // Size first: it switches to the synthetic loop, which a preset attribute then overrides.
-    this.#guard(() => {
-      for (const name of ['size', 'preset']) {
-        if (this.hasAttribute(name)) this.#applyAttribute(name, this.getAttribute(name));
+      let exports;
+      try {
+        ({ exports, done } = await startFigure(this));
+        if (!this.isConnected) return; // removed while it waited
+        this.#memory = exports.memory;
+        // Start from a good preset, so a bad attribute is a message, not a dead figure.
+        this.#o = guarded(new springs.Orderings('hub'), this.#ui.status, () => { this.#o = null; });
+      } catch (e) {
+        this.#ui.status.replaceChildren(h('span', { class: 'error', text: `This figure could not start: ${e.message ?? e}` }));
+        console.error(e);
+        return;
       }
-    });
-    this.#ui.controls.disabled = false;
-    this.#syncControls();
-    this.#size ??= new CanvasSize(this.#ui.canvas, () => this.#invalidate());
-    this.#invalidate();
+      // Size first: it switches to the synthetic loop, which a preset attribute then overrides.
+      this.#guard(() => {
+        for (const name of ['size', 'preset']) {
+          if (this.hasAttribute(name)) this.#applyAttribute(name, this.getAttribute(name));
+        }
+      });
+      this.#ui.controls.disabled = false;
+      this.#syncControls();
+      this.#size ??= new CanvasSize(this.#ui.canvas, () => this.#invalidate());
+      this.#drawNow();
+    } finally {
+      this.#booting = false;
+      done();
+    }
+  }
+
+  /** The first frame: drawn now, at the size measured now, not a frame later. */
+  #drawNow() {
+    if (this.#frame) cancelAnimationFrame(this.#frame);
+    this.#draw(performance.now());
   }
 
   #applyAttribute(name, value) {
@@ -285,7 +311,7 @@ export class SpringsOrderings extends HTMLElement {
     this.#measuring = generation;
     const live = () => this.#o === o && o.generation === generation;
     try {
-      await nextTask();
+      await nextSlice(this);
       // Prepare and warm up every ordering, then time them round-robin, so
       // a burst of load elsewhere on the machine hits them all alike.
       const timed = [];
@@ -294,7 +320,7 @@ export class SpringsOrderings extends HTMLElement {
         const n = o.timing_repeats(k);
         o.factorize(k, n); // untimed: lets the engine tier the code up
         timed.push({ k, n, batches: o.timing_batches(k) });
-        await nextTask();
+        await nextSlice(this);
       }
       for (let b = 0; live() && timed.some((t) => b < t.batches); b++) {
         for (const { k, n, batches } of timed) {
@@ -305,12 +331,12 @@ export class SpringsOrderings extends HTMLElement {
         }
         this.#syncControls();
         this.#invalidate();
-        await nextTask();
+        await nextSlice(this);
       }
       if (!live()) return; // a new problem: its own loop owns the timers now
       for (const { k } of timed) o.release(k);
       // One solve per task: a large loop takes a second per ordering.
-      while (live() && o.advance_agreement()) await nextTask();
+      while (live() && o.advance_agreement()) await nextSlice(this);
     } catch (e) {
       if (live()) this.#ui.error = e.message ?? String(e);
     }
@@ -327,7 +353,7 @@ export class SpringsOrderings extends HTMLElement {
     this.#sweeping = true;
     try {
       while (this.#o === o && !o.series_complete) {
-        await nextTask();
+        await nextSlice(this);
         if (this.#o !== o) break;
         o.advance_series();
         this.#syncControls();

@@ -1,6 +1,6 @@
 // w15.1 the loop-closure smoother: <springs-smoother>.
 
-import { loadWasm, springs, STYLE, h, scientific, guarded, CanvasSize, paint } from './common.js';
+import { loadWasm, startFigure, springs, STYLE, h, scientific, guarded, CanvasSize, paint } from './common.js';
 
 const APARTMENT_LABEL = 'The Apartment loop as springs: the estimate, dead reckoning, ground truth, landmarks and every factor coloured by its residual. Focus and use the arrow keys to name springs, tensest first.';
 
@@ -69,6 +69,7 @@ export class SpringsSmoother extends HTMLElement {
   #running = false;
   #lastStep = 0;
   #syncing = false;
+  #booting = false;
   #hovered = null;
   /** A reader's file: its worker, and once solved the frame it drew. */
   #file = null;
@@ -108,25 +109,42 @@ export class SpringsSmoother extends HTMLElement {
   }
 
   async #boot() {
+    if (this.#booting) return; // moved while starting: that start carries on
+    this.#booting = true;
     const ui = this.#ui;
+    let done = () => {};
     try {
-      const exports = await loadWasm();
-      this.#memory = exports.memory;
-      const seed = Number(this.getAttribute('seed') ?? 42);
-      this.#sm = guarded(new springs.Smoother(this.getAttribute('scene') ?? 'apartment', seed), ui.status, () => { this.#sm = null; });
-      for (const name of ['inject', 'lie', 'kernel', 'kernel-param', 'init', 'ellipses']) {
-        if (this.hasAttribute(name)) this.#applyAttribute(name, this.getAttribute(name));
+      try {
+        let exports;
+        // The first start waits its turn (startFigure); a new scene or seed does not.
+        if (this.hasAttribute('data-ready')) exports = await loadWasm();
+        else ({ exports, done } = await startFigure(this));
+        if (!this.isConnected) return; // removed while it waited
+        this.#memory = exports.memory;
+        const seed = Number(this.getAttribute('seed') ?? 42);
+        this.#sm = guarded(new springs.Smoother(this.getAttribute('scene') ?? 'apartment', seed), ui.status, () => { this.#sm = null; });
+        for (const name of ['inject', 'lie', 'kernel', 'kernel-param', 'init', 'ellipses']) {
+          if (this.hasAttribute(name)) this.#applyAttribute(name, this.getAttribute(name));
+        }
+      } catch (e) {
+        ui.status.replaceChildren(h('span', { class: 'error', text: `This figure could not start: ${e.message ?? e}` }));
+        console.error(e);
+        return;
       }
-    } catch (e) {
-      ui.status.replaceChildren(h('span', { class: 'error', text: `This figure could not start: ${e.message ?? e}` }));
-      console.error(e);
-      return;
+      ui.controls.disabled = false;
+      this.#syncControls();
+      this.#size ??= new CanvasSize(this.#ui.canvas, () => this.#invalidate());
+      this.#drawNow();
+    } finally {
+      this.#booting = false;
+      done();
     }
-    ui.controls.disabled = false;
-    this.#syncControls();
-    this.#showReadouts();
-    this.#size ??= new CanvasSize(this.#ui.canvas, () => this.#invalidate());
-    this.#invalidate();
+  }
+
+  /** The first frame: drawn now, at the size measured now, not a frame later. */
+  #drawNow() {
+    if (this.#frame) cancelAnimationFrame(this.#frame);
+    this.#draw(performance.now());
   }
 
   /** Attributes pick defaults; they go through the same validation as the controls. */
@@ -533,7 +551,10 @@ export class SpringsSmoother extends HTMLElement {
     const sm = this.#sm;
     if (!sm) return;
     const { w, h: hh, dpr } = this.#size?.backing() ?? { w: 0, h: 0, dpr: 1 };
-    if (w < 1 || hh < 1) return;
+    if (w < 1 || hh < 1) {
+      this.#showReadouts(); // hidden: nothing to draw, the numbers still show
+      return;
+    }
     const file = this.#file?.frame ? this.#file : null;
     if (file) {
       // The worker draws; here only its pixels are put. A new size asks it again.
