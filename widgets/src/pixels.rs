@@ -1,6 +1,6 @@
 //! Premultiplied → straight alpha, for `ImageData`.
 
-use tiny_skia::Pixmap;
+use tiny_skia::{Pixmap, PremultipliedColorU8};
 
 /// The pixmap's RGBA bytes with alpha *divided out*, ready for
 /// `new ImageData(new Uint8ClampedArray(bytes), width, height)`.
@@ -21,12 +21,37 @@ use tiny_skia::Pixmap;
 /// assert_eq!(to_straight_rgba(&p), vec![255, 255, 255, 128]);
 /// ```
 pub fn to_straight_rgba(pixmap: &Pixmap) -> Vec<u8> {
-    let mut out = Vec::with_capacity(pixmap.data().len());
-    for px in pixmap.pixels() {
-        let c = px.demultiply();
-        out.extend_from_slice(&[c.red(), c.green(), c.blue(), c.alpha()]);
+    // A figure is opaque almost everywhere, and opaque pixels are already
+    // straight: copy every byte at once (one memcpy, fast in wasm even
+    // before the engine optimizes this function), then divide alpha out only
+    // where it is below 255, testing two pixels per 8-byte word.
+    const OPAQUE_PAIR: u64 = 0xFF00_0000_FF00_0000;
+    let mut out = pixmap.data().to_vec();
+    let pixels = pixmap.pixels();
+    let mut pairs = out.chunks_exact_mut(8);
+    for (i, pair) in pairs.by_ref().enumerate() {
+        let mut word = [0u8; 8];
+        word.copy_from_slice(pair);
+        if u64::from_le_bytes(word) & OPAQUE_PAIR != OPAQUE_PAIR {
+            let (a, b) = pair.split_at_mut(4);
+            demultiply_into(a, pixels[2 * i]);
+            demultiply_into(b, pixels[2 * i + 1]);
+        }
+    }
+    // An odd pixel count leaves the last pixel on its own.
+    let rest = pairs.into_remainder();
+    if let (4, Some(&px)) = (rest.len(), pixels.last()) {
+        demultiply_into(rest, px);
     }
     out
+}
+
+/// Writes `px` with alpha divided out into `dst` (4 bytes), unless opaque.
+fn demultiply_into(dst: &mut [u8], px: PremultipliedColorU8) {
+    if px.alpha() != 255 {
+        let c = px.demultiply();
+        dst.copy_from_slice(&[c.red(), c.green(), c.blue(), c.alpha()]);
+    }
 }
 
 #[cfg(test)]
@@ -41,6 +66,36 @@ mod tests {
         assert_eq!(to_straight_rgba(&p), p.data().to_vec());
         let clear = Pixmap::new(1, 1).unwrap();
         assert_eq!(to_straight_rgba(&clear), vec![0, 0, 0, 0]);
+    }
+
+    /// The per-pixel definition the fast path must match byte for byte.
+    fn reference(pixmap: &Pixmap) -> Vec<u8> {
+        let mut out = Vec::new();
+        for px in pixmap.pixels() {
+            let c = px.demultiply();
+            out.extend_from_slice(&[c.red(), c.green(), c.blue(), c.alpha()]);
+        }
+        out
+    }
+
+    #[test]
+    fn mixed_alpha_matches_the_per_pixel_definition() {
+        // Odd widths leave a lone last pixel; alphas vary so that opaque and
+        // translucent pixels share 8-byte words in every combination.
+        for (w, h) in [(1, 1), (3, 1), (5, 3), (8, 2), (7, 7)] {
+            let mut p = Pixmap::new(w, h).unwrap();
+            for (i, px) in p.data_mut().chunks_exact_mut(4).enumerate() {
+                let a = match i % 5 {
+                    0 | 3 => 255,
+                    1 => 0,
+                    2 => 128,
+                    _ => (i * 37 % 256) as u8,
+                };
+                let c = (i * 53 % 256) as u8;
+                px.copy_from_slice(&[c.min(a), (c / 2).min(a), (255 - c).min(a), a]);
+            }
+            assert_eq!(to_straight_rgba(&p), reference(&p), "{w}×{h}");
+        }
     }
 
     #[test]

@@ -7,7 +7,7 @@
 //! its pixels: the same state renders bit-identically natively and in wasm32.
 
 use tiny_skia::{
-    ColorU8, FillRule, LineCap, LineJoin, Paint, Path, PathBuilder, Pixmap, Rect, Stroke,
+    ColorU8, FillRule, IntSize, LineCap, LineJoin, Paint, Path, PathBuilder, Pixmap, Rect, Stroke,
     StrokeDash, Transform,
 };
 
@@ -98,6 +98,30 @@ impl Canvas {
             None => Pixmap::new(1, 1).expect("a 1×1 pixmap always fits"),
         };
         Canvas { pixmap, dpr }
+    }
+
+    /// [`Canvas::new`] then [`Canvas::clear`] with `color`, the same pixels
+    /// made in one pass: the colour's four bytes repeated (a few doubling
+    /// memcpys) instead of zeroing the whole buffer and then painting it
+    /// pixel by pixel — a figure's background costs next to nothing, even in
+    /// wasm before the engine optimizes the painting code.
+    pub fn filled(width_px: u32, height_px: u32, dpr: Dpr, color: ColorU8) -> Canvas {
+        let w = width_px.clamp(1, MAX_SIDE_PX);
+        let h = height_px.clamp(1, MAX_SIDE_PX);
+        let c =
+            tiny_skia::Color::from_rgba8(color.red(), color.green(), color.blue(), color.alpha())
+                .premultiply()
+                .to_color_u8();
+        let data = [c.red(), c.green(), c.blue(), c.alpha()].repeat(w as usize * h as usize);
+        match IntSize::from_wh(w, h).and_then(|size| Pixmap::from_vec(data, size)) {
+            Some(pixmap) => Canvas { pixmap, dpr },
+            // Unreachable: both sides are in 1..=4096 and the buffer fits them.
+            None => {
+                let mut canvas = Canvas::new(w, h, dpr);
+                canvas.clear(color);
+                canvas
+            }
+        }
     }
 
     pub fn dpr(&self) -> Dpr {
@@ -258,6 +282,26 @@ mod tests {
         assert_eq!((c.pixmap().width(), c.pixmap().height()), (1, MAX_SIDE_PX));
         let c = Canvas::new(300, 200, Dpr::new(2.0).unwrap());
         assert_eq!(c.css_size(), (150.0, 100.0));
+    }
+
+    #[test]
+    fn filled_is_new_then_clear() {
+        for color in [
+            ColorU8::from_rgba(252, 251, 248, 255),
+            ColorU8::from_rgba(10, 120, 200, 77),
+            ColorU8::from_rgba(0, 0, 0, 0),
+        ] {
+            for (w, h) in [(1, 1), (7, 3), (0, 5000)] {
+                let mut a = Canvas::new(w, h, Dpr::ONE);
+                a.clear(color);
+                let b = Canvas::filled(w, h, Dpr::ONE, color);
+                assert_eq!(a.pixmap().data(), b.pixmap().data(), "{w}×{h} {color:?}");
+                assert_eq!(
+                    (a.pixmap().width(), a.pixmap().height()),
+                    (b.pixmap().width(), b.pixmap().height())
+                );
+            }
+        }
     }
 
     #[test]

@@ -19,8 +19,7 @@ use super::SmootherView;
 /// left out of the drawing.
 pub fn render_smoother(state: &SmootherView, width_px: u32, height_px: u32, dpr: f32) -> Pixmap {
     let lay = layout(state, width_px, height_px, dpr);
-    let mut canvas = Canvas::new(width_px, height_px, Dpr::clamped(dpr));
-    canvas.clear(PALETTE.background);
+    let mut canvas = Canvas::filled(width_px, height_px, Dpr::clamped(dpr), PALETTE.background);
     draw_map(&mut canvas, state, &lay);
     draw_callouts(&mut canvas, state, &lay);
     // The side panel is painted over anything of the map that spilled into it.
