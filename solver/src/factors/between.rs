@@ -42,14 +42,17 @@ impl Between {
     pub fn linearize(&self, v: &Values, jacobians: bool) -> Linearization {
         let (i, j) = self.poses();
         let (xi, xj) = (&v.poses[i], &v.poses[j]);
-        let r = xi.inverse().compose(xj).local(&self.delta);
-        let mut lin = Linearization::new(self.noise.whiten(&r));
-        if jacobians {
-            let dj = self.noise.whiten_jacobian(&Se2::right_jacobian_inv(&r));
-            let di = -dj * xj.inverse().compose(xi).adjoint();
-            lin.set_jacobian(0, &di);
-            lin.set_jacobian(1, &dj);
+        // r = (xᵢ⁻¹ xⱼ) ⊟ δ = Log(δ⁻¹ · xᵢ⁻¹ xⱼ).
+        let error = self.delta.inverse().compose(&xi.inverse().compose(xj));
+        if !jacobians {
+            return Linearization::new(self.noise.whiten(&error.log()));
         }
+        let (r, jr_inv) = error.log_and_right_jacobian_inv();
+        let mut lin = Linearization::new(self.noise.whiten(&r));
+        let dj = self.noise.whiten_jacobian(&jr_inv);
+        let di = -dj * xj.inverse().compose(xi).adjoint();
+        lin.set_jacobian(0, &di);
+        lin.set_jacobian(1, &dj);
         lin
     }
 }

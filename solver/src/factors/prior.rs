@@ -1,7 +1,5 @@
 //! Pose prior: `r = x ⊟ x̄ = Log(x̄⁻¹ x)`, `∂r/∂τ = J_r⁻¹(r)`.
 
-use nalgebra::Matrix3;
-
 use super::{finite, FactorError, Linearization};
 use crate::geometry::{LieGroup, Se2};
 use crate::noise::Noise;
@@ -34,12 +32,14 @@ impl PosePrior {
     }
 
     pub fn linearize(&self, v: &Values, jacobians: bool) -> Linearization {
-        let r = v.poses[self.pose()].local(&self.mean);
-        let mut lin = Linearization::new(self.noise.whiten(&r));
-        if jacobians {
-            let j: Matrix3<f64> = Se2::right_jacobian_inv(&r);
-            lin.set_jacobian(0, &self.noise.whiten_jacobian(&j));
+        // r = x ⊟ μ = Log(μ⁻¹ x).
+        let error = self.mean.inverse().compose(&v.poses[self.pose()]);
+        if !jacobians {
+            return Linearization::new(self.noise.whiten(&error.log()));
         }
+        let (r, j) = error.log_and_right_jacobian_inv();
+        let mut lin = Linearization::new(self.noise.whiten(&r));
+        lin.set_jacobian(0, &self.noise.whiten_jacobian(&j));
         lin
     }
 }

@@ -179,3 +179,18 @@ lie_group_laws! {
     so2: So2, 1;
     se2: Se2, 3;
 }
+
+/// The fused `Log` + `J_r⁻¹` the between factor and the prior use is the
+/// two separate calls bit for bit, on every branch (series, its edge, the
+/// closed form, the cut at ±π).
+#[test]
+fn fused_log_and_right_jacobian_inverse_are_the_separate_calls_bit_for_bit() {
+    for t in tangents::<3>(&mut Rng(0x2545_F491_4F6C_DD1D)) {
+        let x = Se2::exp(&t);
+        let (tau, j) = x.log_and_right_jacobian_inv();
+        let (tau_ref, j_ref) = (x.log(), Se2::right_jacobian_inv(&x.log()));
+        let bits = |v: &[f64]| v.iter().map(|f| f.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(tau.as_slice()), bits(tau_ref.as_slice()), "{t:?}");
+        assert_eq!(bits(j.as_slice()), bits(j_ref.as_slice()), "{t:?}");
+    }
+}

@@ -72,6 +72,57 @@ impl Coefficients {
     }
 }
 
+/// What `J_r⁻¹(τ)` needs of θ: `p = (θ/2) cot(θ/2)`, and [`Coefficients`]'
+/// `c` and `d` — from one evaluation of the half-angle sine and cosine (and
+/// `sin θ`), with the same formulas, branch and threshold as
+/// [`half_cot`] and [`Coefficients::of`], so bit for bit the same numbers.
+struct JrInvCoefficients {
+    p: f64,
+    c: f64,
+    d: f64,
+}
+
+impl JrInvCoefficients {
+    fn of(theta: f64) -> Self {
+        if theta.abs() < SMALL_ANGLE {
+            let t2 = theta * theta;
+            JrInvCoefficients {
+                p: 1.0 - t2 / 12.0 * (1.0 + t2 / 60.0 * (1.0 + t2 / 42.0)),
+                c: theta / 6.0 * (1.0 - t2 / 20.0 * (1.0 - t2 / 42.0 * (1.0 - t2 / 72.0))),
+                d: 0.5 * (1.0 - t2 / 12.0 * (1.0 - t2 / 30.0 * (1.0 - t2 / 56.0))),
+            }
+        } else {
+            let t2 = theta * theta;
+            let (sh, ch) = sin_cos(0.5 * theta);
+            let (s, _) = sin_cos(theta);
+            JrInvCoefficients {
+                p: 0.5 * theta * ch / sh,
+                c: (theta - s) / t2,
+                d: 2.0 * sh * sh / t2,
+            }
+        }
+    }
+}
+
+/// `J_r = [W w; 0 1]  ⇒  J_r⁻¹ = [W⁻¹ −W⁻¹w; 0 1]`, and `W⁻¹` has the
+/// closed form `[p −q; q p]` with `p = (θ/2)cot(θ/2)`, `q = θ/2`.
+fn jr_inv(tau: &Vector3<f64>, k: &JrInvCoefficients) -> Matrix3<f64> {
+    let (r1, r2) = (tau.x, tau.y);
+    let (w1, w2) = (r1 * k.c - r2 * k.d, r1 * k.d + r2 * k.c);
+    let (p, q) = (k.p, 0.5 * tau.z);
+    Matrix3::new(
+        p,
+        -q,
+        -(p * w1 - q * w2),
+        q,
+        p,
+        -(q * w1 + p * w2),
+        0.0,
+        0.0,
+        1.0,
+    )
+}
+
 /// `(θ/2) cot(θ/2)`, the diagonal of `V(θ)⁻¹`.
 fn half_cot(theta: f64) -> f64 {
     if theta.abs() < SMALL_ANGLE {
@@ -124,6 +175,22 @@ impl Se2 {
     /// `x⁻¹ · p = Rᵀ (p − t)`: a world point in the body frame.
     pub fn inverse_transform_point(&self, p: &Vector2<f64>) -> Vector2<f64> {
         self.r.unrotate(&(p - self.t))
+    }
+
+    /// `Log(x)` and `J_r⁻¹(Log(x))` together, as a between factor or a prior
+    /// needs them at every linearization: bit for bit
+    /// `(x.log(), Se2::right_jacobian_inv(&x.log()))`, with one atan2 and
+    /// one set of half-angle sines instead of one for each.
+    pub fn log_and_right_jacobian_inv(&self) -> (Vector3<f64>, Matrix3<f64>) {
+        let theta = self.theta();
+        let k = JrInvCoefficients::of(theta);
+        let (a, b) = (k.p, 0.5 * theta);
+        let tau = Vector3::new(
+            a * self.t.x + b * self.t.y,
+            -b * self.t.x + a * self.t.y,
+            theta,
+        );
+        (tau, jr_inv(&tau, &k))
     }
 
     /// `(x, y, θ)` as a vector, θ in (−π, π].
@@ -197,23 +264,6 @@ impl LieGroup<3> for Se2 {
     }
 
     fn right_jacobian_inv(tau: &Vector3<f64>) -> Matrix3<f64> {
-        // J_r = [W w; 0 1]  ⇒  J_r⁻¹ = [W⁻¹ −W⁻¹w; 0 1], and W⁻¹ has the
-        // closed form [p −q; q p] with p = (θ/2)cot(θ/2), q = θ/2.
-        let k = Coefficients::of(tau.z);
-        let (r1, r2) = (tau.x, tau.y);
-        let (w1, w2) = (r1 * k.c - r2 * k.d, r1 * k.d + r2 * k.c);
-        let p = half_cot(tau.z);
-        let q = 0.5 * tau.z;
-        Matrix3::new(
-            p,
-            -q,
-            -(p * w1 - q * w2),
-            q,
-            p,
-            -(q * w1 + p * w2),
-            0.0,
-            0.0,
-            1.0,
-        )
+        jr_inv(tau, &JrInvCoefficients::of(tau.z))
     }
 }
