@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Builds the figures' WebAssembly package into web/pkg/ (git-ignored):
-#   springs-wasm for wasm32 in release → wasm-bindgen --target web → wasm-opt
-#   (only when npm's binaryen is installed) → prints the .wasm size.
+#   springs-wasm for wasm32 with the `figures` profile (release, LTO, one
+#   codegen unit, opt-level "z": see the root Cargo.toml) → wasm-bindgen
+#   --target web → wasm-opt -Oz (only when npm's binaryen is installed) →
+#   prints the .wasm size.
 # Installs what is missing (scripts/wasm-tools.sh): the wasm32 target, and
 # wasm-bindgen-cli at exactly the version Cargo.lock pins.
 set -euo pipefail
@@ -12,20 +14,21 @@ say() { printf '[build-wasm] %s\n' "$*"; }
 
 bash scripts/wasm-tools.sh
 
-say "cargo build -p springs-wasm --release --target wasm32-unknown-unknown"
-cargo build -p springs-wasm --release --target wasm32-unknown-unknown
+say "cargo build -p springs-wasm --profile figures --target wasm32-unknown-unknown"
+cargo build -p springs-wasm --profile figures --target wasm32-unknown-unknown
 
 # Generate beside, then swap, so a running server never sees half a package.
 stage="${CARGO_TARGET_DIR:-target}/springs-pkg"
 rm -rf "$stage"
 wasm-bindgen --target web --out-dir "$stage" \
-  "${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/release/springs_wasm.wasm"
+  "${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/figures/springs_wasm.wasm"
 
 wasm=$stage/springs_wasm_bg.wasm
 if [ -x node_modules/.bin/wasm-opt ]; then
   # npm's binaryen (Debian's wasm-opt 108 breaks these modules: not used).
-  say "wasm-opt -O3 (npm binaryen $(node_modules/.bin/wasm-opt --version | awk '{ print $3 }'))"
-  node_modules/.bin/wasm-opt -O3 \
+  # -Oz --converge: 1 % smaller than -O3 gzipped, no slower in the figures.
+  say "wasm-opt -Oz --converge (npm binaryen $(node_modules/.bin/wasm-opt --version | awk '{ print $3 }'))"
+  node_modules/.bin/wasm-opt -Oz --converge \
     --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
     --enable-mutable-globals --enable-reference-types --enable-multivalue \
     "$wasm" -o "$wasm.opt"
