@@ -14,7 +14,7 @@
 //! [`FigureError`].
 
 use springs_widgets::smoother::{Readouts, SmootherFigure};
-use springs_widgets::to_straight_rgba;
+use springs_widgets::into_straight_rgba;
 use wasm_bindgen::prelude::*;
 
 use crate::error::{js, side, FigureError};
@@ -95,7 +95,7 @@ impl Smoother {
     /// Renders into the straight-alpha pixel buffer.
     pub fn try_render(&mut self, width: u32, height: u32, dpr: f64) -> Result<(), FigureError> {
         let pixmap = self.figure.render(width, height, dpr)?;
-        self.pixels = to_straight_rgba(&pixmap);
+        self.pixels = into_straight_rgba(pixmap);
         Ok(())
     }
 

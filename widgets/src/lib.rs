@@ -59,4 +59,4 @@ mod pixels;
 pub mod smoother;
 pub mod sparsity;
 
-pub use pixels::to_straight_rgba;
+pub use pixels::{into_straight_rgba, to_straight_rgba};

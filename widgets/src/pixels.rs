@@ -21,36 +21,59 @@ use tiny_skia::{Pixmap, PremultipliedColorU8};
 /// assert_eq!(to_straight_rgba(&p), vec![255, 255, 255, 128]);
 /// ```
 pub fn to_straight_rgba(pixmap: &Pixmap) -> Vec<u8> {
-    // A figure is opaque almost everywhere, and opaque pixels are already
-    // straight: copy every byte at once (one memcpy, fast in wasm even
-    // before the engine optimizes this function), then divide alpha out only
-    // where it is below 255, testing two pixels per 8-byte word.
-    const OPAQUE_PAIR: u64 = 0xFF00_0000_FF00_0000;
     let mut out = pixmap.data().to_vec();
-    let pixels = pixmap.pixels();
-    let mut pairs = out.chunks_exact_mut(8);
-    for (i, pair) in pairs.by_ref().enumerate() {
+    demultiply_in_place(&mut out);
+    out
+}
+
+/// [`to_straight_rgba`] without the copy: the pixmap's own buffer, with
+/// alpha divided out in place. A figure's frame is several megabytes, and
+/// in wasm a second buffer is fresh memory the first frame has to fault in.
+///
+/// ```
+/// use springs_widgets::{into_straight_rgba, to_straight_rgba};
+/// use tiny_skia::{Color, Pixmap};
+/// let mut p = Pixmap::new(3, 1).unwrap();
+/// p.fill(Color::from_rgba8(255, 255, 255, 128));
+/// assert_eq!(into_straight_rgba(p.clone()), to_straight_rgba(&p));
+/// ```
+pub fn into_straight_rgba(pixmap: Pixmap) -> Vec<u8> {
+    let mut data = pixmap.take();
+    demultiply_in_place(&mut data);
+    data
+}
+
+/// Premultiplied RGBA bytes → straight, in place. A figure is opaque almost
+/// everywhere, and opaque pixels are already straight, so two pixels are
+/// tested per 8-byte word and only a pixel with alpha below 255 is divided:
+/// the common case is one pass of word loads, fast in wasm even before the
+/// engine optimizes this function.
+fn demultiply_in_place(bytes: &mut [u8]) {
+    const OPAQUE_PAIR: u64 = 0xFF00_0000_FF00_0000;
+    let mut pairs = bytes.chunks_exact_mut(8);
+    for pair in pairs.by_ref() {
         let mut word = [0u8; 8];
         word.copy_from_slice(pair);
         if u64::from_le_bytes(word) & OPAQUE_PAIR != OPAQUE_PAIR {
             let (a, b) = pair.split_at_mut(4);
-            demultiply_into(a, pixels[2 * i]);
-            demultiply_into(b, pixels[2 * i + 1]);
+            demultiply_pixel(a);
+            demultiply_pixel(b);
         }
     }
     // An odd pixel count leaves the last pixel on its own.
-    let rest = pairs.into_remainder();
-    if let (4, Some(&px)) = (rest.len(), pixels.last()) {
-        demultiply_into(rest, px);
-    }
-    out
+    demultiply_pixel(pairs.into_remainder());
 }
 
-/// Writes `px` with alpha divided out into `dst` (4 bytes), unless opaque.
-fn demultiply_into(dst: &mut [u8], px: PremultipliedColorU8) {
-    if px.alpha() != 255 {
-        let c = px.demultiply();
-        dst.copy_from_slice(&[c.red(), c.green(), c.blue(), c.alpha()]);
+/// One pixel (4 bytes), as tiny-skia demultiplies it; opaque ones stay.
+fn demultiply_pixel(px: &mut [u8]) {
+    if let [r, g, b, a] = px {
+        if *a != 255 {
+            // Pixmap bytes are valid premultiplied colour (each channel ≤ alpha).
+            if let Some(c) = PremultipliedColorU8::from_rgba(*r, *g, *b, *a) {
+                let c = c.demultiply();
+                (*r, *g, *b) = (c.red(), c.green(), c.blue());
+            }
+        }
     }
 }
 
@@ -95,6 +118,7 @@ mod tests {
                 px.copy_from_slice(&[c.min(a), (c / 2).min(a), (255 - c).min(a), a]);
             }
             assert_eq!(to_straight_rgba(&p), reference(&p), "{w}×{h}");
+            assert_eq!(into_straight_rgba(p.clone()), reference(&p), "{w}×{h}");
         }
     }
 
