@@ -18,7 +18,8 @@ export const ROOT = fileURLToPath(new URL('../../', import.meta.url));
 export const ARTIFACTS = join(ROOT, 'artifacts');
 export const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
 
-export async function openPage({ path = '', viewport = { width: 1100, height: 900 }, deviceScaleFactor = 2 } = {}) {
+/** `init` (optional) runs in the page before any of its scripts (page.addInitScript). */
+export async function openPage({ path = '', viewport = { width: 1100, height: 900 }, deviceScaleFactor = 2, init = null } = {}) {
   assert.ok(existsSync(join(ROOT, 'web/pkg/springs_wasm_bg.wasm')), 'run scripts/build-wasm.sh first');
   assert.ok(existsSync(CHROMIUM), `no Chromium at ${CHROMIUM} (apt-get install chromium)`);
   await mkdir(ARTIFACTS, { recursive: true });
@@ -41,6 +42,7 @@ export async function openPage({ path = '', viewport = { width: 1100, height: 90
   page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
   page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()} ${r.failure()?.errorText}`));
   page.on('response', (r) => r.status() >= 400 && problems.push(`HTTP ${r.status()}: ${r.url()}`));
+  if (init) await page.addInitScript(init);
   await page.goto(base + path, { waitUntil: 'load' });
   const close = async () => {
     await context.close();
