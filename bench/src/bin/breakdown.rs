@@ -8,6 +8,7 @@
 //!   --runs N         timed repetitions per measurement (default 9)
 //!   --solve-only     run N LM solves reusing one workspace and nothing else (for callgrind / dhat)
 //!   --full-only      run N LM solves, each building its workspace, and nothing else
+//!   --setup          the workspace's setup, phase by phase (medians)
 //!   --lambda0 X      LM's initial damping (default: the chapter's 1e-3)
 //!   --ordering NAME  amd | min-degree (default: amd, the solver's default)
 //! ```
@@ -85,9 +86,14 @@ fn main() {
     };
     let solve_only = args.iter().any(|a| a == "--solve-only");
     let full_only = args.iter().any(|a| a == "--full-only");
+    let setup = args.iter().any(|a| a == "--setup");
 
     for name in &names {
         let p = load(name);
+        if setup {
+            setup_phases(&p, &ordering, runs);
+            continue;
+        }
         if full_only {
             for _ in 0..runs {
                 let mut ws = Workspace::new(&p.graph, &p.values, &ordering).expect("workspace");
@@ -160,5 +166,41 @@ fn report(p: &Problem, ordering: &Ordering, config: &LmConfig, runs: usize) {
         ws.pattern().nnz(),
         ws.cholesky().nnz_l(),
         ws.cholesky().method()
+    );
+}
+
+/// Workspace::new, phase by phase: validation (the graph's structure),
+/// the variable ordering, its scalar permutation, Ω's pattern, the
+/// symbolic factorization, and the whole constructor.
+fn setup_phases(p: &Problem, ordering: &Ordering, runs: usize) {
+    use springs_solver::linear::{OmegaPattern, ScalarOrdering, SparseCholesky};
+    use springs_solver::scalar_permutation;
+    let (graph, values) = (&p.graph, &p.values);
+    let structure = graph.validate(values).expect("valid");
+    let order = ordering.variable_order(&structure).expect("ordering");
+    let scalar = ScalarOrdering::Custom(scalar_permutation(&order, &structure));
+    let pattern = OmegaPattern::new(&structure);
+    let t_validate = median_ms(runs, || {
+        std::hint::black_box(graph.validate(values).expect("valid"));
+    });
+    let t_order = median_ms(runs, || {
+        std::hint::black_box(ordering.variable_order(&structure).expect("ordering"));
+    });
+    let t_scalar = median_ms(runs, || {
+        std::hint::black_box(scalar_permutation(&order, &structure));
+    });
+    let t_pattern = median_ms(runs, || {
+        std::hint::black_box(OmegaPattern::new(&structure));
+    });
+    let t_symbolic = median_ms(runs, || {
+        std::hint::black_box(SparseCholesky::analyze(&pattern, &scalar).expect("symbolic"));
+    });
+    let t_all = median_ms(runs, || {
+        std::hint::black_box(Workspace::new(graph, values, ordering).expect("workspace"));
+    });
+    println!(
+        "{}: setup {t_all:.3} ms = validate {t_validate:.3} + order ({}) {t_order:.3} + scalar permutation {t_scalar:.3} + pattern {t_pattern:.3} + symbolic {t_symbolic:.3} + buffers",
+        p.name,
+        ordering.name()
     );
 }

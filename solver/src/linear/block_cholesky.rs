@@ -266,9 +266,9 @@ impl BlockCholesky {
         let nb = self.dims.len();
         let mut tolerance_failure = None;
         for k in 0..nb {
+            let x = self.x.as_flattened_mut();
             for &(t, s) in &self.scatter[self.scatter_ptr[k]..self.scatter_ptr[k + 1]] {
-                let (t, s) = (t as usize, s as usize);
-                self.x[t / 9][t % 9] += omega[s];
+                x[t as usize] += omega[s as usize];
             }
             let mut d = std::mem::replace(&mut self.x[k], ZERO);
             let row = self.row_ptr[k]..self.row_ptr[k + 1];

@@ -18,6 +18,11 @@
 //! more to order (67 ms against 9 ms for 10 000 poses and 5 000 landmarks,
 //! N = 40 000) — still small next to the factorization it saves.
 //!
+//! When every variable has the same dimension (a pose graph), a scalar's
+//! degree is that dimension times its block's, so AMD on the block graph
+//! orders the same way at a ninth of the entries: city10000 is ordered on
+//! 10,000 nodes instead of 30,000 scalars.
+//!
 //! faer returns `perm` with `perm[k]` = the scalar eliminated k-th, the
 //! convention of [`scalar_permutation`](super::scalar_permutation).
 
@@ -28,14 +33,51 @@ use faer::sparse::{FaerError, SymbolicSparseColMatRef};
 use super::OrderingError;
 use crate::symbolic::{variable_graph, GraphStructure};
 
+/// faer's AMD on the variable graph itself, when all variables have one
+/// dimension (`None` otherwise, or for fewer than two variables).
+fn uniform_block_order(
+    s: &GraphStructure,
+    graph: &[Vec<usize>],
+) -> Result<Option<Vec<usize>>, OrderingError> {
+    let n = s.num_variables();
+    if n < 2 || (1..n).any(|v| s.dim(v) != s.dim(0)) {
+        return Ok(None);
+    }
+    let mut col_ptr = Vec::with_capacity(n + 1);
+    let mut row_idx = Vec::with_capacity(graph.iter().map(Vec::len).sum::<usize>() / 2 + n);
+    col_ptr.push(0);
+    for (v, neighbours) in graph.iter().enumerate() {
+        row_idx.extend(neighbours.iter().copied().filter(|&u| u < v));
+        row_idx.push(v);
+        col_ptr.push(row_idx.len());
+    }
+    let pattern = SymbolicSparseColMatRef::new_checked(n, n, &col_ptr, None, &row_idx);
+    let mut perm = vec![0usize; n];
+    let mut perm_inv = vec![0usize; n];
+    let mut buffer = MemBuffer::try_new(amd::order_scratch::<usize>(n, row_idx.len()))
+        .map_err(|_| OrderingError::Amd(FaerError::OutOfMemory))?;
+    amd::order(
+        &mut perm,
+        &mut perm_inv,
+        pattern,
+        amd::Control::default(),
+        MemStack::new(&mut buffer),
+    )
+    .map_err(OrderingError::Amd)?;
+    Ok(Some(perm))
+}
+
 pub(crate) fn approximate_minimum_degree(s: &GraphStructure) -> Result<Vec<usize>, OrderingError> {
     let n = s.total_dim();
     if n == 0 {
         // No scalars: every variable is empty; keep id order.
         return Ok((0..s.num_variables()).collect());
     }
-    let offsets = s.offsets();
     let graph = variable_graph(s);
+    if let Some(order) = uniform_block_order(s, &graph)? {
+        return Ok(order);
+    }
+    let offsets = s.offsets();
     let mut owner = Vec::with_capacity(n);
     let mut col_ptr = Vec::with_capacity(n + 1);
     let mut row_idx = Vec::new();
