@@ -13,16 +13,13 @@
 
 use std::collections::BTreeMap;
 
-use faer::linalg::solvers::Solve;
-use faer::sparse::linalg::solvers::{Llt, SymbolicLlt};
-use faer::sparse::{SparseColMat, Triplet};
-use faer::{Mat, Side};
 use nalgebra::DMatrix;
 
-use super::{NormalEquations, OmegaPattern};
+use super::{FactorizeError, NormalEquations, OmegaPattern, ScalarOrdering, SparseCholesky};
 use crate::error::SolverError;
+use crate::ordering::{scalar_permutation, Ordering};
 use crate::symbolic::GraphStructure;
-use crate::variables::BlockIndex;
+use crate::variables::{BlockIndex, Key};
 
 /// Dense blocks keyed by (row variable, column variable).
 pub type BlockMap = BTreeMap<(usize, usize), DMatrix<f64>>;
@@ -33,6 +30,8 @@ pub type BlockMap = BTreeMap<(usize, usize), DMatrix<f64>>;
 pub struct SchurComplement {
     /// Kept variable ids, increasing; reduced blocks follow this order.
     pub keep: Vec<usize>,
+    /// Their keys, in the same order.
+    pub keep_keys: Vec<Key>,
     /// Eliminated variable ids, increasing.
     pub eliminated: Vec<usize>,
     /// Offsets of the kept variables inside the reduced vector.
@@ -79,6 +78,13 @@ fn blocks(pattern: &OmegaPattern, normal: &NormalEquations) -> BlockMap {
         }
     }
     out
+}
+
+/// The variable each scalar of `index` belongs to.
+fn owners(index: &BlockIndex) -> Vec<usize> {
+    (0..index.num_variables())
+        .flat_map(|v| std::iter::repeat_n(v, index.dim(v)))
+        .collect()
 }
 
 /// Eliminates the variables `eliminate` (ids) from `Ω Δ = −b`.
@@ -187,6 +193,7 @@ pub fn schur_marginalize(
     }
     Ok(SchurComplement {
         keep,
+        keep_keys,
         eliminated,
         reduced_index,
         omega,
@@ -211,35 +218,66 @@ impl SchurComplement {
         m
     }
 
-    /// Solves the reduced system `Ω̃ Δ_x = −b̃` with sparse Cholesky.
+    /// Solves the reduced system `Ω̃ Δ_x = −b̃` with the same sparse
+    /// Cholesky as the full system: Ω̃'s blocks become a pattern (one binary
+    /// factor per off-diagonal block), ordered by approximate minimum degree.
     pub fn solve_reduced(&self) -> Result<Vec<f64>, SolverError> {
-        let n = self.reduced_index.total();
-        let mut triplets = Vec::new();
-        for (&(a, c), block) in &self.omega {
-            let (oa, oc) = (self.reduced_index.offset(a), self.reduced_index.offset(c));
-            for r in 0..block.nrows() {
-                for col in 0..block.ncols() {
-                    let (gr, gc) = (oa + r, oc + col);
-                    if gr <= gc {
-                        triplets.push(Triplet::new(gr, gc, block[(r, col)]));
-                    }
+        let mut factors: Vec<Vec<usize>> = (0..self.keep.len()).map(|p| vec![p]).collect();
+        factors.extend(
+            self.omega
+                .keys()
+                .filter(|(a, c)| a != c)
+                .map(|&(a, c)| vec![a, c]),
+        );
+        let structure = GraphStructure {
+            keys: self.keep_keys.clone(),
+            factors,
+        };
+        let pattern = OmegaPattern::new(&structure);
+        let order =
+            Ordering::Amd
+                .variable_order(&structure)
+                .map_err(|e| SolverError::Ordering {
+                    message: e.to_string(),
+                })?;
+        let ordering = ScalarOrdering::Custom(scalar_permutation(&order, &structure));
+        let mut cholesky =
+            SparseCholesky::analyze(&pattern, &ordering).map_err(|e| self.singular(e))?;
+
+        // Ω̃'s upper triangle into the pattern's slots (a block Ω̃ lacks,
+        // only ever a diagonal one, stays zero and fails the factorization).
+        let owner = owners(&self.reduced_index);
+        let (col_ptr, row_idx) = (pattern.col_ptr(), pattern.row_idx());
+        let mut values = vec![0.0; pattern.nnz()];
+        for (gc, &c) in owner.iter().enumerate() {
+            let col = gc - self.reduced_index.offset(c);
+            for k in col_ptr[gc]..col_ptr[gc + 1] {
+                let (gr, a) = (row_idx[k], owner[row_idx[k]]);
+                if let Some(block) = self.omega.get(&(a, c)) {
+                    values[k] = block[(gr - self.reduced_index.offset(a), col)];
                 }
             }
         }
-        let omega = SparseColMat::<usize, f64>::try_new_from_triplets(n, n, &triplets)
-            .map_err(|_| SolverError::OutOfMemory)?;
-        let symbolic = SymbolicLlt::try_new(omega.symbolic(), Side::Upper)
-            .map_err(|_| SolverError::OutOfMemory)?;
-        let llt =
-            Llt::try_new_with_symbolic(symbolic, omega.as_ref(), Side::Upper).map_err(|_| {
+        cholesky
+            .factorize(&pattern, &values)
+            .map_err(|e| self.singular(e))?;
+        let mut x: Vec<f64> = self.b.iter().map(|v| -v).collect();
+        cholesky.solve_in_place(&mut x);
+        Ok(x)
+    }
+
+    /// A factorization failure of Ω̃, named by the kept variable it hit.
+    fn singular(&self, e: FactorizeError) -> SolverError {
+        match e {
+            FactorizeError::OutOfMemory => SolverError::OutOfMemory,
+            FactorizeError::NotPositiveDefinite { scalar } => {
+                let p = owners(&self.reduced_index)[scalar];
                 SolverError::Singular {
-                    key: crate::variables::Key::Pose(0),
-                    component: 0,
+                    key: self.keep_keys[p],
+                    component: scalar - self.reduced_index.offset(p),
                 }
-            })?;
-        let rhs = Mat::from_fn(n, 1, |r, _| -self.b[r]);
-        let x = llt.solve(&rhs);
-        Ok((0..n).map(|r| x[(r, 0)]).collect())
+            }
+        }
     }
 
     /// Full step in the natural layout of `index`: Δ_x from the reduced
