@@ -120,6 +120,8 @@ export class SpringsSmoother extends HTMLElement {
         if (this.hasAttribute('data-ready')) exports = await loadWasm();
         else ({ exports, done } = await startFigure(this));
         if (!this.isConnected) return; // removed while it waited
+        // Measured before anything here changes the page, so no layout is forced.
+        this.#size ??= new CanvasSize(this.#ui.canvas, () => this.#invalidate());
         this.#memory = exports.memory;
         const seed = Number(this.getAttribute('seed') ?? 42);
         this.#sm = guarded(new springs.Smoother(this.getAttribute('scene') ?? 'apartment', seed), ui.status, () => { this.#sm = null; });
@@ -133,7 +135,6 @@ export class SpringsSmoother extends HTMLElement {
       }
       ui.controls.disabled = false;
       this.#syncControls();
-      this.#size ??= new CanvasSize(this.#ui.canvas, () => this.#invalidate());
       this.#drawNow();
     } finally {
       this.#booting = false;
