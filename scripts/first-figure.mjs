@@ -6,8 +6,18 @@
 // runs and their median. Run after scripts/build-wasm.sh:
 //
 //   node scripts/first-figure.mjs [runs]
+//   WEB=/some/copy/of/web node scripts/first-figure.mjs 7   (another build, to compare)
 //
 // Used by scripts/bench.sh for BENCHMARKS.md; not a test (timings are noisy).
+//
+// The page is served by scripts/serve.mjs in a process of its own, as a real
+// server would be: in this process its responses wait on Playwright's event
+// loop (the 1.3 MB wasm took 160–250 ms to arrive that way, ~20 ms from its
+// own process). One request warms it up first, so the first run does not pay
+// for a fresh Node's first file read (170–330 ms, measured at the server).
+// Per run it also prints when the last script and the wasm arrived, so a
+// slow run shows whether the network or the main thread was slow.
+import { spawn } from 'node:child_process';
 import { existsSync, readFileSync } from 'node:fs';
 import { mkdtemp, rm } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
@@ -15,10 +25,10 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { gzipSync } from 'node:zlib';
 import { chromium } from 'playwright-core';
-import { serve } from './serve.mjs';
 
 const ROOT = fileURLToPath(new URL('../', import.meta.url));
-const WASM = join(ROOT, 'web/pkg/springs_wasm_bg.wasm');
+const WEB = process.env.WEB ?? join(ROOT, 'web');
+const WASM = join(WEB, 'pkg/springs_wasm_bg.wasm');
 const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
 const RUNS = Number(process.argv[2] ?? 5);
 const TARGET_KB = 300;
@@ -50,10 +60,36 @@ const RECORDER = () => {
   }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-ready'] });
 };
 
-const server = await serve({ root: join(ROOT, 'web'), port: 0 });
-const url = `http://127.0.0.1:${server.address().port}/`;
+/** scripts/serve.mjs on a free port, in its own process; resolves to its URL. */
+function startServer() {
+  const child = spawn(process.execPath, [join(ROOT, 'scripts/serve.mjs'), WEB], {
+    env: { ...process.env, PORT: '0' },
+    stdio: ['ignore', 'pipe', 'inherit'],
+  });
+  return new Promise((ok, fail) => {
+    let out = '';
+    child.once('error', fail);
+    child.once('exit', (code) => fail(new Error(`scripts/serve.mjs exited (${code}) before listening`)));
+    child.stdout.on('data', (chunk) => {
+      out += chunk;
+      const m = out.match(/http:\/\/127\.0\.0\.1:(\d+)\//);
+      if (m) ok({ child, url: m[0] });
+    });
+  });
+}
+
+/** When the last script and the wasm finished arriving (ms after navigation). */
+const ARRIVALS = () => {
+  const entries = performance.getEntriesByType('resource');
+  const end = (re) => Math.max(0, ...entries.filter((e) => re.test(e.name)).map((e) => e.responseEnd));
+  return { js: end(/\.js$/), wasm: end(/\.wasm$/) };
+};
+
+const { child: server, url } = await startServer();
 const runs = [];
+const arrivals = [];
 try {
+  await (await fetch(url)).text(); // warm-up: the server's first response is slow
   for (let i = 0; i < RUNS; i++) {
     const profile = await mkdtemp(join(tmpdir(), 'springs-first-figure-'));
     const context = await chromium.launchPersistentContext(profile, {
@@ -73,13 +109,14 @@ try {
       await page.waitForSelector('springs-smoother[data-ready]', { timeout: 60_000 });
       const t = await page.evaluate(() => window.__ready['springs-smoother']);
       runs.push(t);
+      arrivals.push(await page.evaluate(ARRIVALS));
     } finally {
       await context.close();
       await rm(profile, { recursive: true, force: true });
     }
   }
 } finally {
-  await new Promise((ok) => server.close(ok));
+  server.kill();
 }
 
 const sorted = [...runs].sort((a, b) => a - b);
@@ -88,4 +125,5 @@ const kb = (n) => (n / 1000).toFixed(1);
 const verdict = (ok) => (ok ? 'met' : 'NOT met');
 console.log(`bundle: ${bytes.length} B raw (${kb(bytes.length)} KB), ${gz} B gzipped (${kb(gz)} KB); target ≤ ${TARGET_KB} KB gzipped: ${verdict(gz <= TARGET_KB * 1000)}`);
 console.log(`first figure interactive (navigation → w15.1 data-ready), ${RUNS} cold runs: ${runs.map((t) => t.toFixed(0)).join(', ')} ms`);
+console.log(`  last script arrived: ${arrivals.map((a) => a.js.toFixed(0)).join(', ')} ms; wasm arrived: ${arrivals.map((a) => a.wasm.toFixed(0)).join(', ')} ms`);
 console.log(`median ${median.toFixed(0)} ms; target ≤ ${TARGET_MS} ms: ${verdict(median <= TARGET_MS)}`);
