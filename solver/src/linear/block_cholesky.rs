@@ -107,7 +107,7 @@ impl BlockCholesky {
                 let (vr, qr) = owner_of(r)?;
                 let (pr, pc) = (position[vr], position[vc]);
                 if pr == pc {
-                    scatter_ptr[pc + 1] += if qr != qc { 2 } else { 1 };
+                    scatter_ptr[pc + 1] += 1;
                 } else {
                     let (lo, hi) = if pr < pc { (pr, pc) } else { (pc, pr) };
                     scatter_ptr[hi + 1] += 1;
@@ -136,12 +136,9 @@ impl BlockCholesky {
                 let (pr, pc) = (position[vr], position[vc]);
                 let s = u32::try_from(start + s).ok()?;
                 if pr == pc {
-                    // Diagonal block: keep both triangles of the accumulator.
-                    let base = 9 * pc;
-                    place(pc, base + qr + 3 * qc, s)?;
-                    if qr != qc {
-                        place(pc, base + qc + 3 * qr, s)?;
-                    }
+                    // Diagonal block: its lower triangle, all that
+                    // `chol_3` reads (the natural upper entry has qr ≤ qc).
+                    place(pc, 9 * pc + qc + 3 * qr, s)?;
                 } else if pr < pc {
                     place(pc, 9 * pr + qr + 3 * qc, s)?;
                 } else {
@@ -276,13 +273,14 @@ impl BlockCholesky {
                 let (j, slot) = (j as usize, slot as usize);
                 // y = L_JJ⁻¹ x_J, then every x_I below J (and above K) in
                 // column J.
-                let y = lower_mul(&self.inverse[j], &std::mem::replace(&mut self.x[j], ZERO));
+                // yᵀ = (L_JJ⁻¹ x_J)ᵀ is L_KJ itself.
+                let yt = lower_mul_t(&self.inverse[j], &std::mem::replace(&mut self.x[j], ZERO));
                 let above = self.col_ptr[j]..slot;
                 for (&i, l) in self.rows[above.clone()].iter().zip(&self.values[above]) {
-                    sub_mul(&mut self.x[i as usize], l, &y);
+                    sub_mul_t(&mut self.x[i as usize], l, &yt);
                 }
-                sub_tmul(&mut d, &y, &y);
-                self.values[slot] = transpose(&y);
+                sub_gram_lower(&mut d, &yt);
+                self.values[slot] = yt;
             }
             let dk = self.dims[k];
             match chol_3(&mut d, dk) {
@@ -370,18 +368,18 @@ fn lower_inverse(l: &Block) -> Block {
     [m00, m10, m20, 0.0, m11, m21, 0.0, 0.0, m22]
 }
 
-/// `M x` for lower-triangular `M`, each of x's three columns (no
+/// `(M x)ᵀ` for lower-triangular `M`, each of x's three columns (no
 /// dependent chain: the columns' rows are independent products).
 #[inline(always)]
-fn lower_mul(m: &Block, x: &Block) -> Block {
-    let mut y = ZERO;
+fn lower_mul_t(m: &Block, x: &Block) -> Block {
+    let mut yt = ZERO;
     for c in 0..3 {
         let (x0, x1, x2) = (x[3 * c], x[3 * c + 1], x[3 * c + 2]);
-        y[3 * c] = m[0] * x0;
-        y[3 * c + 1] = m[1] * x0 + m[4] * x1;
-        y[3 * c + 2] = m[2] * x0 + m[5] * x1 + m[8] * x2;
+        yt[c] = m[0] * x0;
+        yt[c + 3] = m[1] * x0 + m[4] * x1;
+        yt[c + 6] = m[2] * x0 + m[5] * x1 + m[8] * x2;
     }
-    y
+    yt
 }
 
 #[inline(always)]
@@ -402,12 +400,12 @@ fn upper_solve(l: &Block, mut v: [f64; 3]) -> [f64; 3] {
 }
 
 /// `x ← x − A·Y` where `A` holds `L_IJ` stored as (I rows, J columns), and
-/// `Y = L_JJ⁻¹ x_J` (J rows, K columns).
+/// `yt = Yᵀ`, `Y = L_JJ⁻¹ x_J` (J rows, K columns).
 #[inline(always)]
-fn sub_mul(x: &mut Block, a: &Block, y: &Block) {
+fn sub_mul_t(x: &mut Block, a: &Block, yt: &Block) {
     for c in 0..3 {
         for k in 0..3 {
-            let ykc = y[k + 3 * c];
+            let ykc = yt[c + 3 * k];
             for r in 0..3 {
                 x[r + 3 * c] -= a[r + 3 * k] * ykc;
             }
@@ -415,29 +413,19 @@ fn sub_mul(x: &mut Block, a: &Block, y: &Block) {
     }
 }
 
-/// `d ← d − Yᵀ Y`.
+/// `d ← d − Yᵀ Y` on the lower triangle (the only part [`chol_3`] reads),
+/// with `yt = Yᵀ`.
 #[inline(always)]
-fn sub_tmul(d: &mut Block, y: &Block, z: &Block) {
+fn sub_gram_lower(d: &mut Block, yt: &Block) {
     for c in 0..3 {
-        for r in 0..3 {
+        for r in c..3 {
             let mut s = 0.0;
             for k in 0..3 {
-                s += y[k + 3 * r] * z[k + 3 * c];
+                s += yt[r + 3 * k] * yt[c + 3 * k];
             }
             d[r + 3 * c] -= s;
         }
     }
-}
-
-#[inline(always)]
-fn transpose(y: &Block) -> Block {
-    let mut t = ZERO;
-    for c in 0..3 {
-        for r in 0..3 {
-            t[c + 3 * r] = y[r + 3 * c];
-        }
-    }
-    t
 }
 
 /// Dense Cholesky of the leading `dim × dim` part of `d` in place (lower
