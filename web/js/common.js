@@ -28,11 +28,11 @@ export function loadWasm() {
  * Figures start one at a time, so the one in front of the reader is
  * interactive first and the others do not compete with it for the main
  * thread: a figure on screen (or within half a screen of it) starts as soon
- * as the start before it is done, the first in the page first; one further
- * away waits until the page is idle. Resolves to `{ exports, done }`: call
- * `done()` once the first frame is drawn (or there was nothing to draw: a
- * hidden figure), and the next figure starts. If the wasm failed to load,
- * the turn is given back and the failure thrown.
+ * as the one before it has its first frame on screen, the first in the page
+ * first; one further away waits until the page is idle. Resolves to
+ * `{ exports, done }`: call `done()` once the first frame is drawn (or there
+ * was nothing to draw: a hidden figure), and the next figure starts. If the
+ * wasm failed to load, the turn is given back and the failure thrown.
  */
 export async function startFigure(el) {
   const [loaded, done] = await Promise.all([
@@ -115,7 +115,9 @@ function grant(el) {
     if (released) return;
     released = true;
     starting = false;
-    nextStart();
+    // The next start waits for this figure's frame to reach the screen
+    // (and for any input waiting behind it), not just for its data-ready.
+    requestAnimationFrame(() => setTimeout(nextStart, 0));
   });
 }
 
