@@ -19,28 +19,27 @@
 // overlaps the modules'. A page can start both even earlier with
 // <link rel="modulepreload"> and <link rel="preload" as="fetch" crossorigin>
 // (web/index.html does). Figures then start one at a time, the one on
-// screen first (common.js, startTurn).
+// screen first (common.js, startFigure).
 
 // The same URL and request mode as the wasm-bindgen loader's own fetch, so
 // a page's <link rel="preload" as="fetch" crossorigin> serves it.
 const wasm = fetch(new URL('pkg/springs_wasm_bg.wasm', import.meta.url));
 wasm.catch(() => {}); // a failed download is reported by the figures, not as an unhandled rejection
 
-const [common, smoother, sparsity, orderings, kernels] = await Promise.all([
-  import('./js/common.js'),
-  import('./js/smoother.js'),
-  import('./js/sparsity.js'),
-  import('./js/orderings.js'),
-  import('./js/kernels.js'),
-  import('./pkg/springs_wasm.js'),
-]);
-common.provideWasm(wasm);
-
-for (const [tag, cls] of [
-  ['springs-smoother', smoother.SpringsSmoother],
-  ['springs-sparsity', sparsity.SpringsSparsity],
-  ['springs-orderings', orderings.SpringsOrderings],
-  ['springs-kernels', kernels.SpringsKernels],
+// Each element is defined as soon as its own module (and the shared one) is
+// here: w15.1 does not wait for the other figures' code.
+const common = import('./js/common.js').then((c) => {
+  c.provideWasm(wasm);
+  return c;
+});
+import('./pkg/springs_wasm.js').catch(() => {}); // common.js imports it (and reports a failure); asked for now, not a level later
+for (const [tag, path, name] of [
+  ['springs-smoother', './js/smoother.js', 'SpringsSmoother'],
+  ['springs-sparsity', './js/sparsity.js', 'SpringsSparsity'],
+  ['springs-orderings', './js/orderings.js', 'SpringsOrderings'],
+  ['springs-kernels', './js/kernels.js', 'SpringsKernels'],
 ]) {
-  if (!customElements.get(tag)) customElements.define(tag, cls);
+  Promise.all([import(path), common]).then(([module]) => {
+    if (!customElements.get(tag)) customElements.define(tag, module[name]);
+  }, (e) => console.error(`<${tag}> could not load: ${e.message ?? e}`));
 }
