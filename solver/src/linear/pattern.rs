@@ -45,8 +45,6 @@ impl OmegaPattern {
     pub fn new(structure: &GraphStructure) -> Self {
         let n_vars = structure.num_variables();
         let index = BlockIndex::natural(&structure.keys);
-        // Upper neighbours of each variable (a ≤ c), sorted.
-        let mut upper: Vec<Vec<usize>> = (0..n_vars).map(|c| vec![c]).collect();
         let mut locals = Vec::with_capacity(structure.factors.len());
         for ids in &structure.factors {
             let mut layout = LocalLayout {
@@ -68,24 +66,19 @@ impl OmegaPattern {
             for s in 0..layout.arity {
                 layout.dims[s] = index.dim(layout.vars[s]);
             }
-            if layout.arity == 2 {
-                upper[layout.vars[1]].push(layout.vars[0]);
-            }
             locals.push(layout);
         }
-        for list in &mut upper {
-            list.sort_unstable();
-            list.dedup();
-        }
+        let upper = UpperNeighbours::new(n_vars, &locals);
 
         // Column pointers, and where each upper neighbour's rows start
         // within its column (the same for every column of a variable).
         let n = index.total();
         let mut col_ptr = Vec::with_capacity(n + 1);
-        let mut row_idx = Vec::new();
+        let mut row_idx = Vec::with_capacity(upper.scalar_entries(&index));
         let mut diag = vec![0; n];
         col_ptr.push(0);
-        for (c, list) in upper.iter().enumerate() {
+        for c in 0..n_vars {
+            let list = upper.of(c);
             let oc = index.offset(c);
             for q in 0..index.dim(c) {
                 for &a in list {
@@ -100,7 +93,7 @@ impl OmegaPattern {
 
         // Rows above variable a's within column c's list (a ≤ c).
         let rows_before = |a: usize, c: usize| -> usize {
-            let list = &upper[c];
+            let list = upper.of(c);
             let k = list
                 .binary_search(&a)
                 .expect("pattern holds every factor pair");
@@ -191,5 +184,78 @@ impl OmegaPattern {
 
     pub fn num_factors(&self) -> usize {
         self.locals.len()
+    }
+}
+
+/// Each variable's upper neighbours (a ≤ c, itself included), sorted, in
+/// one flat list: counted, placed, then sorted and deduplicated per
+/// variable in place — no vector per variable.
+struct UpperNeighbours {
+    ptr: Vec<usize>,
+    list: Vec<usize>,
+}
+
+impl UpperNeighbours {
+    fn new(n_vars: usize, locals: &[LocalLayout]) -> Self {
+        let mut ptr = vec![1usize; n_vars + 1];
+        ptr[0] = 0;
+        for l in locals.iter().filter(|l| l.arity == 2) {
+            ptr[l.vars[1] + 1] += 1;
+        }
+        for c in 0..n_vars {
+            ptr[c + 1] += ptr[c];
+        }
+        let mut next = ptr[..n_vars].to_vec();
+        let mut list = vec![0usize; ptr[n_vars]];
+        for (c, slot) in next.iter_mut().enumerate() {
+            list[*slot] = c;
+            *slot += 1;
+        }
+        for l in locals.iter().filter(|l| l.arity == 2) {
+            let slot = &mut next[l.vars[1]];
+            list[*slot] = l.vars[0];
+            *slot += 1;
+        }
+        // Sort and deduplicate each segment, compacting as we go.
+        let mut out = 0;
+        let mut start = 0;
+        for c in 0..n_vars {
+            let end = ptr[c + 1];
+            list[start..end].sort_unstable();
+            let first = out;
+            for k in start..end {
+                if out == first || list[out - 1] != list[k] {
+                    list[out] = list[k];
+                    out += 1;
+                }
+            }
+            start = end;
+            ptr[c + 1] = out;
+        }
+        list.truncate(out);
+        UpperNeighbours { ptr, list }
+    }
+
+    fn of(&self, c: usize) -> &[usize] {
+        &self.list[self.ptr[c]..self.ptr[c + 1]]
+    }
+
+    /// Stored scalar entries of Ω's upper triangle (blocks dense).
+    fn scalar_entries(&self, index: &BlockIndex) -> usize {
+        (0..self.ptr.len() - 1)
+            .map(|c| {
+                let dc = index.dim(c);
+                self.of(c)
+                    .iter()
+                    .map(|&a| {
+                        if a < c {
+                            index.dim(a) * dc
+                        } else {
+                            dc * (dc + 1) / 2
+                        }
+                    })
+                    .sum::<usize>()
+            })
+            .sum()
     }
 }
