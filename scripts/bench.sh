@@ -51,6 +51,8 @@ say "the figures' bundle and the first figure in headless Chromium (scripts/firs
 bash scripts/npm-deps.sh >&2
 bash scripts/build-wasm.sh >&2
 node scripts/first-figure.mjs 5 >"$tmp/web.txt"
+say "w15.1's cost per input in the figures' build (scripts/figure-timing.mjs, Node)"
+node scripts/figure-timing.mjs 41 >>"$tmp/web.txt"
 
 load_after=$(cut -d' ' -f1-3 /proc/loadavg)
 cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//')
