@@ -13,8 +13,8 @@
 //! method forwards, and a refusal becomes a `JsError` with the message of
 //! [`FigureError`].
 
-use springs_widgets::smoother::{Readouts, SmootherFigure};
 use springs_widgets::into_straight_rgba;
+use springs_widgets::smoother::{Readouts, SmootherFigure};
 use wasm_bindgen::prelude::*;
 
 use crate::error::{js, side, FigureError};
