@@ -39,11 +39,11 @@ pub(crate) struct BlockCholesky {
     scatter: Vec<(u32, u32)>,
     /// Ω's diagonal slot of each scalar of each block (for the pivot test).
     diag_slots: Vec<[usize; 3]>,
-    /// Numeric values: `L_IJ` (rows I's scalars, columns J's) and `L_KK`.
+    /// Numeric values: `L_IJ` (rows I's scalars, columns J's), and of each
+    /// diagonal block only `L_KK⁻¹` (lower triangular): the factorization's
+    /// inner loop and both triangular solves multiply by it instead of
+    /// dividing.
     values: Vec<Block>,
-    diagonal: Vec<Block>,
-    /// `L_KK⁻¹` (lower triangular), so that the inner loop multiplies
-    /// instead of dividing.
     inverse: Vec<Block>,
     /// Dense accumulator, one block per block row (kept zero between rows).
     x: Vec<Block>,
@@ -230,7 +230,6 @@ impl BlockCholesky {
             .collect();
         Some(BlockCholesky {
             values: vec![ZERO; total],
-            diagonal: vec![ZERO; nb],
             inverse: vec![ZERO; nb],
             x: vec![ZERO; nb],
             dims,
@@ -303,7 +302,6 @@ impl BlockCholesky {
                 }
             }
             self.inverse[k] = lower_inverse(&d);
-            self.diagonal[k] = d;
         }
         match tolerance_failure {
             Some(scalar) => Err(FactorizeError::NotPositiveDefinite { scalar }),
@@ -323,7 +321,7 @@ impl BlockCholesky {
         }));
         // L y = b.
         for j in 0..nb {
-            let yj = lower_solve(&self.diagonal[j], work[j]);
+            let yj = lower_apply(&self.inverse[j], work[j]);
             work[j] = yj;
             for q in self.col_ptr[j]..self.col_ptr[j + 1] {
                 let i = self.rows[q] as usize;
@@ -349,7 +347,7 @@ impl BlockCholesky {
                     }
                 }
             }
-            work[j] = upper_solve(&self.diagonal[j], v);
+            work[j] = upper_apply(&self.inverse[j], v);
         }
         for ((&o, &d), v) in self.offsets.iter().zip(&self.dims).zip(work.iter()) {
             rhs[o..o + d].copy_from_slice(&v[..d]);
@@ -382,21 +380,25 @@ fn lower_mul_t(m: &Block, x: &Block) -> Block {
     yt
 }
 
+/// `M v` for lower-triangular `M` (= L_JJ⁻¹: the forward solve without a
+/// division on the sequential path).
 #[inline(always)]
-fn lower_solve(l: &Block, mut v: [f64; 3]) -> [f64; 3] {
-    v[0] /= l[0];
-    v[1] = (v[1] - l[1] * v[0]) / l[4];
-    v[2] = (v[2] - l[2] * v[0] - l[5] * v[1]) / l[8];
-    v
+fn lower_apply(m: &Block, v: [f64; 3]) -> [f64; 3] {
+    [
+        m[0] * v[0],
+        m[1] * v[0] + m[4] * v[1],
+        m[2] * v[0] + m[5] * v[1] + m[8] * v[2],
+    ]
 }
 
+/// `Mᵀ v` for lower-triangular `M` (= L_JJ⁻ᵀ: the backward solve).
 #[inline(always)]
-fn upper_solve(l: &Block, mut v: [f64; 3]) -> [f64; 3] {
-    // Lᵀ v = b, Lᵀ upper triangular.
-    v[2] /= l[8];
-    v[1] = (v[1] - l[5] * v[2]) / l[4];
-    v[0] = (v[0] - l[1] * v[1] - l[2] * v[2]) / l[0];
-    v
+fn upper_apply(m: &Block, v: [f64; 3]) -> [f64; 3] {
+    [
+        m[0] * v[0] + m[1] * v[1] + m[2] * v[2],
+        m[4] * v[1] + m[5] * v[2],
+        m[8] * v[2],
+    ]
 }
 
 /// `x ← x − A·Y` where `A` holds `L_IJ` stored as (I rows, J columns), and
@@ -468,6 +470,7 @@ fn chol_3(d: &mut Block, dim: usize) -> Result<(), usize> {
 
 #[cfg(test)]
 mod tests {
+    #[cfg(feature = "faer-cholesky")]
     use faer::sparse::linalg::SupernodalThreshold;
     use nalgebra::Vector2;
 
@@ -507,6 +510,7 @@ mod tests {
         (g, values)
     }
 
+    #[cfg(feature = "faer-cholesky")]
     #[test]
     fn block_factorization_solves_as_faer_does_for_every_ordering() {
         let (g, values) = scene(true);
