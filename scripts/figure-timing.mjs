@@ -1,7 +1,7 @@
 // Times w15.1 in the figures' own build (web/pkg, as the page loads it),
 // in Node: what one reader input costs. Prints Markdown list items.
 //
-//   node scripts/figure-timing.mjs [ROUNDS]
+//   node scripts/figure-timing.mjs [ROUNDS]     (SPRINGS_PKG=DIR: another build)
 //
 // - construct: `new Smoother('apartment', 42)` — the scene built and solved
 //   twice (from dead reckoning and from the bad start), workspaces set up;
@@ -12,7 +12,9 @@ import { readFileSync } from 'node:fs';
 import { performance } from 'node:perf_hooks';
 
 const rounds = Number(process.argv[2] ?? 41);
-const pkg = new URL('../web/pkg/', import.meta.url);
+const pkg = process.env.SPRINGS_PKG
+  ? new URL(`file://${process.env.SPRINGS_PKG.replace(/\/?$/, '/')}`)
+  : new URL('../web/pkg/', import.meta.url);
 const { initSync, Smoother } = await import(new URL('springs_wasm.js', pkg));
 initSync({ module: readFileSync(new URL('springs_wasm_bg.wasm', pkg)) });
 
