@@ -100,9 +100,11 @@ cores=$(grep -c '^processor' /proc/cpuinfo)
   echo
   echo "## The bundle and the first figure"
   echo
-  echo "\`scripts/build-wasm.sh\` (release, LTO, one codegen unit, \`wasm-opt -O3\` from npm's binaryen), then"
-  echo "\`node scripts/first-figure.mjs 5\`: navigation → w15.1 \`data-ready\` (wasm fetched and compiled, the"
-  echo "Apartment solved, the first frame drawn) in headless Chromium with a cold profile per run."
+  echo "\`scripts/build-wasm.sh\` (Cargo profile \`figures\`: LTO, one codegen unit, opt-level \"z\" except springs-solver,"
+  echo "libm, tiny-skia and tiny-skia-path at 3 — the root Cargo.toml says what each costs and buys —, then \`wasm-opt -Oz --converge\`"
+  echo "from npm's binaryen), then \`node scripts/first-figure.mjs 5\`: navigation → w15.1 \`data-ready\` (wasm fetched and"
+  echo "compiled, the Apartment solved, the first frame drawn) in headless Chromium with a cold profile per run; then"
+  echo "\`node scripts/figure-timing.mjs\`: what one reader input costs in that build."
   echo
   sed 's/^/- /' "$tmp/web.txt"
 } >BENCHMARKS.md
