@@ -33,6 +33,25 @@ use faer::sparse::{FaerError, SymbolicSparseColMatRef};
 use super::OrderingError;
 use crate::symbolic::{variable_graph, GraphStructure};
 
+/// faer's AMD on the upper triangle of an `n × n` pattern (CSC, rows
+/// ascending): `perm[k]` is the index eliminated k-th.
+fn faer_amd(n: usize, col_ptr: &[usize], row_idx: &[usize]) -> Result<Vec<usize>, OrderingError> {
+    let pattern = SymbolicSparseColMatRef::new_checked(n, n, col_ptr, None, row_idx);
+    let mut perm = vec![0usize; n];
+    let mut perm_inv = vec![0usize; n];
+    let mut buffer = MemBuffer::try_new(amd::order_scratch::<usize>(n, row_idx.len()))
+        .map_err(|_| OrderingError::Amd(FaerError::OutOfMemory))?;
+    amd::order(
+        &mut perm,
+        &mut perm_inv,
+        pattern,
+        amd::Control::default(),
+        MemStack::new(&mut buffer),
+    )
+    .map_err(OrderingError::Amd)?;
+    Ok(perm)
+}
+
 /// faer's AMD on the variable graph itself, when all variables have one
 /// dimension (`None` otherwise, or for fewer than two variables).
 fn uniform_block_order(
@@ -51,20 +70,7 @@ fn uniform_block_order(
         row_idx.push(v);
         col_ptr.push(row_idx.len());
     }
-    let pattern = SymbolicSparseColMatRef::new_checked(n, n, &col_ptr, None, &row_idx);
-    let mut perm = vec![0usize; n];
-    let mut perm_inv = vec![0usize; n];
-    let mut buffer = MemBuffer::try_new(amd::order_scratch::<usize>(n, row_idx.len()))
-        .map_err(|_| OrderingError::Amd(FaerError::OutOfMemory))?;
-    amd::order(
-        &mut perm,
-        &mut perm_inv,
-        pattern,
-        amd::Control::default(),
-        MemStack::new(&mut buffer),
-    )
-    .map_err(OrderingError::Amd)?;
-    Ok(Some(perm))
+    Ok(Some(faer_amd(n, &col_ptr, &row_idx)?))
 }
 
 pub(crate) fn approximate_minimum_degree(s: &GraphStructure) -> Result<Vec<usize>, OrderingError> {
@@ -95,19 +101,7 @@ pub(crate) fn approximate_minimum_degree(s: &GraphStructure) -> Result<Vec<usize
             col_ptr.push(row_idx.len());
         }
     }
-    let pattern = SymbolicSparseColMatRef::new_checked(n, n, &col_ptr, None, &row_idx);
-    let mut perm = vec![0usize; n];
-    let mut perm_inv = vec![0usize; n];
-    let mut buffer = MemBuffer::try_new(amd::order_scratch::<usize>(n, row_idx.len()))
-        .map_err(|_| OrderingError::Amd(FaerError::OutOfMemory))?;
-    amd::order(
-        &mut perm,
-        &mut perm_inv,
-        pattern,
-        amd::Control::default(),
-        MemStack::new(&mut buffer),
-    )
-    .map_err(OrderingError::Amd)?;
+    let perm = faer_amd(n, &col_ptr, &row_idx)?;
 
     let mut placed = vec![false; s.num_variables()];
     let mut order = Vec::with_capacity(s.num_variables());
