@@ -35,16 +35,17 @@ fn changing_the_lie_keeps_the_workspace() {
     let mut s = apartment(DEFAULT_SEED);
     inject_false_closure(&mut s, &FalseClosure::default()).unwrap();
     let mut ws = Workspace::new(s.graph(), &s.initial, &Ordering::Amd).unwrap();
-    let first = LevenbergMarquardt::new(s.graph(), &ws, s.initial.clone(), LmConfig::default())
+    let first = LevenbergMarquardt::new(s.graph(), &mut ws, s.initial.clone(), LmConfig::default())
         .unwrap()
         .run(s.graph(), &mut ws)
         .unwrap();
     set_false_closure_error(&mut s, 0.4).unwrap();
     assert!(ws.matches(s.graph(), &s.initial));
-    let second = LevenbergMarquardt::new(s.graph(), &ws, s.initial.clone(), LmConfig::default())
-        .unwrap()
-        .run(s.graph(), &mut ws)
-        .unwrap();
+    let second =
+        LevenbergMarquardt::new(s.graph(), &mut ws, s.initial.clone(), LmConfig::default())
+            .unwrap()
+            .run(s.graph(), &mut ws)
+            .unwrap();
     // A smaller lie bends the map less.
     let (a, b) = (
         s.trajectory_rmse(&first.values).unwrap(),

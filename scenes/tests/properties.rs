@@ -192,7 +192,7 @@ fn lm_never_accepts_a_step_that_raises_the_cost() {
             Err(e) => panic!("seed {seed}: {e}"),
         };
         ws.set_schur(config.schur);
-        let mut lm = LevenbergMarquardt::new(&r.graph, &ws, r.initial.clone(), config)
+        let mut lm = LevenbergMarquardt::new(&r.graph, &mut ws, r.initial.clone(), config)
             .unwrap_or_else(|e| panic!("seed {seed}: {e}"));
         loop {
             let before = lm.cost();

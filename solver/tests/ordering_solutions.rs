@@ -57,7 +57,7 @@ fn the_factor_faer_builds_has_the_symbolic_nnz_l() {
 fn changing_a_measurement_reuses_the_symbolic_factorization() {
     let (mut g, init, _) = common::square_loop(8);
     let mut ws = Workspace::new(&g, &init, &Ordering::MinimumDegree).unwrap();
-    let before = LevenbergMarquardt::new(&g, &ws, init.clone(), LmConfig::default())
+    let before = LevenbergMarquardt::new(&g, &mut ws, init.clone(), LmConfig::default())
         .unwrap()
         .run(&g, &mut ws)
         .unwrap();
@@ -75,7 +75,7 @@ fn changing_a_measurement_reuses_the_symbolic_factorization() {
         }
     }
     assert!(ws.matches(&g, &init));
-    let after = LevenbergMarquardt::new(&g, &ws, init.clone(), LmConfig::default())
+    let after = LevenbergMarquardt::new(&g, &mut ws, init.clone(), LmConfig::default())
         .unwrap()
         .run(&g, &mut ws)
         .unwrap();
@@ -91,5 +91,5 @@ fn changing_a_measurement_reuses_the_symbolic_factorization() {
         .unwrap(),
     );
     assert!(!ws.matches(&g, &init));
-    assert!(LevenbergMarquardt::new(&g, &ws, init, LmConfig::default()).is_err());
+    assert!(LevenbergMarquardt::new(&g, &mut ws, init, LmConfig::default()).is_err());
 }

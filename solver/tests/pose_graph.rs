@@ -58,7 +58,7 @@ fn stepping_one_trial_at_a_time_equals_running() {
     let (g, init, _) = common::square_loop(8);
     let config = LmConfig::default();
     let mut ws = Workspace::new(&g, &init, &Ordering::Amd).unwrap();
-    let mut lm = LevenbergMarquardt::new(&g, &ws, init.clone(), config.clone()).unwrap();
+    let mut lm = LevenbergMarquardt::new(&g, &mut ws, init.clone(), config.clone()).unwrap();
     let mut n = 0;
     while lm.step(&g, &mut ws).unwrap().is_some() {
         n += 1;

@@ -97,8 +97,9 @@ fn main() {
         if full_only {
             for _ in 0..runs {
                 let mut ws = Workspace::new(&p.graph, &p.values, &ordering).expect("workspace");
-                let lm = LevenbergMarquardt::new(&p.graph, &ws, p.values.clone(), config.clone())
-                    .expect("lm");
+                let lm =
+                    LevenbergMarquardt::new(&p.graph, &mut ws, p.values.clone(), config.clone())
+                        .expect("lm");
                 std::hint::black_box(lm.run(&p.graph, &mut ws).expect("solve"));
             }
             continue;
@@ -106,8 +107,9 @@ fn main() {
         if solve_only {
             let mut ws = Workspace::new(&p.graph, &p.values, &ordering).expect("workspace");
             for _ in 0..runs {
-                let lm = LevenbergMarquardt::new(&p.graph, &ws, p.values.clone(), config.clone())
-                    .expect("lm");
+                let lm =
+                    LevenbergMarquardt::new(&p.graph, &mut ws, p.values.clone(), config.clone())
+                        .expect("lm");
                 let s = lm.run(&p.graph, &mut ws).expect("solve");
                 std::hint::black_box(s);
             }
@@ -126,11 +128,13 @@ fn report(p: &Problem, ordering: &Ordering, config: &LmConfig, runs: usize) {
     let mut solution = None;
     let t_full = median_ms(runs, || {
         let mut ws = Workspace::new(graph, values, ordering).expect("workspace");
-        let lm = LevenbergMarquardt::new(graph, &ws, values.clone(), config.clone()).expect("lm");
+        let lm =
+            LevenbergMarquardt::new(graph, &mut ws, values.clone(), config.clone()).expect("lm");
         solution = Some(lm.run(graph, &mut ws).expect("solve"));
     });
     let t_reuse = median_ms(runs, || {
-        let lm = LevenbergMarquardt::new(graph, &ws, values.clone(), config.clone()).expect("lm");
+        let lm =
+            LevenbergMarquardt::new(graph, &mut ws, values.clone(), config.clone()).expect("lm");
         std::hint::black_box(lm.run(graph, &mut ws).expect("solve"));
     });
     let s = solution.expect("at least one run");

@@ -406,7 +406,7 @@ impl GraduatedNonConvexity {
     fn solve(&mut self, mu: Option<f64>) -> Result<(), GncError> {
         let lm = LevenbergMarquardt::new(
             &self.graph,
-            &self.workspace,
+            &mut self.workspace,
             self.values.clone(),
             self.config.lm.clone(),
         )?;
@@ -549,7 +549,7 @@ impl BackEnd {
             BackEnd::Kernel(_) => {
                 let mut ws = Workspace::new(graph, &initial, &config.lm.ordering)?;
                 ws.set_schur(config.lm.schur);
-                let s = LevenbergMarquardt::new(graph, &ws, initial, config.lm.clone())?
+                let s = LevenbergMarquardt::new(graph, &mut ws, initial, config.lm.clone())?
                     .run(graph, &mut ws)?;
                 Ok(BackEndSolution {
                     values: s.values,

@@ -92,14 +92,17 @@ pub struct LevenbergMarquardt {
 }
 
 impl LevenbergMarquardt {
+    /// Checks the start and linearizes there: the first trial uses that
+    /// linearization, and its cost is the initial cost (bit for bit
+    /// `graph.cost(&initial)`, one pass instead of two).
     pub fn new(
         graph: &FactorGraph,
-        workspace: &Workspace,
+        workspace: &mut Workspace,
         initial: Values,
         config: LmConfig,
     ) -> Result<Self, SolverError> {
         workspace.check(graph, &initial)?;
-        let cost = graph.cost(&initial);
+        let cost = workspace.linearize_unchecked(graph, &initial);
         if !cost.is_finite() {
             return Err(SolverError::NonFinite {
                 what: "the cost at the initial estimate",
@@ -121,7 +124,7 @@ impl LevenbergMarquardt {
             cost,
             report,
             linearized: false,
-            prelinearized: false,
+            prelinearized: true,
             fuse_next: true,
             scaled_diagonal: Vec::new(),
             damping: Vec::new(),
@@ -279,5 +282,5 @@ pub fn levenberg_marquardt(
 ) -> Result<Solution, SolverError> {
     let mut ws = Workspace::new(graph, &initial, &config.ordering)?;
     ws.set_schur(config.schur);
-    LevenbergMarquardt::new(graph, &ws, initial, config.clone())?.run(graph, &mut ws)
+    LevenbergMarquardt::new(graph, &mut ws, initial, config.clone())?.run(graph, &mut ws)
 }

@@ -120,6 +120,13 @@ impl Workspace {
         self.check_linearization()
     }
 
+    /// Linearizes at `values` into the normal equations and returns the
+    /// cost there, without the finiteness checks (the caller makes them).
+    pub(crate) fn linearize_unchecked(&mut self, graph: &FactorGraph, values: &Values) -> f64 {
+        linearize_graph(graph, values, &self.pattern, &mut self.normal);
+        self.normal.cost
+    }
+
     /// Linearizes at `trial` into a spare buffer, leaving the current normal
     /// equations alone, and returns the cost there: bit for bit
     /// `graph.cost(trial)` (same residuals, same summation order).

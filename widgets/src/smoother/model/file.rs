@@ -61,8 +61,8 @@ impl FileSolve {
         let converted = g2o::to_factor_graph(&file)?;
         let config = LmConfig::default();
         let graph = converted.graph;
-        let workspace = Workspace::new(&graph, &converted.values, &config.ordering)?;
-        let lm = LevenbergMarquardt::new(&graph, &workspace, converted.values, config.clone())?;
+        let mut workspace = Workspace::new(&graph, &converted.values, &config.ordering)?;
+        let lm = LevenbergMarquardt::new(&graph, &mut workspace, converted.values, config.clone())?;
         let kinds = graph.factors().iter().map(|f| kind(f.keys())).collect();
         Ok(FileSolve {
             name: name.to_string(),

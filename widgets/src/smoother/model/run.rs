@@ -40,8 +40,8 @@ impl Solve {
             return Ok(Solve::Gnc(Box::new(gnc)));
         }
         let config = LmConfig::default();
-        let workspace = workspaces.take(graph, start, &config.ordering)?;
-        let lm = LevenbergMarquardt::new(graph, &workspace, start.clone(), config)?;
+        let mut workspace = workspaces.take(graph, start, &config.ordering)?;
+        let lm = LevenbergMarquardt::new(graph, &mut workspace, start.clone(), config)?;
         Ok(Solve::Lm {
             workspace,
             lm: Box::new(lm),
