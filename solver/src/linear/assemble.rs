@@ -78,7 +78,8 @@ pub fn linearize_graph(
             j.fixed_view_mut::<3, 3>(0, layout.dims[0])
                 .copy_from(&lin.jacobians[layout.block[1]]);
         }
-        let wj = j * w;
+        // L2 factors (w = 1) skip the product: x·1 = x exactly.
+        let wj = if w == 1.0 { j } else { j * w };
         let r = &lin.residual;
 
         let slots = pattern.factor_slots(k);

@@ -150,13 +150,9 @@ impl Workspace {
                 what: "the cost at the current estimate",
             });
         }
-        if self
-            .normal
-            .omega
-            .iter()
-            .chain(&self.normal.b)
-            .any(|v| !v.is_finite())
-        {
+        // A fold rather than `any`: no early exit, so it vectorizes.
+        let finite = |v: &[f64]| v.iter().fold(true, |ok, x| ok & x.is_finite());
+        if !(finite(&self.normal.omega) && finite(&self.normal.b)) {
             return Err(SolverError::NonFinite {
                 what: "a Jacobian or residual entry",
             });
