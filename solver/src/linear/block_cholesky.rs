@@ -267,21 +267,15 @@ impl BlockCholesky {
                 x[t as usize] += omega[s as usize];
             }
             let mut d = std::mem::replace(&mut self.x[k], ZERO);
-            let row = self.row_ptr[k]..self.row_ptr[k + 1];
-            for (&j, &slot) in self.row_cols[row.clone()].iter().zip(&self.row_slots[row]) {
-                let (j, slot) = (j as usize, slot as usize);
-                // y = L_JJ⁻¹ x_J, then every x_I below J (and above K) in
-                // column J.
-                // yᵀ = (L_JJ⁻¹ x_J)ᵀ is L_KJ itself.
-                let yt = lower_mul_t(&self.inverse[j], &std::mem::replace(&mut self.x[j], ZERO));
-                let above = self.col_ptr[j]..slot;
-                for (&i, l) in self.rows[above.clone()].iter().zip(&self.values[above]) {
-                    sub_mul_t(&mut self.x[i as usize], l, &yt);
-                }
-                sub_gram_lower(&mut d, &yt);
-                self.values[slot] = yt;
-            }
             let dk = self.dims[k];
+            // A two-scalar K (a landmark) pads the third column of y and of
+            // every x_I with zeros: its rows skip those products (0·0, so
+            // bit for bit the same).
+            if dk == 2 {
+                self.eliminate_row::<2>(k, &mut d);
+            } else {
+                self.eliminate_row::<3>(k, &mut d);
+            }
             match chol_3(&mut d, dk) {
                 Ok(()) => {}
                 Err(q) => {
@@ -306,6 +300,25 @@ impl BlockCholesky {
         match tolerance_failure {
             Some(scalar) => Err(FactorizeError::NotPositiveDefinite { scalar }),
             None => Ok(()),
+        }
+    }
+
+    /// Row K of L from the accumulated column K of Ω (`x`, and `d` for the
+    /// diagonal block): for each J in the row pattern, `L_KJ = (L_JJ⁻¹
+    /// x_J)ᵀ`, then every `x_I` below J (and above K) in column J, and
+    /// `L_KK L_KKᵀ = d − Σ L_KJ L_KJᵀ`. `DK` is K's scalar count.
+    #[inline(always)]
+    fn eliminate_row<const DK: usize>(&mut self, k: usize, d: &mut Block) {
+        let row = self.row_ptr[k]..self.row_ptr[k + 1];
+        for (&j, &slot) in self.row_cols[row.clone()].iter().zip(&self.row_slots[row]) {
+            let (j, slot) = (j as usize, slot as usize);
+            let yt = lower_mul_t::<DK>(&self.inverse[j], &std::mem::replace(&mut self.x[j], ZERO));
+            let above = self.col_ptr[j]..slot;
+            for (&i, l) in self.rows[above.clone()].iter().zip(&self.values[above]) {
+                sub_mul_t::<DK>(&mut self.x[i as usize], l, &yt);
+            }
+            sub_gram_lower::<DK>(d, &yt);
+            self.values[slot] = yt;
         }
     }
 
@@ -366,12 +379,13 @@ fn lower_inverse(l: &Block) -> Block {
     [m00, m10, m20, 0.0, m11, m21, 0.0, 0.0, m22]
 }
 
-/// `(M x)ᵀ` for lower-triangular `M`, each of x's three columns (no
-/// dependent chain: the columns' rows are independent products).
+/// `(M x)ᵀ` for lower-triangular `M`, each of x's first `DK` columns (no
+/// dependent chain: the columns' rows are independent products; the
+/// padding columns stay zero).
 #[inline(always)]
-fn lower_mul_t(m: &Block, x: &Block) -> Block {
+fn lower_mul_t<const DK: usize>(m: &Block, x: &Block) -> Block {
     let mut yt = ZERO;
-    for c in 0..3 {
+    for c in 0..DK {
         let (x0, x1, x2) = (x[3 * c], x[3 * c + 1], x[3 * c + 2]);
         yt[c] = m[0] * x0;
         yt[c + 3] = m[1] * x0 + m[4] * x1;
@@ -402,10 +416,11 @@ fn upper_apply(m: &Block, v: [f64; 3]) -> [f64; 3] {
 }
 
 /// `x ← x − A·Y` where `A` holds `L_IJ` stored as (I rows, J columns), and
-/// `yt = Yᵀ`, `Y = L_JJ⁻¹ x_J` (J rows, K columns).
+/// `yt = Yᵀ`, `Y = L_JJ⁻¹ x_J` (J rows, K columns); only K's first `DK`
+/// columns (the rest are padding).
 #[inline(always)]
-fn sub_mul_t(x: &mut Block, a: &Block, yt: &Block) {
-    for c in 0..3 {
+fn sub_mul_t<const DK: usize>(x: &mut Block, a: &Block, yt: &Block) {
+    for c in 0..DK {
         for k in 0..3 {
             let ykc = yt[c + 3 * k];
             for r in 0..3 {
@@ -415,12 +430,12 @@ fn sub_mul_t(x: &mut Block, a: &Block, yt: &Block) {
     }
 }
 
-/// `d ← d − Yᵀ Y` on the lower triangle (the only part [`chol_3`] reads),
-/// with `yt = Yᵀ`.
+/// `d ← d − Yᵀ Y` on the lower triangle (the only part [`chol_3`] reads)
+/// of the leading `DK × DK` block (the rest is padding), with `yt = Yᵀ`.
 #[inline(always)]
-fn sub_gram_lower(d: &mut Block, yt: &Block) {
-    for c in 0..3 {
-        for r in c..3 {
+fn sub_gram_lower<const DK: usize>(d: &mut Block, yt: &Block) {
+    for c in 0..DK {
+        for r in c..DK {
             let mut s = 0.0;
             for k in 0..3 {
                 s += yt[r + 3 * k] * yt[c + 3 * k];
