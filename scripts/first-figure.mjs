@@ -24,12 +24,11 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { gzipSync } from 'node:zlib';
-import { chromium } from 'playwright-core';
+import { launchChromium } from './chromium.mjs';
 
 const ROOT = fileURLToPath(new URL('../', import.meta.url));
 const WEB = process.env.WEB ?? join(ROOT, 'web');
 const WASM = join(WEB, 'pkg/springs_wasm_bg.wasm');
-const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
 const RUNS = Number(process.argv[2] ?? 5);
 const TARGET_KB = 300;
 const TARGET_MS = 300;
@@ -92,16 +91,7 @@ try {
   await (await fetch(url)).text(); // warm-up: the server's first response is slow
   for (let i = 0; i < RUNS; i++) {
     const profile = await mkdtemp(join(tmpdir(), 'springs-first-figure-'));
-    const context = await chromium.launchPersistentContext(profile, {
-      executablePath: CHROMIUM,
-      headless: true,
-      args: [
-        '--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-        '--disable-background-networking', '--disable-component-update', '--disable-sync',
-      ],
-      viewport: { width: 1100, height: 900 },
-      deviceScaleFactor: 2,
-    });
+    const context = await launchChromium(profile, { viewport: { width: 1100, height: 900 }, deviceScaleFactor: 2 });
     try {
       const page = context.pages()[0] ?? (await context.newPage());
       await page.addInitScript(RECORDER);

@@ -11,12 +11,12 @@ import { mkdir, mkdtemp, rm } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
+import { CHROMIUM, launchChromium } from '../../scripts/chromium.mjs';
 import { serve } from '../../scripts/serve.mjs';
 
 export const ROOT = fileURLToPath(new URL('../../', import.meta.url));
 export const ARTIFACTS = join(ROOT, 'artifacts');
-export const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
+export { CHROMIUM };
 
 /** `init` (optional) runs in the page before any of its scripts (page.addInitScript). */
 export async function openPage({ path = '', viewport = { width: 1100, height: 900 }, deviceScaleFactor = 2, init = null } = {}) {
@@ -26,16 +26,7 @@ export async function openPage({ path = '', viewport = { width: 1100, height: 90
   const server = await serve({ root: join(ROOT, 'web'), port: 0 });
   const base = `http://127.0.0.1:${server.address().port}/`;
   const profile = await mkdtemp(join(tmpdir(), 'springs-chromium-'));
-  const context = await chromium.launchPersistentContext(profile, {
-    executablePath: CHROMIUM,
-    headless: true,
-    args: [
-      '--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-      '--disable-background-networking', '--disable-component-update', '--disable-sync',
-    ],
-    viewport,
-    deviceScaleFactor,
-  });
+  const context = await launchChromium(profile, { viewport, deviceScaleFactor });
   const page = context.pages()[0] ?? (await context.newPage());
   const problems = [];
   page.on('console', (m) => m.type() === 'error' && problems.push(`console.error: ${m.text()}`));
