@@ -46,6 +46,41 @@ export async function startFigure(el) {
   return { exports: loaded.exports, done };
 }
 
+/** Elements whose start is under way. */
+const booting = new WeakSet();
+
+/**
+ * A figure element's start, the same for every figure: the wasm and the
+ * figure's turn ([`startFigure`]; `{ waitTurn: false }` for a restart that
+ * must not queue), nothing if the element was removed meanwhile, then
+ * `make(exports)` — a failure there reads "This figure could not start: …"
+ * in `status` — and `ready()`, which draws the first frame; the next figure's
+ * turn comes after it. A second call while one is under way (the element
+ * was moved) leaves that start to carry on.
+ */
+export async function bootFigure(el, status, make, ready, { waitTurn = true } = {}) {
+  if (booting.has(el)) return;
+  booting.add(el);
+  let done = () => {};
+  try {
+    try {
+      let exports;
+      if (waitTurn) ({ exports, done } = await startFigure(el));
+      else exports = await loadWasm();
+      if (!el.isConnected) return; // removed while it waited
+      make(exports);
+    } catch (e) {
+      status.replaceChildren(h('span', { class: 'error', text: `This figure could not start: ${e.message ?? e}` }));
+      console.error(e);
+      return;
+    }
+    ready();
+  } finally {
+    booting.delete(el);
+    done();
+  }
+}
+
 /** Figures waiting for their turn: element → { near, resolve, promise }. */
 const waiting = new Map();
 /** Whether a figure is starting now. */

@@ -7,7 +7,7 @@
 // how far a key moves the marker) comes from the wasm Kernels facade; this
 // file owns the DOM, the events and the animation loop.
 
-import { startFigure, springs, STYLE, h, guarded, CanvasSize, paint } from './common.js';
+import { bootFigure, springs, STYLE, h, guarded, CanvasSize, paint } from './common.js';
 
 /** Milliseconds per GNC frame while it animates: slow enough to watch μ fall. */
 const GNC_PACE_MS = 260;
@@ -62,7 +62,6 @@ export class SpringsKernels extends HTMLElement {
   #animating = false;
   #timer = 0; // the pending GNC frame's setTimeout id
   #syncing = false;
-  #booting = false;
   #dragging = null; // pointerId of a press that grabbed something
   #moved = null; // what the hint names in bold: 'e', 'start', 'outlier' or null
 
@@ -93,23 +92,12 @@ export class SpringsKernels extends HTMLElement {
     this.#guard(() => this.#applyAttribute(name, value));
   }
 
-  async #boot() {
-    if (this.#booting) return; // moved while starting: that start carries on
-    this.#booting = true;
+  #boot() {
     const ui = this.#ui;
-    let done = () => {};
-    try {
-      let exports;
-      try {
-        ({ exports, done } = await startFigure(this));
-        if (!this.isConnected) return; // removed while it waited
-        this.#memory = exports.memory;
-        this.#k = guarded(new springs.Kernels(), ui.status, () => { this.#k = null; });
-      } catch (e) {
-        ui.status.replaceChildren(h('span', { class: 'error', text: `This figure could not start: ${e.message ?? e}` }));
-        console.error(e);
-        return;
-      }
+    return bootFigure(this, ui.status, (exports) => {
+      this.#memory = exports.memory;
+      this.#k = guarded(new springs.Kernels(), ui.status, () => { this.#k = null; });
+    }, () => {
       // A bad attribute shows its message; the others still apply.
       const refused = [];
       for (const name of ATTRIBUTES) {
@@ -126,10 +114,7 @@ export class SpringsKernels extends HTMLElement {
       this.#showReadouts();
       this.#size ??= new CanvasSize(this.#ui.canvas, () => this.#invalidate());
       this.#drawNow();
-    } finally {
-      this.#booting = false;
-      done();
-    }
+    });
   }
 
   /** The first frame: drawn now, at the size measured now, not a frame later. */

@@ -10,7 +10,7 @@
 // clock. It times Rust's numeric factorizations with performance.now() and
 // hands the elapsed time back.
 
-import { startFigure, whenVisible, springs, STYLE, h, guarded, CanvasSize, paint } from './common.js';
+import { bootFigure, whenVisible, springs, STYLE, h, guarded, CanvasSize, paint } from './common.js';
 
 const PRESETS = [
   ['loop', 'Loop graph'],
@@ -67,7 +67,6 @@ export class SpringsOrderings extends HTMLElement {
   #size = null; // CanvasSize of the canvas
   #frame = 0;
   #syncing = false;
-  #booting = false;
   #hovered = null;
   #measuring = -1; // the generation being measured
   #sweeping = false;
@@ -97,23 +96,12 @@ export class SpringsOrderings extends HTMLElement {
     this.#guard(() => this.#applyAttribute(name, value));
   }
 
-  async #boot() {
-    if (this.#booting) return; // moved while starting: that start carries on
-    this.#booting = true;
-    let done = () => {};
-    try {
-      let exports;
-      try {
-        ({ exports, done } = await startFigure(this));
-        if (!this.isConnected) return; // removed while it waited
-        this.#memory = exports.memory;
-        // Start from a good preset, so a bad attribute is a message, not a dead figure.
-        this.#o = guarded(new springs.Orderings('hub'), this.#ui.status, () => { this.#o = null; });
-      } catch (e) {
-        this.#ui.status.replaceChildren(h('span', { class: 'error', text: `This figure could not start: ${e.message ?? e}` }));
-        console.error(e);
-        return;
-      }
+  #boot() {
+    return bootFigure(this, this.#ui.status, (exports) => {
+      this.#memory = exports.memory;
+      // Start from a good preset, so a bad attribute is a message, not a dead figure.
+      this.#o = guarded(new springs.Orderings('hub'), this.#ui.status, () => { this.#o = null; });
+    }, () => {
       // Size first: it switches to the synthetic loop, which a preset attribute then overrides.
       this.#guard(() => {
         for (const name of ['size', 'preset']) {
@@ -124,10 +112,7 @@ export class SpringsOrderings extends HTMLElement {
       this.#syncControls();
       this.#size ??= new CanvasSize(this.#ui.canvas, () => this.#invalidate());
       this.#drawNow();
-    } finally {
-      this.#booting = false;
-      done();
-    }
+    });
   }
 
   /** The first frame: drawn now, at the size measured now, not a frame later. */

@@ -1,6 +1,6 @@
 // w15.1 the loop-closure smoother: <springs-smoother>.
 
-import { loadWasm, startFigure, springs, STYLE, h, scientific, guarded, CanvasSize, paint } from './common.js';
+import { bootFigure, springs, STYLE, h, scientific, guarded, CanvasSize, paint } from './common.js';
 
 const APARTMENT_LABEL = 'The Apartment loop as springs: the estimate, dead reckoning, ground truth, landmarks and every factor coloured by its residual. Focus and use the arrow keys to name springs, tensest first.';
 
@@ -69,7 +69,6 @@ export class SpringsSmoother extends HTMLElement {
   #running = false;
   #lastStep = 0;
   #syncing = false;
-  #booting = false;
   #hovered = null;
   /** A reader's file: its worker, and once solved the frame it drew. */
   #file = null;
@@ -108,38 +107,22 @@ export class SpringsSmoother extends HTMLElement {
     this.#guard(() => this.#applyAttribute(name, value));
   }
 
-  async #boot() {
-    if (this.#booting) return; // moved while starting: that start carries on
-    this.#booting = true;
+  #boot() {
     const ui = this.#ui;
-    let done = () => {};
-    try {
-      try {
-        let exports;
-        // The first start waits its turn (startFigure); a new scene or seed does not.
-        if (this.hasAttribute('data-ready')) exports = await loadWasm();
-        else ({ exports, done } = await startFigure(this));
-        if (!this.isConnected) return; // removed while it waited
-        // Measured before anything here changes the page, so no layout is forced.
-        this.#size ??= new CanvasSize(this.#ui.canvas, () => this.#invalidate());
-        this.#memory = exports.memory;
-        const seed = Number(this.getAttribute('seed') ?? 42);
-        this.#sm = guarded(new springs.Smoother(this.getAttribute('scene') ?? 'apartment', seed), ui.status, () => { this.#sm = null; });
-        for (const name of ['inject', 'lie', 'kernel', 'kernel-param', 'init', 'ellipses']) {
-          if (this.hasAttribute(name)) this.#applyAttribute(name, this.getAttribute(name));
-        }
-      } catch (e) {
-        ui.status.replaceChildren(h('span', { class: 'error', text: `This figure could not start: ${e.message ?? e}` }));
-        console.error(e);
-        return;
+    return bootFigure(this, ui.status, (exports) => {
+      // Measured before anything here changes the page, so no layout is forced.
+      this.#size ??= new CanvasSize(this.#ui.canvas, () => this.#invalidate());
+      this.#memory = exports.memory;
+      const seed = Number(this.getAttribute('seed') ?? 42);
+      this.#sm = guarded(new springs.Smoother(this.getAttribute('scene') ?? 'apartment', seed), ui.status, () => { this.#sm = null; });
+      for (const name of ['inject', 'lie', 'kernel', 'kernel-param', 'init', 'ellipses']) {
+        if (this.hasAttribute(name)) this.#applyAttribute(name, this.getAttribute(name));
       }
+    }, () => {
       ui.controls.disabled = false;
       this.#syncControls();
       this.#drawNow();
-    } finally {
-      this.#booting = false;
-      done();
-    }
+    }, { waitTurn: !this.hasAttribute('data-ready') }); // a new scene or seed does not queue
   }
 
   /** The first frame: drawn now, at the size measured now, not a frame later. */

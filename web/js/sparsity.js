@@ -7,7 +7,7 @@
 // (0…n: how far the elimination game is played). Rust owns the numbers, the
 // sentences and the pixels; this file owns the DOM, the events and the play loop.
 
-import { startFigure, springs, STYLE, h, guarded, CanvasSize, paint } from './common.js';
+import { bootFigure, springs, STYLE, h, guarded, CanvasSize, paint } from './common.js';
 
 const PRESETS = [
   ['loop', 'Loop graph'],
@@ -60,7 +60,6 @@ export class SpringsSparsity extends HTMLElement {
   #playing = false;
   #lastStep = 0;
   #syncing = false;
-  #booting = false;
   #hovered = null;
 
   connectedCallback() {
@@ -92,23 +91,12 @@ export class SpringsSparsity extends HTMLElement {
     });
   }
 
-  async #boot() {
-    if (this.#booting) return; // moved while starting: that start carries on
-    this.#booting = true;
-    let done = () => {};
-    try {
-      let exports;
-      try {
-        ({ exports, done } = await startFigure(this));
-        if (!this.isConnected) return; // removed while it waited
-        this.#memory = exports.memory;
-        // Always start from a good preset, so a bad attribute is a message, not a dead figure.
-        this.#sp = guarded(new springs.Sparsity('hub'), this.#ui.status, () => { this.#sp = null; });
-      } catch (e) {
-        this.#ui.status.replaceChildren(h('span', { class: 'error', text: `This figure could not start: ${e.message ?? e}` }));
-        console.error(e);
-        return;
-      }
+  #boot() {
+    return bootFigure(this, this.#ui.status, (exports) => {
+      this.#memory = exports.memory;
+      // Always start from a good preset, so a bad attribute is a message, not a dead figure.
+      this.#sp = guarded(new springs.Sparsity('hub'), this.#ui.status, () => { this.#sp = null; });
+    }, () => {
       this.#guard(() => {
         for (const name of ['preset', 'ordering', 'step']) {
           if (this.hasAttribute(name)) this.#applyAttribute(name, this.getAttribute(name));
@@ -118,10 +106,7 @@ export class SpringsSparsity extends HTMLElement {
       this.#syncControls();
       this.#size ??= new CanvasSize(this.#ui.canvas, () => this.#invalidate());
       this.#drawNow();
-    } finally {
-      this.#booting = false;
-      done();
-    }
+    });
   }
 
   /** The first frame: drawn now, at the size measured now, not a frame later. */
