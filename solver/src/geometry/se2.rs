@@ -55,8 +55,8 @@ impl Coefficients {
             Coefficients {
                 a: 1.0 - t2 / 6.0 * (1.0 - t2 / 20.0 * (1.0 - t2 / 42.0)),
                 b: theta / 2.0 * (1.0 - t2 / 12.0 * (1.0 - t2 / 30.0 * (1.0 - t2 / 56.0))),
-                c: theta / 6.0 * (1.0 - t2 / 20.0 * (1.0 - t2 / 42.0 * (1.0 - t2 / 72.0))),
-                d: 0.5 * (1.0 - t2 / 12.0 * (1.0 - t2 / 30.0 * (1.0 - t2 / 56.0))),
+                c: series_c(theta, t2),
+                d: series_d(t2),
             }
         } else {
             let (s, _) = sin_cos(theta);
@@ -87,16 +87,16 @@ impl JrInvCoefficients {
         if theta.abs() < SMALL_ANGLE {
             let t2 = theta * theta;
             JrInvCoefficients {
-                p: 1.0 - t2 / 12.0 * (1.0 + t2 / 60.0 * (1.0 + t2 / 42.0)),
-                c: theta / 6.0 * (1.0 - t2 / 20.0 * (1.0 - t2 / 42.0 * (1.0 - t2 / 72.0))),
-                d: 0.5 * (1.0 - t2 / 12.0 * (1.0 - t2 / 30.0 * (1.0 - t2 / 56.0))),
+                p: series_half_cot(t2),
+                c: series_c(theta, t2),
+                d: series_d(t2),
             }
         } else {
             let t2 = theta * theta;
             let (sh, ch) = sin_cos(0.5 * theta);
             let (s, _) = sin_cos(theta);
             JrInvCoefficients {
-                p: 0.5 * theta * ch / sh,
+                p: half_cot_closed(theta, sh, ch),
                 c: (theta - s) / t2,
                 d: 2.0 * sh * sh / t2,
             }
@@ -126,12 +126,30 @@ fn jr_inv(tau: &Vector3<f64>, k: &JrInvCoefficients) -> Matrix3<f64> {
 /// `(θ/2) cot(θ/2)`, the diagonal of `V(θ)⁻¹`.
 fn half_cot(theta: f64) -> f64 {
     if theta.abs() < SMALL_ANGLE {
-        let t2 = theta * theta;
-        1.0 - t2 / 12.0 * (1.0 + t2 / 60.0 * (1.0 + t2 / 42.0))
+        series_half_cot(theta * theta)
     } else {
         let (sh, ch) = sin_cos(0.5 * theta);
-        0.5 * theta * ch / sh
+        half_cot_closed(theta, sh, ch)
     }
+}
+
+/// `(θ/2) cot(θ/2)` from the half-angle sine and cosine.
+fn half_cot_closed(theta: f64, sh: f64, ch: f64) -> f64 {
+    0.5 * theta * ch / sh
+}
+
+/// The series of `(θ/2) cot(θ/2)`, `(θ − sin θ)/θ²` and `(1 − cos θ)/θ²`
+/// below [`SMALL_ANGLE`] (`t2 = θ²`), each written once.
+fn series_half_cot(t2: f64) -> f64 {
+    1.0 - t2 / 12.0 * (1.0 + t2 / 60.0 * (1.0 + t2 / 42.0))
+}
+
+fn series_c(theta: f64, t2: f64) -> f64 {
+    theta / 6.0 * (1.0 - t2 / 20.0 * (1.0 - t2 / 42.0 * (1.0 - t2 / 72.0)))
+}
+
+fn series_d(t2: f64) -> f64 {
+    0.5 * (1.0 - t2 / 12.0 * (1.0 - t2 / 30.0 * (1.0 - t2 / 56.0)))
 }
 
 impl Se2 {
