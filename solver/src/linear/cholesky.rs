@@ -16,6 +16,7 @@
 //! singular along that direction; it is reported with the variable it
 //! belongs to rather than letting a garbage step through.
 
+#[cfg(feature = "faer-cholesky")]
 use faer::dyn_stack::{MemBuffer, MemStack};
 #[cfg(feature = "faer-cholesky")]
 use faer::{
@@ -33,6 +34,7 @@ use faer::{
 
 use super::block_cholesky::BlockCholesky;
 use super::OmegaPattern;
+use crate::ordering::faer_amd;
 
 /// Relative pivot below which Ω is treated as singular: `L_jj² < tol·Ω_jj`.
 pub const PIVOT_TOLERANCE: f64 = 1e-13;
@@ -73,23 +75,8 @@ impl ScalarOrdering {
         let n = pattern.dim();
         let scalar_order = match self {
             ScalarOrdering::Custom(fwd) => fwd.clone(),
-            ScalarOrdering::Amd => {
-                let mut perm = vec![0usize; n];
-                let mut perm_inv = vec![0usize; n];
-                let mut buffer = MemBuffer::try_new(faer::sparse::linalg::amd::order_scratch::<
-                    usize,
-                >(n, pattern.nnz()))
-                .map_err(|_| FactorizeError::OutOfMemory)?;
-                faer::sparse::linalg::amd::order(
-                    &mut perm,
-                    &mut perm_inv,
-                    pattern.symbolic(),
-                    Default::default(),
-                    MemStack::new(&mut buffer),
-                )
-                .map_err(|_| FactorizeError::OutOfMemory)?;
-                perm
-            }
+            ScalarOrdering::Amd => faer_amd(n, pattern.col_ptr(), pattern.row_idx())
+                .map_err(|_| FactorizeError::OutOfMemory)?,
         };
         let owner: Vec<usize> = (0..index.num_variables())
             .flat_map(|v| std::iter::repeat_n(v, index.dim(v)))

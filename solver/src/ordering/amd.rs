@@ -35,7 +35,11 @@ use crate::symbolic::{variable_graph, GraphStructure};
 
 /// faer's AMD on the upper triangle of an `n × n` pattern (CSC, rows
 /// ascending): `perm[k]` is the index eliminated k-th.
-fn faer_amd(n: usize, col_ptr: &[usize], row_idx: &[usize]) -> Result<Vec<usize>, OrderingError> {
+pub(crate) fn faer_amd(
+    n: usize,
+    col_ptr: &[usize],
+    row_idx: &[usize],
+) -> Result<Vec<usize>, OrderingError> {
     let pattern = SymbolicSparseColMatRef::new_checked(n, n, col_ptr, None, row_idx);
     let mut perm = vec![0usize; n];
     let mut perm_inv = vec![0usize; n];

@@ -56,6 +56,7 @@ mod min_degree;
 mod name;
 mod scalar;
 
+pub(crate) use amd::faer_amd;
 pub use custom::validate_permutation;
 pub use error::OrderingError;
 pub use name::ParseOrderingError;
