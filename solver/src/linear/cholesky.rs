@@ -78,9 +78,7 @@ impl ScalarOrdering {
             ScalarOrdering::Amd => faer_amd(n, pattern.col_ptr(), pattern.row_idx())
                 .map_err(|_| FactorizeError::OutOfMemory)?,
         };
-        let owner: Vec<usize> = (0..index.num_variables())
-            .flat_map(|v| std::iter::repeat_n(v, index.dim(v)))
-            .collect();
+        let owner = index.owners();
         let mut placed = vec![false; index.num_variables()];
         let mut fwd = Vec::with_capacity(n);
         let firsts = scalar_order.iter().filter_map(|&s| owner.get(s).copied());

@@ -80,13 +80,6 @@ fn blocks(pattern: &OmegaPattern, normal: &NormalEquations) -> BlockMap {
     out
 }
 
-/// The variable each scalar of `index` belongs to.
-fn owners(index: &BlockIndex) -> Vec<usize> {
-    (0..index.num_variables())
-        .flat_map(|v| std::iter::repeat_n(v, index.dim(v)))
-        .collect()
-}
-
 /// Eliminates the variables `eliminate` (ids) from `Ω Δ = −b`.
 pub fn schur_marginalize(
     structure: &GraphStructure,
@@ -246,7 +239,7 @@ impl SchurComplement {
 
         // Ω̃'s upper triangle into the pattern's slots (a block Ω̃ lacks,
         // only ever a diagonal one, stays zero and fails the factorization).
-        let owner = owners(&self.reduced_index);
+        let owner = self.reduced_index.owners();
         let (col_ptr, row_idx) = (pattern.col_ptr(), pattern.row_idx());
         let mut values = vec![0.0; pattern.nnz()];
         for (gc, &c) in owner.iter().enumerate() {
@@ -271,7 +264,7 @@ impl SchurComplement {
         match e {
             FactorizeError::OutOfMemory => SolverError::OutOfMemory,
             FactorizeError::NotPositiveDefinite { scalar } => {
-                let p = owners(&self.reduced_index)[scalar];
+                let p = self.reduced_index.owners()[scalar];
                 SolverError::Singular {
                     key: self.keep_keys[p],
                     component: scalar - self.reduced_index.offset(p),

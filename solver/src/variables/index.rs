@@ -57,6 +57,14 @@ impl BlockIndex {
         self.offsets.len()
     }
 
+    /// The variable each scalar belongs to, for every scalar at once
+    /// (`variable_of_scalar` searches per call).
+    pub fn owners(&self) -> Vec<usize> {
+        (0..self.num_variables())
+            .flat_map(|v| std::iter::repeat_n(v, self.dim(v)))
+            .collect()
+    }
+
     /// The variable owning scalar `s`, and the component within it.
     pub fn variable_of_scalar(&self, s: usize) -> Option<(usize, usize)> {
         self.offsets
