@@ -17,6 +17,15 @@ as_root() {
 }
 started=$(date +%s)
 
+# A clean clone builds every target from nothing, so nothing is gained by
+# incremental caches or full debug info, and together they took about 20 of
+# the ~25 GB the run needs: CI once died of "No space left on device".
+export CARGO_INCREMENTAL=0
+export CARGO_PROFILE_DEV_DEBUG=line-tables-only
+disk() { df -h --output=avail,target "${CARGO_TARGET_DIR:-target}" 2>/dev/null | tail -1 ||
+  df -h --output=avail,target . | tail -1; }
+printf 'disk free at start: %s\n' "$(disk)"
+
 step "toolchain: wasm32 target, wasm-bindgen-cli"
 bash scripts/wasm-tools.sh
 
@@ -58,5 +67,5 @@ if [ ! -x /usr/bin/chromium ]; then
 fi
 /usr/bin/chromium --version
 
-step "Node and browser tests ($(($(date +%s) - started)) s so far)"
+step "Node and browser tests ($(($(date +%s) - started)) s so far, disk free: $(disk))"
 node --test tests/node tests/browser
