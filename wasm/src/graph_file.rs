@@ -13,17 +13,19 @@
 //! `step` lets the worker report progress between trials.
 
 use springs_widgets::smoother::FileSolve;
-use springs_widgets::to_straight_rgba;
 use wasm_bindgen::prelude::*;
 
-use crate::error::{js, side, FigureError};
+use crate::error::{js, FigureError};
+use crate::frame::{canvas_api, Frame, FrameSize};
 
 /// A pose-graph file, read and being solved by Levenberg–Marquardt.
 #[wasm_bindgen]
 pub struct GraphFile {
     solve: FileSolve,
-    pixels: Vec<u8>,
+    frame: Frame,
 }
+
+canvas_api!(GraphFile);
 
 /// The plain-Rust API, tested natively.
 impl GraphFile {
@@ -31,7 +33,7 @@ impl GraphFile {
         crate::panic_hook::install();
         Ok(GraphFile {
             solve: FileSolve::parse(name, text)?,
-            pixels: Vec::new(),
+            frame: Frame::default(),
         })
     }
 
@@ -40,12 +42,14 @@ impl GraphFile {
     }
 
     pub fn try_render(&mut self, width: u32, height: u32, dpr: f64) -> Result<(), FigureError> {
-        self.pixels = to_straight_rgba(&self.solve.render_pixmap(width, height, dpr)?);
+        let size = FrameSize::new(width, height, dpr)?;
+        let pixmap = self.solve.render_pixmap(width, height, dpr)?;
+        self.frame.store(size, pixmap);
         Ok(())
     }
 
     pub fn pixels(&self) -> &[u8] {
-        &self.pixels
+        self.frame.pixels()
     }
 
     pub fn solve(&self) -> &FileSolve {
@@ -65,22 +69,6 @@ impl GraphFile {
     /// One LM trial; false once LM has stopped.
     pub fn step(&mut self) -> Result<bool, JsError> {
         self.try_step().map_err(js)
-    }
-
-    /// Draws the graph into the pixel buffer: `width × height` device pixels.
-    pub fn render(&mut self, width: f64, height: f64, dpr: f64) -> Result<(), JsError> {
-        let (w, h) = (side("width", width), side("height", height));
-        self.try_render(w.map_err(js)?, h.map_err(js)?, dpr)
-            .map_err(js)
-    }
-
-    /// Where the straight-alpha RGBA pixels of the last render start.
-    pub fn pixels_ptr(&self) -> *const u8 {
-        self.pixels.as_ptr()
-    }
-
-    pub fn pixels_len(&self) -> usize {
-        self.pixels.len()
     }
 
     /// 0 to 1: an estimate while LM runs, 1 once it has stopped.

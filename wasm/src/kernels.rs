@@ -24,14 +24,10 @@ use springs_widgets::kernels::{
     drag_value, format_value, hit_test, render_kernels, Axis, Hit, KernelsState, PlotKernel,
     Target, E_MAX, OUTLIER_RANGE, PARAM_RANGE, X_RANGE,
 };
-use springs_widgets::to_straight_rgba;
-use tiny_skia::Pixmap;
 use wasm_bindgen::prelude::*;
 
-use crate::error::{in_range, js, side, FigureError};
-
-/// Largest canvas side, in device pixels.
-const MAX_SIDE: u32 = 4096;
+use crate::error::{in_range, js, FigureError};
+use crate::frame::{canvas_api, Frame, FrameSize};
 
 /// Every kernel name the figure knows, in its order.
 fn names() -> String {
@@ -62,12 +58,13 @@ fn target_name(target: Target) -> String {
 #[wasm_bindgen]
 pub struct Kernels {
     state: KernelsState,
-    /// The last render's size, for hit tests.
-    frame: (u32, u32, f32),
+    /// The last render and its size, for hit tests.
+    frame: Frame,
     /// What the pointer pressed and is dragging.
     grabbed: Option<Hit>,
-    pixels: Vec<u8>,
 }
+
+canvas_api!(Kernels);
 
 impl Default for Kernels {
     fn default() -> Self {
@@ -82,9 +79,8 @@ impl Kernels {
         crate::panic_hook::install();
         Kernels {
             state: KernelsState::new(),
-            frame: (1, 1, 1.0),
+            frame: Frame::default(),
             grabbed: None,
-            pixels: Vec::new(),
         }
     }
 
@@ -177,7 +173,11 @@ impl Kernels {
     /// e-marker, the start or the outlier, or toggles a legend entry.
     /// Returns what it took, as the page names it.
     pub fn press(&mut self, x: f64, y: f64) -> Option<String> {
-        let (w, h, dpr) = self.frame;
+        let FrameSize {
+            width: w,
+            height: h,
+            dpr,
+        } = self.frame.size();
         let hit = hit_test(&self.state, w, h, dpr, x as f32, y as f32)?;
         self.apply(hit.target, hit.value);
         self.grabbed = match hit.target {
@@ -193,7 +193,11 @@ impl Kernels {
         let Some(hit) = self.grabbed else {
             return false;
         };
-        let (w, h, dpr) = self.frame;
+        let FrameSize {
+            width: w,
+            height: h,
+            dpr,
+        } = self.frame.size();
         match drag_value(&self.state, w, h, dpr, &hit, x as f32) {
             Some(v) => {
                 self.apply(hit.target, v);
@@ -209,7 +213,11 @@ impl Kernels {
 
     /// What a press at (x, y) would take, without taking it (for the cursor).
     pub fn hover(&self, x: f64, y: f64) -> Option<String> {
-        let (w, h, dpr) = self.frame;
+        let FrameSize {
+            width: w,
+            height: h,
+            dpr,
+        } = self.frame.size();
         hit_test(&self.state, w, h, dpr, x as f32, y as f32).map(|hit| target_name(hit.target))
     }
 
@@ -247,26 +255,15 @@ impl Kernels {
         )
     }
 
-    /// The figure as a premultiplied pixmap, `width × height` device pixels at `dpr`.
-    pub fn render_pixmap(&self, width: u32, height: u32, dpr: f64) -> Result<Pixmap, FigureError> {
-        if !(1..=MAX_SIDE).contains(&width) || !(1..=MAX_SIDE).contains(&height) {
-            return Err(FigureError::new(format!(
-                "canvas must be between 1 and {MAX_SIDE} device pixels on each side, got {width} × {height}"
-            )));
-        }
-        let dpr = in_range("devicePixelRatio", dpr, 0.25, 8.0, "")? as f32;
-        Ok(render_kernels(&self.state, width, height, dpr))
-    }
-
     pub fn try_render(&mut self, width: u32, height: u32, dpr: f64) -> Result<(), FigureError> {
-        let pixmap = self.render_pixmap(width, height, dpr)?;
-        self.pixels = to_straight_rgba(&pixmap);
-        self.frame = (width, height, dpr as f32);
+        let size = FrameSize::new(width, height, dpr)?;
+        let pixmap = render_kernels(&self.state, width, height, size.dpr);
+        self.frame.store(size, pixmap);
         Ok(())
     }
 
     pub fn pixels(&self) -> &[u8] {
-        &self.pixels
+        self.frame.pixels()
     }
 }
 
@@ -415,22 +412,6 @@ impl Kernels {
         kernel_named(name)
             .map(|k| k.label().to_string())
             .map_err(js)
-    }
-
-    /// Draws into the pixel buffer: `width × height` device pixels at `dpr`.
-    pub fn render(&mut self, width: f64, height: f64, dpr: f64) -> Result<(), JsError> {
-        let (w, h) = (side("width", width), side("height", height));
-        self.try_render(w.map_err(js)?, h.map_err(js)?, dpr)
-            .map_err(js)
-    }
-
-    /// Where the straight-alpha RGBA pixels of the last render start in wasm memory.
-    pub fn pixels_ptr(&self) -> *const u8 {
-        self.pixels.as_ptr()
-    }
-
-    pub fn pixels_len(&self) -> usize {
-        self.pixels.len()
     }
 
     /// Pointer down at CSS px (x, y): `e`, `start`, `outlier`, `kernel-<name>` or `undefined`.

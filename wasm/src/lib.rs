@@ -22,6 +22,7 @@
 //! tested natively as well as inside wasm.
 
 mod error;
+mod frame;
 mod graph_file;
 mod kernels;
 mod orderings;

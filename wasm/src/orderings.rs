@@ -29,14 +29,11 @@ use springs_widgets::orderings::{
     COMPARED, MAX_POSES, MIN_POSES,
 };
 use springs_widgets::sparsity::format::{count, flops, millis, scientific};
-use springs_widgets::to_straight_rgba;
-use tiny_skia::Pixmap;
 use wasm_bindgen::prelude::*;
 
-use crate::error::{in_range, js, side, whole, FigureError};
+use crate::error::{in_range, js, whole, FigureError};
+use crate::frame::{canvas_api, Frame, FrameSize};
 
-/// Largest canvas side, in device pixels.
-const MAX_SIDE: u32 = 4096;
 /// One timed batch should cost about this many flops (a few ms of wasm),
 /// well above `performance.now()`'s resolution (100 µs when the page is
 /// not cross-origin isolated).
@@ -61,9 +58,11 @@ pub struct Orderings {
     /// Bumped whenever the problem changes, so the page can drop stale work.
     generation: u32,
     hovered: Option<OrderingsHover>,
-    frame: (u32, u32, f32),
-    pixels: Vec<u8>,
+    /// The last render and its size, for hit tests.
+    frame: Frame,
 }
+
+canvas_api!(Orderings);
 
 fn refused(e: impl std::fmt::Display) -> FigureError {
     FigureError::new(e.to_string())
@@ -96,8 +95,7 @@ impl Orderings {
             samples: vec![Vec::new(); COMPARED.len()],
             generation: 0,
             hovered: None,
-            frame: (1, 1, 1.0),
-            pixels: Vec::new(),
+            frame: Frame::default(),
         })
     }
 
@@ -249,30 +247,24 @@ impl Orderings {
         self.state.advance_series().map_err(refused)
     }
 
-    pub fn render_pixmap(&self, width: u32, height: u32, dpr: f64) -> Result<Pixmap, FigureError> {
-        if !(1..=MAX_SIDE).contains(&width) || !(1..=MAX_SIDE).contains(&height) {
-            return Err(FigureError::new(format!(
-                "canvas must be between 1 and {MAX_SIDE} device pixels on each side, got {width} × {height}"
-            )));
-        }
-        let dpr = in_range("devicePixelRatio", dpr, 0.25, 8.0, "")? as f32;
-        Ok(render_orderings(&self.state, width, height, dpr))
-    }
-
     pub fn try_render(&mut self, width: u32, height: u32, dpr: f64) -> Result<(), FigureError> {
-        let pixmap = self.render_pixmap(width, height, dpr)?;
-        self.pixels = to_straight_rgba(&pixmap);
-        self.frame = (width, height, dpr as f32);
+        let size = FrameSize::new(width, height, dpr)?;
+        let pixmap = render_orderings(&self.state, width, height, size.dpr);
+        self.frame.store(size, pixmap);
         Ok(())
     }
 
     pub fn pixels(&self) -> &[u8] {
-        &self.pixels
+        self.frame.pixels()
     }
 
     /// Names the ordering row or the plot under (x, y) of the last render.
     pub fn hover(&mut self, x: f64, y: f64) -> Option<String> {
-        let (w, h, dpr) = self.frame;
+        let FrameSize {
+            width: w,
+            height: h,
+            dpr,
+        } = self.frame.size();
         self.hovered = hit_test_orderings(&self.state, w, h, dpr, x as f32, y as f32);
         self.hovered.and_then(|h| self.state.describe(&h))
     }
@@ -403,20 +395,6 @@ impl Orderings {
     /// Computes the next size of the sweep; false once complete.
     pub fn advance_series(&mut self) -> Result<bool, JsError> {
         self.try_advance_series().map_err(js)
-    }
-
-    pub fn render(&mut self, width: f64, height: f64, dpr: f64) -> Result<(), JsError> {
-        let (w, h) = (side("width", width), side("height", height));
-        self.try_render(w.map_err(js)?, h.map_err(js)?, dpr)
-            .map_err(js)
-    }
-
-    pub fn pixels_ptr(&self) -> *const u8 {
-        self.pixels.as_ptr()
-    }
-
-    pub fn pixels_len(&self) -> usize {
-        self.pixels.len()
     }
 
     #[wasm_bindgen(js_name = hover)]

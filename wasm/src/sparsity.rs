@@ -16,24 +16,21 @@
 
 use springs_widgets::sparsity::format::{count, flops, percent};
 use springs_widgets::sparsity::{hit_test_sparsity, render_sparsity, Hover, Preset, SparsityState};
-use springs_widgets::to_straight_rgba;
-use tiny_skia::Pixmap;
 use wasm_bindgen::prelude::*;
 
-use crate::error::{in_range, js, side, FigureError};
-
-/// Largest canvas side, in device pixels.
-const MAX_SIDE: u32 = 4096;
+use crate::error::{in_range, js, FigureError};
+use crate::frame::{canvas_api, Frame, FrameSize};
 
 /// w15.2: a factor graph, the block pattern of Ω and the pattern of L
 /// under a chosen ordering, and the elimination game between them.
 #[wasm_bindgen]
 pub struct Sparsity {
     state: SparsityState,
-    /// The last render's size, for hit tests.
-    frame: (u32, u32, f32),
-    pixels: Vec<u8>,
+    /// The last render and its size, for hit tests.
+    frame: Frame,
 }
+
+canvas_api!(Sparsity);
 
 fn refused(e: impl std::fmt::Display) -> FigureError {
     FigureError::new(e.to_string())
@@ -46,8 +43,7 @@ impl Sparsity {
         let preset: Preset = preset.parse().map_err(refused)?;
         Ok(Sparsity {
             state: SparsityState::new(preset).map_err(refused)?,
-            frame: (1, 1, 1.0),
-            pixels: Vec::new(),
+            frame: Frame::default(),
         })
     }
 
@@ -118,27 +114,25 @@ impl Sparsity {
         Ok(())
     }
 
-    pub fn render_pixmap(&self, width: u32, height: u32, dpr: f64) -> Result<Pixmap, FigureError> {
-        check_size(width, height)?;
-        let dpr = in_range("devicePixelRatio", dpr, 0.25, 8.0, "")? as f32;
-        Ok(render_sparsity(&self.state, width, height, dpr))
-    }
-
     pub fn try_render(&mut self, width: u32, height: u32, dpr: f64) -> Result<(), FigureError> {
-        let pixmap = self.render_pixmap(width, height, dpr)?;
-        self.pixels = to_straight_rgba(&pixmap);
-        self.frame = (width, height, dpr as f32);
+        let size = FrameSize::new(width, height, dpr)?;
+        let pixmap = render_sparsity(&self.state, width, height, size.dpr);
+        self.frame.store(size, pixmap);
         Ok(())
     }
 
     pub fn pixels(&self) -> &[u8] {
-        &self.pixels
+        self.frame.pixels()
     }
 
     /// Highlights what is under the CSS-pixel point (x, y) of the last
     /// render and names it, or clears the highlight.
     pub fn hover(&mut self, x: f64, y: f64) -> Option<String> {
-        let (w, h, dpr) = self.frame;
+        let FrameSize {
+            width: w,
+            height: h,
+            dpr,
+        } = self.frame.size();
         self.state.hover = hit_test_sparsity(&self.state, w, h, dpr, x as f32, y as f32);
         self.state.hover.and_then(|h| self.state.describe(&h))
     }
@@ -147,7 +141,11 @@ impl Sparsity {
     /// matrix axis or diagonal block — and names it; `None` (selection
     /// kept) anywhere else.
     pub fn click(&mut self, x: f64, y: f64) -> Option<String> {
-        let (w, h, dpr) = self.frame;
+        let FrameSize {
+            width: w,
+            height: h,
+            dpr,
+        } = self.frame.size();
         let id = match hit_test_sparsity(&self.state, w, h, dpr, x as f32, y as f32)? {
             Hover::Variable { id } => id,
             Hover::Cell { row, col, .. } if row == col => row,
@@ -208,16 +206,6 @@ impl Sparsity {
     }
 }
 
-fn check_size(width: u32, height: u32) -> Result<(), FigureError> {
-    if (1..=MAX_SIDE).contains(&width) && (1..=MAX_SIDE).contains(&height) {
-        Ok(())
-    } else {
-        Err(FigureError::new(format!(
-            "canvas must be between 1 and {MAX_SIDE} device pixels on each side, got {width} × {height}"
-        )))
-    }
-}
-
 /// The JavaScript API. Methods taking input return `Result`, so a bad value
 /// becomes an exception with the message of [`FigureError`].
 #[wasm_bindgen]
@@ -266,21 +254,6 @@ impl Sparsity {
 
     pub fn set_step(&mut self, k: f64) -> Result<(), JsError> {
         self.try_set_step(k).map_err(js)
-    }
-
-    pub fn render(&mut self, width: f64, height: f64, dpr: f64) -> Result<(), JsError> {
-        let (w, h) = (side("width", width), side("height", height));
-        self.try_render(w.map_err(js)?, h.map_err(js)?, dpr)
-            .map_err(js)
-    }
-
-    /// Where the straight-alpha RGBA pixels of the last render start in wasm memory.
-    pub fn pixels_ptr(&self) -> *const u8 {
-        self.pixels.as_ptr()
-    }
-
-    pub fn pixels_len(&self) -> usize {
-        self.pixels.len()
     }
 
     /// Names the cell or variable under (x, y), CSS px from the canvas's top left.
