@@ -13,13 +13,11 @@
 //! together (any variable ordering does); faer's scalar AMD does not, and
 //! goes through faer.
 
+use super::block_kernels::{
+    lower_mul_t, sub_apply, sub_apply_t, sub_gram_lower, sub_mul_t, Block, ZERO,
+};
 use super::cholesky::{FactorizeError, PIVOT_TOLERANCE};
 use super::OmegaPattern;
-
-/// A zero-padded 3×3 block, column-major: `b[r + 3c]`.
-type Block = [f64; 9];
-
-const ZERO: Block = [0.0; 9];
 
 #[derive(Clone, Debug)]
 pub(crate) struct BlockCholesky {
@@ -338,13 +336,7 @@ impl BlockCholesky {
             work[j] = yj;
             for q in self.col_ptr[j]..self.col_ptr[j + 1] {
                 let i = self.rows[q] as usize;
-                let l = &self.values[q];
-                let wi = &mut work[i];
-                for c in 0..3 {
-                    for (r, w) in wi.iter_mut().enumerate() {
-                        *w -= l[r + 3 * c] * yj[c];
-                    }
-                }
+                sub_apply(&mut work[i], &self.values[q], &yj);
             }
         }
         // Lᵀ x = y.
@@ -352,13 +344,7 @@ impl BlockCholesky {
             let mut v = work[j];
             for q in self.col_ptr[j]..self.col_ptr[j + 1] {
                 let i = self.rows[q] as usize;
-                let l = &self.values[q];
-                let xi = &work[i];
-                for (c, vc) in v.iter_mut().enumerate() {
-                    for (r, x) in xi.iter().enumerate() {
-                        *vc -= l[r + 3 * c] * x;
-                    }
-                }
+                sub_apply_t(&mut v, &self.values[q], &work[i]);
             }
             work[j] = upper_apply(&self.inverse[j], v);
         }
@@ -377,21 +363,6 @@ fn lower_inverse(l: &Block) -> Block {
     let m21 = -(l[5] * m11) * m22;
     let m20 = -(l[2] * m00 + l[5] * m10) * m22;
     [m00, m10, m20, 0.0, m11, m21, 0.0, 0.0, m22]
-}
-
-/// `(M x)ᵀ` for lower-triangular `M`, each of x's first `DK` columns (no
-/// dependent chain: the columns' rows are independent products; the
-/// padding columns stay zero).
-#[inline(always)]
-fn lower_mul_t<const DK: usize>(m: &Block, x: &Block) -> Block {
-    let mut yt = ZERO;
-    for c in 0..DK {
-        let (x0, x1, x2) = (x[3 * c], x[3 * c + 1], x[3 * c + 2]);
-        yt[c] = m[0] * x0;
-        yt[c + 3] = m[1] * x0 + m[4] * x1;
-        yt[c + 6] = m[2] * x0 + m[5] * x1 + m[8] * x2;
-    }
-    yt
 }
 
 /// `M v` for lower-triangular `M` (= L_JJ⁻¹: the forward solve without a
@@ -413,36 +384,6 @@ fn upper_apply(m: &Block, v: [f64; 3]) -> [f64; 3] {
         m[4] * v[1] + m[5] * v[2],
         m[8] * v[2],
     ]
-}
-
-/// `x ← x − A·Y` where `A` holds `L_IJ` stored as (I rows, J columns), and
-/// `yt = Yᵀ`, `Y = L_JJ⁻¹ x_J` (J rows, K columns); only K's first `DK`
-/// columns (the rest are padding).
-#[inline(always)]
-fn sub_mul_t<const DK: usize>(x: &mut Block, a: &Block, yt: &Block) {
-    for c in 0..DK {
-        for k in 0..3 {
-            let ykc = yt[c + 3 * k];
-            for r in 0..3 {
-                x[r + 3 * c] -= a[r + 3 * k] * ykc;
-            }
-        }
-    }
-}
-
-/// `d ← d − Yᵀ Y` on the lower triangle (the only part [`chol_3`] reads)
-/// of the leading `DK × DK` block (the rest is padding), with `yt = Yᵀ`.
-#[inline(always)]
-fn sub_gram_lower<const DK: usize>(d: &mut Block, yt: &Block) {
-    for c in 0..DK {
-        for r in c..DK {
-            let mut s = 0.0;
-            for k in 0..3 {
-                s += yt[r + 3 * k] * yt[c + 3 * k];
-            }
-            d[r + 3 * c] -= s;
-        }
-    }
 }
 
 /// Dense Cholesky of the leading `dim × dim` part of `d` in place (lower

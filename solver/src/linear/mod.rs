@@ -3,6 +3,7 @@
 
 mod assemble;
 mod block_cholesky;
+mod block_kernels;
 mod cholesky;
 mod pattern;
 mod schur;
