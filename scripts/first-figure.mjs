@@ -6,7 +6,10 @@
 // runs and their median. Run after scripts/build-wasm.sh:
 //
 //   node scripts/first-figure.mjs [runs]
-//   WEB=/some/copy/of/web node scripts/first-figure.mjs 7   (another build, to compare)
+//   WEB=/some/copy/of/web node scripts/first-figure.mjs 7   (another build)
+//   WEB=/old/web,/new/web node scripts/first-figure.mjs 9   (builds compared:
+//       run i of each build back to back, in alternating order, so a busy
+//       spell of the machine falls on both)
 //
 // Used by scripts/bench.sh for BENCHMARKS.md; not a test (timings are noisy).
 //
@@ -27,23 +30,21 @@ import { gzipSync } from 'node:zlib';
 import { launchChromium } from './chromium.mjs';
 
 const ROOT = fileURLToPath(new URL('../', import.meta.url));
-const WEB = process.env.WEB ?? join(ROOT, 'web');
-const WASM = join(WEB, 'pkg/springs_wasm_bg.wasm');
+const WEBS = (process.env.WEB ?? join(ROOT, 'web')).split(',').filter(Boolean);
 const RUNS = Number(process.argv[2] ?? 5);
 const TARGET_KB = 300;
 const TARGET_MS = 300;
 
-if (!existsSync(WASM)) {
-  console.error(`no ${WASM}: run scripts/build-wasm.sh first`);
-  process.exit(1);
+for (const web of WEBS) {
+  if (!existsSync(join(web, 'pkg/springs_wasm_bg.wasm'))) {
+    console.error(`no ${join(web, 'pkg/springs_wasm_bg.wasm')}: run scripts/build-wasm.sh first`);
+    process.exit(1);
+  }
 }
 if (!Number.isInteger(RUNS) || RUNS < 1 || RUNS > 100) {
   console.error(`runs must be a whole number from 1 to 100, got ${process.argv[2]}`);
   process.exit(2);
 }
-
-const bytes = readFileSync(WASM);
-const gz = gzipSync(bytes, { level: 9 }).length;
 
 // Records, in the page's own clock (0 = navigation start), when each figure
 // element first gets data-ready.
@@ -59,9 +60,9 @@ const RECORDER = () => {
   }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-ready'] });
 };
 
-/** scripts/serve.mjs on a free port, in its own process; resolves to its URL. */
-function startServer() {
-  const child = spawn(process.execPath, [join(ROOT, 'scripts/serve.mjs'), WEB], {
+/** scripts/serve.mjs on a free port, in its own process, serving `web`; resolves to its URL. */
+function startServer(web) {
+  const child = spawn(process.execPath, [join(ROOT, 'scripts/serve.mjs'), web], {
     env: { ...process.env, PORT: '0' },
     stdio: ['ignore', 'pipe', 'inherit'],
   });
@@ -84,36 +85,66 @@ const ARRIVALS = () => {
   return { js: end(/\.js$/), wasm: end(/\.wasm$/) };
 };
 
-const { child: server, url } = await startServer();
-const runs = [];
-const arrivals = [];
+/** One cold run: a fresh profile, navigation → w15.1's data-ready (ms) and the arrivals. */
+async function run(url) {
+  const profile = await mkdtemp(join(tmpdir(), 'springs-first-figure-'));
+  const context = await launchChromium(profile, { viewport: { width: 1100, height: 900 }, deviceScaleFactor: 2 });
+  try {
+    const page = context.pages()[0] ?? (await context.newPage());
+    await page.addInitScript(RECORDER);
+    await page.goto(url, { waitUntil: 'commit' });
+    await page.waitForSelector('springs-smoother[data-ready]', { timeout: 60_000 });
+    return { ms: await page.evaluate(() => window.__ready['springs-smoother']), arrived: await page.evaluate(ARRIVALS) };
+  } finally {
+    await context.close();
+    await rm(profile, { recursive: true, force: true });
+  }
+}
+
+const builds = WEBS.map((web) => ({ web, runs: [], arrivals: [] }));
+const servers = [];
 try {
-  await (await fetch(url)).text(); // warm-up: the server's first response is slow
+  for (const b of builds) {
+    const { child, url } = await startServer(b.web);
+    servers.push(child);
+    b.url = url;
+    await (await fetch(url)).text(); // warm-up: the server's first response is slow
+  }
   for (let i = 0; i < RUNS; i++) {
-    const profile = await mkdtemp(join(tmpdir(), 'springs-first-figure-'));
-    const context = await launchChromium(profile, { viewport: { width: 1100, height: 900 }, deviceScaleFactor: 2 });
-    try {
-      const page = context.pages()[0] ?? (await context.newPage());
-      await page.addInitScript(RECORDER);
-      await page.goto(url, { waitUntil: 'commit' });
-      await page.waitForSelector('springs-smoother[data-ready]', { timeout: 60_000 });
-      const t = await page.evaluate(() => window.__ready['springs-smoother']);
-      runs.push(t);
-      arrivals.push(await page.evaluate(ARRIVALS));
-    } finally {
-      await context.close();
-      await rm(profile, { recursive: true, force: true });
+    const order = i % 2 ? [...builds].reverse() : builds;
+    for (const b of order) {
+      const { ms, arrived } = await run(b.url);
+      b.runs.push(ms);
+      b.arrivals.push(arrived);
     }
   }
 } finally {
-  server.kill();
+  for (const child of servers) child.kill();
 }
 
-const sorted = [...runs].sort((a, b) => a - b);
-const median = sorted[Math.floor(sorted.length / 2)];
+const median = (list) => [...list].sort((x, y) => x - y)[Math.floor(list.length / 2)];
 const kb = (n) => (n / 1000).toFixed(1);
 const verdict = (ok) => (ok ? 'met' : 'NOT met');
-console.log(`bundle: ${bytes.length} B raw (${kb(bytes.length)} KB), ${gz} B gzipped (${kb(gz)} KB); target ≤ ${TARGET_KB} KB gzipped: ${verdict(gz <= TARGET_KB * 1000)}`);
-console.log(`first figure interactive (navigation → w15.1 data-ready), ${RUNS} cold runs: ${runs.map((t) => t.toFixed(0)).join(', ')} ms`);
-console.log(`  last script arrived: ${arrivals.map((a) => a.js.toFixed(0)).join(', ')} ms; wasm arrived: ${arrivals.map((a) => a.wasm.toFixed(0)).join(', ')} ms`);
-console.log(`median ${median.toFixed(0)} ms; target ≤ ${TARGET_MS} ms: ${verdict(median <= TARGET_MS)}`);
+for (const b of builds) {
+  const bytes = readFileSync(join(b.web, 'pkg/springs_wasm_bg.wasm'));
+  const gz = gzipSync(bytes, { level: 9 }).length;
+  b.median = median(b.runs);
+  if (builds.length > 1) console.log(`== ${b.web}`);
+  console.log(`bundle: ${bytes.length} B raw (${kb(bytes.length)} KB), ${gz} B gzipped (${kb(gz)} KB); target ≤ ${TARGET_KB} KB gzipped: ${verdict(gz <= TARGET_KB * 1000)}`);
+  console.log(`first figure interactive (navigation → w15.1 data-ready), ${RUNS} cold runs: ${b.runs.map((t) => t.toFixed(0)).join(', ')} ms`);
+  console.log(`  last script arrived: ${b.arrivals.map((a) => a.js.toFixed(0)).join(', ')} ms; wasm arrived: ${b.arrivals.map((a) => a.wasm.toFixed(0)).join(', ')} ms`);
+  // What the page did once everything had arrived: the part a busy server
+  // (or network) does not decide.
+  b.after = b.runs.map((t, i) => t - Math.max(b.arrivals[i].js, b.arrivals[i].wasm));
+  b.afterMedian = median(b.after);
+  console.log(`  after the last byte: ${b.after.map((t) => t.toFixed(0)).join(', ')} ms (median ${b.afterMedian.toFixed(0)})`);
+  console.log(`median ${b.median.toFixed(0)} ms; target ≤ ${TARGET_MS} ms: ${verdict(b.median <= TARGET_MS)}`);
+}
+if (builds.length > 1) {
+  const [first] = builds;
+  for (const b of builds.slice(1)) {
+    const wins = b.runs.filter((t, i) => t < first.runs[i]).length;
+    const diff = (x) => `${x >= 0 ? '+' : ''}${x.toFixed(0)}`;
+    console.log(`${b.web} against ${first.web}: median ${diff(b.median - first.median)} ms (after the last byte ${diff(b.afterMedian - first.afterMedian)} ms); faster in ${wins} of ${RUNS} paired runs`);
+  }
+}

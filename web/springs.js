@@ -16,14 +16,22 @@
 // Start-up: this file has no static imports, so it runs the moment it
 // arrives: it asks for the .wasm at once and for every module at once (one
 // round trip, not one per level of imports), and the download of the wasm
-// overlaps the modules'. A page can start both even earlier with
+// overlaps the modules'. The wasm is compiled as it streams in, here, not
+// once the modules are in and a figure asks for it: by then the bytes have
+// usually arrived, and the compile (20–30 ms) would wait for the module
+// graph. A page can start both even earlier with
 // <link rel="modulepreload"> and <link rel="preload" as="fetch" crossorigin>
 // (web/index.html does). Figures then start one at a time, the one on
 // screen first (common.js, startFigure).
 
 // The same URL and request mode as the wasm-bindgen loader's own fetch, so
 // a page's <link rel="preload" as="fetch" crossorigin> serves it.
-const wasm = fetch(new URL('pkg/springs_wasm_bg.wasm', import.meta.url));
+const wasm = fetch(new URL('pkg/springs_wasm_bg.wasm', import.meta.url)).then((response) => {
+  if (!response.ok) throw new Error(`failed to fetch Wasm: ${response.status} ${response.statusText} fetching '${response.url}'`);
+  // Streaming needs the application/wasm MIME type; a server without it gets the slower path.
+  const streams = typeof WebAssembly.compileStreaming === 'function' && response.headers.get('content-type')?.split(';')[0].trim() === 'application/wasm';
+  return streams ? WebAssembly.compileStreaming(response) : response.arrayBuffer().then((bytes) => WebAssembly.compile(bytes));
+});
 wasm.catch(() => {}); // a failed download is reported by the figures, not as an unhandled rejection
 
 // Each element is defined as soon as its own module (and the shared one) is

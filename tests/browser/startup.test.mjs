@@ -1,7 +1,9 @@
-// How the figures page starts, in headless Chromium: w15.1 (the one on
-// screen) is interactive first and draws its first frame once; the figures
-// below start after it, one at a time in page order, without being scrolled
-// to; and w15.3 times no factorization until a reader can see it.
+// How the figures page starts, in headless Chromium: the wasm compiles as it
+// streams in; w15.1 (the one on screen) is interactive first and draws its
+// first frame once, before it solves its bad-start row, which lands in the
+// tiles after; the figures below start after it, one at a time in page
+// order, without being scrolled to; and w15.3 times no factorization until a
+// reader can see it.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { openPage } from './launch.mjs';
@@ -19,7 +21,7 @@ let close;
  */
 const RECORDER = () => {
   window.startup = { ready: {}, puts: {}, made: {} };
-  const NEW = { smoother_new: 'springs-smoother', sparsity_new: 'springs-sparsity', orderings_new: 'springs-orderings', kernels_new: 'springs-kernels' };
+  const NEW = { smoother_new: 'springs-smoother', smoother_deferred: 'springs-smoother', sparsity_new: 'springs-sparsity', orderings_new: 'springs-orderings', kernels_new: 'springs-kernels' };
   const watch = (result) => {
     const exports = {};
     for (const [name, value] of Object.entries(result.instance.exports)) {
@@ -27,15 +29,43 @@ const RECORDER = () => {
         ? (...args) => { window.startup.made[NEW[name]] ??= performance.now(); return value(...args); }
         : value;
     }
+    // w15.1's deferred second row: when its solve ended.
+    const solve = exports.smoother_solve_bad_row;
+    if (typeof solve === 'function') {
+      exports.smoother_solve_bad_row = (...args) => {
+        const r = solve(...args);
+        window.startup.badSolved ??= performance.now();
+        return r;
+      };
+    }
     return { module: result.module, instance: { exports } };
   };
+  // springs.js compiles the module as it streams in; common.js instantiates it.
+  const instantiate = WebAssembly.instantiate;
+  WebAssembly.instantiate = (...args) => instantiate.apply(WebAssembly, args).then((r) =>
+    watch(r instanceof WebAssembly.Instance ? { instance: r, module: args[0] } : r));
   const streaming = WebAssembly.instantiateStreaming;
-  WebAssembly.instantiateStreaming = (...args) => streaming(...args).then(watch);
+  WebAssembly.instantiateStreaming = (...args) => streaming.apply(WebAssembly, args).then(watch);
+  const compileStreaming = WebAssembly.compileStreaming;
+  WebAssembly.compileStreaming = (...args) => {
+    window.startup.compileAsked = performance.now();
+    return compileStreaming.apply(WebAssembly, args).then((m) => { window.startup.compiled = performance.now(); return m; });
+  };
   new MutationObserver((records) => {
     for (const r of records) {
       const tag = r.target.localName;
       if (tag?.startsWith('springs-') && r.target.hasAttribute('data-ready') && !(tag in window.startup.ready)) {
         window.startup.ready[tag] = performance.now();
+        if (tag === 'springs-smoother') {
+          // What the first frame shows of the tiles (in the task that drew it).
+          const q = (id) => r.target.shadowRoot.querySelector(`[data-testid="${id}"]`);
+          window.startup.tilesAtReady = {
+            rmse: q('rmse').dataset.value,
+            badRmse: q('bad-rmse').dataset.value,
+            badText: q('bad-rmse').textContent,
+            badRow: q('bad-rmse').closest('.tilerow').dataset.state,
+          };
+        }
       }
     }
   }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-ready'] });
@@ -82,6 +112,42 @@ test('w15.1 draws its first frame once: at the size it measured, not again when 
     return { w: canvas.width, h: canvas.height, cssW: r.width, cssH: r.height };
   });
   assert.ok(Math.abs(c.w - 2 * c.cssW) <= 1 && Math.abs(c.h - 2 * c.cssH) <= 1, `crisp at dpr 2: ${JSON.stringify(c)}`);
+});
+
+test('the wasm compiles as it streams in: asked for by springs.js, done before w15.1 is made', async () => {
+  const { compileAsked, compiled, made } = await startup();
+  assert.ok(Number.isFinite(compileAsked) && Number.isFinite(compiled), `compileStreaming asked ${compileAsked}, done ${compiled}`);
+  assert.ok(compiled <= made['springs-smoother'], `compiled at ${compiled} ms, w15.1 made at ${made['springs-smoother']} ms`);
+});
+
+test('w15.1 draws its first frame before solving the bad-start row, which then lands in its tiles before the next figure starts', async () => {
+  const { tilesAtReady, ready, badSolved, made } = await startup();
+  // The first frame: the main row solved, the bad-start row said to be on its way.
+  assert.ok(Number(tilesAtReady.rmse) > 0, `main row at ready: ${JSON.stringify(tilesAtReady)}`);
+  assert.deepEqual({ value: tilesAtReady.badRmse, text: tilesAtReady.badText, row: tilesAtReady.badRow },
+    { value: '', text: '…', row: 'solving' });
+  assert.ok(badSolved > ready['springs-smoother'], `bad row solved at ${badSolved} ms, ready at ${ready['springs-smoother']} ms`);
+  assert.ok(made['springs-sparsity'] >= badSolved, `w15.2 made at ${made['springs-sparsity']} ms, before w15.1's second row at ${badSolved} ms`);
+  // Then: exactly the row a full construction gives, and the row says so.
+  const shown = await page.evaluate(async () => {
+    const root = document.querySelector('springs-smoother').shadowRoot;
+    const { springs } = await import('/js/common.js');
+    const full = new springs.Smoother('apartment', 42);
+    const ids = ['rmse', 'landmark-rmse', 'drift', 'cost', 'iterations'];
+    const out = {
+      shown: ids.map((id) => Number(root.querySelector(`[data-testid="bad-${id}"]`).dataset.value)),
+      full: [full.bad_rmse, full.bad_landmark_rmse, full.bad_drift, full.bad_cost, full.bad_iterations],
+      row: root.querySelector('[data-testid="bad-rmse"]').closest('.tilerow').dataset.state,
+      busy: root.querySelector('[data-testid="bad-rmse"]').closest('.tilerow').getAttribute('aria-busy'),
+      name: root.querySelector('.tilerow.alt .rowname').textContent,
+    };
+    full.free();
+    return out;
+  });
+  assert.deepEqual(shown.shown, shown.full);
+  assert.ok(shown.full[4] > 6, `the bad start takes more trials: ${shown.full[4]}`);
+  assert.deepEqual([shown.row, shown.busy, shown.name], ['solved', 'false', 'from the bad start']);
+  assert.deepEqual(problems, []);
 });
 
 test('w15.3 times no factorization while it is off screen, and starts once scrolled to', async () => {

@@ -1,7 +1,9 @@
 //! w15.1, the loop-closure smoother, as JavaScript sees it.
 //!
 //! ```text
-//! const s = new Smoother("apartment", 42);   // solved, from dead reckoning
+//! const s = new Smoother("apartment", 42);   // solved, from dead reckoning and the bad start
+//! // or Smoother.deferred("apartment", 42): the bad start's row (bad_*) waits
+//! // for s.solve_bad_row(), so the first frame is drawn sooner
 //! s.set_inject(true); s.set_kernel("gm");    // every change re-solves
 //! s.reset(); while (s.step()) { … }          // or replay it one LM trial at a time
 //! s.render(w, h, devicePixelRatio);
@@ -38,6 +40,20 @@ impl Smoother {
         })
     }
 
+    /// [`try_new`](Self::try_new) with the bad-start row left for
+    /// [`try_solve_bad_row`](Self::try_solve_bad_row).
+    pub fn try_new_deferred(scene: &str, seed: f64) -> Result<Smoother, FigureError> {
+        crate::panic_hook::install();
+        Ok(Smoother {
+            figure: SmootherFigure::try_new_deferred(scene, seed)?,
+            pixels: Vec::new(),
+        })
+    }
+
+    pub fn try_solve_bad_row(&mut self) -> Result<(), FigureError> {
+        Ok(self.figure.try_solve_bad_row()?)
+    }
+
     /// The book's scene and seed.
     pub fn apartment() -> Result<Smoother, FigureError> {
         crate::panic_hook::install();
@@ -56,7 +72,8 @@ impl Smoother {
         self.figure.readouts()
     }
 
-    pub fn bad_row(&self) -> &Readouts {
+    /// `None` while a deferred bad-start row waits.
+    pub fn bad_row(&self) -> Option<&Readouts> {
         self.figure.bad_row()
     }
 
@@ -132,10 +149,31 @@ impl Smoother {
 /// becomes an exception with the message of [`FigureError`].
 #[wasm_bindgen]
 impl Smoother {
-    /// `new Smoother("apartment", 42)`: the scene, solved from dead reckoning.
+    /// `new Smoother("apartment", 42)`: the scene, solved from dead
+    /// reckoning (the figure) and from the bad start (the second row).
     #[wasm_bindgen(constructor)]
     pub fn new(scene: &str, seed: f64) -> Result<Smoother, JsError> {
         Smoother::try_new(scene, seed).map_err(js)
+    }
+
+    /// `Smoother.deferred("apartment", 42)`: as `new`, but the bad-start
+    /// row is not solved yet (`bad_pending`; its getters are `undefined`)
+    /// — nothing drawn depends on it, so a page draws its first frame
+    /// first and calls `solve_bad_row()` after. Any setting change solves
+    /// it too.
+    pub fn deferred(scene: &str, seed: f64) -> Result<Smoother, JsError> {
+        Smoother::try_new_deferred(scene, seed).map_err(js)
+    }
+
+    /// Solves the bad-start row if it is still pending; nothing otherwise.
+    pub fn solve_bad_row(&mut self) -> Result<(), JsError> {
+        self.try_solve_bad_row().map_err(js)
+    }
+
+    /// Whether the bad-start row waits for `solve_bad_row()`.
+    #[wasm_bindgen(getter)]
+    pub fn bad_pending(&self) -> bool {
+        self.figure.bad_row().is_none()
     }
 
     pub fn set_inject(&mut self, on: bool) -> Result<(), JsError> {
@@ -298,39 +336,40 @@ impl Smoother {
         self.figure.readouts().false_sigma
     }
 
+    /// The bad-start row's readouts: `undefined` while `bad_pending`.
     #[wasm_bindgen(getter)]
-    pub fn bad_rmse(&self) -> f64 {
-        self.figure.bad_row().rmse
+    pub fn bad_rmse(&self) -> Option<f64> {
+        self.figure.bad_row().map(|r| r.rmse)
     }
 
     #[wasm_bindgen(getter)]
-    pub fn bad_landmark_rmse(&self) -> f64 {
-        self.figure.bad_row().landmark_rmse
+    pub fn bad_landmark_rmse(&self) -> Option<f64> {
+        self.figure.bad_row().map(|r| r.landmark_rmse)
     }
 
     #[wasm_bindgen(getter)]
-    pub fn bad_drift(&self) -> f64 {
-        self.figure.bad_row().drift
+    pub fn bad_drift(&self) -> Option<f64> {
+        self.figure.bad_row().map(|r| r.drift)
     }
 
     #[wasm_bindgen(getter)]
-    pub fn bad_cost(&self) -> f64 {
-        self.figure.bad_row().cost
+    pub fn bad_cost(&self) -> Option<f64> {
+        self.figure.bad_row().map(|r| r.cost)
     }
 
     #[wasm_bindgen(getter)]
-    pub fn bad_iterations(&self) -> u32 {
-        self.figure.bad_row().iterations as u32
+    pub fn bad_iterations(&self) -> Option<u32> {
+        self.figure.bad_row().map(|r| r.iterations as u32)
     }
 
     #[wasm_bindgen(getter)]
     pub fn bad_false_weight(&self) -> Option<f64> {
-        self.figure.bad_row().false_weight
+        self.figure.bad_row().and_then(|r| r.false_weight)
     }
 
     #[wasm_bindgen(getter)]
     pub fn bad_false_sigma(&self) -> Option<f64> {
-        self.figure.bad_row().false_sigma
+        self.figure.bad_row().and_then(|r| r.false_sigma)
     }
 }
 
@@ -354,5 +393,18 @@ mod tests {
         s.try_render(60, 30, 2.0).unwrap();
         assert_eq!(s.pixels().len(), 60 * 30 * 4);
         assert!(s.focus_spring(1).unwrap().starts_with("false loop closure"));
+    }
+
+    #[test]
+    fn a_deferred_bad_row_is_pending_until_solved() {
+        let mut s = Smoother::try_new_deferred("apartment", 42.0).unwrap();
+        assert!(s.bad_pending() && s.bad_rmse().is_none() && s.bad_false_weight().is_none());
+        assert!(s.rmse().is_finite());
+        s.try_solve_bad_row().unwrap();
+        let full = Smoother::apartment().unwrap();
+        assert!(!s.bad_pending());
+        assert_eq!(s.bad_rmse(), Some(full.bad_row().unwrap().rmse));
+        assert_eq!(s.bad_iterations(), full.bad_iterations());
+        assert!(Smoother::try_new_deferred("office", 42.0).is_err());
     }
 }

@@ -5,11 +5,11 @@ import init, * as springs from '../pkg/springs_wasm.js';
 
 export { springs };
 
-/** The .wasm response springs.js asked for before the modules arrived, if any. */
+/** The wasm module springs.js started compiling before the modules arrived, if any. */
 let early = null;
-/** springs.js hands over its early request for the .wasm (a promise of a Response). */
-export function provideWasm(response) {
-  early ??= response;
+/** springs.js hands over its early compile of the .wasm (a promise of a WebAssembly.Module). */
+export function provideWasm(module) {
+  early ??= module;
 }
 
 /** One wasm instance per page, shared by every figure; resolves to its exports (memory). */
@@ -55,13 +55,16 @@ const booting = new WeakSet();
  * must not queue), nothing if the element was removed meanwhile, then
  * `make(exports)` — a failure there reads "This figure could not start: …"
  * in `status` — and `ready()`, which draws the first frame; the next figure's
- * turn comes after it. A second call while one is under way (the element
- * was moved) leaves that start to carry on.
+ * turn comes after it, or after the promise it may return settles (work the
+ * first frame does not need, done once that frame is on screen: w15.1's
+ * second row). A second call while one is under way (the element was moved)
+ * leaves that start to carry on.
  */
 export async function bootFigure(el, status, make, ready, { waitTurn = true } = {}) {
   if (booting.has(el)) return;
   booting.add(el);
   let done = () => {};
+  let after = null;
   try {
     try {
       let exports;
@@ -74,10 +77,11 @@ export async function bootFigure(el, status, make, ready, { waitTurn = true } = 
       console.error(e);
       return;
     }
-    ready();
+    after = ready();
   } finally {
     booting.delete(el);
-    done();
+    if (typeof after?.then === 'function') after.then(done, done);
+    else done();
   }
 }
 

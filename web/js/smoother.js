@@ -114,7 +114,8 @@ export class SpringsSmoother extends HTMLElement {
       this.#size ??= new CanvasSize(this.#ui.canvas, () => this.#invalidate());
       this.#memory = exports.memory;
       const seed = Number(this.getAttribute('seed') ?? 42);
-      this.#sm = guarded(new springs.Smoother(this.getAttribute('scene') ?? 'apartment', seed), ui.status, () => { this.#sm = null; });
+      // The bad-start row is solved after the first frame (#solveBadRow).
+      this.#sm = guarded(springs.Smoother.deferred(this.getAttribute('scene') ?? 'apartment', seed), ui.status, () => { this.#sm = null; });
       for (const name of ['inject', 'lie', 'kernel', 'kernel-param', 'init', 'ellipses']) {
         if (this.hasAttribute(name)) this.#applyAttribute(name, this.getAttribute(name));
       }
@@ -122,7 +123,24 @@ export class SpringsSmoother extends HTMLElement {
       ui.controls.disabled = false;
       this.#syncControls();
       this.#drawNow();
+      return this.#solveBadRow();
     }, { waitTurn: !this.hasAttribute('data-ready') }); // a new scene or seed does not queue
+  }
+
+  /**
+   * The bad-start row, solved once the first frame is on screen: nothing
+   * drawn depends on it (it is the second row of tiles), and its solve is
+   * about three quarters of the construction's (18 LM trials against 6), so
+   * the reader gets the figure first. Until then its tiles read "solving…";
+   * a setting change meanwhile solves both rows itself. Resolves once done:
+   * the next figure's turn waits for it.
+   */
+  #solveBadRow() {
+    if (!this.#sm?.bad_pending) return null;
+    return new Promise((done) => requestAnimationFrame(() => setTimeout(() => {
+      if (this.#sm?.bad_pending) this.#guard(() => this.#sm.solve_bad_row());
+      done();
+    }, 0)));
   }
 
   /** The first frame: drawn now, at the size measured now, not a frame later. */
@@ -201,9 +219,9 @@ export class SpringsSmoother extends HTMLElement {
       return r;
     };
     ui.rowName = h('div', { class: 'rowname', text: 'from dead reckoning' });
-    const tiles = h('div', { class: 'tiles' },
-      row('main', ui.rowName, ui.values, '', ''),
-      row('alt', h('div', { class: 'rowname', text: 'from the bad start' }), ui.bad, 'bad-', ', from the bad start'));
+    ui.badName = h('div', { class: 'rowname', text: 'from the bad start' });
+    ui.badRow = row('alt', ui.badName, ui.bad, 'bad-', ', from the bad start');
+    const tiles = h('div', { class: 'tiles' }, row('main', ui.rowName, ui.values, '', ''), ui.badRow);
     ui.status = h('p', { class: 'status', 'aria-live': 'polite' });
 
     // A reader's own g2o / TORO file: picked here or dropped on the map.
@@ -588,9 +606,21 @@ export class SpringsSmoother extends HTMLElement {
       el.replaceChildren(known ? fmt(value) : '—');
       if (known && unit) el.append(h('span', { class: 'unit', text: unit }));
     };
+    // A deferred bad-start row (#solveBadRow) shows that it is on its way.
+    const pending = sm.bad_pending;
     for (const [id, , unit, getter, fmt] of READOUTS) {
       fill(ui.values[id], sm[getter], fmt, unit);
-      fill(ui.bad[id], sm[`bad_${getter}`], fmt, unit);
+      if (pending) {
+        ui.bad[id].dataset.value = '';
+        ui.bad[id].textContent = '…';
+      } else {
+        fill(ui.bad[id], sm[`bad_${getter}`], fmt, unit);
+      }
+    }
+    if (pending !== (ui.badRow.dataset.state === 'solving')) {
+      ui.badRow.dataset.state = pending ? 'solving' : 'solved';
+      ui.badRow.setAttribute('aria-busy', String(pending));
+      ui.badName.textContent = pending ? 'from the bad start: solving…' : 'from the bad start';
     }
     ui.rowName.textContent = sm.init === 'bad' ? 'from the bad start' : 'from dead reckoning';
     const text = `${sm.status()} · ${sm.worst()}`;

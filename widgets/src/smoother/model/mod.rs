@@ -8,7 +8,10 @@
 //! back to the start and `step` replays the solve one step at a time (an LM
 //! trial, or for graduated non-convexity one stage of its μ schedule). The
 //! second row of stat tiles (`bad_row`) is the same graph solved from the
-//! bad start, always to the end.
+//! bad start, always to the end. A page that wants its first frame sooner
+//! builds with [`SmootherFigure::try_new_deferred`]: that row (about three
+//! quarters of the construction's solving: 18 LM trials against 6) waits
+//! for [`SmootherFigure::try_solve_bad_row`] or the first setting change.
 //!
 //! ```
 //! use springs_widgets::smoother::SmootherFigure;
@@ -90,7 +93,8 @@ pub struct SmootherFigure {
     settings: Settings,
     run: Run,
     readouts: Readouts,
-    bad_row: Readouts,
+    /// `None` until the bad-start row is solved (see `try_new_deferred`).
+    bad_row: Option<Readouts>,
     ellipses: bool,
     /// The highlighted spring (hovered or focused), a factor index.
     selected: Option<usize>,
@@ -101,8 +105,20 @@ pub struct SmootherFigure {
 }
 
 impl SmootherFigure {
-    /// The scene (only `apartment`) with a seed, solved from dead reckoning.
+    /// The scene (only `apartment`) with a seed, solved from dead reckoning
+    /// and, for the second row, from the bad start.
     pub fn try_new(scene: &str, seed: f64) -> Result<SmootherFigure, SmootherError> {
+        let mut figure = SmootherFigure::try_new_deferred(scene, seed)?;
+        figure.try_solve_bad_row()?;
+        Ok(figure)
+    }
+
+    /// [`try_new`](Self::try_new) without the bad-start row: the figure can
+    /// be drawn at once (nothing drawn depends on that row), and
+    /// [`bad_row`](Self::bad_row) is `None` until
+    /// [`try_solve_bad_row`](Self::try_solve_bad_row) or a setting change
+    /// solves it. Same results as `try_new` once it is solved.
+    pub fn try_new_deferred(scene: &str, seed: f64) -> Result<SmootherFigure, SmootherError> {
         if scene != "apartment" {
             return Err(SmootherError::UnknownScene {
                 name: scene.to_string(),
@@ -123,22 +139,29 @@ impl SmootherFigure {
         let mut run = Run::new(&base, &settings, &starts[0], &mut workspaces)?;
         run.run_to_end()?;
         let readouts = run.readouts()?;
-        let mut figure = SmootherFigure {
+        Ok(SmootherFigure {
             base,
             plan,
             starts,
             settings,
             run,
             readouts,
-            bad_row: readouts,
+            bad_row: None,
             ellipses: false,
             selected: None,
             frame: (1, 1, 1.0),
             workspaces,
-        };
-        let settings = figure.settings.clone();
-        figure.bad_row = figure.solve_bad_row(&settings)?;
-        Ok(figure)
+        })
+    }
+
+    /// Solves the bad-start row at the current settings, if it is not
+    /// solved yet (see [`try_new_deferred`](Self::try_new_deferred)).
+    pub fn try_solve_bad_row(&mut self) -> Result<(), SmootherError> {
+        if self.bad_row.is_none() {
+            let settings = self.settings.clone();
+            self.bad_row = Some(self.solve_bad_row(&settings)?);
+        }
+        Ok(())
     }
 
     /// The book's scene and seed.
@@ -154,8 +177,10 @@ impl SmootherFigure {
         &self.readouts
     }
 
-    pub fn bad_row(&self) -> &Readouts {
-        &self.bad_row
+    /// The second row of tiles: the same graph solved from the bad start;
+    /// `None` while a deferred row waits to be solved.
+    pub fn bad_row(&self) -> Option<&Readouts> {
+        self.bad_row.as_ref()
     }
 
     pub fn ellipses(&self) -> bool {
@@ -181,7 +206,7 @@ impl SmootherFigure {
             self.workspaces.give(old);
         }
         self.readouts = readouts;
-        self.bad_row = bad_row;
+        self.bad_row = Some(bad_row);
         Ok(())
     }
 

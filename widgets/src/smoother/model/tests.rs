@@ -103,7 +103,8 @@ fn dcs_and_gnc_gm_heal_the_false_closure_from_either_start() {
     assert!(s.readouts().rmse > 3.0 * clean);
     for kernel in ["dcs", "gnc-gm"] {
         s.try_set_kernel(kernel).unwrap();
-        for (row, r) in [("odometry", *s.readouts()), ("bad", *s.bad_row())] {
+        let bad = *s.bad_row().expect("a setting change solves both rows");
+        for (row, r) in [("odometry", *s.readouts()), ("bad", bad)] {
             assert!(
                 (r.rmse - clean).abs() <= 0.1 * clean,
                 "{kernel} from {row}: rmse {} vs clean {clean}",
@@ -214,4 +215,31 @@ fn a_reused_workspace_gives_the_fresh_solve_bit_for_bit() {
     assert_eq!(detour.readouts(), fresh.readouts());
     assert_eq!(detour.bad_row, fresh.bad_row);
     assert_eq!(detour.run.values().digest(), fresh.run.values().digest());
+}
+
+/// A deferred bad-start row: absent until solved, then exactly the row a
+/// full construction gives; a setting change solves it on the way.
+#[test]
+fn a_deferred_bad_row_is_the_full_construction_s_once_solved() {
+    let full = figure();
+    let mut deferred = SmootherFigure::try_new_deferred("apartment", 42.0).unwrap();
+    assert_eq!(deferred.bad_row(), None);
+    assert_eq!(deferred.readouts(), full.readouts());
+    assert_eq!(
+        deferred.render_pixmap(120, 80, 1.0).unwrap().data(),
+        full.render_pixmap(120, 80, 1.0).unwrap().data(),
+        "nothing drawn depends on the bad-start row"
+    );
+    deferred.try_solve_bad_row().unwrap();
+    assert_eq!(deferred.bad_row(), full.bad_row());
+    let solved = *deferred.bad_row().unwrap();
+    deferred.try_solve_bad_row().unwrap(); // solved already: nothing to do
+    assert_eq!(deferred.bad_row(), Some(&solved));
+
+    let mut changed = SmootherFigure::try_new_deferred("apartment", 42.0).unwrap();
+    changed.try_set_inject(true).unwrap();
+    let mut reference = figure();
+    reference.try_set_inject(true).unwrap();
+    assert_eq!(changed.bad_row(), reference.bad_row());
+    assert!(changed.bad_row().is_some());
 }
