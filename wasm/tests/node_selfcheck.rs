@@ -10,7 +10,8 @@
 //! 1. the worked example: J = 2.125 at the start, ŷ = (−0.125, 0.75, 1.625),
 //!    J = 1/32 at the end (after `solver/tests/worked_example.rs`);
 //! 2. every factor's analytic Jacobian against central differences of the
-//!    ⊞ perturbation (after `solver/tests/jacobians.rs`);
+//!    ⊞ perturbation: the solver's `check_jacobians` on the factors and
+//!    values of `solver/tests/common/every_factor.rs`;
 //! 3. w = ρ′(e)/e, and ρ′ = dρ/de, for all four kernels;
 //! 4. the Schur-reduced solve equals the full solve to 1e-7 on the Apartment;
 //! 5. the figure's pixels equal every one of the widgets' golden PNGs
@@ -18,16 +19,17 @@
 //!
 //! Natively the same file runs as ordinary tests (`cargo test -p springs-wasm`).
 
-use nalgebra::{Matrix2, Matrix3, Vector2};
+#[path = "../../solver/tests/common/every_factor.rs"]
+mod every_factor;
+
+use every_factor::{factors, values, HEADINGS};
 use springs_scenes::apartment::apartment;
-use springs_solver::factors::{
-    Bearing, Between, LandmarkPrior, LinearFactor, PointObservation, PosePrior, RangeBearing,
-};
+use springs_solver::factors::{check_jacobians, LinearFactor};
 use springs_solver::kernels::Kernel;
 use springs_solver::linear::{linearize_graph, schur_marginalize, NormalEquations, OmegaPattern};
 use springs_solver::optimizer::{gauss_newton, GnConfig, Workspace};
 use springs_solver::ordering::Ordering;
-use springs_solver::{BlockIndex, Factor, FactorGraph, Key, Noise, Se2, Values, VarKind};
+use springs_solver::{FactorGraph, Values, VarKind};
 use springs_wasm::Smoother;
 use wasm_bindgen_test::wasm_bindgen_test;
 
@@ -97,116 +99,15 @@ fn worked_example_solution_and_final_cost() {
 
 // 2. Jacobians against central differences -------------------------------
 
-fn noise3() -> Noise<3> {
-    // Correlated, so whitening mixes rows and a transposed block would show.
-    Noise::from_information(Matrix3::new(
-        400.0, 30.0, -5.0, 30.0, 250.0, 12.0, -5.0, 12.0, 900.0,
-    ))
-    .unwrap()
-}
-
-fn noise2() -> Noise<2> {
-    Noise::from_information(Matrix2::new(30.0, 4.0, 4.0, 140.0)).unwrap()
-}
-
-fn jacobian_values(headings: [f64; 3]) -> Values {
-    Values {
-        poses: vec![
-            Se2::new(0.3, -1.2, headings[0]),
-            Se2::new(2.1, 0.4, headings[1]),
-            Se2::new(-1.0, 2.5, headings[2]),
-        ],
-        landmarks: vec![Vector2::new(3.0, 1.5), Vector2::new(-2.0, -0.7)],
-        scalars: vec![0.4, -1.3],
-    }
-}
-
-/// One of every factor kind, at generic and wrap-around measurements.
-fn every_factor() -> Vec<Factor> {
-    let bearing_noise = || Noise::from_sigmas([0.05]).unwrap();
-    vec![
-        PosePrior::new(0, [0.2, -1.0, 0.4], noise3())
-            .unwrap()
-            .into(),
-        PosePrior::new(2, [-1.1, 2.4, 3.1], noise3())
-            .unwrap()
-            .into(),
-        Between::new(0, 1, [1.5, 0.9, 0.3], noise3())
-            .unwrap()
-            .into(),
-        Between::new(1, 2, [-0.4, 2.0, -3.0], noise3())
-            .unwrap()
-            .into(),
-        Between::new(2, 0, [0.1, 0.1, 3.1], noise3())
-            .unwrap()
-            .into(),
-        RangeBearing::new(0, 0, 3.0, 0.5, noise2()).unwrap().into(),
-        RangeBearing::new(2, 1, 3.2, -2.9, noise2()).unwrap().into(),
-        Bearing::new(1, 0, 0.4, bearing_noise()).unwrap().into(),
-        Bearing::new(2, 1, 3.1, bearing_noise()).unwrap().into(),
-        PointObservation::new(0, 1, [-2.0, 0.5], noise2())
-            .unwrap()
-            .into(),
-        PointObservation::new(1, 0, [0.8, 1.0], noise2())
-            .unwrap()
-            .into(),
-        LandmarkPrior::new(1, [-2.1, -0.5], noise2())
-            .unwrap()
-            .into(),
-        LinearFactor::new(&[0, 1], &[-1.0, 2.5], 0.3, 4.0)
-            .unwrap()
-            .into(),
-        LinearFactor::new(&[1], &[3.0], -1.0, 0.5).unwrap().into(),
-    ]
-}
-
-/// `v` with variable `key` retracted by `h` along tangent direction `dir`.
-fn perturbed(v: &Values, key: Key, dir: usize, h: f64) -> Values {
-    let index = BlockIndex::natural(&v.keys());
-    let id = v.id(key).unwrap();
-    let mut delta = vec![0.0; index.total()];
-    delta[index.offset(id) + dir] = h;
-    v.retract(&delta, &index)
-}
-
-fn check_jacobians(factor: &Factor, v: &Values) {
-    let lin = factor.linearize(v, true);
-    let h = 1e-6;
-    for (slot, &key) in factor.keys().iter().enumerate() {
-        for dir in 0..key.dim() {
-            let plus = factor.linearize(&perturbed(v, key, dir, h), false);
-            let minus = factor.linearize(&perturbed(v, key, dir, -h), false);
-            for row in 0..lin.dim {
-                let diff = plus.residual[row] - minus.residual[row];
-                if diff.abs() > 6.0 {
-                    continue; // a bearing crossing the ±π cut: whiten(2π) jumps
-                }
-                let numeric = diff / (2.0 * h);
-                let analytic = lin.jacobians[slot][(row, dir)];
-                let scale = 1.0 + analytic.abs().max(numeric.abs());
-                assert!(
-                    (analytic - numeric).abs() <= 1e-6 * scale,
-                    "{:?}: ∂r[{row}]/∂{key}[{dir}] analytic {analytic} vs numeric {numeric}",
-                    factor.model
-                );
-            }
-        }
-    }
-}
-
 #[wasm_bindgen_test]
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 fn every_factor_jacobian_matches_central_differences() {
-    let near_pi = std::f64::consts::PI - 1e-3;
-    for headings in [
-        [0.3, -1.1, 2.0],
-        [0.0, 1e-9, -1e-9],
-        [near_pi, -near_pi, 1e-3],
-        [-0.004, 0.009, -2.5],
-    ] {
-        let v = jacobian_values(headings);
-        for f in every_factor() {
-            check_jacobians(&f, &v);
+    for headings in HEADINGS {
+        let v = values(headings);
+        for f in factors() {
+            if let Err(e) = check_jacobians(&f, &v) {
+                panic!("at headings {headings:?}: {e}");
+            }
         }
     }
 }

@@ -3,10 +3,12 @@
 //!
 //! Jacobians are with respect to the right perturbation `x ⊞ τ = x·Exp(τ)`
 //! of each variable, evaluated at `τ = 0`; every one is checked against
-//! central differences through `retract` in `tests/jacobians.rs`.
+//! central differences through `retract` by [`check_jacobians`] (in
+//! `tests/jacobians.rs`, and inside wasm by the figures' self-checks).
 
 mod bearing;
 mod between;
+mod jacobian_check;
 mod landmark_prior;
 mod linear;
 mod point;
@@ -19,6 +21,7 @@ use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
 pub use bearing::Bearing;
 pub use between::Between;
+pub use jacobian_check::{check_jacobians, JacobianMismatch};
 pub use landmark_prior::LandmarkPrior;
 pub use linear::LinearFactor;
 pub use point::PointObservation;
