@@ -47,14 +47,21 @@ if (!Number.isInteger(RUNS) || RUNS < 1 || RUNS > 100) {
 }
 
 // Records, in the page's own clock (0 = navigation start), when each figure
-// element first gets data-ready.
+// element first gets data-ready; `window.__firstReady` resolves with w15.1's.
+// The run awaits that promise rather than page.waitForSelector: a selector
+// wait makes Playwright parse its injected script (~300 KB) on the page's
+// main thread while the page loads, which cost the page 25–45 ms (traced)
+// that no reader's browser spends.
 const RECORDER = () => {
   window.__ready = {};
+  let first;
+  window.__firstReady = new Promise((ok) => { first = ok; });
   new MutationObserver((records) => {
     for (const r of records) {
       const el = r.target;
       if (el.localName?.startsWith('springs-') && el.hasAttribute('data-ready') && !(el.localName in window.__ready)) {
         window.__ready[el.localName] = performance.now();
+        if (el.localName === 'springs-smoother') first(window.__ready[el.localName]);
       }
     }
   }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-ready'] });
@@ -93,8 +100,11 @@ async function run(url) {
     const page = context.pages()[0] ?? (await context.newPage());
     await page.addInitScript(RECORDER);
     await page.goto(url, { waitUntil: 'commit' });
-    await page.waitForSelector('springs-smoother[data-ready]', { timeout: 60_000 });
-    return { ms: await page.evaluate(() => window.__ready['springs-smoother']), arrived: await page.evaluate(ARRIVALS) };
+    const ms = await page.evaluate(() => Promise.race([
+      window.__firstReady,
+      new Promise((_, fail) => setTimeout(() => fail(new Error('w15.1 not ready after 60 s')), 60_000)),
+    ]));
+    return { ms, arrived: await page.evaluate(ARRIVALS) };
   } finally {
     await context.close();
     await rm(profile, { recursive: true, force: true });

@@ -36,7 +36,10 @@ export function loadWasm() {
  */
 export async function startFigure(el) {
   const [loaded, done] = await Promise.all([
-    loadWasm().then((exports) => ({ exports }), (error) => ({ error })),
+    loadWasm().then((exports) => {
+      measureUnreported();
+      return { exports };
+    }, (error) => ({ error })),
     startTurn(el),
   ]);
   if (loaded.error) {
@@ -97,18 +100,45 @@ function startTurn(el) {
   if (!entry) {
     let resolve;
     const promise = new Promise((ok) => { resolve = ok; });
-    entry = { near: false, resolve, promise };
+    entry = { near: false, known: false, resolve, promise };
     waiting.set(el, entry);
     nearObserver ??= new IntersectionObserver((entries) => {
       for (const e of entries) {
         const w = waiting.get(e.target);
-        if (w) w.near = e.isIntersecting;
+        if (w) {
+          w.near = e.isIntersecting;
+          w.known = true;
+        }
       }
       nextStart();
-    }, { rootMargin: '50% 0px' });
+    }, { rootMargin: `${NEAR * 100}% 0px` });
     nearObserver.observe(el); // its first report (after layout) calls nextStart
   }
   return entry.promise;
+}
+
+/** "Near" the screen: within this fraction of its height above or below. */
+const NEAR = 0.5;
+
+/**
+ * Once the wasm is ready, the figures the observer has not reported on yet
+ * are measured now: its first report comes with the next frame (after a
+ * layout and a task of its own), and a figure on screen should not wait for
+ * it to learn that it is. One forced layout, which the first figure needs
+ * anyway (it measures its canvas); the same test as the observer's.
+ */
+function measureUnreported() {
+  let measured = false;
+  for (const [el, entry] of waiting) {
+    if (entry.known || !el.isConnected) continue;
+    const r = el.getBoundingClientRect();
+    const margin = NEAR * innerHeight;
+    entry.near = el.getClientRects().length > 0 && r.bottom >= -margin && r.top <= innerHeight + margin
+      && r.right >= 0 && r.left <= innerWidth;
+    entry.known = true;
+    measured = true;
+  }
+  if (measured) nextStart();
 }
 
 /** The waiting figures in page order (a removed one gives up its place). */
