@@ -10,8 +10,13 @@
 // the figure beyond sizing its canvas.
 //
 // DOM contract (tests rely on it): the element gets `data-ready` once its
-// first frame is drawn; controls and readouts carry `data-testid`; every
-// readout has role="status" and `data-value` with the raw number.
+// first frame is drawn and its controls are live; controls and readouts
+// carry `data-testid`; every readout has role="status" and `data-value` with
+// the raw number. What `data-ready` does not wait for: w15.1's second row of
+// tiles (the same graph solved from the bad start; nothing drawn depends on
+// it). That row reads "solving…" (`data-state="solving"`, `aria-busy`) and
+// is solved in a task of its own once the first frame is on screen; then
+// `data-state="solved"`. A control used before then solves both rows.
 //
 // Start-up: this file has no static imports, so it runs the moment it
 // arrives: it asks for the .wasm at once and for every module at once (one
