@@ -5,21 +5,14 @@
 #[path = "common/every_factor.rs"]
 mod every_factor;
 
-use every_factor::{factors, noise2, noise3, values, HEADINGS};
+use every_factor::{noise2, noise3, values, HEADINGS};
 use nalgebra::Vector2;
 use springs_solver::factors::{check_jacobians, Between, JacobianMismatch, RangeBearing};
 use springs_solver::{Factor, Key, Noise, Se2, Values};
 
 #[test]
 fn every_factor_jacobian_matches_central_differences() {
-    for headings in HEADINGS {
-        let v = values(headings);
-        for f in factors() {
-            if let Err(e) = check_jacobians(&f, &v) {
-                panic!("at headings {headings:?}: {e}");
-            }
-        }
-    }
+    every_factor::check_every_factor();
 }
 
 #[test]

@@ -22,9 +22,8 @@
 #[path = "../../solver/tests/common/every_factor.rs"]
 mod every_factor;
 
-use every_factor::{factors, values, HEADINGS};
 use springs_scenes::apartment::apartment;
-use springs_solver::factors::{check_jacobians, LinearFactor};
+use springs_solver::factors::LinearFactor;
 use springs_solver::kernels::Kernel;
 use springs_solver::linear::{linearize_graph, schur_marginalize, NormalEquations, OmegaPattern};
 use springs_solver::optimizer::{gauss_newton, GnConfig, Workspace};
@@ -102,14 +101,7 @@ fn worked_example_solution_and_final_cost() {
 #[wasm_bindgen_test]
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 fn every_factor_jacobian_matches_central_differences() {
-    for headings in HEADINGS {
-        let v = values(headings);
-        for f in factors() {
-            if let Err(e) = check_jacobians(&f, &v) {
-                panic!("at headings {headings:?}: {e}");
-            }
-        }
-    }
+    every_factor::check_every_factor();
 }
 
 // 3. Kernels: w = ρ′(e)/e -------------------------------------------------

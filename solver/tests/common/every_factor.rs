@@ -5,7 +5,8 @@
 
 use nalgebra::{Matrix2, Matrix3, Vector2};
 use springs_solver::factors::{
-    Bearing, Between, LandmarkPrior, LinearFactor, PointObservation, PosePrior, RangeBearing,
+    check_jacobians, Bearing, Between, LandmarkPrior, LinearFactor, PointObservation, PosePrior,
+    RangeBearing,
 };
 use springs_solver::{Factor, Noise, Se2, Values};
 
@@ -87,4 +88,17 @@ pub fn factors() -> Vec<Factor> {
             .into(),
         LinearFactor::new(&[1], &[3.0], -1.0, 0.5).unwrap().into(),
     ]
+}
+
+/// Every factor of [`factors`] at every heading set of [`HEADINGS`]
+/// through `check_jacobians`; panics with the first mismatch.
+pub fn check_every_factor() {
+    for headings in HEADINGS {
+        let v = values(headings);
+        for f in factors() {
+            if let Err(e) = check_jacobians(&f, &v) {
+                panic!("at headings {headings:?}: {e}");
+            }
+        }
+    }
 }
