@@ -8,7 +8,7 @@
 //      { type: 'progress', progress, iterations, cost, status }
 //      { type: 'solved', progress, iterations, cost, status } · { type: 'frame', width, height, bitmap }
 //      { type: 'error', message }
-import init, { GraphFile } from '../pkg/springs_wasm.js';
+import init, { GraphFile, last_panic } from '../pkg/springs_wasm.js';
 
 let wasm = null; // the instance's exports (memory)
 let graph = null;
@@ -25,7 +25,7 @@ async function solve({ file, width, height, dpr }) {
   try {
     graph = new GraphFile(file.name, text);
   } catch (e) {
-    post({ type: 'error', message: `${file.name}: ${e.message ?? e}` });
+    post({ type: 'error', message: `${file.name}: ${failure(e)}` });
     return;
   }
   post({ type: 'parsed', summary: graph.summary(), notes: graph.notes(), status: graph.status() });
@@ -47,11 +47,16 @@ async function render({ width, height, dpr }) {
   post({ type: 'frame', width, height, bitmap }, [bitmap]);
 }
 
+// A panic in the solver traps ("unreachable"); the panic hook recorded its
+// words just before, so the page can say what went wrong. The instance is
+// dead after a trap: the page starts a new worker for the next file.
+const failure = (e) => (wasm && last_panic()) || e.message || String(e);
+
 self.onmessage = ({ data }) => {
   const job = data.type === 'solve'
     ? solve(data)
     : data.type === 'render' && graph
       ? Promise.resolve(data).then(render)
       : null;
-  job?.catch((e) => post({ type: 'error', message: e.message ?? String(e) }));
+  job?.catch((e) => post({ type: 'error', message: failure(e) }));
 };
