@@ -27,10 +27,12 @@ wasm=$stage/springs_wasm_bg.wasm
 if [ -x node_modules/.bin/wasm-opt ]; then
   # npm's binaryen (Debian's wasm-opt 108 breaks these modules: not used).
   # -Oz --converge: 1 % smaller than -O3 gzipped, no slower in the figures.
+  # --enable-simd: the build uses simd128 (.cargo/config.toml).
   say "wasm-opt -Oz --converge (npm binaryen $(node_modules/.bin/wasm-opt --version | awk '{ print $3 }'))"
   node_modules/.bin/wasm-opt -Oz --converge \
     --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
     --enable-mutable-globals --enable-reference-types --enable-multivalue \
+    --enable-simd \
     "$wasm" -o "$wasm.opt"
   mv "$wasm.opt" "$wasm"
 fi
