@@ -7,7 +7,9 @@
 //! unrolled, with no index lookups per scalar. The row patterns of L, the
 //! slot each entry lands in, and where every value of Ω is scattered are
 //! all computed once by [`BlockCholesky::analyze`], so a factorization
-//! touches no index structure it has to build and allocates nothing.
+//! touches no index structure it has to build and allocates nothing. The
+//! block products are in `linear/block_kernels/` (scalar,
+//! and two lanes at a time for wasm32 + simd128, bit for bit the same).
 //!
 //! It needs an elimination order that keeps each variable's scalars
 //! together (any variable ordering does); faer's scalar AMD does not, and
