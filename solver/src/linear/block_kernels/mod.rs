@@ -1,6 +1,6 @@
 //! The block Cholesky's inner products on zero-padded 3×3 blocks
-//! (column-major, `b[r + 3c]`), written twice: [`scalar`] everywhere, and
-//! [`simd128`] — the same products in the same order, two `f64` lanes at a
+//! (column-major, `b[r + 3c]`), written twice: `scalar` everywhere, and
+//! `simd128` — the same products in the same order, two `f64` lanes at a
 //! time — when the build targets wasm32 with the `simd128` feature (see
 //! `.cargo/config.toml`). Natively LLVM pairs the scalar code into SSE2 by
 //! itself; for wasm it does not, so the lanes are written out.

@@ -1,7 +1,7 @@
 //! The kernels two `f64` lanes at a time (wasm32 `simd128`): the scalar
 //! code's products in its order, mul then add or subtract per lane, so the
 //! results are the scalar path's bits. Blocks go in and out through
-//! [`f64x2`] and [`f64x2_extract_lane`] (safe: no `v128_load`), which the
+//! `f64x2` and `f64x2_extract_lane` (safe: no `v128_load`), which the
 //! compiler turns into whole-vector loads and stores where the two lanes
 //! are neighbours in memory; each kernel picks its lanes so that they are.
 
