@@ -2,7 +2,7 @@
 
 use std::fmt;
 
-use wasm_bindgen::JsError;
+use wasm_bindgen::prelude::*;
 
 /// A refused input or a failed solve. Its `Display` is the message of the
 /// JavaScript exception the page sees.
@@ -75,6 +75,36 @@ pub(crate) fn in_range(
             "{what} must be between {lo} and {hi}{unit}, got {value}"
         )))
     }
+}
+
+#[wasm_bindgen]
+extern "C" {
+    /// A string argument from JavaScript, as the exported methods take it:
+    /// any value, typed `string` in the .d.ts, and checked by [`js_string`].
+    /// wasm-bindgen's glue for `&str` trusts its argument, and a number or
+    /// an object there traps inside wasm ("memory access out of bounds")
+    /// instead of throwing a message.
+    #[wasm_bindgen(typescript_type = "string")]
+    pub type Text;
+}
+
+/// The string a [`Text`] argument holds, or "preset must be a string, got
+/// the number 5".
+pub(crate) fn js_string(what: &str, value: &JsValue) -> Result<String, FigureError> {
+    value.as_string().ok_or_else(|| {
+        let got = if value.is_undefined() {
+            "undefined".to_string()
+        } else if value.is_null() {
+            "null".to_string()
+        } else if let Some(n) = value.as_f64() {
+            format!("the number {n}")
+        } else if let Some(b) = value.as_bool() {
+            b.to_string()
+        } else {
+            "an object".to_string()
+        };
+        FigureError(format!("{what} must be a string, got {got}"))
+    })
 }
 
 /// A canvas side from JavaScript, for the `u32` the renderers take. The

@@ -15,7 +15,7 @@
 use springs_widgets::smoother::FileSolve;
 use wasm_bindgen::prelude::*;
 
-use crate::error::{js, FigureError};
+use crate::error::{js, js_string, FigureError, Text};
 use crate::frame::{canvas_api, Frame, FrameSize};
 
 /// A pose-graph file, read and being solved by Levenberg–Marquardt.
@@ -62,7 +62,9 @@ impl GraphFile {
     /// Reads and converts `text`; a malformed file throws the reader's
     /// message, which names the line ("line 12: EDGE_SE2 field 'I22': …").
     #[wasm_bindgen(constructor)]
-    pub fn new(name: &str, text: &str) -> Result<GraphFile, JsError> {
+    pub fn new(name: Text, text: Text) -> Result<GraphFile, JsError> {
+        let name = &js_string("file name", &name).map_err(js)?;
+        let text = &js_string("file text", &text).map_err(js)?;
         GraphFile::try_new(name, text).map_err(js)
     }
 

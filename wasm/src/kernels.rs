@@ -26,7 +26,7 @@ use springs_widgets::kernels::{
 };
 use wasm_bindgen::prelude::*;
 
-use crate::error::{in_range, js, FigureError};
+use crate::error::{in_range, js, js_string, FigureError, Text};
 use crate::frame::{canvas_api, Frame, FrameSize};
 
 /// Every kernel name the figure knows, in its order.
@@ -278,11 +278,13 @@ impl Kernels {
     }
 
     /// `kernel-<name>`: show (true) or hide one of l2, huber, cauchy, gm, dcs, tls.
-    pub fn set_kernel(&mut self, name: &str, on: bool) -> Result<(), JsError> {
+    pub fn set_kernel(&mut self, name: Text, on: bool) -> Result<(), JsError> {
+        let name = &js_string("kernel", &name).map_err(js)?;
         self.try_set_kernel(name, on).map_err(js)
     }
 
-    pub fn is_shown(&self, name: &str) -> Result<bool, JsError> {
+    pub fn is_shown(&self, name: Text) -> Result<bool, JsError> {
+        let name = &js_string("kernel", &name).map_err(js)?;
         self.try_is_shown(name).map_err(js)
     }
 
@@ -307,32 +309,38 @@ impl Kernels {
     }
 
     /// `linear` or `log`.
-    pub fn set_axis(&mut self, name: &str) -> Result<(), JsError> {
+    pub fn set_axis(&mut self, name: Text) -> Result<(), JsError> {
+        let name = &js_string("axis", &name).map_err(js)?;
         self.try_set_axis(name).map_err(js)
     }
 
     /// Keyboard: `e`, `start` or `outlier` moved by `steps` steps.
-    pub fn nudge(&mut self, target: &str, steps: f64) -> Result<f64, JsError> {
+    pub fn nudge(&mut self, target: Text, steps: f64) -> Result<f64, JsError> {
+        let target = &js_string("target", &target).map_err(js)?;
         self.try_nudge(target, steps).map_err(js)
     }
 
     /// ρ(e) of kernel `name` at the marker.
-    pub fn rho(&self, name: &str) -> Result<f64, JsError> {
+    pub fn rho(&self, name: Text) -> Result<f64, JsError> {
+        let name = &js_string("kernel", &name).map_err(js)?;
         self.try_readout(name).map(|r| r.0).map_err(js)
     }
 
     /// ρ′(e) at the marker.
-    pub fn influence(&self, name: &str) -> Result<f64, JsError> {
+    pub fn influence(&self, name: Text) -> Result<f64, JsError> {
+        let name = &js_string("kernel", &name).map_err(js)?;
         self.try_readout(name).map(|r| r.1).map_err(js)
     }
 
     /// w(e) = ρ′(e)/e at the marker.
-    pub fn weight(&self, name: &str) -> Result<f64, JsError> {
+    pub fn weight(&self, name: Text) -> Result<f64, JsError> {
+        let name = &js_string("kernel", &name).map_err(js)?;
         self.try_readout(name).map(|r| r.2).map_err(js)
     }
 
     /// The minima of C(x) under kernel `name`, ascending.
-    pub fn minima(&self, name: &str) -> Result<Vec<f64>, JsError> {
+    pub fn minima(&self, name: Text) -> Result<Vec<f64>, JsError> {
+        let name = &js_string("kernel", &name).map_err(js)?;
         self.try_minima(name).map_err(js)
     }
 
@@ -408,7 +416,8 @@ impl Kernels {
     }
 
     /// The name the figure prints ("Geman–McClure").
-    pub fn kernel_label(name: &str) -> Result<String, JsError> {
+    pub fn kernel_label(name: Text) -> Result<String, JsError> {
+        let name = &js_string("kernel", &name).map_err(js)?;
         kernel_named(name)
             .map(|k| k.label().to_string())
             .map_err(js)

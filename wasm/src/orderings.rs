@@ -31,7 +31,7 @@ use springs_widgets::orderings::{
 use springs_widgets::sparsity::format::{count, flops, millis, scientific};
 use wasm_bindgen::prelude::*;
 
-use crate::error::{in_range, js, whole, FigureError};
+use crate::error::{in_range, js, js_string, whole, FigureError, Text};
 use crate::frame::{canvas_api, Frame, FrameSize};
 
 /// One timed batch should cost about this many flops (a few ms of wasm),
@@ -335,11 +335,13 @@ fn fastest(xs: &[f64]) -> f64 {
 impl Orderings {
     /// `new Orderings("hub")`: the four orderings' counts on a preset.
     #[wasm_bindgen(constructor)]
-    pub fn new(preset: &str) -> Result<Orderings, JsError> {
+    pub fn new(preset: Text) -> Result<Orderings, JsError> {
+        let preset = &js_string("preset", &preset).map_err(js)?;
         Orderings::try_new(preset).map_err(js)
     }
 
-    pub fn set_preset(&mut self, name: &str) -> Result<(), JsError> {
+    pub fn set_preset(&mut self, name: Text) -> Result<(), JsError> {
+        let name = &js_string("preset", &name).map_err(js)?;
         self.try_set_preset(name).map_err(js)
     }
 
@@ -408,7 +410,8 @@ impl Orderings {
     }
 
     #[wasm_bindgen(js_name = readout_text)]
-    pub fn js_readout_text(&self, metric: &str, k: f64) -> Option<String> {
+    pub fn js_readout_text(&self, metric: Text, k: f64) -> Option<String> {
+        let metric = &js_string("metric", &metric).ok()?;
         self.readout_text(metric, whole("ordering index", k).ok()?)
     }
 

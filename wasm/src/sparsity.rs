@@ -18,7 +18,7 @@ use springs_widgets::sparsity::format::{count, flops, percent};
 use springs_widgets::sparsity::{hit_test_sparsity, render_sparsity, Hover, Preset, SparsityState};
 use wasm_bindgen::prelude::*;
 
-use crate::error::{in_range, js, FigureError};
+use crate::error::{in_range, js, js_string, FigureError, Text};
 use crate::frame::{canvas_api, Frame, FrameSize};
 
 /// w15.2: a factor graph, the block pattern of Ω and the pattern of L
@@ -212,15 +212,18 @@ impl Sparsity {
 impl Sparsity {
     /// `new Sparsity("hub")`: the preset under minimum degree, game finished.
     #[wasm_bindgen(constructor)]
-    pub fn new(preset: &str) -> Result<Sparsity, JsError> {
+    pub fn new(preset: Text) -> Result<Sparsity, JsError> {
+        let preset = &js_string("preset", &preset).map_err(js)?;
         Sparsity::try_new(preset).map_err(js)
     }
 
-    pub fn set_preset(&mut self, name: &str) -> Result<(), JsError> {
+    pub fn set_preset(&mut self, name: Text) -> Result<(), JsError> {
+        let name = &js_string("preset", &name).map_err(js)?;
         self.try_set_preset(name).map_err(js)
     }
 
-    pub fn set_ordering(&mut self, name: &str) -> Result<(), JsError> {
+    pub fn set_ordering(&mut self, name: Text) -> Result<(), JsError> {
+        let name = &js_string("ordering", &name).map_err(js)?;
         self.try_set_ordering(name).map_err(js)
     }
 
@@ -279,7 +282,8 @@ impl Sparsity {
 
     /// A readout as the figure writes it (`10 440`, `61.5 %`, `740 k`).
     #[wasm_bindgen(js_name = readout_text)]
-    pub fn js_readout_text(&self, id: &str) -> Option<String> {
+    pub fn js_readout_text(&self, id: Text) -> Option<String> {
+        let id = &js_string("readout", &id).ok()?;
         self.readout_text(id)
     }
 
