@@ -19,7 +19,9 @@
 // own process). One request warms it up first, so the first run does not pay
 // for a fresh Node's first file read (170–330 ms, measured at the server).
 // Per run it also prints when the last script and the wasm arrived, so a
-// slow run shows whether the network or the main thread was slow.
+// slow run shows whether the network or the main thread was slow, and the
+// time from the later of the two to data-ready: the page's own part, which a
+// starved server process (a busy machine) does not move.
 import { spawn } from 'node:child_process';
 import { existsSync, readFileSync } from 'node:fs';
 import { mkdtemp, rm } from 'node:fs/promises';
