@@ -11,7 +11,7 @@ import { readFileSync } from 'node:fs';
 const pkg = new URL('../../web/pkg/', import.meta.url);
 const springs = await import(new URL('springs_wasm.js', pkg));
 springs.initSync({ module: readFileSync(new URL('springs_wasm_bg.wasm', pkg)) });
-const { Sparsity, Orderings, Kernels, GraphFile } = springs;
+const { Smoother, Sparsity, Orderings, Kernels, GraphFile } = springs;
 
 const WRONG = [
   [5, 'the number 5'],
@@ -29,6 +29,8 @@ function refusesNonStrings(what, call) {
 }
 
 test('constructors name the argument they refuse', () => {
+  refusesNonStrings('scene', (v) => new Smoother(v, 42));
+  refusesNonStrings('scene', (v) => Smoother.deferred(v, 42));
   refusesNonStrings('preset', (v) => new Sparsity(v));
   refusesNonStrings('preset', (v) => new Orderings(v));
   refusesNonStrings('file name', (v) => new GraphFile(v, 'VERTEX_SE2 0 0 0 0\n'));
@@ -36,6 +38,14 @@ test('constructors name the argument they refuse', () => {
 });
 
 test('setters refuse a non-string and keep the figure as it was', () => {
+  const w = new Smoother('apartment', 42);
+  const rmse = w.rmse;
+  refusesNonStrings('kernel', (v) => w.set_kernel(v));
+  refusesNonStrings('init', (v) => w.set_init(v));
+  assert.equal(w.rmse, rmse);
+  w.set_kernel('huber');
+  assert.notEqual(w.rmse, undefined);
+
   const s = new Sparsity('hub');
   const before = s.nnz_l;
   refusesNonStrings('preset', (v) => s.set_preset(v));

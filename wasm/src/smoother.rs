@@ -15,19 +15,22 @@
 //! method forwards, and a refusal becomes a `JsError` with the message of
 //! [`FigureError`].
 
-use springs_widgets::into_straight_rgba;
 use springs_widgets::smoother::{Readouts, SmootherFigure};
 use wasm_bindgen::prelude::*;
 
-use crate::error::{js, side, FigureError};
+use crate::error::{js, js_string, FigureError, Text};
+use crate::frame::{canvas_api, Frame, FrameSize};
 
 /// w15.1: the Apartment loop, smoothed by Levenberg–Marquardt, with a false
 /// loop closure to inject and a robust kernel to defend against it.
 #[wasm_bindgen]
 pub struct Smoother {
     figure: SmootherFigure,
-    pixels: Vec<u8>,
+    /// The last render (the figure keeps its own size for hit tests).
+    frame: Frame,
 }
+
+canvas_api!(Smoother);
 
 /// The plain-Rust API, tested natively and inside wasm
 /// (tests/node_selfcheck.rs).
@@ -36,7 +39,7 @@ impl Smoother {
         crate::panic_hook::install();
         Ok(Smoother {
             figure: SmootherFigure::try_new(scene, seed)?,
-            pixels: Vec::new(),
+            frame: Frame::default(),
         })
     }
 
@@ -46,7 +49,7 @@ impl Smoother {
         crate::panic_hook::install();
         Ok(Smoother {
             figure: SmootherFigure::try_new_deferred(scene, seed)?,
-            pixels: Vec::new(),
+            frame: Frame::default(),
         })
     }
 
@@ -59,7 +62,7 @@ impl Smoother {
         crate::panic_hook::install();
         Ok(Smoother {
             figure: SmootherFigure::apartment()?,
-            pixels: Vec::new(),
+            frame: Frame::default(),
         })
     }
 
@@ -111,13 +114,14 @@ impl Smoother {
 
     /// Renders into the straight-alpha pixel buffer.
     pub fn try_render(&mut self, width: u32, height: u32, dpr: f64) -> Result<(), FigureError> {
+        let size = FrameSize::new(width, height, dpr)?;
         let pixmap = self.figure.render(width, height, dpr)?;
-        self.pixels = into_straight_rgba(pixmap);
+        self.frame.store(size, pixmap);
         Ok(())
     }
 
     pub fn pixels(&self) -> &[u8] {
-        &self.pixels
+        self.frame.pixels()
     }
 
     pub fn hover(&mut self, x: f64, y: f64) -> Option<String> {
@@ -152,7 +156,8 @@ impl Smoother {
     /// `new Smoother("apartment", 42)`: the scene, solved from dead
     /// reckoning (the figure) and from the bad start (the second row).
     #[wasm_bindgen(constructor)]
-    pub fn new(scene: &str, seed: f64) -> Result<Smoother, JsError> {
+    pub fn new(scene: Text, seed: f64) -> Result<Smoother, JsError> {
+        let scene = &js_string("scene", &scene).map_err(js)?;
         Smoother::try_new(scene, seed).map_err(js)
     }
 
@@ -161,7 +166,8 @@ impl Smoother {
     /// — nothing drawn depends on it, so a page draws its first frame
     /// first and calls `solve_bad_row()` after. Any setting change solves
     /// it too.
-    pub fn deferred(scene: &str, seed: f64) -> Result<Smoother, JsError> {
+    pub fn deferred(scene: Text, seed: f64) -> Result<Smoother, JsError> {
+        let scene = &js_string("scene", &scene).map_err(js)?;
         Smoother::try_new_deferred(scene, seed).map_err(js)
     }
 
@@ -187,7 +193,8 @@ impl Smoother {
 
     /// `l2`, `huber`, `cauchy`, `gm`, `dcs` or `gnc-gm` (graduated
     /// non-convexity towards Geman–McClure), on both loop closures.
-    pub fn set_kernel(&mut self, name: &str) -> Result<(), JsError> {
+    pub fn set_kernel(&mut self, name: Text) -> Result<(), JsError> {
+        let name = &js_string("kernel", &name).map_err(js)?;
         self.try_set_kernel(name).map_err(js)
     }
 
@@ -197,7 +204,8 @@ impl Smoother {
     }
 
     /// `odometry` or `bad`.
-    pub fn set_init(&mut self, name: &str) -> Result<(), JsError> {
+    pub fn set_init(&mut self, name: Text) -> Result<(), JsError> {
+        let name = &js_string("init", &name).map_err(js)?;
         self.try_set_init(name).map_err(js)
     }
 
@@ -224,22 +232,6 @@ impl Smoother {
     #[wasm_bindgen(getter)]
     pub fn is_done(&self) -> bool {
         self.done()
-    }
-
-    /// Draws into the pixel buffer: `width × height` device pixels at `dpr`.
-    pub fn render(&mut self, width: f64, height: f64, dpr: f64) -> Result<(), JsError> {
-        let (w, h) = (side("width", width), side("height", height));
-        self.try_render(w.map_err(js)?, h.map_err(js)?, dpr)
-            .map_err(js)
-    }
-
-    /// Where the straight-alpha RGBA pixels of the last render start in wasm memory.
-    pub fn pixels_ptr(&self) -> *const u8 {
-        self.pixels.as_ptr()
-    }
-
-    pub fn pixels_len(&self) -> usize {
-        self.pixels.len()
     }
 
     /// Names the spring under (x, y), CSS px from the canvas's top left.
