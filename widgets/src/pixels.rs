@@ -44,24 +44,27 @@ pub fn into_straight_rgba(pixmap: Pixmap) -> Vec<u8> {
 }
 
 /// Premultiplied RGBA bytes → straight, in place. A figure is opaque almost
-/// everywhere, and opaque pixels are already straight, so two pixels are
-/// tested per 8-byte word and only a pixel with alpha below 255 is divided:
-/// the common case is one pass of word loads, fast in wasm even before the
-/// engine optimizes this function.
+/// everywhere, and opaque pixels are already straight, so four pixels are
+/// tested at once by their alpha bytes and only a pixel with alpha below
+/// 255 is divided. Plain indexing, no iterator adaptor or copy: the first
+/// frame in wasm runs this before the engine has optimized it, when every
+/// helper is a real call (a word copy per pixel pair cost about 7 ms of the
+/// first 1916 × 914 frame).
 fn demultiply_in_place(bytes: &mut [u8]) {
-    const OPAQUE_PAIR: u64 = 0xFF00_0000_FF00_0000;
-    let mut pairs = bytes.chunks_exact_mut(8);
-    for pair in pairs.by_ref() {
-        let mut word = [0u8; 8];
-        word.copy_from_slice(pair);
-        if u64::from_le_bytes(word) & OPAQUE_PAIR != OPAQUE_PAIR {
-            let (a, b) = pair.split_at_mut(4);
-            demultiply_pixel(a);
-            demultiply_pixel(b);
+    let quads = bytes.len() / 16 * 16;
+    let mut i = 0;
+    while i < quads {
+        if bytes[i + 3] & bytes[i + 7] & bytes[i + 11] & bytes[i + 15] != 255 {
+            for px in bytes[i..i + 16].chunks_exact_mut(4) {
+                demultiply_pixel(px);
+            }
         }
+        i += 16;
     }
-    // An odd pixel count leaves the last pixel on its own.
-    demultiply_pixel(pairs.into_remainder());
+    // A pixel count that is not a multiple of four leaves up to three.
+    for px in bytes[quads..].chunks_exact_mut(4) {
+        demultiply_pixel(px);
+    }
 }
 
 /// One pixel (4 bytes), as tiny-skia demultiplies it; opaque ones stay.
@@ -103,8 +106,9 @@ mod tests {
 
     #[test]
     fn mixed_alpha_matches_the_per_pixel_definition() {
-        // Odd widths leave a lone last pixel; alphas vary so that opaque and
-        // translucent pixels share 8-byte words in every combination.
+        // Pixel counts 1, 3, 15, 16 and 49 leave 1 to 3 pixels after the
+        // groups of four; alphas vary so that opaque and translucent pixels
+        // share a group in every combination.
         for (w, h) in [(1, 1), (3, 1), (5, 3), (8, 2), (7, 7)] {
             let mut p = Pixmap::new(w, h).unwrap();
             for (i, px) in p.data_mut().chunks_exact_mut(4).enumerate() {
