@@ -37,8 +37,9 @@ cargo clippy -p springs-wasm --no-deps --all-targets --target wasm32-unknown-unk
 step "solver builds for wasm32"
 cargo build -p springs-solver --target wasm32-unknown-unknown
 
-step "doc examples"
+step "doc examples, and the API docs build without a broken link"
 cargo test --workspace --doc
+RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
 
 step "unit and integration tests"
 cargo test --workspace --tests

@@ -3,7 +3,7 @@
 //! This hook turns the panic into words before the trap: it records the
 //! message (and where), writes it to `console.error`, and hands it to the
 //! page's listener (`on_panic`, registered once by web/js/common.js), so the
-//! figure can say "This figure stopped: <message>" instead of going blank.
+//! figure can say `This figure stopped: <message>` instead of going blank.
 //! Nothing in the facade panics on input; this is for our own bugs.
 
 use std::any::Any;

@@ -20,7 +20,7 @@
 //!
 //! Its LM's initial damping is fixed at 1e-10 (a private field), so only the
 //! stopping rule is shared: relative decrease, iteration cap (factrs counts
-//! outer iterations; the solves inside are counted by [`CountingSolver`]).
+//! outer iterations; the solves inside are counted by `CountingSolver`).
 
 use std::fmt;
 use std::sync::atomic::{AtomicUsize, Ordering};

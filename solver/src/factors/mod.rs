@@ -8,7 +8,7 @@
 
 mod bearing;
 mod between;
-mod jacobian_check;
+pub mod jacobian_check;
 mod landmark_prior;
 mod linear;
 mod point;

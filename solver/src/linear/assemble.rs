@@ -25,7 +25,7 @@ impl NormalEquations {
         }
     }
 
-    /// Ω[j][j].
+    /// `Ω[j][j]` for every scalar j.
     pub fn diagonal(&self, pattern: &OmegaPattern) -> Vec<f64> {
         pattern
             .diagonal_slots()

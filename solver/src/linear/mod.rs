@@ -10,7 +10,8 @@ mod schur;
 
 pub use assemble::{linearize_graph, NormalEquations};
 pub use cholesky::{
-    FactorizeError, ScalarOrdering, SparseCholesky, PIVOT_TOLERANCE, SUPERNODAL_MIN_DIM,
+    FactorizeError, ScalarOrdering, SparseCholesky, BLOCK_MAX_DIM, PIVOT_TOLERANCE,
+    SUPERNODAL_MIN_DIM,
 };
 pub use pattern::OmegaPattern;
 pub use schur::{schur_marginalize, SchurComplement};

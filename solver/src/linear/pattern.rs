@@ -164,7 +164,7 @@ impl OmegaPattern {
         &self.row_idx
     }
 
-    /// Value slot of each diagonal entry Ω[j][j].
+    /// Value slot of each diagonal entry `Ω[j][j]`.
     pub fn diagonal_slots(&self) -> &[usize] {
         &self.diag
     }

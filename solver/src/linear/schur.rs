@@ -36,7 +36,7 @@ pub struct SchurComplement {
     pub eliminated: Vec<usize>,
     /// Offsets of the kept variables inside the reduced vector.
     pub reduced_index: BlockIndex,
-    /// Upper blocks Ω̃[a][c] (a ≤ c, positions in `keep`).
+    /// Upper blocks `Ω̃[a][c]` (a ≤ c, positions in `keep`).
     pub omega: BlockMap,
     pub b: Vec<f64>,
     /// For each eliminated variable: Ω_mm⁻¹, b_m and its blocks Ω_mx.

@@ -40,7 +40,7 @@ pub struct Readouts {
     pub fill_so_far: usize,
 }
 
-/// The w15.2 figure's state. See the [module docs](self).
+/// The w15.2 figure's state; the module docs say what it holds.
 #[derive(Clone, Debug)]
 pub struct SparsityState {
     preset: Option<Preset>,
