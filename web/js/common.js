@@ -481,3 +481,16 @@ export function paint(canvas, figure, memory, w, h, dpr) {
   const pixels = new Uint8ClampedArray(memory.buffer, figure.pixels_ptr(), figure.pixels_len());
   canvas.getContext('2d').putImageData(new ImageData(pixels, w, h), 0, 0);
 }
+
+/**
+ * After a figure's first frame, once: its no-JS fallback goes, `data-ready`
+ * is set (not an observed attribute, so no attributeChangedCallback) and
+ * `springs-ready` fires. Returns whether this call did it.
+ */
+export function markReady(el, fallback) {
+  if (el.hasAttribute('data-ready')) return false;
+  fallback.remove();
+  el.setAttribute('data-ready', '');
+  el.dispatchEvent(new CustomEvent('springs-ready', { bubbles: true }));
+  return true;
+}

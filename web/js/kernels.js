@@ -7,7 +7,7 @@
 // how far a key moves the marker) comes from the wasm Kernels facade; this
 // file owns the DOM, the events and the animation loop.
 
-import { bootFigure, springs, STYLE, h, guarded, CanvasSize, paint } from './common.js';
+import { bootFigure, springs, STYLE, h, guarded, CanvasSize, paint, markReady } from './common.js';
 
 /** Milliseconds per GNC frame while it animates: slow enough to watch μ fall. */
 const GNC_PACE_MS = 260;
@@ -61,7 +61,6 @@ export class SpringsKernels extends HTMLElement {
   #frame = 0; // pending requestAnimationFrame id
   #animating = false;
   #timer = 0; // the pending GNC frame's setTimeout id
-  #syncing = false;
   #dragging = null; // pointerId of a press that grabbed something
   #moved = null; // what the hint names in bold: 'e', 'start', 'outlier' or null
 
@@ -88,7 +87,7 @@ export class SpringsKernels extends HTMLElement {
   }
 
   attributeChangedCallback(name, _old, value) {
-    if (!this.#k || this.#syncing) return;
+    if (!this.#k) return;
     this.#guard(() => this.#applyAttribute(name, value));
   }
 
@@ -423,13 +422,7 @@ export class SpringsKernels extends HTMLElement {
       this.#ui.error = e.message ?? String(e);
     }
     this.#showReadouts();
-    if (!this.hasAttribute('data-ready')) {
-      this.#ui.fallback.remove();
-      this.#syncing = true;
-      this.setAttribute('data-ready', '');
-      this.#syncing = false;
-      this.dispatchEvent(new CustomEvent('springs-ready', { bubbles: true }));
-    }
+    markReady(this, this.#ui.fallback);
   }
 
   #showReadouts() {

@@ -10,7 +10,7 @@
 // clock. It times Rust's numeric factorizations with performance.now() and
 // hands the elapsed time back.
 
-import { bootFigure, whenVisible, springs, STYLE, h, guarded, CanvasSize, paint } from './common.js';
+import { bootFigure, whenVisible, springs, STYLE, h, guarded, CanvasSize, paint, markReady } from './common.js';
 
 const PRESETS = [
   ['loop', 'Loop graph'],
@@ -66,7 +66,6 @@ export class SpringsOrderings extends HTMLElement {
   #ui = {};
   #size = null; // CanvasSize of the canvas
   #frame = 0;
-  #syncing = false;
   #hovered = null;
   #measuring = -1; // the generation being measured
   #sweeping = false;
@@ -92,7 +91,7 @@ export class SpringsOrderings extends HTMLElement {
   }
 
   attributeChangedCallback(name, _old, value) {
-    if (!this.#o || this.#syncing) return;
+    if (!this.#o) return;
     this.#guard(() => this.#applyAttribute(name, value));
   }
 
@@ -366,13 +365,6 @@ export class SpringsOrderings extends HTMLElement {
       this.#ui.error = e.message ?? String(e);
       this.#syncControls();
     }
-    if (!this.hasAttribute('data-ready')) {
-      this.#ui.fallback.remove();
-      this.#syncing = true;
-      this.setAttribute('data-ready', '');
-      this.#syncing = false;
-      this.dispatchEvent(new CustomEvent('springs-ready', { bubbles: true }));
-      this.#background();
-    }
+    if (markReady(this, this.#ui.fallback)) this.#background();
   }
 }

@@ -1,6 +1,6 @@
 // w15.1 the loop-closure smoother: <springs-smoother>.
 
-import { bootFigure, springs, STYLE, h, scientific, guarded, CanvasSize, paint } from './common.js';
+import { bootFigure, springs, STYLE, h, scientific, guarded, CanvasSize, paint, markReady } from './common.js';
 
 const APARTMENT_LABEL = 'The Apartment loop as springs: the estimate, dead reckoning, ground truth, landmarks and every factor coloured by its residual. Focus and use the arrow keys to name springs, tensest first.';
 
@@ -68,7 +68,6 @@ export class SpringsSmoother extends HTMLElement {
   #frame = 0; // pending requestAnimationFrame id
   #running = false;
   #lastStep = 0;
-  #syncing = false;
   #hovered = null;
   /** A reader's file: its worker, and once solved the frame it drew. */
   #file = null;
@@ -97,7 +96,7 @@ export class SpringsSmoother extends HTMLElement {
   }
 
   attributeChangedCallback(name, _old, value) {
-    if (!this.#sm || this.#syncing) return;
+    if (!this.#sm) return;
     if (name === 'scene' || name === 'seed') {
       this.#sm.free();
       this.#sm = null;
@@ -588,13 +587,7 @@ export class SpringsSmoother extends HTMLElement {
     }
     this.#showReadouts();
     if (this.#running) this.#invalidate();
-    if (!this.hasAttribute('data-ready')) {
-      this.#ui.fallback.remove();
-      this.#syncing = true;
-      this.setAttribute('data-ready', '');
-      this.#syncing = false;
-      this.dispatchEvent(new CustomEvent('springs-ready', { bubbles: true }));
-    }
+    markReady(this, this.#ui.fallback);
   }
 
   #showReadouts() {

@@ -7,7 +7,7 @@
 // (0…n: how far the elimination game is played). Rust owns the numbers, the
 // sentences and the pixels; this file owns the DOM, the events and the play loop.
 
-import { bootFigure, springs, STYLE, h, guarded, CanvasSize, paint } from './common.js';
+import { bootFigure, springs, STYLE, h, guarded, CanvasSize, paint, markReady } from './common.js';
 
 const PRESETS = [
   ['loop', 'Loop graph'],
@@ -59,7 +59,6 @@ export class SpringsSparsity extends HTMLElement {
   #frame = 0;
   #playing = false;
   #lastStep = 0;
-  #syncing = false;
   #hovered = null;
 
   connectedCallback() {
@@ -84,7 +83,7 @@ export class SpringsSparsity extends HTMLElement {
   }
 
   attributeChangedCallback(name, _old, value) {
-    if (!this.#sp || this.#syncing) return;
+    if (!this.#sp) return;
     this.#guard(() => {
       this.#stop();
       this.#applyAttribute(name, value);
@@ -329,12 +328,6 @@ export class SpringsSparsity extends HTMLElement {
       this.#syncControls();
     }
     if (this.#playing) this.#invalidate();
-    if (!this.hasAttribute('data-ready')) {
-      this.#ui.fallback.remove();
-      this.#syncing = true;
-      this.setAttribute('data-ready', '');
-      this.#syncing = false;
-      this.dispatchEvent(new CustomEvent('springs-ready', { bubbles: true }));
-    }
+    markReady(this, this.#ui.fallback);
   }
 }
