@@ -19,7 +19,7 @@ export const ARTIFACTS = join(ROOT, 'artifacts');
 export { CHROMIUM };
 
 /** `init` (optional) runs in the page before any of its scripts (page.addInitScript). */
-export async function openPage({ path = '', viewport = { width: 1100, height: 900 }, deviceScaleFactor = 2, init = null } = {}) {
+export async function openPage({ path = '', viewport = { width: 1100, height: 900 }, deviceScaleFactor = 2, init = null, route = null } = {}) {
   assert.ok(existsSync(join(ROOT, 'web/pkg/springs_wasm_bg.wasm')), 'run scripts/build-wasm.sh first');
   assert.ok(existsSync(CHROMIUM), `no Chromium at ${CHROMIUM} (apt-get install chromium)`);
   await mkdir(ARTIFACTS, { recursive: true });
@@ -34,6 +34,7 @@ export async function openPage({ path = '', viewport = { width: 1100, height: 90
   page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()} ${r.failure()?.errorText}`));
   page.on('response', (r) => r.status() >= 400 && problems.push(`HTTP ${r.status()}: ${r.url()}`));
   if (init) await page.addInitScript(init);
+  if (route) await route(page); // e.g. page.route(…) to delay a file
   await page.goto(base + path, { waitUntil: 'load' });
   const close = async () => {
     await context.close();

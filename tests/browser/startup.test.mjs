@@ -102,6 +102,28 @@ test('w15.1 is ready first; the figures below start after it, one at a time, in 
   assert.deepEqual(problems, []);
 });
 
+test('w15.1 still starts first when its module arrives after the others', async () => {
+  // The network may deliver sparsity.js before smoother.js: a figure below
+  // must not take the first turn just because its module came first.
+  const slow = await openPage({
+    init: RECORDER,
+    route: (p) => p.route('**/js/smoother.js', async (r) => {
+      await new Promise((ok) => setTimeout(ok, 800));
+      await r.continue();
+    }),
+  });
+  try {
+    await Promise.all(FIGURES.map((tag) => slow.page.waitForSelector(`${tag}[data-ready]`, { timeout: 60_000 })));
+    const { ready, made } = await slow.page.evaluate(() => window.startup);
+    for (const tag of FIGURES.slice(1)) {
+      assert.ok(made[tag] >= ready['springs-smoother'], `${tag} started at ${made[tag]} ms, before w15.1 was ready at ${ready['springs-smoother']} ms`);
+    }
+    assert.deepEqual(slow.problems, []);
+  } finally {
+    await slow.close();
+  }
+});
+
 test('w15.1 draws its first frame once: at the size it measured, not again when the ResizeObserver agrees', async () => {
   await page.waitForTimeout(500); // any late resize report would have redrawn by now
   const { puts } = await startup();

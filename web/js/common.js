@@ -93,6 +93,7 @@ const waiting = new Map();
 /** Whether a figure is starting now. */
 let starting = false;
 let idleAsked = false;
+let pendingAsked = false;
 let nearObserver = null;
 
 function startTurn(el) {
@@ -131,14 +132,37 @@ function measureUnreported() {
   let measured = false;
   for (const [el, entry] of waiting) {
     if (entry.known || !el.isConnected) continue;
-    const r = el.getBoundingClientRect();
-    const margin = NEAR * innerHeight;
-    entry.near = el.getClientRects().length > 0 && r.bottom >= -margin && r.top <= innerHeight + margin
-      && r.right >= 0 && r.left <= innerWidth;
+    entry.near = isNear(el);
     entry.known = true;
     measured = true;
   }
   if (measured) nextStart();
+}
+
+/** The observer's test, measured now: rendered, and within NEAR screens of the viewport. */
+function isNear(el) {
+  const r = el.getBoundingClientRect();
+  const margin = NEAR * innerHeight;
+  return el.getClientRects().length > 0 && r.bottom >= -margin && r.top <= innerHeight + margin
+    && r.right >= 0 && r.left <= innerWidth;
+}
+
+/** How long after navigation a figure waits for an earlier one's module (a module that fails to load must not hold the others). */
+const PENDING_WAIT_MS = 3000;
+
+/**
+ * A figure element before `el` in the page, near the screen, whose module
+ * has not arrived yet (not defined): `el` waits for it, so the first figure
+ * in the page starts first whichever module the network delivers first.
+ */
+function earlierPending(el) {
+  if (performance.now() > PENDING_WAIT_MS) return null;
+  for (const p of document.querySelectorAll(':not(:defined)')) {
+    if (p.localName.startsWith('springs-') && (p.compareDocumentPosition(el) & Node.DOCUMENT_POSITION_FOLLOWING) && isNear(p)) {
+      return p;
+    }
+  }
+  return null;
 }
 
 /** The waiting figures in page order (a removed one gives up its place). */
@@ -158,8 +182,24 @@ function inPageOrder() {
 function nextStart() {
   if (starting) return;
   const order = inPageOrder();
-  const next = order.find((el) => waiting.get(el).near);
-  if (next) {
+  const at = order.findIndex((el) => waiting.get(el).near);
+  const next = order[at];
+  // A waiting figure before it that is not measured yet may be nearer the
+  // top: the measurement (or the observer's report) calls back here.
+  if (next && order.slice(0, at).some((el) => !waiting.get(el).known)) return;
+  const candidate = next ?? order[0];
+  const pending = candidate && earlierPending(candidate);
+  if (pending) {
+    if (!pendingAsked) {
+      pendingAsked = true;
+      const wait = Math.max(0, PENDING_WAIT_MS - performance.now());
+      Promise.race([customElements.whenDefined(pending.localName), new Promise((ok) => setTimeout(ok, wait))])
+        .then(() => {
+          pendingAsked = false;
+          nextStart();
+        });
+    }
+  } else if (next) {
     grant(next);
   } else if (order.length && !idleAsked) {
     idleAsked = true;
