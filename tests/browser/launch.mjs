@@ -62,3 +62,23 @@ export function canvasStats(page, selector) {
       return { w: c.width, h: c.height, cssW: r.width, cssH: r.height, ink: ink / (data.length / 4), colours: colours.size };
     }), selector);
 }
+
+/**
+ * Narrows the viewport to 420 CSS px: the figure `tag` must follow its
+ * container (a crisp backing store at dpr 2, narrower than before, with
+ * ink) and stack (taller than wide). Screenshots it as `shot` in
+ * artifacts/, then gives the viewport its width back.
+ */
+export async function checkNarrow(page, tag, shot) {
+  const before = (await canvasStats(page, tag))[0];
+  await page.setViewportSize({ width: 420, height: 900 });
+  await page.waitForFunction((tag) => {
+    const c = document.querySelector(tag).shadowRoot.querySelector('canvas');
+    return Math.abs(c.width - 2 * c.getBoundingClientRect().width) <= 1 && c.width < 900;
+  }, tag);
+  const [c] = await canvasStats(page, tag);
+  assert.ok(c.w < before.w && c.ink > 0.02, `narrow canvas: ${JSON.stringify(c)}`);
+  assert.ok(c.h / c.w > 1, `the narrow figure stacks: ${JSON.stringify(c)}`);
+  await page.locator(tag).screenshot({ path: join(ARTIFACTS, shot) });
+  await page.setViewportSize({ width: 1100, height: 900 });
+}

@@ -6,7 +6,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
-import { ARTIFACTS, canvasStats, openPage } from './launch.mjs';
+import { ARTIFACTS, canvasStats, checkNarrow, openPage } from './launch.mjs';
 
 const TAG = 'springs-sparsity';
 const ORDERINGS = ['min-degree', 'chronological', 'poses-first', 'landmarks-first'];
@@ -206,17 +206,7 @@ test('w15.2 an embedded element with a bad preset shows the error, not a dead fi
 });
 
 test('w15.2 follows its container: narrow and crisp', async () => {
-  const before = (await canvasStats(page, TAG))[0];
-  await page.setViewportSize({ width: 420, height: 900 });
-  await page.waitForFunction(() => {
-    const c = document.querySelector('springs-sparsity').shadowRoot.querySelector('canvas');
-    return Math.abs(c.width - 2 * c.getBoundingClientRect().width) <= 1 && c.width < 900;
-  });
-  const [c] = await canvasStats(page, TAG);
-  assert.ok(c.w < before.w && c.ink > 0.02, `narrow canvas: ${JSON.stringify(c)}`);
-  assert.ok(c.h / c.w > 1, `the narrow figure stacks: ${JSON.stringify(c)}`);
-  await fig().screenshot({ path: join(ARTIFACTS, 'w15-2-narrow.png') });
-  await page.setViewportSize({ width: 1100, height: 900 });
+  await checkNarrow(page, TAG, 'w15-2-narrow.png');
   assert.deepEqual(problems, []);
 });
 
