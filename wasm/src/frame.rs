@@ -3,8 +3,9 @@
 //! RGBA pixels, which `ImageData` views in wasm memory.
 //!
 //! Every figure struct holds a [`Frame`], checks its canvas with
-//! [`FrameSize::new`] (or lets its widget check it), and gets its exported
-//! `render`, `pixels_ptr` and `pixels_len` from [`canvas_api!`].
+//! [`FrameSize::new`] (or lets its widget check it: w15.1 and a reader's
+//! file), and gets its exported `render`, `pixels_ptr` and `pixels_len`
+//! from [`canvas_api!`].
 
 use springs_widgets::canvas::MAX_SIDE_PX;
 use springs_widgets::into_straight_rgba;
@@ -55,10 +56,15 @@ impl Default for Frame {
 }
 
 impl Frame {
-    /// Keeps `pixmap` (premultiplied) as straight alpha, in its own buffer.
-    pub fn store(&mut self, size: FrameSize, pixmap: Pixmap) {
+    /// Keeps `pixmap` (premultiplied, drawn at a checked `dpr`) as straight
+    /// alpha, in its own buffer; its size is the pixmap's.
+    pub fn store(&mut self, pixmap: Pixmap, dpr: f32) {
+        self.size = FrameSize {
+            width: pixmap.width(),
+            height: pixmap.height(),
+            dpr,
+        };
         self.pixels = into_straight_rgba(pixmap);
-        self.size = size;
     }
 
     pub fn size(&self) -> FrameSize {
@@ -136,11 +142,10 @@ mod tests {
     fn a_stored_frame_is_straight_alpha_at_its_size() {
         let mut pixmap = Pixmap::new(2, 1).unwrap();
         pixmap.fill(tiny_skia::Color::from_rgba8(255, 255, 255, 128));
-        let size = FrameSize::new(2, 1, 2.0).unwrap();
         let mut frame = Frame::default();
         assert!(frame.pixels().is_empty());
-        frame.store(size, pixmap);
+        frame.store(pixmap, 2.0);
         assert_eq!(frame.pixels(), &[255, 255, 255, 128, 255, 255, 255, 128]);
-        assert_eq!(frame.size(), size);
+        assert_eq!(frame.size(), FrameSize::new(2, 1, 2.0).unwrap());
     }
 }

@@ -16,7 +16,7 @@ use springs_widgets::smoother::FileSolve;
 use wasm_bindgen::prelude::*;
 
 use crate::error::{js, js_string, FigureError, Text};
-use crate::frame::{canvas_api, Frame, FrameSize};
+use crate::frame::{canvas_api, Frame};
 
 /// A pose-graph file, read and being solved by Levenberg–Marquardt.
 #[wasm_bindgen]
@@ -42,9 +42,9 @@ impl GraphFile {
     }
 
     pub fn try_render(&mut self, width: u32, height: u32, dpr: f64) -> Result<(), FigureError> {
-        let size = FrameSize::new(width, height, dpr)?;
+        // The file's solve checks the size and the ratio (the same limits).
         let pixmap = self.solve.render_pixmap(width, height, dpr)?;
-        self.frame.store(size, pixmap);
+        self.frame.store(pixmap, dpr as f32);
         Ok(())
     }
 

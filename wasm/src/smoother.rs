@@ -19,7 +19,7 @@ use springs_widgets::smoother::{Readouts, SmootherFigure};
 use wasm_bindgen::prelude::*;
 
 use crate::error::{js, js_string, FigureError, Text};
-use crate::frame::{canvas_api, Frame, FrameSize};
+use crate::frame::{canvas_api, Frame};
 
 /// w15.1: the Apartment loop, smoothed by Levenberg–Marquardt, with a false
 /// loop closure to inject and a robust kernel to defend against it.
@@ -114,9 +114,9 @@ impl Smoother {
 
     /// Renders into the straight-alpha pixel buffer.
     pub fn try_render(&mut self, width: u32, height: u32, dpr: f64) -> Result<(), FigureError> {
-        let size = FrameSize::new(width, height, dpr)?;
+        // The figure checks the size and the ratio (the same limits).
         let pixmap = self.figure.render(width, height, dpr)?;
-        self.frame.store(size, pixmap);
+        self.frame.store(pixmap, dpr as f32);
         Ok(())
     }
 

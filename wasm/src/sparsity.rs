@@ -117,7 +117,7 @@ impl Sparsity {
     pub fn try_render(&mut self, width: u32, height: u32, dpr: f64) -> Result<(), FigureError> {
         let size = FrameSize::new(width, height, dpr)?;
         let pixmap = render_sparsity(&self.state, width, height, size.dpr);
-        self.frame.store(size, pixmap);
+        self.frame.store(pixmap, size.dpr);
         Ok(())
     }
 
