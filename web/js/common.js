@@ -214,6 +214,9 @@ function nextStart() {
   }
 }
 
+/** Resolves in the first task after the next frame reaches the screen (and any input queued behind it). */
+export const afterPaint = () => new Promise((ok) => requestAnimationFrame(() => setTimeout(ok, 0)));
+
 function grant(el) {
   const entry = waiting.get(el);
   waiting.delete(el);
@@ -226,7 +229,7 @@ function grant(el) {
     starting = false;
     // The next start waits for this figure's frame to reach the screen
     // (and for any input waiting behind it), not just for its data-ready.
-    requestAnimationFrame(() => setTimeout(nextStart, 0));
+    afterPaint().then(nextStart);
   });
 }
 

@@ -1,6 +1,6 @@
 // w15.1 the loop-closure smoother: <springs-smoother>.
 
-import { bootFigure, springs, STYLE, h, scientific, guarded, CanvasSize, paint, markReady } from './common.js';
+import { bootFigure, springs, STYLE, h, scientific, guarded, CanvasSize, paint, markReady, afterPaint } from './common.js';
 
 const APARTMENT_LABEL = 'The Apartment loop as springs: the estimate, dead reckoning, ground truth, landmarks and every factor coloured by its residual. Focus and use the arrow keys to name springs, tensest first.';
 
@@ -136,10 +136,9 @@ export class SpringsSmoother extends HTMLElement {
    */
   #solveBadRow() {
     if (!this.#sm?.bad_pending) return null;
-    return new Promise((done) => requestAnimationFrame(() => setTimeout(() => {
+    return afterPaint().then(() => {
       if (this.#sm?.bad_pending) this.#guard(() => this.#sm.solve_bad_row());
-      done();
-    }, 0)));
+    });
   }
 
   /** The first frame: drawn now, at the size measured now, not a frame later. */
