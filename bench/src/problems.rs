@@ -141,12 +141,12 @@ pub fn g2o_problem(path: &Path) -> Result<Problem, ProblemError> {
     canonical(&name, &converted.graph, converted.values)
 }
 
-/// Where the g2o benchmark files live: `$SPRINGS_DATASETS`, else
-/// `/work/shared/datasets`.
+/// Where the g2o benchmark files live: `$SPRINGS_DATASETS`, else the
+/// repository's `tests/datasets/`.
 pub fn datasets_dir() -> PathBuf {
     std::env::var_os("SPRINGS_DATASETS")
         .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from("/work/shared/datasets"))
+        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/datasets")))
 }
 
 /// Every problem of the table, in its order; `quick` keeps the small ones.

@@ -17,7 +17,7 @@ use springs_scenes::g2o::{self, Edge, PoseGraphFile};
 fn main() {
     let mut paths: Vec<PathBuf> = std::env::args_os().skip(1).map(PathBuf::from).collect();
     if paths.is_empty() {
-        let shared = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/datasets");
+        let shared = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/datasets");
         paths = ["M3500.g2o", "city10000.g2o"]
             .iter()
             .map(|n| shared.join(n))

@@ -1,8 +1,7 @@
 //! The shared benchmark files, converted and solved: from the file's initial
 //! values our Levenberg–Marquardt must reach the minimum GTSAM 4.3 and
 //! tiny-solver 0.18 reach, ½Σ‖r̃‖² with the σ = 1e-3 anchor on pose 0
-//! included, to 1e-7 relative. Skipped, with a message, where
-//! `../shared/datasets` is absent.
+//! included, to 1e-7 relative. The files are in `tests/datasets/`.
 //!
 //! Times printed are of this build profile; the report quotes release.
 
@@ -25,7 +24,7 @@ fn config() -> LmConfig {
 }
 
 fn solve(name: &str, poses: usize, reference: f64) {
-    let Some(path) = dataset(name) else { return };
+    let path = dataset(name);
     let start = Instant::now();
     let file = g2o::read_file(&path).unwrap();
     let read = start.elapsed();

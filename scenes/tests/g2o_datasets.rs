@@ -1,5 +1,5 @@
 //! The shared benchmark files: counts, dialect, and exact round trips.
-//! Skipped, with a message, where `../shared/datasets` is absent.
+//! The files are in `tests/datasets/`; a missing one fails.
 
 mod common;
 
@@ -9,7 +9,7 @@ use common::{assert_same_graph, dataset};
 use springs_scenes::g2o::{self, Edge, Format};
 
 fn check(name: &str, poses: usize, edges: usize) {
-    let Some(path) = dataset(name) else { return };
+    let path = dataset(name);
     let start = Instant::now();
     let f = g2o::read_file(&path).unwrap();
     eprintln!("{name}: read_file in {:?} (this profile)", start.elapsed());

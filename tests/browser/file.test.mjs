@@ -9,7 +9,7 @@ import assert from 'node:assert/strict';
 import { join } from 'node:path';
 import { ARTIFACTS, ROOT, openPage } from './launch.mjs';
 
-const CITY = join(ROOT, '../shared/datasets/city10000.g2o');
+const CITY = join(ROOT, 'tests/datasets/city10000.g2o');
 
 let page;
 let close;

@@ -48,14 +48,9 @@ fn load(name: &str) -> Problem {
     }
 }
 
-/// `shared/datasets/NAME` beside the workspace, run from its root or from
-/// `bench/`.
+/// `tests/datasets/NAME` in the repository.
 fn dataset(name: &str) -> String {
-    ["../shared/datasets", "../../shared/datasets"]
-        .iter()
-        .map(|d| format!("{d}/{name}"))
-        .find(|p| std::path::Path::new(p).exists())
-        .unwrap_or_else(|| format!("../shared/datasets/{name}"))
+    format!("{}/../tests/datasets/{name}", env!("CARGO_MANIFEST_DIR"))
 }
 
 fn arg<T: std::str::FromStr>(args: &[String], flag: &str) -> Option<T> {

@@ -41,15 +41,16 @@ impl XorShift {
     }
 }
 
-/// The shared datasets, beside the repository: `<repo>/../shared/datasets`.
-pub fn dataset(name: &str) -> Option<std::path::PathBuf> {
+/// A benchmark graph the repository carries in `tests/datasets/` (with its
+/// provenance in the README there). A missing file fails the test.
+pub fn dataset(name: &str) -> std::path::PathBuf {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../shared/datasets")
+        .join("../tests/datasets")
         .join(name);
-    if path.is_file() {
-        Some(path)
-    } else {
-        eprintln!("skipping: {} not found", path.display());
-        None
-    }
+    assert!(
+        path.is_file(),
+        "{} is missing: the repository carries it (tests/datasets/README.md)",
+        path.display()
+    );
+    path
 }

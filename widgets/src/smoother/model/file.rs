@@ -264,7 +264,7 @@ fn cost_text(j: f64) -> String {
 mod tests {
     use super::*;
 
-    const DATASETS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../shared/datasets/");
+    const DATASETS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/datasets/");
 
     #[test]
     fn a_malformed_file_names_its_line() {
