@@ -27,7 +27,8 @@
 // graph. A page can start both even earlier with
 // <link rel="modulepreload"> and <link rel="preload" as="fetch" crossorigin>
 // (web/index.html does). Figures then start one at a time, the one on
-// screen first (common.js, startFigure).
+// screen first (js/startup.js). Every element extends one base class,
+// js/figure.js.
 
 // The same URL and request mode as the wasm-bindgen loader's own fetch, so
 // a page's <link rel="preload" as="fetch" crossorigin> serves it.
@@ -39,20 +40,26 @@ const wasm = fetch(new URL('pkg/springs_wasm_bg.wasm', import.meta.url)).then((r
 });
 wasm.catch(() => {}); // a failed download is reported by the figures, not as an unhandled rejection
 
-// Each element is defined as soon as its own module (and the shared one) is
-// here: w15.1 does not wait for the other figures' code.
-const common = import('./js/common.js').then((c) => {
-  c.provideWasm(wasm);
-  return c;
+// Each element is defined as soon as its own module (and the shared ones)
+// are here: w15.1 does not wait for the other figures' code. The shared
+// modules are asked for now too, not a level of imports later.
+const shared = import('./js/wasm.js').then((w) => {
+  w.provideWasm(wasm);
+  return w;
 });
-import('./pkg/springs_wasm.js').catch(() => {}); // common.js imports it (and reports a failure); asked for now, not a level later
+import('./pkg/springs_wasm.js').catch(() => {}); // wasm.js imports it (and reports a failure)
+// Every module under js/ but the elements' and the worker: w15.1's first.
+for (const path of ['./js/figure.js', './js/startup.js', './js/guard.js', './js/canvas.js', './js/dom.js', './js/input.js',
+  './js/style.js', './js/format.js', './js/graph-file.js', './js/presets.js', './js/visible.js']) {
+  import(path).catch(() => {}); // a failure is reported by the element modules that import it
+}
 for (const [tag, path, name] of [
   ['springs-smoother', './js/smoother.js', 'SpringsSmoother'],
   ['springs-sparsity', './js/sparsity.js', 'SpringsSparsity'],
   ['springs-orderings', './js/orderings.js', 'SpringsOrderings'],
   ['springs-kernels', './js/kernels.js', 'SpringsKernels'],
 ]) {
-  Promise.all([import(path), common]).then(([module]) => {
+  Promise.all([import(path), shared]).then(([module]) => {
     if (!customElements.get(tag)) customElements.define(tag, module[name]);
   }, (e) => console.error(`<${tag}> could not load: ${e.message ?? e}`));
 }

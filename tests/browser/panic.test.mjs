@@ -56,7 +56,7 @@ async function hoverCanvas(tag) {
 /** Patches `Class.prototype.hover` of the page's own wasm module. */
 function breakHover(className, how) {
   return page.evaluate(async ({ className, how }) => {
-    const { springs, loadWasm } = await import('/js/common.js');
+    const { springs, loadWasm } = await import('/js/wasm.js');
     const exports = await loadWasm();
     const proto = springs[className].prototype;
     const real = proto.hover;

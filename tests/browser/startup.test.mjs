@@ -40,7 +40,7 @@ const RECORDER = () => {
     }
     return { module: result.module, instance: { exports } };
   };
-  // springs.js compiles the module as it streams in; common.js instantiates it.
+  // springs.js compiles the module as it streams in; wasm.js instantiates it.
   const instantiate = WebAssembly.instantiate;
   WebAssembly.instantiate = (...args) => instantiate.apply(WebAssembly, args).then((r) =>
     watch(r instanceof WebAssembly.Instance ? { instance: r, module: args[0] } : r));
@@ -153,7 +153,7 @@ test('w15.1 draws its first frame before solving the bad-start row, which then l
   // Then: exactly the row a full construction gives, and the row says so.
   const shown = await page.evaluate(async () => {
     const root = document.querySelector('springs-smoother').shadowRoot;
-    const { springs } = await import('/js/common.js');
+    const { springs } = await import('/js/wasm.js');
     const full = new springs.Smoother('apartment', 42);
     const ids = ['rmse', 'landmark-rmse', 'drift', 'cost', 'iterations'];
     const out = {

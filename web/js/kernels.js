@@ -5,9 +5,12 @@
 //
 // Every number (readouts, the estimate, GNC's frames, where a press lands,
 // how far a key moves the marker) comes from the wasm Kernels facade; this
-// file owns the DOM, the events and the animation loop.
+// file owns the controls, the readouts and GNC's animation pace (figure.js
+// the rest).
 
-import { bootFigure, springs, STYLE, h, guarded, CanvasSize, paint, markReady } from './common.js';
+import { SpringsFigure, springs } from './figure.js';
+import { onKeys } from './input.js';
+import { h, setText, readout, showNumber, group, caption, row } from './dom.js';
 
 /** Milliseconds per GNC frame while it animates: slow enough to watch μ fall. */
 const GNC_PACE_MS = 260;
@@ -25,7 +28,7 @@ const SLIDERS = [
   ['start', 'Initial guess', '-6', '42', '0.1', 'set_start'],
 ];
 
-const EXTRA_STYLE = `
+const STYLE = `
 .stage { aspect-ratio: 880 / 440; }
 @media (max-width: 640px) { .stage { aspect-ratio: 360 / 580; } }
 .hint .live { display: block; min-height: 1.45em; white-space: nowrap; overflow: hidden; text-overflow: ellipsis; color: #333; }
@@ -49,82 +52,26 @@ tr.off td, tr.off th { color: #999; }
 .estimate .unit { font-size: 12px; color: #777; margin-left: 2px; }
 `;
 
-const ATTRIBUTES = ['param', 'e', 'outlier', 'start', 'axis', 'kernels'];
+/** The facade's way of writing a number (σ units are added here). */
+const f = (v) => springs.Kernels.format(v);
 
-export class SpringsKernels extends HTMLElement {
-  static observedAttributes = ATTRIBUTES;
+export class SpringsKernels extends SpringsFigure {
+  static observedAttributes = ['param', 'e', 'outlier', 'start', 'axis', 'kernels'];
+  static style = STYLE;
+  static label = 'Robust kernels: the cost ρ, the influence ρ′ and the weight w against the residual e, with a marker, and below them the total cost of a one-dimensional location problem with five inliers and one outlier. Focus and use the left and right arrow keys to move the marker, up and down to move the initial guess.';
 
-  #k = null; // the wasm Kernels
-  #memory = null;
-  #ui = {};
-  #size = null; // CanvasSize of the canvas
-  #frame = 0; // pending requestAnimationFrame id
   #animating = false;
   #timer = 0; // the pending GNC frame's setTimeout id
   #dragging = null; // pointerId of a press that grabbed something
   #moved = null; // what the hint names in bold: 'e', 'start', 'outlier' or null
 
-  connectedCallback() {
-    if (this.shadowRoot) {
-      if (!this.#k) this.#boot();
-      return;
-    }
-    const root = this.attachShadow({ mode: 'open' });
-    root.append(h('style', { text: STYLE + EXTRA_STYLE }), this.#build());
-    this.#boot();
-  }
-
-  disconnectedCallback() {
-    // Moved elements reconnect in the same task; only free a removed one.
-    queueMicrotask(() => {
-      if (this.isConnected) return;
-      this.#stopAnimation();
-      this.#size?.disconnect();
-      this.#size = null;
-      this.#k?.free();
-      this.#k = null;
-    });
-  }
-
-  attributeChangedCallback(name, _old, value) {
-    if (!this.#k) return;
-    this.#guard(() => this.#applyAttribute(name, value));
-  }
-
-  #boot() {
-    const ui = this.#ui;
-    return bootFigure(this, ui.status, (exports) => {
-      this.#memory = exports.memory;
-      this.#k = guarded(new springs.Kernels(), ui.status, () => { this.#k = null; });
-    }, () => {
-      // A bad attribute shows its message; the others still apply.
-      const refused = [];
-      for (const name of ATTRIBUTES) {
-        if (!this.hasAttribute(name)) continue;
-        try {
-          this.#applyAttribute(name, this.getAttribute(name));
-        } catch (e) {
-          refused.push(e.message ?? String(e));
-        }
-      }
-      ui.error = refused.length ? refused.join(' · ') : null;
-      ui.controls.disabled = false;
-      this.#syncControls();
-      this.#showReadouts();
-      this.#size ??= new CanvasSize(this.#ui.canvas, () => this.#invalidate());
-      this.#drawNow();
-    });
-  }
-
-  /** The first frame: drawn now, at the size measured now, not a frame later. */
-  #drawNow() {
-    if (this.#frame) cancelAnimationFrame(this.#frame);
-    this.#draw(performance.now());
+  create() {
+    return new springs.Kernels();
   }
 
   /** Attributes pick defaults; they go through the same validation as the controls. */
-  #applyAttribute(name, value) {
-    const k = this.#k;
+  apply(name, value) {
+    const k = this.figure;
     if (value === null) return;
     switch (name) {
       case 'axis': k.set_axis(value); break;
@@ -139,18 +86,11 @@ export class SpringsKernels extends HTMLElement {
         if (slider) this.#stopGnc(() => k[slider[5]](value.trim() === '' ? NaN : Number(value)));
       }
     }
-    this.#syncControls();
-    this.#invalidate();
   }
 
-  #build() {
-    const ui = this.#ui;
-    ui.canvas = h('canvas', {
-      tabindex: '0',
-      role: 'img',
-      'data-testid': 'canvas',
-      'aria-label': 'Robust kernels: the cost ρ, the influence ρ′ and the weight w against the residual e, with a marker, and below them the total cost of a one-dimensional location problem with five inliers and one outlier. Focus and use the left and right arrow keys to move the marker, up and down to move the initial guess.',
-    });
+  build() {
+    const ui = this.ui;
+    ui.canvas.dataset.testid = 'canvas';
     ui.live = h('span', { class: 'live', 'aria-live': 'polite' });
     ui.hint = h('p', { class: 'hint' }, ui.live, h('span', { class: 'how',
       text: 'Drag in ρ, ρ′ or w to move the marker; in the lower plot to place the initial guess, or the ◆ to move the outlier; click a legend entry to toggle its kernel. Focused: ←/→ marker, ↑/↓ initial guess (Shift ×10).' }));
@@ -158,29 +98,26 @@ export class SpringsKernels extends HTMLElement {
     ui.kernels = {};
     const toggles = h('div', { class: 'toggles', role: 'group', 'aria-label': 'Kernels shown' });
     for (const name of KERNELS) {
-      const b = h('button', { type: 'button', 'data-testid': `kernel-${name}`, 'aria-pressed': 'false', text: LABELS[name] });
-      ui.kernels[name] = b;
-      toggles.append(b);
+      ui.kernels[name] = h('button', { type: 'button', 'data-testid': `kernel-${name}`, 'aria-pressed': 'false', text: LABELS[name] });
+      toggles.append(ui.kernels[name]);
     }
     ui.sliders = {};
     ui.outputs = {};
-    const groups = SLIDERS.map(([id, label, min, max, step]) => {
-      const input = h('input', { type: 'range', min, max, step, id, 'data-testid': id, 'aria-label': `${label} in sigmas` });
-      const out = h('output', { for: id });
-      ui.sliders[id] = input;
-      ui.outputs[id] = out;
-      return h('div', { class: 'group' }, h('label', { for: id, text: label }), h('div', { class: 'row' }, input, out));
+    const sliders = SLIDERS.map(([id, label, min, max, step]) => {
+      ui.sliders[id] = h('input', { type: 'range', min, max, step, id, 'data-testid': id, 'aria-label': `${label} in sigmas` });
+      ui.outputs[id] = h('output', { for: id });
+      return group(h('label', { for: id, text: label }), row(ui.sliders[id], ui.outputs[id]));
     });
     ui.axis = h('button', { type: 'button', 'data-testid': 'axis', 'aria-pressed': 'false', text: 'Log–log axes' });
     ui.gnc = h('button', { type: 'button', 'data-testid': 'gnc', class: 'primary', 'aria-pressed': 'false', 'data-state': 'off', text: 'Run GNC' });
 
-    // Disabled until the wasm is ready.
-    const controls = h('fieldset', { class: 'controls', disabled: true, 'aria-label': 'Controls' },
-      h('div', { class: 'group' }, h('span', { text: 'Kernels' }), toggles),
-      groups[0], groups[1],
-      h('div', { class: 'group' }, h('span', { text: 'Axes' }), ui.axis),
-      groups[2], groups[3],
-      h('div', { class: 'group' }, h('span', { text: 'Graduated non-convexity' }), ui.gnc),
+    // Disabled until the figure starts.
+    ui.controls = h('fieldset', { class: 'controls', disabled: true, 'aria-label': 'Controls' },
+      group(caption('Kernels'), toggles),
+      sliders[0], sliders[1],
+      group(caption('Axes'), ui.axis),
+      sliders[2], sliders[3],
+      group(caption('Graduated non-convexity'), ui.gnc),
     );
 
     // The readout table: ρ, ρ′, w of every kernel at the marker.
@@ -198,43 +135,34 @@ export class SpringsKernels extends HTMLElement {
     for (const name of KERNELS) {
       const label = LABELS[name];
       const cells = ['rho', 'influence', 'weight'].map((q) => {
-        const v = h('span', { role: 'status', 'data-testid': `${q}-${name}`, 'data-value': '', 'aria-label': `${q === 'rho' ? 'ρ' : q} of ${label}` });
-        ui.values[`${q}-${name}`] = v;
-        return h('td', {}, v);
+        ui.values[`${q}-${name}`] = readout(`${q}-${name}`, `${q === 'rho' ? 'ρ' : q} of ${label}`);
+        return h('td', {}, ui.values[`${q}-${name}`]);
       });
       ui.rows[name] = h('tr', {}, h('th', { scope: 'row', text: label }), ...cells);
       body.append(ui.rows[name]);
     }
     table.append(body);
-    ui.estimate = h('span', { role: 'status', 'data-testid': 'estimate', 'data-value': '', 'aria-label': 'Estimate x̂' });
+    ui.estimate = readout('estimate', 'Estimate x̂');
     ui.estimateName = h('span', { class: 'tile-name' });
     const readouts = h('div', { class: 'readouts' }, table,
       h('div', { class: 'estimate' }, ui.estimateName, ui.estimate));
-    ui.status = h('p', { class: 'status', 'aria-live': 'polite' });
-
-    ui.controls = controls;
-    this.#wire();
-    ui.fallback = h('div', { class: 'fallback', 'aria-hidden': 'true' }, h('slot'));
-    return h('div', { class: 'figure' }, h('div', { class: 'stage' }, ui.canvas, ui.fallback), ui.hint, controls, readouts, ui.status);
+    return [ui.hint, ui.controls, readouts];
   }
 
-  #wire() {
-    const ui = this.#ui;
+  wire() {
+    const ui = this.ui;
     for (const name of KERNELS) {
-      ui.kernels[name].addEventListener('click', () => this.#change(() =>
-        this.#k.set_kernel(name, ui.kernels[name].getAttribute('aria-pressed') !== 'true')));
+      ui.kernels[name].addEventListener('click', () => this.#change((k) => k.set_kernel(name, !k.is_shown(name))));
     }
     for (const [id, , , , , setter] of SLIDERS) {
-      ui.sliders[id].addEventListener('input', () => this.#change(() =>
-        this.#stopGnc(() => this.#k[setter](Number(ui.sliders[id].value)))));
+      ui.sliders[id].addEventListener('input', () => this.#change((k) =>
+        this.#stopGnc(() => k[setter](Number(ui.sliders[id].value)))));
     }
-    ui.axis.addEventListener('click', () => this.#change(() =>
-      this.#k.set_axis(this.#k.axis === 'log' ? 'linear' : 'log')));
-    ui.gnc.addEventListener('click', () => this.#guard(() => {
-      const k = this.#k;
+    ui.axis.addEventListener('click', () => this.#change((k) => k.set_axis(k.axis === 'log' ? 'linear' : 'log')));
+    ui.gnc.addEventListener('click', () => this.#change((k) => {
       if (k.gnc_frame !== undefined) {
         // On (running or landed): back to plain IRLS.
-        this.#stopAnimation();
+        this.stop();
         k.gnc_off();
       } else if (matchMedia('(prefers-reduced-motion: reduce)').matches) {
         k.gnc_finish();
@@ -243,87 +171,77 @@ export class SpringsKernels extends HTMLElement {
         this.#animating = true;
         this.#nextGncFrame();
       }
-      this.#syncControls();
-      this.#invalidate();
     }));
 
     const c = ui.canvas;
     c.addEventListener('pointerdown', (e) => {
-      if (!this.#k || e.button !== 0) return;
-      this.#guard(() => {
-        const took = this.#stopGnc(() => this.#k.press(e.offsetX, e.offsetY));
-        if (took && !took.startsWith('kernel-')) {
+      if (e.button !== 0) return;
+      this.#change((k) => {
+        const took = this.#stopGnc(() => k.press(e.offsetX, e.offsetY));
+        const grabbed = took && !took.startsWith('kernel-');
+        if (grabbed) {
           this.#dragging = e.pointerId;
           c.setPointerCapture(e.pointerId);
         }
-        this.#hint(took && !took.startsWith('kernel-') ? took : null);
-        this.#syncControls();
-        this.#invalidate();
+        this.hint(grabbed ? took : null);
       });
     });
     c.addEventListener('pointermove', (e) => {
-      if (!this.#k) return;
+      if (!this.figure) return;
       if (this.#dragging === e.pointerId) {
-        this.#guard(() => {
-          if (this.#k.drag(e.offsetX)) {
-            this.#syncControls();
-            this.#invalidate();
-          }
+        this.guard((k) => {
+          if (k.drag(e.offsetX)) this.invalidate();
         });
         return;
       }
-      const over = this.#k.hover(e.offsetX, e.offsetY);
+      const over = this.figure.hover(e.offsetX, e.offsetY);
       c.style.cursor = !over ? '' : over.startsWith('kernel-') ? 'pointer' : 'ew-resize';
     });
     const release = (e) => {
       if (this.#dragging !== e.pointerId) return;
       this.#dragging = null;
-      this.#k?.release();
+      this.figure?.release();
     };
     c.addEventListener('pointerup', release);
     c.addEventListener('pointercancel', release);
     c.addEventListener('focus', () => {
-      if (this.#k && c.matches(':focus-visible')) this.#hint('e');
+      if (this.figure && c.matches(':focus-visible')) this.hint('e');
     });
-    c.addEventListener('blur', () => this.#hint(null));
-    c.addEventListener('keydown', (e) => {
-      if (!this.#k) return;
-      const big = e.shiftKey ? 10 : 1;
-      const moves = {
-        ArrowRight: ['e', big], ArrowLeft: ['e', -big], PageUp: ['e', 10], PageDown: ['e', -10],
-        Home: ['e', -1000], End: ['e', 1000], ArrowUp: ['start', big], ArrowDown: ['start', -big],
-      };
-      const move = moves[e.key];
-      if (!move) return;
-      e.preventDefault();
-      this.#change(() => {
-        if (move[0] === 'start') this.#stopGnc(() => this.#k.nudge(...move));
-        else this.#k.nudge(...move);
-        this.#hint(move[0]);
-      });
+    c.addEventListener('blur', () => this.hint(null));
+    /** A key moves the marker or (through GNC, which it turns off) the initial guess; Shift ×10. */
+    const nudge = (what, by) => (_k, e) => this.#change((k) => {
+      const delta = typeof by === 'function' ? by(e) : by;
+      if (what === 'start') this.#stopGnc(() => k.nudge(what, delta));
+      else k.nudge(what, delta);
+      this.hint(what);
+    });
+    const big = (sign) => (e) => sign * (e.shiftKey ? 10 : 1);
+    onKeys(this, {
+      ArrowRight: nudge('e', big(1)), ArrowLeft: nudge('e', big(-1)), PageUp: nudge('e', 10), PageDown: nudge('e', -10),
+      Home: nudge('e', -1000), End: nudge('e', 1000), ArrowUp: nudge('start', big(1)), ArrowDown: nudge('start', big(-1)),
     });
   }
 
   /** Runs a change that may turn GNC off (the facade does); stops the animation with it. */
-  #stopGnc(f) {
-    const out = f();
-    if (this.#k.gnc_frame === undefined) this.#stopAnimation();
+  #stopGnc(change) {
+    const out = change();
+    if (this.figure.gnc_frame === undefined) this.stop();
     return out;
   }
 
   /** GNC's animation: one frame every GNC_PACE_MS; the canvas redraws only when one lands. */
   #nextGncFrame() {
     clearTimeout(this.#timer);
-    this.#timer = setTimeout(() => this.#guard(() => {
+    this.#timer = setTimeout(() => this.guard((k) => {
       if (!this.#animating) return;
-      if (this.#k.gnc_step()) this.#nextGncFrame();
+      if (k.gnc_step()) this.#nextGncFrame();
       else this.#animating = false;
-      this.#syncControls();
-      this.#invalidate();
+      this.invalidate();
     }), GNC_PACE_MS);
   }
 
-  #stopAnimation() {
+  stop() {
+    super.stop();
     this.#animating = false;
     clearTimeout(this.#timer);
     this.#timer = 0;
@@ -331,25 +249,10 @@ export class SpringsKernels extends HTMLElement {
 
   /** A settings change: apply, then readouts and controls at once, pixels on the next frame. */
   #change(apply) {
-    this.#guard(() => {
-      apply();
-      this.#syncControls();
-      this.#invalidate();
+    this.guard((k) => {
+      apply(k);
+      this.invalidate();
     });
-  }
-
-  /** Runs `f`; a refused input shows its message instead of throwing. */
-  #guard(f) {
-    if (!this.#k) return;
-    try {
-      f();
-      this.#ui.error = null;
-    } catch (e) {
-      this.#ui.error = e.message ?? String(e);
-      this.#syncControls();
-      this.#invalidate();
-    }
-    this.#showReadouts();
   }
 
   /**
@@ -357,16 +260,15 @@ export class SpringsKernels extends HTMLElement {
    * outlier (the one just moved in bold); its second line, the how-to,
    * never changes, so the controls below never jump under the pointer.
    */
-  #hint(what) {
+  hint(what) {
     this.#moved = what;
     this.#showLive();
   }
 
   #showLive() {
-    const k = this.#k;
-    const live = this.#ui.live;
+    const k = this.figure;
+    const live = this.ui.live;
     if (!k) return;
-    const f = (v) => springs.Kernels.format(v);
     const parts = [
       ['e', `marker e = ${f(k.e)}σ`],
       ['start', `initial guess x₀ = ${f(k.start)}σ`],
@@ -381,12 +283,14 @@ export class SpringsKernels extends HTMLElement {
     ]));
   }
 
-  /** Controls show the facade's settings (attributes, presses and keys may have set them). */
-  #syncControls() {
-    const ui = this.#ui;
-    const k = this.#k;
-    if (!k) return;
-    const f = (v) => springs.Kernels.format(v);
+  statusText() {
+    return this.figure.describe();
+  }
+
+  /** Controls show the facade's settings (attributes, presses and keys may have set them); the table its numbers. */
+  sync() {
+    const ui = this.ui;
+    const k = this.figure;
     for (const name of KERNELS) {
       const on = k.is_shown(name);
       ui.kernels[name].setAttribute('aria-pressed', String(on));
@@ -395,63 +299,25 @@ export class SpringsKernels extends HTMLElement {
     for (const [id] of SLIDERS) {
       const v = k[id];
       ui.sliders[id].value = String(v);
-      ui.outputs[id].textContent = `${f(v)} σ`;
+      setText(ui.outputs[id], `${f(v)} σ`);
     }
     ui.axis.setAttribute('aria-pressed', String(k.axis === 'log'));
     const frame = k.gnc_frame;
     const state = frame === undefined ? 'off' : this.#animating ? 'running' : 'done';
     ui.gnc.dataset.state = state;
     ui.gnc.setAttribute('aria-pressed', String(frame !== undefined));
-    ui.gnc.textContent = { off: 'Run GNC', running: 'Stop GNC', done: 'GNC off' }[state];
-  }
+    setText(ui.gnc, { off: 'Run GNC', running: 'Stop GNC', done: 'GNC off' }[state]);
 
-  #invalidate() {
-    if (!this.#frame) this.#frame = requestAnimationFrame(() => this.#draw());
-  }
-
-  #draw() {
-    this.#frame = 0;
-    const k = this.#k;
-    if (!k) return;
-    const { w, h: hh, dpr } = this.#size?.backing() ?? { w: 0, h: 0, dpr: 1 };
-    if (w < 1 || hh < 1) return;
-    try {
-      paint(this.#ui.canvas, k, this.#memory, w, hh, dpr);
-    } catch (e) {
-      this.#stopAnimation();
-      this.#ui.error = e.message ?? String(e);
-    }
-    this.#showReadouts();
-    markReady(this, this.#ui.fallback);
-  }
-
-  #showReadouts() {
-    const k = this.#k;
-    const ui = this.#ui;
-    if (!k) return;
-    const f = (v) => springs.Kernels.format(v);
-    const fill = (el, value, unit = '') => {
-      const known = Number.isFinite(value);
-      el.dataset.value = known ? String(value) : '';
-      el.replaceChildren(known ? f(value) : '—');
-      if (known && unit) el.append(h('span', { class: 'unit', text: unit }));
-    };
     this.#showLive();
-    ui.eHead.textContent = `e = ${f(k.e)}σ, k = c = ${f(k.param)}σ`;
+    setText(ui.eHead, `e = ${f(k.e)}σ, k = c = ${f(k.param)}σ`);
     for (const name of KERNELS) {
-      fill(ui.values[`rho-${name}`], k.rho(name));
-      fill(ui.values[`influence-${name}`], k.influence(name));
-      fill(ui.values[`weight-${name}`], k.weight(name));
+      showNumber(ui.values[`rho-${name}`], k.rho(name), f);
+      showNumber(ui.values[`influence-${name}`], k.influence(name), f);
+      showNumber(ui.values[`weight-${name}`], k.weight(name), f);
     }
-    ui.estimateName.textContent = k.gnc_frame === undefined
+    setText(ui.estimateName, frame === undefined
       ? `Estimate x̂ (IRLS from x₀ = ${f(k.start)}σ)`
-      : `Estimate x̂ (GNC, frame ${k.gnc_frame + 1} of ${k.gnc_frames})`;
-    fill(ui.estimate, k.estimate, 'σ');
-    const text = k.describe();
-    if (ui.error) {
-      ui.status.replaceChildren(h('span', { class: 'error', text: ui.error }), ` · ${text}`);
-    } else if (ui.status.textContent !== text) {
-      ui.status.textContent = text;
-    }
+      : `Estimate x̂ (GNC, frame ${frame + 1} of ${k.gnc_frames})`);
+    showNumber(ui.estimate, k.estimate, f, 'σ');
   }
 }

@@ -1,0 +1,243 @@
+// w15.1's file bar: a reader's own g2o / TORO file, picked or dropped on the
+// map, solved in a worker (worker.js, the same wasm package) with progress
+// and a cancel button; once solved, its drawing replaces the Apartment's
+// until any control, or "Back to the Apartment", brings the figure back.
+// The worker draws; here its bitmap is only put into the canvas.
+
+import { h } from './dom.js';
+
+/** Larger files are refused before reading (the reader caps a line at 1 MiB). */
+const MAX_FILE_BYTES = 64 * 1024 * 1024;
+
+const IDLE = 'Or drop a .g2o or TORO .graph file on the map: it is solved in the background.';
+
+/** The file bar's styles. */
+export const FILE_STYLE = `
+.stage.dropping { outline: 3px dashed var(--accent); outline-offset: -6px; }
+/* One line of constant height whatever it shows, so progress never shifts
+   the page (a shift can resize the other figures' device-pixel boxes and
+   make them redraw on the main thread). */
+.filebar { display: flex; flex-wrap: nowrap; gap: 8px 14px; align-items: center; padding: 0 14px;
+  height: 50px; border-top: 1px solid var(--line); font-size: 13.5px; color: #555; contain: strict; }
+.filebar > * { flex: none; }
+.filebar input[type=file] { font-size: 13px; max-width: 15em; }
+.filebar progress { width: 10em; height: 0.9em; accent-color: var(--accent); }
+.filebar [hidden] { display: none; }
+.file-status { margin: 0; flex: 1 1 0 !important; min-width: 0; white-space: nowrap; overflow: hidden;
+  text-overflow: ellipsis; font-variant-numeric: tabular-nums; }
+@media (max-width: 640px) {
+  .filebar { flex-wrap: wrap; height: auto; min-height: 50px; padding: 8px 14px; contain: layout paint; }
+  .file-status { flex-basis: 100% !important; white-space: normal; }
+}
+.file-error { margin: 0; padding: 7px 14px; border-top: 1px solid var(--line); color: var(--warn);
+  font-weight: 600; font-size: 13.5px; background: #fbe9df; }
+.file-error[hidden] { display: none; }
+`;
+
+export class GraphFileView {
+  /** The file bar and its error line, for the figure to place. */
+  parts;
+  #ui = {};
+  #canvas;
+  #backing;
+  #onOpen;
+  #onChange;
+  #label;
+  /** The file being solved or shown: its worker, and once solved the frame it drew. */
+  #file = null;
+
+  /**
+   * `canvas` is the figure's (its aria-label names the shown file, then
+   * `label` again); `backing()` its size in device pixels; `onOpen()` runs
+   * as a file is opened, `onChange(shown)` when the canvas must be redrawn
+   * (`shown`: a solved file's drawing arrived).
+   */
+  constructor({ canvas, label, backing, onOpen, onChange }) {
+    this.#canvas = canvas;
+    this.#label = label;
+    this.#backing = backing;
+    this.#onOpen = onOpen;
+    this.#onChange = onChange;
+    const ui = this.#ui;
+    ui.file = h('input', { type: 'file', accept: '.g2o,.graph,.txt', 'data-testid': 'file', id: 'file',
+      'aria-label': 'Open a g2o or TORO pose-graph file' });
+    ui.progress = h('progress', { 'data-testid': 'progress', max: '1', hidden: true, 'aria-label': 'Solving the file' });
+    ui.cancel = h('button', { type: 'button', 'data-testid': 'cancel', hidden: true, text: 'Cancel' });
+    ui.back = h('button', { type: 'button', 'data-testid': 'apartment', hidden: true, text: 'Back to the Apartment' });
+    ui.status = h('p', { class: 'file-status', role: 'status', 'data-testid': 'file-status', 'data-state': '', text: IDLE });
+    ui.error = h('p', { class: 'file-error', role: 'alert', 'data-testid': 'file-error', hidden: true });
+    const bar = h('div', { class: 'filebar' },
+      h('label', { for: 'file', text: 'Your pose graph' }), ui.file, ui.progress, ui.cancel, ui.back, ui.status);
+    this.parts = [bar, ui.error];
+
+    ui.file.addEventListener('change', () => {
+      const [file] = ui.file.files;
+      if (file) this.open(file);
+      ui.file.value = ''; // the same file again is a new change
+    });
+    ui.cancel.addEventListener('click', () => {
+      const name = this.#file?.name;
+      this.close();
+      this.#state('cancelled', name ? `Cancelled: ${name} was not solved.` : 'Cancelled.');
+    });
+    ui.back.addEventListener('click', () => this.close());
+  }
+
+  /** Files dropped on `stage` are opened when `live()`. */
+  acceptDrops(stage, live) {
+    stage.addEventListener('dragover', (e) => {
+      if (![...(e.dataTransfer?.types ?? [])].includes('Files')) return;
+      e.preventDefault();
+      e.dataTransfer.dropEffect = 'copy';
+      stage.classList.add('dropping');
+    });
+    stage.addEventListener('dragleave', () => stage.classList.remove('dropping'));
+    stage.addEventListener('drop', (e) => {
+      stage.classList.remove('dropping');
+      const file = e.dataTransfer?.files?.[0];
+      if (!file) return;
+      e.preventDefault();
+      if (live()) this.open(file);
+    });
+  }
+
+  /** Whether a solved file is shown in place of the Apartment. */
+  get shown() {
+    return Boolean(this.#file?.frame);
+  }
+
+  /** A control was used: a shown file gives way to the Apartment (one still being solved carries on). */
+  leave() {
+    if (this.shown) this.close();
+  }
+
+  /** Solves `file` in a worker: progress and a cancel button while it runs. */
+  open(file) {
+    const ui = this.#ui;
+    this.close();
+    this.#onOpen();
+    ui.error.hidden = true;
+    if (file.size > MAX_FILE_BYTES) {
+      this.#failed(`${file.name} is ${(file.size / 1048576).toFixed(0)} MB; files up to ${MAX_FILE_BYTES / 1048576} MB are read.`);
+      return;
+    }
+    let worker;
+    try {
+      worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+    } catch (e) {
+      this.#failed(`Could not start the file solver: ${e.message ?? e}`);
+      return;
+    }
+    this.#file = { worker, name: file.name, summary: file.name, frame: null, requested: null };
+    worker.onmessage = ({ data }) => this.#onWorker(worker, data);
+    worker.onerror = (e) => {
+      e.preventDefault();
+      if (this.#file?.worker === worker) this.#failed(`${file.name}: ${e.message || 'the file solver stopped'}`);
+    };
+    ui.progress.hidden = false;
+    ui.progress.removeAttribute('value'); // indeterminate while reading
+    ui.progress.dataset.value = '0';
+    ui.cancel.hidden = false;
+    this.#state('reading', `Reading ${file.name}…`);
+    const { w, h: hh, dpr } = this.#backing();
+    this.#file.requested = `${w}×${hh}@${dpr}`;
+    worker.postMessage({ type: 'solve', file, width: Math.max(w, 1), height: Math.max(hh, 1), dpr });
+  }
+
+  #onWorker(worker, msg) {
+    const f = this.#file;
+    const ui = this.#ui;
+    if (!f || f.worker !== worker) return; // a closed file's late message
+    switch (msg.type) {
+      case 'phase':
+        this.#state(msg.state, msg.text);
+        break;
+      case 'parsed':
+        f.summary = msg.summary;
+        ui.progress.value = 0;
+        this.#state('solving', `${msg.summary} · ${msg.status}`);
+        break;
+      case 'progress':
+      case 'solved':
+        ui.progress.value = msg.progress;
+        ui.progress.dataset.value = String(msg.progress);
+        ui.status.dataset.iterations = String(msg.iterations);
+        ui.status.dataset.cost = String(msg.cost);
+        if (msg.type === 'solved') {
+          ui.cancel.hidden = true;
+          this.#state('drawing', `${f.summary} · ${msg.status} · drawing…`);
+          f.status = msg.status;
+        } else {
+          this.#state('solving', `${f.summary} · ${msg.status}`);
+        }
+        break;
+      case 'frame':
+        f.frame?.close?.();
+        f.frame = msg.bitmap;
+        this.#canvas.setAttribute('aria-label', `${f.summary}, solved: the estimate with every factor as a spring coloured by its residual, and J per LM trial.`);
+        ui.back.hidden = false;
+        this.#state('drawn', `${f.summary} · ${f.status ?? ''}`);
+        this.#onChange(true);
+        break;
+      case 'error':
+        this.#failed(msg.message);
+        break;
+    }
+  }
+
+  /**
+   * Puts the shown file's frame into the canvas at `size` (a new size asks
+   * the worker for a new drawing). Returns false when no file is shown.
+   */
+  draw({ w, h: hh, dpr }) {
+    const file = this.#file?.frame ? this.#file : null;
+    if (!file) return false;
+    const size = `${w}×${hh}@${dpr}`;
+    if (file.requested !== size && (file.frame.width !== w || file.frame.height !== hh)) {
+      file.requested = size;
+      file.worker.postMessage({ type: 'render', width: w, height: hh, dpr });
+    }
+    const c = this.#canvas;
+    if (c.width !== file.frame.width || c.height !== file.frame.height) {
+      c.width = file.frame.width;
+      c.height = file.frame.height;
+    }
+    const ctx = c.getContext('2d');
+    ctx.clearRect(0, 0, c.width, c.height);
+    ctx.drawImage(file.frame, 0, 0);
+    return true;
+  }
+
+  #state(state, text) {
+    const el = this.#ui.status;
+    el.dataset.state = state;
+    el.textContent = text;
+    el.title = text; // the line may be cut short with an ellipsis
+  }
+
+  /** The reader's message (with its line number) in the alert, and the Apartment back. */
+  #failed(message) {
+    this.close();
+    this.#ui.error.textContent = message;
+    this.#ui.error.hidden = false;
+    this.#state('error', 'The file was not solved: see the message below.');
+  }
+
+  /** Stops the worker (cancelling a solve) and shows the Apartment again. */
+  close() {
+    const f = this.#file;
+    if (!f) return;
+    f.worker.terminate();
+    f.frame?.close?.();
+    this.#file = null;
+    const ui = this.#ui;
+    if (f.frame) this.#canvas.setAttribute('aria-label', this.#label);
+    ui.progress.hidden = true;
+    ui.cancel.hidden = true;
+    ui.back.hidden = true;
+    delete ui.status.dataset.iterations;
+    delete ui.status.dataset.cost;
+    this.#state('', IDLE);
+    this.#onChange(false);
+  }
+}
