@@ -34,7 +34,7 @@ const CASES = {
   'springs-sparsity': [
     ['preset', 'office', /unknown preset "office"/, 'loop', ['preset', 'value', 'loop']],
     ['ordering', 'random', /random/, 'amd', ['ordering', 'value', 'amd']],
-    ['step', '-1', /step must be a whole number/, '3', ['eliminated', 'data-value', '3']],
+    ['step', '-1', /step must be between 0 and \d+, got -1/, '3', ['eliminated', 'data-value', '3']],
   ],
   'springs-orderings': [
     ['size', '10', /size must be/, '1000', ['size', 'value', '1000']],
@@ -109,6 +109,7 @@ for (const tag of FIGURES) {
       const selector = `#${id}`;
       const madeFrom = tag === 'springs-smoother' && (name === 'scene' || name === 'seed');
       await settle(selector, { error: true, ready: !madeFrom });
+      if (!madeFrom) await idle(selector); // still named once w15.1's deferred row has landed
       const refused = await look(selector);
       assert.match(refused.error, why, `${tag} ${name}="${bad}"`);
       if (madeFrom) {

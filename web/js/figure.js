@@ -268,13 +268,14 @@ export class SpringsFigure extends HTMLElement {
   /**
    * Runs an action on the figure (`action(this.figure)`): a refusal is
    * shown and the figure carries on; the DOM follows at once, whatever
-   * happened (see the rules above).
+   * happened (see the rules above). `own`: the figure's own work, not the
+   * reader's (w15.1's deferred row), which leaves a shown refusal shown.
    */
-  guard(action) {
+  guard(action, { own = false } = {}) {
     if (!this.figure) return;
     try {
       action(this.figure);
-      this.error = null;
+      if (!own) this.error = null;
     } catch (e) {
       this.error = messageOf(e);
       this.invalidate();

@@ -112,7 +112,7 @@ export class SpringsSmoother extends SpringsFigure {
   started() {
     if (!this.figure?.bad_pending) return null;
     return afterPaint().then(() => {
-      if (this.figure?.bad_pending) this.guard((sm) => sm.solve_bad_row());
+      if (this.figure?.bad_pending) this.guard((sm) => sm.solve_bad_row(), { own: true });
     });
   }
 
@@ -172,7 +172,10 @@ export class SpringsSmoother extends SpringsFigure {
       backing: () => this.backing(),
       onOpen: () => this.stop(),
       onChange: (shown) => {
-        if (shown) this.hint(null);
+        if (shown) {
+          this.stop(); // a run started while the file was solving would step unseen
+          this.hint(null);
+        }
         this.invalidate();
       },
     });
