@@ -142,8 +142,8 @@ export class SpringsSparsity extends SpringsFigure {
       this.invalidate();
     }));
     /** A key's change of selection shows in the controls too. */
-    const selecting = (f) => (sp) => {
-      f(sp);
+    const selecting = (f) => (...args) => {
+      f(...args);
       this.refresh();
     };
     const move = (key) => this.guard((sp) => {
