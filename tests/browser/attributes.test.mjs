@@ -14,9 +14,8 @@
 // bad value: present is on, absent or "false" off.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { openPage } from './launch.mjs';
+import { FIGURES, openFigures } from './launch.mjs';
 
-const FIGURES = ['springs-smoother', 'springs-sparsity', 'springs-orderings', 'springs-kernels'];
 
 /**
  * Per figure: attribute, a refused value and the refusal's words, a valid
@@ -55,8 +54,7 @@ let problems;
 let close;
 
 before(async () => {
-  ({ page, problems, close } = await openPage());
-  await Promise.all(FIGURES.map((tag) => page.waitForSelector(`${tag}[data-ready]`, { timeout: 60_000 })));
+  ({ page, problems, close } = await openFigures());
 });
 
 after(async () => close?.());

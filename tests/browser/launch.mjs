@@ -44,6 +44,16 @@ export async function openPage({ path = '', viewport = { width: 1100, height: 90
   return { page, problems, base, close };
 }
 
+/** The page's figures, in the chapter's order. */
+export const FIGURES = ['springs-smoother', 'springs-sparsity', 'springs-orderings', 'springs-kernels'];
+
+/** `openPage(options)`, once every figure on it has its first frame (`data-ready`). */
+export async function openFigures(options) {
+  const opened = await openPage(options);
+  await Promise.all(FIGURES.map((tag) => opened.page.waitForSelector(`${tag}[data-ready]`, { timeout: 60_000 })));
+  return opened;
+}
+
 /**
  * Ink and colour count of every canvas in the shadow root of the first
  * element matching `selector`, and whether its backing store is crisp.

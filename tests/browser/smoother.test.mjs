@@ -6,17 +6,15 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
-import { ARTIFACTS, openPage } from './launch.mjs';
+import { ARTIFACTS, openFigures } from './launch.mjs';
 
-const FIGURES = ['springs-smoother', 'springs-sparsity', 'springs-orderings', 'springs-kernels'];
 
 let page;
 let close;
 let problems = [];
 
 before(async () => {
-  ({ page, problems, close } = await openPage());
-  await Promise.all(FIGURES.map((tag) => page.waitForSelector(`${tag}[data-ready]`, { timeout: 60_000 })));
+  ({ page, problems, close } = await openFigures());
 });
 
 after(async () => {
