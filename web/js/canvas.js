@@ -4,7 +4,7 @@
 /**
  * The largest canvas side the renderers accept, in device pixels: Rust's
  * `springs_widgets::canvas::MAX_SIDE_PX`, which the wasm facade does not
- * export yet (so it is written here a second time; see README).
+ * export yet (so it is written here a second time: issue 15, one constant per limit).
  */
 const MAX_SIDE_PX = 4096;
 
