@@ -3,7 +3,8 @@
 use std::time::Instant;
 
 use springs_scenes::g2o;
-use springs_solver::optimizer::{gauss_newton, levenberg_marquardt, GnConfig, LmConfig, Solution};
+use springs_solver::initialize::Init;
+use springs_solver::optimizer::{solve, LmConfig, Method, SolveConfig};
 use springs_solver::ordering::Ordering;
 use springs_solver::Kernel;
 
@@ -13,6 +14,7 @@ use crate::{json, Failure};
 pub const SPEC: Spec = Spec {
     options: &[
         "method",
+        "init",
         "kernel",
         "ordering",
         "out",
@@ -28,11 +30,17 @@ pub const HELP: &str = "\
 springs solve FILE [options]
 
 Reads a g2o (VERTEX_SE2, VERTEX_XY, EDGE_SE2, EDGE_SE2_XY, EDGE_PRIOR_SE2, FIX)
-or TORO (VERTEX2, EDGE2) file and solves it from the file's initial values.
+or TORO (VERTEX2, EDGE2) file, starts it and solves it.
 A file with no prior or FIX gets a prior of sigma = 1e-3 on its first pose.
 
 Options:
-  --method lm|gn              Levenberg-Marquardt (default) or Gauss-Newton
+  --init chordal|odometry|file
+                              the start: headings from the chordal relaxation
+                              then linear positions (default), chained
+                              odometry, or the file's own values; landmarks
+                              start from their first sighting
+  --method dogleg|lm|gn       Powell's dogleg (default), the chapter's
+                              Levenberg-Marquardt, or Gauss-Newton
   --kernel l2|huber:K|cauchy:C|gm:C
                               robust kernel on every factor (default l2)
   --ordering NAME             amd (default), min-degree, chronological,
@@ -71,12 +79,17 @@ pub fn run(args: &Args) -> Result<String, Failure> {
     let [path] = args.positionals.as_slice() else {
         return Err(Failure::Usage(UsageError("solve needs one FILE".into())));
     };
-    let method = args.option("method").unwrap_or("lm");
-    if method != "lm" && method != "gn" {
-        return Err(Failure::Usage(UsageError(format!(
-            "--method must be lm or gn, got '{method}'"
-        ))));
-    }
+    let method_name = args.option("method").unwrap_or("dogleg");
+    let method = Method::from_name(method_name).ok_or_else(|| {
+        Failure::Usage(UsageError(format!(
+            "--method must be dogleg, lm or gn, got '{method_name}'"
+        )))
+    })?;
+    let init: Init = args
+        .option("init")
+        .unwrap_or("chordal")
+        .parse()
+        .map_err(|e| Failure::Usage(UsageError(format!("--init: {e}"))))?;
     let kernel = parse_kernel(args.option("kernel").unwrap_or("l2")).map_err(Failure::Usage)?;
     let ordering =
         parse_ordering(args.option("ordering").unwrap_or("amd")).map_err(Failure::Usage)?;
@@ -100,25 +113,15 @@ pub fn run(args: &Args) -> Result<String, Failure> {
     let graph = &converted.graph;
 
     let started = Instant::now();
-    let solution: Solution = if method == "lm" {
-        let config = LmConfig {
-            max_iterations,
-            relative_tolerance: tolerance,
-            lambda_initial: lambda0,
-            ordering,
-            ..LmConfig::default()
-        };
-        levenberg_marquardt(graph, converted.values.clone(), &config)
-    } else {
-        let config = GnConfig {
-            max_iterations,
-            relative_tolerance: tolerance,
-            ordering,
-            ..GnConfig::default()
-        };
-        gauss_newton(graph, converted.values.clone(), &config)
-    }
-    .map_err(|e| {
+    let config = SolveConfig {
+        method,
+        init,
+        max_iterations,
+        relative_tolerance: tolerance,
+        lambda_initial: lambda0,
+        ordering,
+    };
+    let solved = solve(graph, &converted.values, &config).map_err(|e| {
         // Name the file's vertex id beside the solver's key, and keep the
         // conversion's notes (they often say what is missing).
         let vertex = e
@@ -140,6 +143,7 @@ pub fn run(args: &Args) -> Result<String, Failure> {
         Failure::Input(format!("{path}: {e}{vertex}{notes}"))
     })?;
     let solve_ms = started.elapsed().as_secs_f64() * 1e3;
+    let solution = &solved.solution;
     let report = &solution.report;
 
     if let Some(out) = args.option("out") {
@@ -175,7 +179,9 @@ pub fn run(args: &Args) -> Result<String, Failure> {
             "{}",
             json::object(&[
                 ("file", json::string(path)),
-                ("method", json::string(method)),
+                ("method", json::string(method.name())),
+                ("init", json::string(init.name())),
+                ("start_cost", json::number(solved.start_cost)),
                 ("kernel", json::string(kernel.name())),
                 ("ordering", json::string(ordering_name(args))),
                 ("poses", json::number(solution.values.poses.len() as f64)),
@@ -188,6 +194,13 @@ pub fn run(args: &Args) -> Result<String, Failure> {
                 ("final_cost", json::number(report.final_cost())),
                 ("iterations", json::number(report.iterations() as f64)),
                 ("termination", json::string(report.termination.describe())),
+                ("converged", solved.converged.to_string()),
+                ("reason", json::string(&solved.verdict())),
+                ("gradient_norm", json::number(solved.gradient_norm)),
+                (
+                    "predicted_decrease",
+                    json::number(solved.predicted_decrease)
+                ),
                 ("nnz_omega", json::number(report.nnz_omega as f64)),
                 ("nnz_l", json::number(report.nnz_l as f64)),
                 ("read_ms", json::number(read_ms)),
@@ -213,9 +226,19 @@ pub fn run(args: &Args) -> Result<String, Failure> {
             "iter",
             "J",
             "",
-            "lambda",
+            if method == Method::Dogleg {
+                "radius"
+            } else {
+                "lambda"
+            },
             "|step|",
             "gain"
+        );
+        outln!(
+            out,
+            "start: {init}, J = {:.9}; method: {}",
+            solved.start_cost,
+            method.name()
         );
         outln!(out, "{:>4}  {:>18.9}", 0, report.initial_cost);
         for t in &report.trials {
@@ -238,6 +261,12 @@ pub fn run(args: &Args) -> Result<String, Failure> {
             report.termination.describe(),
             report.nnz_omega,
             report.nnz_l
+        );
+        outln!(
+            out,
+            "{}; |g| = {:.3e}",
+            solved.verdict(),
+            solved.gradient_norm
         );
         outln!(out, "read {read_ms:.1} ms, solve {solve_ms:.1} ms");
     }

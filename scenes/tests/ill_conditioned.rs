@@ -7,16 +7,20 @@
 //!
 //! Measured (seeds 1 / 7 / 42, dead-reckoning start): ours 31 / 58 / 28
 //! trials at every scale; λI 5 / 6 trials at scale 1 but 27 / 55 at 1e-12.
-//! Not covered, because it fails today: from a start whose headings drift
-//! 0.01 rad per step, ours needs 57 / 92 trials and stops on the 100-trial
-//! cap for seed 42 (1.3e-6 above the minimum); at 0.03 rad GN and λI
-//! converge in 6 while ours stops on the cap 98× above the minimum (seed 1)
-//! with λ stuck near 0.3 — the Marquardt diagonal over-damps the valley.
+//! From a start whose headings drift 0.01 rad per step, the chapter's LM
+//! needs 57 / 92 trials and stops on the 100-trial cap for seed 42 (1.3e-6
+//! above the minimum); at 0.03 rad GN and λI converge in 6 while it stops
+//! on the cap 98× above the minimum (seed 1) with λ stuck near 0.3 — the
+//! Marquardt diagonal over-damps the valley. The default solve (Powell's
+//! dogleg, from that start or from the chordal one) converges there: the
+//! last test.
 
 use springs_scenes::ill_conditioned::{ill_conditioned, information_range, IllConditioned};
 use springs_scenes::scene::Scene;
+use springs_solver::initialize::Init;
 use springs_solver::optimizer::{
-    gauss_newton, levenberg_marquardt, GnConfig, LmConfig, Solution, Termination,
+    gauss_newton, levenberg_marquardt, solve, GnConfig, LmConfig, Solution, SolveConfig,
+    Termination,
 };
 
 const SEEDS: [u64; 3] = [1, 7, 42];
@@ -148,4 +152,35 @@ fn an_unscaled_lambda_identity_slows_down_as_the_information_shrinks() {
     assert_eq!(stalled.termination, Termination::MaxIterations);
     let ours = lm(&s, &LmConfig::default()).report;
     assert_eq!(ours.termination, Termination::Converged);
+}
+
+#[test]
+fn the_default_solve_converges_from_a_drifting_start() {
+    for bias in [0.01, 0.02, 0.03] {
+        for seed in SEEDS {
+            let s = scene_from(seed, 1.0, bias);
+            let j_gn = gn(&s).report.final_cost();
+            for init in [Init::File, Init::Chordal] {
+                let config = SolveConfig {
+                    init,
+                    ..SolveConfig::default()
+                };
+                let solved = solve(s.graph(), &s.initial, &config).expect("the solve runs");
+                let j = solved.solution.report.final_cost();
+                println!(
+                    "bias {bias} seed {seed} {init}: J {j:.12e} (GN {j_gn:.12e}) in {} trials",
+                    solved.solution.report.iterations()
+                );
+                assert!(
+                    solved.converged,
+                    "bias {bias} seed {seed} {init}: {}",
+                    solved.verdict()
+                );
+                assert!(
+                    j <= j_gn * (1.0 + 1e-6),
+                    "bias {bias} seed {seed} {init}: J {j:e} vs GN {j_gn:e}"
+                );
+            }
+        }
+    }
 }

@@ -13,6 +13,7 @@ pub mod error;
 pub mod factors;
 pub mod geometry;
 pub mod graph;
+pub mod initialize;
 pub mod kernels;
 pub mod linear;
 pub mod marginals;

@@ -34,6 +34,23 @@ impl NormalEquations {
             .collect()
     }
 
+    /// `y ← Ω x`, reading the stored upper triangle as the symmetric Ω.
+    pub fn omega_times(&self, pattern: &OmegaPattern, x: &[f64], y: &mut [f64]) {
+        y.iter_mut().for_each(|v| *v = 0.0);
+        let (col_ptr, row_idx) = (pattern.col_ptr(), pattern.row_idx());
+        for c in 0..pattern.dim() {
+            let mut yc = 0.0;
+            let range = col_ptr[c]..col_ptr[c + 1];
+            for (&r, &v) in row_idx[range.clone()].iter().zip(&self.omega[range]) {
+                y[r] += v * x[c];
+                if r != c {
+                    yc += v * x[r];
+                }
+            }
+            y[c] += yc;
+        }
+    }
+
     /// Ω as a dense symmetric matrix, for tests and small figures.
     pub fn omega_dense(&self, pattern: &OmegaPattern) -> nalgebra::DMatrix<f64> {
         let n = pattern.dim();

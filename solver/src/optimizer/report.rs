@@ -11,7 +11,8 @@ pub struct Trial {
     /// J at `y ⊞ Δ`.
     pub cost: f64,
     pub accepted: bool,
-    /// The damping this trial was solved with (0 for Gauss–Newton).
+    /// The damping λ this trial was solved with (Levenberg–Marquardt; 0 for
+    /// Gauss–Newton), or the trust-region radius Δ (dogleg).
     pub lambda: f64,
     /// ‖Δ‖.
     pub step_norm: f64,
@@ -34,6 +35,9 @@ pub enum Termination {
     MaxIterations,
     /// λ grew past λmax: no descent step could be found.
     LambdaTooLarge,
+    /// The trust region shrank below its minimum: no descent step could be
+    /// found.
+    TrustRegionTooSmall,
 }
 
 impl Termination {
@@ -45,6 +49,7 @@ impl Termination {
             Termination::ZeroCost => "converged: cost is zero",
             Termination::MaxIterations => "stopped at the iteration cap",
             Termination::LambdaTooLarge => "stopped: damping exceeded its maximum",
+            Termination::TrustRegionTooSmall => "stopped: the trust region shrank to nothing",
         }
     }
 }

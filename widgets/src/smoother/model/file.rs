@@ -1,18 +1,20 @@
-//! A reader's own pose graph on w15.1: a g2o or TORO file, read, converted
-//! and solved by Levenberg–Marquardt one trial at a time (so a worker can
-//! report progress between trials), and drawn as the smoother draws the
-//! Apartment — poses, and every factor a spring coloured by its residual.
+//! A reader's own pose graph on w15.1: a g2o or TORO file, read, converted,
+//! started and solved by Springs' default back end (the chordal start and
+//! Powell's dogleg, as `springs solve`; see `springs_solver::optimizer::solve`)
+//! one trial at a time (so a worker can report progress between trials), and
+//! drawn as the smoother draws the Apartment — poses, and every factor a
+//! spring coloured by its residual.
 //!
 //! The reading and the conversion are springs-scenes' (`g2o::read`,
 //! `g2o::to_factor_graph`: line-numbered errors, the σ = 1e-3 anchor when a
 //! file has no gauge); the solve is springs-solver's. Here: the glue, the
 //! progress estimate and the view.
 //!
-//! **Progress.** LM stops when an accepted step lowers J by less than the
+//! **Progress.** The solve stops when a step lowers J by less than the
 //! relative tolerance τ, and on these graphs the relative decrease dₖ falls
 //! roughly geometrically, so `ln(d₁/dₖ) / ln(d₁/τ)` estimates the fraction of
 //! the way to that stop. [`FileSolve::progress`] is the running maximum of
-//! that and of trials / the trial cap, and 1 once LM has stopped.
+//! that and of trials / the trial cap, and 1 once the solve has stopped.
 //!
 //! ```
 //! use springs_widgets::smoother::FileSolve;
@@ -29,7 +31,8 @@
 //! ```
 
 use springs_scenes::g2o;
-use springs_solver::optimizer::{LevenbergMarquardt, LmConfig, Termination, Workspace};
+use springs_solver::initialize::{initialize, Init};
+use springs_solver::optimizer::{Dogleg, DoglegConfig, Termination, Workspace};
 use springs_solver::{FactorGraph, Key};
 use tiny_skia::Pixmap;
 
@@ -46,23 +49,31 @@ pub struct FileSolve {
     kinds: Vec<SpringKind>,
     notes: Vec<String>,
     workspace: Workspace,
-    lm: LevenbergMarquardt,
-    config: LmConfig,
+    solver: Dogleg,
+    config: DoglegConfig,
+    /// The start the solve began from.
+    init: Init,
     /// The relative decrease of the first accepted step.
     first_decrease: Option<f64>,
     progress: f64,
 }
 
 impl FileSolve {
-    /// Reads `text` (g2o or TORO, detected), converts it and sets up LM from
-    /// the file's initial values. `name` is for messages only.
+    /// Reads `text` (g2o or TORO, detected), converts it and sets up the
+    /// default solve from the chordal start. `name` is for messages only.
     pub fn parse(name: &str, text: &str) -> Result<FileSolve, SmootherError> {
+        Self::parse_from(name, text, Init::Chordal)
+    }
+
+    /// As [`parse`](Self::parse), from the start `init` makes of the file.
+    pub fn parse_from(name: &str, text: &str, init: Init) -> Result<FileSolve, SmootherError> {
         let file = g2o::read(text)?;
         let converted = g2o::to_factor_graph(&file)?;
-        let config = LmConfig::default();
+        let config = DoglegConfig::default();
         let graph = converted.graph;
-        let mut workspace = Workspace::new(&graph, &converted.values, &config.ordering)?;
-        let lm = LevenbergMarquardt::new(&graph, &mut workspace, converted.values, config.clone())?;
+        let start = initialize(&graph, &converted.values, init)?;
+        let mut workspace = Workspace::new(&graph, &start, &config.ordering)?;
+        let solver = Dogleg::new(&graph, &mut workspace, start, config.clone())?;
         let kinds = graph.factors().iter().map(|f| kind(f.keys())).collect();
         Ok(FileSolve {
             name: name.to_string(),
@@ -70,20 +81,22 @@ impl FileSolve {
             kinds,
             notes: converted.conversion.notes,
             workspace,
-            lm,
+            solver,
             config,
+            init,
             first_decrease: None,
             progress: 0.0,
         })
     }
 
-    /// One LM trial; false once LM has stopped.
+    /// One trial; false once the solve has stopped.
     pub fn step(&mut self) -> Result<bool, SmootherError> {
-        let Some(trial) = self.lm.step(&self.graph, &mut self.workspace)? else {
+        let Some(trial) = self.solver.step(&self.graph, &mut self.workspace)? else {
             return Ok(false);
         };
         let (before, after, accepted) = (trial.cost_before, trial.cost, trial.accepted);
-        let mut estimate = self.lm.report().iterations() as f64 / self.config.max_iterations as f64;
+        let mut estimate =
+            self.solver.report().iterations() as f64 / self.config.max_iterations as f64;
         if accepted && before > 0.0 {
             let d = (before - after) / before;
             let tau = self.config.relative_tolerance;
@@ -100,7 +113,7 @@ impl FileSolve {
         &self.name
     }
 
-    /// How far the solve is, in [0, 1]: an estimate while LM runs (see the
+    /// How far the solve is, in [0, 1]: an estimate while the solve runs (see the
     /// module docs), 1 once it has stopped.
     pub fn progress(&self) -> f64 {
         if self.done() {
@@ -111,12 +124,12 @@ impl FileSolve {
     }
 
     pub fn done(&self) -> bool {
-        self.lm.is_done()
+        self.solver.is_done()
     }
 
-    /// LM trials so far.
+    /// Trials so far.
     pub fn iterations(&self) -> usize {
-        self.lm.report().iterations()
+        self.solver.report().iterations()
     }
 
     /// The trial cap.
@@ -126,19 +139,24 @@ impl FileSolve {
 
     /// J = ½ Σ ‖r̃‖² at the current estimate.
     pub fn cost(&self) -> f64 {
-        self.lm.cost()
+        self.solver.cost()
+    }
+
+    /// The start the solve began from.
+    pub fn init(&self) -> Init {
+        self.init
     }
 
     pub fn initial_cost(&self) -> f64 {
-        self.lm.report().initial_cost
+        self.solver.report().initial_cost
     }
 
     pub fn poses(&self) -> usize {
-        self.lm.values().poses.len()
+        self.solver.values().poses.len()
     }
 
     pub fn landmarks(&self) -> usize {
-        self.lm.values().landmarks.len()
+        self.solver.values().landmarks.len()
     }
 
     pub fn factors(&self) -> usize {
@@ -161,21 +179,23 @@ impl FileSolve {
 
     /// Where the solve stands, in words.
     pub fn status(&self) -> String {
-        let report = self.lm.report();
+        let report = self.solver.report();
         let n = report.iterations();
         let trials = if n == 1 { "trial" } else { "trials" };
         let j = format!("J = {}", cost_text(self.cost()));
         match report.termination {
-            Termination::Running if n == 0 => format!("{j}, before any LM trial"),
-            Termination::Running => format!("{j} after {n} LM {trials}"),
-            t => format!("{}: {j} after {n} LM {trials}", t.describe()),
+            Termination::Running if n == 0 => {
+                format!("{j} from the {} start, before any trial", self.init)
+            }
+            Termination::Running => format!("{j} after {n} dogleg {trials}"),
+            t => format!("{}: {j} after {n} dogleg {trials}", t.describe()),
         }
     }
 
     /// The graph as the smoother draws it: the estimate, every factor a
     /// spring, the cost inset; no floor plan, truth or dead reckoning.
     pub fn view(&self) -> SmootherView {
-        let values = self.lm.values();
+        let values = self.solver.values();
         let springs = self
             .graph
             .factors()
@@ -196,7 +216,7 @@ impl FileSolve {
                 }
             })
             .collect();
-        let report = self.lm.report();
+        let report = self.solver.report();
         SmootherView {
             estimate: poses(values),
             landmarks: values.landmarks.iter().map(|m| [m.x, m.y]).collect(),
