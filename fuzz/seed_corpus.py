@@ -130,6 +130,11 @@ VERTEX_SE2 3 6 5 0
 EDGE_SE2 0 1 1 0 0 1 0 0 1 0 1
 EDGE_SE2 2 3 1 0 0 1 0 0 1 0 1
 """,
+    # A byte-order mark before the first tag (an edge), and terminal escapes
+    # and a NUL in an unknown tag: read, not echoed raw.
+    "bom_escapes.g2o": "\ufeffEDGE_SE2 0 1 1 0 0 1 0 0 1 0 1\n"
+    "VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0\n"
+    "PWN\x1b]0;owned\x07\x1b[2J\x00 1 2\n",
 }
 
 if __name__ == "__main__":
@@ -138,5 +143,6 @@ if __name__ == "__main__":
         os.makedirs(folder, exist_ok=True)
         for name, data in files.items():
             mode = "wb" if isinstance(data, bytes) else "w"
-            with open(os.path.join(folder, name), mode) as f:
+            extra = {} if isinstance(data, bytes) else {"encoding": "utf-8", "newline": ""}
+            with open(os.path.join(folder, name), mode, **extra) as f:
                 f.write(data)

@@ -77,18 +77,22 @@ impl Args {
         self.switches.iter().any(|s| s == name)
     }
 
-    /// A numeric option within `[lo, hi]`, or its default.
-    pub fn number<T>(&self, name: &str, default: T, lo: T, hi: T) -> Result<T, UsageError>
-    where
-        T: std::str::FromStr + PartialOrd + Copy + fmt::Display,
-    {
+    /// A numeric option within `[lo, hi]`, or its default. NaN and ±∞ are
+    /// refused by name (a plain `v < lo || v > hi` would let NaN through).
+    pub fn number<T: Number>(&self, name: &str, default: T, lo: T, hi: T) -> Result<T, UsageError> {
         match self.option(name) {
             None => Ok(default),
             Some(text) => {
                 let v: T = text
                     .parse()
                     .map_err(|_| UsageError(format!("--{name}: '{text}' is not a number")))?;
-                if v < lo || v > hi {
+                if !v.is_finite() {
+                    return Err(UsageError(format!(
+                        "--{name} must be a finite number, got {v}"
+                    )));
+                }
+                // Written so that anything unordered (NaN) fails too.
+                if !(v >= lo && v <= hi) {
                     return Err(UsageError(format!(
                         "--{name} must be between {lo} and {hi}, got {v}"
                     )));
@@ -96,6 +100,34 @@ impl Args {
                 Ok(v)
             }
         }
+    }
+}
+
+/// What [`Args::number`] reads: a number that may or may not be finite.
+pub trait Number: std::str::FromStr + PartialOrd + Copy + fmt::Display {
+    fn is_finite(self) -> bool;
+}
+
+macro_rules! whole_numbers {
+    ($($t:ty),*) => {$(
+        impl Number for $t {
+            fn is_finite(self) -> bool {
+                true
+            }
+        }
+    )*};
+}
+whole_numbers!(u32, u64, usize);
+
+impl Number for f32 {
+    fn is_finite(self) -> bool {
+        f32::is_finite(self)
+    }
+}
+
+impl Number for f64 {
+    fn is_finite(self) -> bool {
+        f64::is_finite(self)
     }
 }
 
@@ -132,5 +164,23 @@ mod tests {
             .unwrap()
             .number("seed", 0u64, 0, 9)
             .is_err());
+    }
+
+    #[test]
+    fn nan_and_infinities_are_refused_by_name() {
+        const FLOATS: Spec = Spec {
+            options: &["tolerance"],
+            switches: &[],
+            max_positionals: 0,
+        };
+        for text in ["nan", "NaN", "inf", "-inf", "infinity"] {
+            let a = Args::parse(&["--tolerance".into(), text.into()], &FLOATS).unwrap();
+            let e = a
+                .number("tolerance", 0.5f64, 0.0, f64::INFINITY)
+                .unwrap_err();
+            assert!(e.0.starts_with("--tolerance must be"), "{text}: {e}");
+            let e = a.number("tolerance", 0.5f32, 0.0, 1.0).unwrap_err();
+            assert!(e.0.starts_with("--tolerance must be"), "{text}: {e}");
+        }
     }
 }

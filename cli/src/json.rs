@@ -8,7 +8,11 @@ pub fn string(s: &str) -> String {
             '"' => out.push_str("\\\""),
             '\\' => out.push_str("\\\\"),
             '\n' => out.push_str("\\n"),
-            c if (c as u32) < 0x20 => out.push_str(&format!("\\u{:04x}", c as u32)),
+            // Every control character (C0, DEL, C1) and bidi override, so
+            // the terminal pass (`escape`) finds nothing left to change.
+            c if springs_scenes::g2o::needs_escape(c) => {
+                out.push_str(&format!("\\u{:04x}", c as u32))
+            }
             c => out.push(c),
         }
     }
@@ -40,6 +44,7 @@ mod tests {
     #[test]
     fn escapes_and_nulls() {
         assert_eq!(string("a\"b\\c\n"), "\"a\\\"b\\\\c\\n\"");
+        assert_eq!(string("\u{1b}\u{9b}\u{7f}"), "\"\\u001b\\u009b\\u007f\"");
         assert_eq!(number(f64::NAN), "null");
         assert_eq!(number(0.5), "0.5");
         assert_eq!(object(&[("x", number(1.0))]), "{\"x\":1.0}");

@@ -10,9 +10,12 @@ macro_rules! outln {
 }
 
 mod args;
+mod budget;
 mod chapter;
+mod escape;
 mod json;
 mod order;
+mod out_file;
 mod render;
 mod scene;
 mod solve;
@@ -36,7 +39,7 @@ const HELP: &str = "\
 springs: the engine behind chapter 15's live figures, from the command line
 
 Usage:
-  springs solve FILE.g2o [--method lm|gn] [--kernel l2|huber:K|cauchy:C|gm:C] [--json] [--out RESULT.g2o]
+  springs solve FILE.g2o [--method lm|gn] [--kernel l2|huber:K|cauchy:C|gm:C] [--json] [--out RESULT.g2o [--force]] [--memory-limit SIZE]
   springs order FILE.g2o | --preset SCENE [--seed N] [--json]
   springs render smoother|sparsity|orderings|kernels --out FILE.png [--scene S] [--seed N] [--width W --height H] [--dpr D]
   springs scene apartment|hub|loop|chain[:N]|synthetic:N [--seed N] --out FILE.g2o
@@ -69,6 +72,7 @@ fn main() -> ExitCode {
             return ExitCode::SUCCESS;
         }
         other => {
+            let other = escape::for_terminal(other);
             eprintln!("springs: unknown command '{other}'\n\n{HELP}");
             return ExitCode::from(2);
         }
@@ -76,6 +80,7 @@ fn main() -> ExitCode {
     let args = match Args::parse(rest, spec) {
         Ok(a) => a,
         Err(e) => {
+            let e = escape::for_terminal(&e.to_string());
             eprintln!("springs {command}: {e}\n\n{help}");
             return ExitCode::from(2);
         }
@@ -87,14 +92,17 @@ fn main() -> ExitCode {
     match run(&args) {
         Ok(text) => {
             // A closed pipe (`springs solve … | head`) is not an error.
+            let text = escape::for_terminal(&text);
             let _ = std::io::Write::write_all(&mut std::io::stdout().lock(), text.as_bytes());
             ExitCode::SUCCESS
         }
         Err(Failure::Usage(e)) => {
+            let e = escape::for_terminal(&e.to_string());
             eprintln!("springs {command}: {e}\n\n{help}");
             ExitCode::from(2)
         }
         Err(Failure::Input(message)) => {
+            let message = escape::for_terminal(&message);
             eprintln!("springs {command}: {message}");
             ExitCode::from(1)
         }

@@ -19,8 +19,9 @@ pub const SPEC: Spec = Spec {
         "max-iterations",
         "tolerance",
         "lambda0",
+        "memory-limit",
     ],
-    switches: &["json", "help"],
+    switches: &["json", "help", "force"],
     max_positionals: 1,
 };
 
@@ -42,8 +43,16 @@ Options:
   --lambda0 L                 LM's initial damping, relative to diag(Omega)
                               (default 1e-3, the chapter's; 1e-5 is GTSAM's and
                               takes M3500 from 30 trials to 12)
-  --out RESULT.g2o            write the solved estimate (same ids and edges)
+  --out RESULT.g2o            write the solved estimate into a copy of FILE
+                              (only vertex lines change; comments and unknown
+                              lines stay). Refuses FILE itself without --force
+  --force                     let --out overwrite FILE
+  --memory-limit SIZE         refuse a solve whose estimated memory is over
+                              SIZE (4G, 512M, bytes); default: the least of
+                              MemAvailable, half of MemTotal, a cgroup limit
   --json                      print the report as JSON
+
+Files over 268435456 bytes (256 MiB) and lines over 1048576 bytes are refused.
 
 Costs are J = sum of rho(e); for l2 that is 1/2 sum |r|^2 with r whitened.
 Exit status: 0 solved, 1 bad input (file and line named), 2 bad arguments.";
@@ -91,6 +100,8 @@ pub fn run(args: &Args) -> Result<String, Failure> {
         .number("lambda0", LmConfig::default().lambda_initial, 1e-12, 1e6)
         .map_err(Failure::Usage)?;
 
+    crate::out_file::check_target(args, path)?;
+
     let started = Instant::now();
     let file = g2o::read_file(path).map_err(|e| Failure::Input(format!("{path}: {e}")))?;
     let mut converted =
@@ -98,6 +109,7 @@ pub fn run(args: &Args) -> Result<String, Failure> {
     let read_ms = started.elapsed().as_secs_f64() * 1e3;
     converted.graph.set_kernel(kernel);
     let graph = &converted.graph;
+    crate::budget::guard(args, path, graph, &converted.values, &ordering)?;
 
     let started = Instant::now();
     let solution: Solution = if method == "lm" {
@@ -143,10 +155,8 @@ pub fn run(args: &Args) -> Result<String, Failure> {
     let report = &solution.report;
 
     if let Some(out) = args.option("out") {
-        let back = g2o::write_back(&file, &converted.conversion, &solution.values)
-            .map_err(|e| Failure::Input(format!("{out}: {e}")))?;
-        std::fs::write(out, g2o::write_g2o(&back))
-            .map_err(|e| Failure::Input(format!("{out}: {e}")))?;
+        let (c, v) = (&converted.conversion, &solution.values);
+        crate::out_file::write_result(out, path, &file, c, v)?;
     }
 
     if args.switch("json") {

@@ -146,8 +146,8 @@ fn an_empty_file_is_refused() {
 
 #[test]
 fn a_100_mb_line_is_refused_without_holding_it() {
-    // From a stream (what `springs solve` reads): the line is skipped to its
-    // end and counted, never buffered past MAX_LINE_BYTES.
+    // From a stream (what `springs solve` reads): refused once it passes
+    // MAX_LINE_BYTES, never buffered past it, and not read to its end.
     let len = 100 * 1024 * 1024;
     let head = b"VERTEX_SE2 0 0 0 0\n# ";
     let tail = b"\nVERTEX_SE2 1 1 0 0\n";
@@ -160,11 +160,14 @@ fn a_100_mb_line_is_refused_without_holding_it() {
     assert_eq!(
         e.kind,
         G2oErrorKind::LineTooLong {
-            len: len as usize + 2,
             limit: MAX_LINE_BYTES
         }
     );
-    assert!(e.to_string().contains("104857602 bytes long"), "{e}");
+    assert!(
+        e.to_string()
+            .contains("the line is longer than 1048576 bytes"),
+        "{e}"
+    );
 }
 
 trait TakeBytes: std::io::Read + Sized {
@@ -259,4 +262,76 @@ fn a_false_closure_of_a_million_metres_is_survived() {
         );
         assert!(bad.weight(k2, &s.values).unwrap() < 1e-9);
     }
+}
+
+#[test]
+fn a_byte_order_mark_is_skipped_by_every_reader() {
+    // The mark on the first line, which is an edge: it used to stick to the
+    // tag, so the edge was skipped as an unknown "\u{feff}EDGE_SE2".
+    let text = format!("\u{feff}{}{POSES}", edge(0, 1, "1", UNIT));
+    let from_str = g2o::read(&text).unwrap();
+    assert_eq!(from_str.edges.len(), 1);
+    assert!(
+        from_str.unknown_tags.is_empty(),
+        "{:?}",
+        from_str.unknown_tags
+    );
+    assert_eq!(from_str.edge_lines, [1]);
+    let from_stream = g2o::read_from(text.as_bytes()).unwrap();
+    assert_eq!(from_stream, from_str);
+    let path = std::env::temp_dir().join(format!("springs-bom-{}.g2o", std::process::id()));
+    std::fs::write(&path, &text).unwrap();
+    let from_file = g2o::read_file(&path);
+    let _ = std::fs::remove_file(&path);
+    assert_eq!(from_file.unwrap(), from_str);
+    // Only a leading mark is skipped: one further down is part of its tag.
+    let later = format!("{POSES}\u{feff}{}", edge(0, 1, "1", UNIT));
+    assert_eq!(g2o::read(&later).unwrap().unknown_line_count(), 1);
+}
+
+#[test]
+fn control_characters_from_a_file_are_escaped_in_every_message() {
+    // An unknown tag holding a terminal title sequence and a clear screen.
+    let tag = "PWN\u{1b}]0;owned\u{7}\u{1b}[2J";
+    let text = format!("{POSES}{tag} 1 2 3\n{}", edge(0, 1, "1", UNIT));
+    let converted = g2o::to_factor_graph(&g2o::read(&text).unwrap()).unwrap();
+    let note = converted
+        .conversion
+        .notes
+        .iter()
+        .find(|n| n.contains("PWN"))
+        .expect("a note for the unknown tag");
+    assert!(!note.chars().any(g2o::needs_escape), "{note:?}");
+    assert!(
+        note.contains("PWN\\u{1b}]0;owned\\u{7}\\u{1b}[2J"),
+        "{note}"
+    );
+    // A NUL and an ESC in a number field, quoted by the error.
+    let text = format!("{POSES}EDGE_SE2 0 1 1\u{0}\u{1b}[31m 0 0 {UNIT}\n");
+    let e = g2o::read(&text).unwrap_err().to_string();
+    assert!(!e.chars().any(g2o::needs_escape), "{e:?}");
+    assert!(e.contains("'1\\u{0}\\u{1b}[31m'"), "{e}");
+}
+
+#[test]
+fn a_file_over_the_size_limit_is_refused_with_its_size() {
+    // A sparse file: 300 MiB long, no disk used, refused before reading.
+    let path = std::env::temp_dir().join(format!("springs-huge-{}.g2o", std::process::id()));
+    let f = std::fs::File::create(&path).unwrap();
+    f.set_len(300 << 20).unwrap();
+    drop(f);
+    let e = g2o::read_file(&path);
+    let _ = std::fs::remove_file(&path);
+    let e = e.unwrap_err();
+    assert_eq!(
+        e.kind,
+        G2oErrorKind::FileTooLarge {
+            size: Some(300 << 20),
+            limit: g2o::MAX_FILE_BYTES
+        }
+    );
+    assert_eq!(
+        e.to_string(),
+        "the file is 314572800 bytes; files over 268435456 bytes (256 MiB) are refused"
+    );
 }

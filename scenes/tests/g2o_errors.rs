@@ -301,16 +301,14 @@ fn line_too_long_from_a_string() {
     assert_eq!(
         e.kind,
         G2oErrorKind::LineTooLong {
-            len: MAX_LINE_BYTES + 2,
             limit: MAX_LINE_BYTES
         }
     );
     assert_eq!(
         e.to_string(),
         format!(
-            "line 3: the line is {} bytes long; lines over {} bytes are refused",
-            MAX_LINE_BYTES + 2,
-            MAX_LINE_BYTES
+            "line 3: the line is longer than {MAX_LINE_BYTES} bytes, the most a line may hold; \
+             reading stopped there"
         )
     );
     // Exactly at the limit is fine.
@@ -318,32 +316,38 @@ fn line_too_long_from_a_string() {
     assert!(g2o::read(&ok).is_ok());
 }
 
-/// An endless stream of one line: 64 MiB of `7`, never a newline. The reader
-/// must refuse it without holding it (it keeps at most the limit).
+/// An endless stream of one line: `7` forever, never a newline, counting
+/// what was read. The reader must refuse it without holding it, and stop
+/// reading just past the limit (it used to wait for a newline forever).
 struct Endless {
-    left: usize,
+    read: usize,
 }
 
-impl Read for Endless {
+impl Read for &mut Endless {
     fn read(&mut self, buf: &mut [u8]) -> io::Result<usize> {
-        let n = buf.len().min(self.left);
-        buf[..n].fill(b'7');
-        self.left -= n;
-        Ok(n)
+        buf.fill(b'7');
+        self.read += buf.len();
+        Ok(buf.len())
     }
 }
 
 #[test]
-fn line_too_long_from_a_stream() {
-    let stream = io::Cursor::new(TWO_POSES.as_bytes()).chain(Endless { left: 64 << 20 });
+fn line_too_long_from_an_endless_stream() {
+    let mut endless = Endless { read: 0 };
+    let stream = io::Cursor::new(TWO_POSES.as_bytes()).chain(&mut endless);
     let e = g2o::read_from(BufReader::new(stream)).unwrap_err();
     assert_eq!(e.line, 3);
     assert_eq!(
         e.kind,
         G2oErrorKind::LineTooLong {
-            len: 64 << 20,
             limit: MAX_LINE_BYTES
         }
+    );
+    // At most one buffer (8 KiB) past the limit.
+    assert!(
+        endless.read <= MAX_LINE_BYTES + (8 << 10),
+        "{}",
+        endless.read
     );
 }
 

@@ -2,6 +2,7 @@
 
 use std::fmt;
 
+use crate::linear::SolveEstimate;
 use crate::variables::Key;
 
 #[derive(Clone, Debug, PartialEq)]
@@ -24,6 +25,14 @@ pub enum SolverError {
     TopologyChanged,
     /// faer could not allocate its workspace.
     OutOfMemory,
+    /// The solve would take more memory than its budget: refused before
+    /// the factorization is set up, with the estimate and the first
+    /// ordering whose estimate fits (`None`: none does).
+    OverBudget {
+        estimate: Box<SolveEstimate>,
+        budget: u64,
+        fits: Option<Box<SolveEstimate>>,
+    },
 }
 
 impl fmt::Display for SolverError {
@@ -59,7 +68,44 @@ impl fmt::Display for SolverError {
                  build a new workspace after adding or removing factors"
             ),
             SolverError::OutOfMemory => write!(f, "out of memory for the sparse factorization"),
+            SolverError::OverBudget {
+                estimate,
+                budget,
+                fits,
+            } => {
+                write!(
+                    f,
+                    "the solve would take about {} ({} bytes; nnz(L) = {} under the {} \
+                     ordering), over the memory budget of {} ({budget} bytes); refused before \
+                     factorizing",
+                    bytes(estimate.bytes),
+                    estimate.bytes,
+                    estimate.counts.nnz_l,
+                    estimate.ordering.name(),
+                    bytes(*budget)
+                )?;
+                match fits {
+                    Some(e) => write!(
+                        f,
+                        ". The {} ordering would fit: about {} (nnz(L) = {})",
+                        e.ordering.name(),
+                        bytes(e.bytes),
+                        e.counts.nnz_l
+                    ),
+                    None => write!(f, ". No ordering fits; raise the budget"),
+                }
+            }
         }
+    }
+}
+
+/// Bytes in MiB, or GiB from 1 GiB on.
+fn bytes(b: u64) -> String {
+    let mib = b as f64 / f64::from(1u32 << 20);
+    if mib >= 1024.0 {
+        format!("{:.1} GiB", mib / 1024.0)
+    } else {
+        format!("{mib:.1} MiB")
     }
 }
 

@@ -15,6 +15,7 @@ use super::convert_error::{ConvertError, ConvertErrorKind};
 use super::information::Information;
 use super::layout as lay;
 use super::model::{Edge, Format, PointVertex, PoseGraphFile, PoseVertex, VertexKind};
+use super::printable::printable;
 
 /// σ of the prior that anchors the first pose of a file with no gauge of its
 /// own, on x, y (metres) and θ (radians).
@@ -257,7 +258,8 @@ pub fn to_factor_graph(file: &PoseGraphFile) -> Result<Converted, ConvertError> 
         }
     }
     for (tag, count) in &file.unknown_tags {
-        notes.push(format!("skipped {count} line(s) tagged {tag}"));
+        // The tag is the file's: shown with its control characters escaped.
+        notes.push(format!("skipped {count} line(s) tagged {}", printable(tag)));
     }
     notes.extend(connectivity_notes(&graph, &ids, &values));
 

@@ -4,6 +4,7 @@
 use std::fmt;
 
 use super::model::{Format, VertexKind};
+use super::printable::printable;
 
 /// A file that could not be read, and the line where that became clear.
 ///
@@ -87,9 +88,14 @@ pub enum G2oErrorKind {
     /// The file defines no vertices (it may be empty, all comments, or only
     /// unknown tags).
     Empty,
-    /// A line longer than the limit; `len` is its length in bytes, without
-    /// the newline. The reader never holds more than `limit` bytes of it.
-    LineTooLong { len: usize, limit: usize },
+    /// A line longer than `limit` bytes (without the newline). The readers
+    /// stop as soon as it passes the limit, so its full length is not known
+    /// (a stream may never send the newline).
+    LineTooLong { limit: usize },
+    /// More than `limit` bytes in all: `size` is the file's size when the
+    /// file said it up front, `None` when reading stopped at the limit (a
+    /// pipe, a device; then `line` is where it stopped).
+    FileTooLarge { size: Option<u64>, limit: u64 },
     /// A line (outside its comment) that is not UTF-8.
     InvalidUtf8,
     /// The operating system could not open or read the file.
@@ -103,16 +109,17 @@ pub enum G2oErrorKind {
 pub const MAX_QUOTED_BYTES: usize = 40;
 
 /// `text`, clipped at a character boundary to [`MAX_QUOTED_BYTES`], with an
-/// ellipsis when something was cut.
+/// ellipsis when something was cut, and its control characters escaped
+/// ([`printable`]): it is shown to a reader.
 pub(crate) fn quote(text: &str) -> String {
     if text.len() <= MAX_QUOTED_BYTES {
-        return text.to_owned();
+        return printable(text);
     }
     let mut end = MAX_QUOTED_BYTES;
     while !text.is_char_boundary(end) {
         end -= 1;
     }
-    format!("{}…", &text[..end])
+    format!("{}…", printable(&text[..end]))
 }
 
 impl G2oError {
@@ -197,9 +204,24 @@ impl fmt::Display for G2oErrorKind {
                  {format} file; g2o and TORO tags must not be mixed"
             ),
             Empty => f.write_str("the file defines no vertices"),
-            LineTooLong { len, limit } => write!(
+            LineTooLong { limit } => write!(
                 f,
-                "the line is {len} bytes long; lines over {limit} bytes are refused"
+                "the line is longer than {limit} bytes, the most a line may hold; reading \
+                 stopped there"
+            ),
+            FileTooLarge {
+                size: Some(size),
+                limit,
+            } => write!(
+                f,
+                "the file is {size} bytes; files over {limit} bytes ({} MiB) are refused",
+                limit >> 20
+            ),
+            FileTooLarge { size: None, limit } => write!(
+                f,
+                "the input is longer than {limit} bytes ({} MiB), the most a file may hold; \
+                 reading stopped there",
+                limit >> 20
             ),
             InvalidUtf8 => f.write_str("the line is not valid UTF-8 (outside any '#' comment)"),
             Io { message, .. } => write!(f, "could not read the file: {message}"),

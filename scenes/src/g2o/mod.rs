@@ -37,8 +37,14 @@
 //!   defined is an error on the edge's line.
 //! * **Unknown tags** (`VERTEX_SE3:QUAT`, `PARAMS_…`) are skipped and counted
 //!   in [`PoseGraphFile::unknown_tags`].
-//! * **Limits** — a line over [`MAX_LINE_BYTES`] is refused; [`read_file`]
-//!   and [`read_from`] never buffer more than that of one line.
+//! * **A byte-order mark** (`EF BB BF`) at the start is skipped, so the
+//!   first tag is read as written (a browser's `Blob.text()` drops it too).
+//! * **Limits** — a line over [`MAX_LINE_BYTES`] is refused as soon as it
+//!   passes the limit (a stream without newlines cannot hang the reader);
+//!   [`read_file`] and [`read_from`] never buffer more than that of one line,
+//!   and no input is read past [`MAX_FILE_BYTES`].
+//! * **Quoted text** — whatever a message echoes from the file (a token, an
+//!   unknown tag) has its control characters escaped ([`printable`]).
 //!
 //! Nothing panics on any input: every fault is a [`G2oError`] naming the
 //! line, e.g. `line 12: EDGE_SE2 field 'I22': expected a number, found 'abc'`.
@@ -86,7 +92,9 @@ mod information;
 mod layout;
 mod model;
 mod parse;
+mod printable;
 mod read;
+mod rewrite;
 mod toro;
 mod write;
 mod write_back;
@@ -99,7 +107,9 @@ pub use error::{G2oError, G2oErrorKind, ToroWriteError, MAX_QUOTED_BYTES};
 pub use export::{from_factor_graph, ExportError};
 pub use information::{Information, Information2, Information3};
 pub use model::{Edge, Format, PointVertex, PoseGraphFile, PoseVertex, VertexKind};
-pub use read::{read, read_file, read_from, MAX_LINE_BYTES};
+pub use printable::{needs_escape, printable};
+pub use read::{read, read_file, read_from, MAX_FILE_BYTES, MAX_LINE_BYTES};
+pub use rewrite::{rewrite_vertices, RewriteError};
 pub use toro::write_toro;
 pub use write::write_g2o;
 pub use write_back::write_back;

@@ -8,8 +8,11 @@
 //!   order: nnz(L), fill edges, flops, the block pattern of L with each block
 //!   marked original or fill, and a step-by-step trace for animation;
 //! - [`count_elimination`] → [`EliminationCounts`] — the same counts without
-//!   storing L, in O(nnz(L)) time: for sweeps over large graphs.
+//!   storing L, in O(nnz(L)) time: for sweeps over large graphs;
+//! - [`column_counts`] — the same counts in O(nnz(Ω)) time, before anything
+//!   of L exists: what a memory budget asks before a solve starts.
 
+mod column_counts;
 mod column_structure;
 mod counts;
 mod elimination;
@@ -21,6 +24,7 @@ mod structure;
 mod trace;
 mod variable_graph;
 
+pub use column_counts::{column_counts, ColumnCounts};
 pub use counts::{count_elimination, EliminationCounts};
 pub use elimination::{eliminate, try_eliminate, Elimination};
 pub use error::StructureError;
