@@ -90,18 +90,17 @@ fn cgroup_headroom() -> Option<u64> {
 }
 
 /// The check before a solve of `path`'s graph: the estimate when it fits
-/// in `--memory-limit` (or the machine's default), else the refusal with
+/// in `limit` bytes ([`memory_limit`]), else the refusal with
 /// the estimate and the flag that picks an ordering that fits. A graph the
 /// solver would refuse anyway (no prior, a missing variable) passes with
 /// `None`, for the solve to report in its own words.
 pub fn guard(
-    args: &Args,
+    limit: u64,
     path: &str,
     graph: &FactorGraph,
     values: &Values,
     ordering: &Ordering,
 ) -> Result<Option<SolveEstimate>, Failure> {
-    let limit = memory_limit(args).map_err(Failure::Usage)?;
     match check_budget(graph, values, ordering, limit) {
         Ok(estimate) => Ok(Some(estimate)),
         Err(e @ SolverError::OverBudget { .. }) => {

@@ -100,6 +100,7 @@ pub fn run(args: &Args) -> Result<String, Failure> {
         .number("lambda0", LmConfig::default().lambda_initial, 1e-12, 1e6)
         .map_err(Failure::Usage)?;
 
+    let memory_limit = crate::budget::memory_limit(args).map_err(Failure::Usage)?;
     crate::out_file::check_target(args, path)?;
 
     let started = Instant::now();
@@ -109,7 +110,7 @@ pub fn run(args: &Args) -> Result<String, Failure> {
     let read_ms = started.elapsed().as_secs_f64() * 1e3;
     converted.graph.set_kernel(kernel);
     let graph = &converted.graph;
-    crate::budget::guard(args, path, graph, &converted.values, &ordering)?;
+    crate::budget::guard(memory_limit, path, graph, &converted.values, &ordering)?;
 
     let started = Instant::now();
     let solution: Solution = if method == "lm" {

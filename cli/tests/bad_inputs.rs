@@ -268,6 +268,11 @@ fn every_numeric_option_refuses_nan_and_infinities_by_name() {
                 "--max-iterations",
             ),
             (vec!["solve", p, "--memory-limit", bad], "--memory-limit"),
+            // Refused before the file is read (it does not exist).
+            (
+                vec!["solve", "no-such-file.g2o", "--memory-limit", bad],
+                "--memory-limit",
+            ),
             (vec!["solve", p, "--kernel", &kernel], "--kernel"),
             (
                 vec!["render", "kernels", "--out", png, "--dpr", bad],
