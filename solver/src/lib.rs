@@ -9,6 +9,7 @@
 //! `factors` → `graph` → `symbolic`, `ordering` → `linear` → `optimizer`,
 //! `marginals`.
 
+pub mod certify;
 pub mod error;
 pub mod factors;
 pub mod geometry;

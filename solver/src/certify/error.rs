@@ -1,0 +1,67 @@
+//! Why a graph cannot be certified.
+
+use std::fmt;
+
+/// The chordal relaxation covers pose graphs only: SE(2) poses joined by
+/// relative-pose measurements under least squares.
+#[derive(Clone, Debug, PartialEq)]
+pub enum CertifyError {
+    /// Landmarks (point observations, range/bearing): the SE-Sync
+    /// formulation here has no point variables (CPL-SLAM would).
+    Landmarks { factor: usize },
+    /// A factor that is neither a between factor nor the gauge prior.
+    Unsupported { factor: usize, what: &'static str },
+    /// A robust kernel: the certificate is for least squares.
+    RobustKernel { factor: usize, kernel: &'static str },
+    /// More than one pose prior: only one, fixing the gauge, is ignored.
+    Priors { count: usize },
+    /// No between factor.
+    NoEdges,
+    /// The between factors do not join every pose into one graph.
+    Disconnected { pose: usize },
+    /// A factor names a pose with no value.
+    MissingPose { factor: usize, pose: usize },
+    /// A NaN or infinity appeared.
+    NonFinite { what: &'static str },
+    /// A sparse factorization could not be set up.
+    OutOfMemory,
+}
+
+impl fmt::Display for CertifyError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            CertifyError::Landmarks { factor } => write!(
+                f,
+                "not certifiable: landmarks (factor {factor} observes a point; \
+                 the certificate covers pose graphs)"
+            ),
+            CertifyError::Unsupported { factor, what } => {
+                write!(f, "not certifiable: factor {factor} is a {what}")
+            }
+            CertifyError::RobustKernel { factor, kernel } => write!(
+                f,
+                "not certifiable: factor {factor} has the robust kernel {kernel} \
+                 (the certificate is for least squares)"
+            ),
+            CertifyError::Priors { count } => write!(
+                f,
+                "not certifiable: {count} pose priors (one, fixing the gauge, is allowed)"
+            ),
+            CertifyError::NoEdges => write!(f, "not certifiable: no between factor"),
+            CertifyError::Disconnected { pose } => write!(
+                f,
+                "not certifiable: pose {pose} is not joined to pose 0 by between factors"
+            ),
+            CertifyError::MissingPose { factor, pose } => {
+                write!(
+                    f,
+                    "factor {factor} refers to pose {pose}, which has no value"
+                )
+            }
+            CertifyError::NonFinite { what } => write!(f, "{what} is not finite"),
+            CertifyError::OutOfMemory => write!(f, "out of memory for the sparse factorization"),
+        }
+    }
+}
+
+impl std::error::Error for CertifyError {}

@@ -1,0 +1,203 @@
+//! Refinement to a critical point of the chordal objective on SE(2)ⁿ:
+//! Newton's method with Levenberg–Marquardt damping on the residuals
+//! `√(2κ) (Rⱼe₁ − RᵢR̃e₁)` (the Frobenius norm of a difference of 2-D
+//! rotations is √2 times that of its first column) and
+//! `√τ (tⱼ − tᵢ − Rᵢt̃)`, over `tᵢ ← tᵢ + δt`, `θᵢ ← θᵢ + δθ`. The
+//! Hessian is Gauss–Newton's JᵀJ plus `Σ r ∂²r`, which in this chart
+//! touches only the θθ diagonal (each residual is linear in t and a
+//! rotation in θ): exact Newton at no extra cost, quadratic convergence
+//! (city10000: 4 iterations where Gauss–Newton takes 17, its rate 0.25).
+//!
+//! F is invariant under a global rigid motion, so JᵀJ has a 3-dimensional
+//! null space; a penalty on pose 0's step fixes the gauge (the quadratic
+//! model is invariant along the gauge, so its minimizer is the anchored one).
+
+use nalgebra::Vector2;
+
+use super::system::SparseSystem;
+use super::{CertifyError, ChordalProblem, Edge};
+use crate::geometry::{LieGroup, Se2, So2};
+
+/// Where the refinement stopped.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Refinement {
+    pub poses: Vec<Se2>,
+    pub cost: f64,
+    pub iterations: usize,
+    /// `‖∇F‖∞` at the last linearization (before the last step).
+    pub gradient: f64,
+}
+
+/// One edge's 4 residuals and their 4×6 Jacobian over (tᵢ, θᵢ, tⱼ, θⱼ).
+#[inline(always)]
+fn linearize(e: &Edge, xi: &Se2, xj: &Se2) -> ([f64; 4], [[f64; 6]; 4]) {
+    let (ci, si) = (xi.rotation().cos(), xi.rotation().sin());
+    let (cj, sj) = (xj.rotation().cos(), xj.rotation().sin());
+    let [c, s] = e.rotation;
+    let (cp, sp) = (ci * c - si * s, si * c + ci * s);
+    let (a, b) = (e.translation.x, e.translation.y);
+    let (wr, wt) = ((2.0 * e.kappa).sqrt(), e.tau.sqrt());
+    let (rx, ry) = (ci * a - si * b, si * a + ci * b);
+    let r = [
+        wr * (cj - cp),
+        wr * (sj - sp),
+        wt * (xj.x() - xi.x() - rx),
+        wt * (xj.y() - xi.y() - ry),
+    ];
+    let j = [
+        [0.0, 0.0, wr * sp, 0.0, 0.0, -wr * sj],
+        [0.0, 0.0, -wr * cp, 0.0, 0.0, wr * cj],
+        [-wt, 0.0, wt * ry, wt, 0.0, 0.0],
+        [0.0, -wt, -wt * rx, 0.0, wt, 0.0],
+    ];
+    (r, j)
+}
+
+/// Assembles JᵀJ into `system` and Jᵀr into `g`; returns F.
+fn assemble(
+    problem: &ChordalProblem,
+    poses: &[Se2],
+    system: &mut SparseSystem,
+    g: &mut [f64],
+) -> f64 {
+    system.clear();
+    g.iter_mut().for_each(|v| *v = 0.0);
+    let mut cost = 0.0;
+    for (k, e) in problem.edges.iter().enumerate() {
+        let (r, j) = linearize(e, &poses[e.i], &poses[e.j]);
+        let mut h = [[0.0; 6]; 6];
+        for a in 0..6 {
+            for b in a..6 {
+                let v =
+                    j[0][a] * j[0][b] + j[1][a] * j[1][b] + j[2][a] * j[2][b] + j[3][a] * j[3][b];
+                h[a][b] = v;
+                h[b][a] = v;
+            }
+        }
+        // Σ r ∂²r: ∂²(Rφ e₁)/∂θᵢ² = −Rφ e₁, ∂²(Rᵢ t̃)/∂θᵢ² = −Rᵢ t̃.
+        let [wr, wt] = [(2.0 * e.kappa).sqrt(), e.tau.sqrt()];
+        let [ci, si] = [poses[e.i].rotation().cos(), poses[e.i].rotation().sin()];
+        let [cj, sj] = [poses[e.j].rotation().cos(), poses[e.j].rotation().sin()];
+        let [c, s] = e.rotation;
+        let (cp, sp) = (ci * c - si * s, si * c + ci * s);
+        let (a, b) = (e.translation.x, e.translation.y);
+        let (rx, ry) = (ci * a - si * b, si * a + ci * b);
+        h[2][2] += wr * (r[0] * cp + r[1] * sp) + wt * (r[2] * rx + r[3] * ry);
+        h[5][5] -= wr * (r[0] * cj + r[1] * sj);
+        system.add_pair(k, &h);
+        for a in 0..6 {
+            let v = j[0][a] * r[0] + j[1][a] * r[1] + j[2][a] * r[2] + j[3][a] * r[3];
+            let at = if a < 3 { 3 * e.i + a } else { 3 * e.j + a - 3 };
+            g[at] += v;
+        }
+        cost += r.iter().map(|x| x * x).sum::<f64>();
+    }
+    cost
+}
+
+fn retract(poses: &[Se2], delta: &[f64], out: &mut Vec<Se2>) {
+    out.clear();
+    out.extend(poses.iter().enumerate().map(|(p, x)| {
+        let d = &delta[3 * p..3 * p + 3];
+        Se2::from_parts(
+            x.translation() + Vector2::new(d[0], d[1]),
+            x.rotation().compose(&So2::from_angle(d[2])),
+        )
+    }));
+}
+
+/// Levenberg–Marquardt on F from `initial` until the predicted decrease
+/// is below `1e-15 F` (or `max_iterations`).
+pub fn refine(
+    problem: &ChordalProblem,
+    initial: &[Se2],
+    max_iterations: usize,
+) -> Result<Refinement, CertifyError> {
+    let mut system = SparseSystem::new(problem.poses, problem.pairs())?;
+    refine_with(problem, initial, max_iterations, &mut system)
+}
+
+/// [`refine`] in a system with the problem's pattern (the certificate
+/// reuses it: one ordering and one symbolic analysis for both).
+pub(crate) fn refine_with(
+    problem: &ChordalProblem,
+    initial: &[Se2],
+    max_iterations: usize,
+    system: &mut SparseSystem,
+) -> Result<Refinement, CertifyError> {
+    let n = problem.poses;
+    let dim = system.dim();
+    let mut hd = vec![0.0; dim];
+    let mut diag = vec![0.0; dim];
+    let (mut g, mut delta) = (vec![0.0; dim], vec![0.0; dim]);
+    let mut poses = initial.to_vec();
+    let mut trial = Vec::with_capacity(n);
+    let mut lambda = 1e-9;
+    let mut iterations = 0;
+    let mut gradient = f64::INFINITY;
+    let mut cost = problem.cost(&poses);
+    if !cost.is_finite() {
+        return Err(CertifyError::NonFinite {
+            what: "the chordal cost at the estimate",
+        });
+    }
+    'outer: while iterations < max_iterations {
+        iterations += 1;
+        cost = assemble(problem, &poses, system, &mut g);
+        gradient = g.iter().fold(0.0, |m: f64, v| m.max(v.abs()));
+        diag.iter_mut()
+            .enumerate()
+            .for_each(|(s, d)| *d = system.diagonal(s));
+        let anchor = system.max_diagonal().max(1.0);
+        loop {
+            // Damp by λ·diag (and anchor pose 0), solve, undo the damping.
+            for (s, &d) in diag.iter().enumerate() {
+                let extra = lambda * d + if s < 3 { anchor } else { 0.0 };
+                system.add_diagonal(s, extra);
+            }
+            let factored = system.factorize();
+            for (s, &d) in diag.iter().enumerate() {
+                let extra = lambda * d + if s < 3 { anchor } else { 0.0 };
+                system.add_diagonal(s, -extra);
+            }
+            if factored.is_ok() {
+                delta.iter_mut().zip(&g).for_each(|(d, gi)| *d = -gi);
+                system.solve_in_place(&mut delta);
+                // The model's decrease, −2gᵀδ − δᵀHδ.
+                system.multiply(&delta, &mut hd);
+                let predicted: f64 = delta
+                    .iter()
+                    .zip(&g)
+                    .zip(&hd)
+                    .map(|((d, gi), h)| -2.0 * gi * d - d * h)
+                    .sum();
+                if !(predicted > 1e-15 * cost) {
+                    break 'outer;
+                }
+                retract(&poses, &delta, &mut trial);
+                let new_cost = problem.cost(&trial);
+                if new_cost < cost {
+                    std::mem::swap(&mut poses, &mut trial);
+                    cost = new_cost;
+                    lambda = (lambda / 10.0).max(1e-15);
+                    continue 'outer;
+                }
+            }
+            lambda *= 10.0;
+            if lambda > 1e8 {
+                break 'outer;
+            }
+        }
+    }
+    if !cost.is_finite() {
+        return Err(CertifyError::NonFinite {
+            what: "the chordal cost after refinement",
+        });
+    }
+    Ok(Refinement {
+        poses,
+        cost,
+        iterations,
+        gradient,
+    })
+}
