@@ -10,6 +10,7 @@ macro_rules! outln {
 }
 
 mod args;
+mod certify;
 mod chapter;
 mod json;
 mod order;
@@ -37,6 +38,7 @@ springs: the engine behind chapter 15's live figures, from the command line
 
 Usage:
   springs solve FILE.g2o [--method lm|gn] [--kernel l2|huber:K|cauchy:C|gm:C] [--json] [--out RESULT.g2o]
+  springs certify FILE.g2o [--weights sesync|bound] [--json]
   springs order FILE.g2o | --preset SCENE [--seed N] [--json]
   springs render smoother|sparsity|orderings|kernels --out FILE.png [--scene S] [--seed N] [--width W --height H] [--dpr D]
   springs scene apartment|hub|loop|chain[:N]|synthetic:N [--seed N] --out FILE.g2o
@@ -53,6 +55,7 @@ fn main() -> ExitCode {
     };
     let (spec, help, run): (&args::Spec, &str, Command) = match command.as_str() {
         "solve" => (&solve::SPEC, solve::HELP, solve::run),
+        "certify" => (&certify::SPEC, certify::HELP, certify::run),
         "order" => (&order::SPEC, order::HELP, order::run),
         "chapter" => (&chapter::SPEC, chapter::HELP, chapter::run),
         "render" => (&render::SPEC, render::HELP, render::run),
@@ -60,6 +63,7 @@ fn main() -> ExitCode {
         "help" | "--help" | "-h" => {
             match rest.first().map(String::as_str) {
                 Some("solve") => println!("{}", solve::HELP),
+                Some("certify") => println!("{}", certify::HELP),
                 Some("order") => println!("{}", order::HELP),
                 Some("chapter") => println!("{}", chapter::HELP),
                 Some("render") => println!("{}", render::HELP),

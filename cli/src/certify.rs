@@ -1,0 +1,230 @@
+//! `springs certify FILE`: solve a pose graph, then test SE-Sync's
+//! certificate of global optimality at the solution.
+
+use std::time::Instant;
+
+use springs_scenes::g2o;
+use springs_solver::certify::{
+    certify, escape, Certificate, CertifyError, ChordalProblem, Weighting,
+};
+use springs_solver::optimizer::{gauss_newton, GnConfig};
+
+use crate::args::{Args, Spec, UsageError};
+use crate::{json, Failure};
+
+pub const SPEC: Spec = Spec {
+    options: &["weights"],
+    switches: &["json", "help"],
+    max_positionals: 1,
+};
+
+pub const HELP: &str = "\
+springs certify FILE [--weights sesync|bound] [--json]
+
+Reads a g2o or TORO pose graph, solves it by Gauss-Newton from the file's
+values, refines the solution to a critical point of the chordal objective
+F = sum kappa |Rj - Ri Rij|_F^2 + tau |tj - ti - Ri tij|^2 (SE-Sync's) and
+tests the certificate S = M - diag(0, Lambda) by a sparse Cholesky of
+S + eta I. Certified: F's global minimum is at least the dual bound
+tr(Lambda) - 2 n eta, so the solution is within the printed suboptimality of
+the best possible. Not certified: S has a negative eigenvalue, a lower
+minimum may exist, and its eigenvector is the way out.
+
+Options:
+  --weights sesync|bound  sesync: kappa = Omega_thth, tau = 2 / tr(Omega_tt^-1),
+                          SE-Sync's objective values. bound (default): weights
+                          under which F <= J edge by edge, so the bound holds
+                          for the chapter's cost J too
+  --json                  print the verdict as JSON
+
+Graphs with landmarks, robust kernels or several priors are reported as not
+certifiable (exit 0). Exit status: 0 verdict printed, 1 bad input, 2 bad
+arguments.";
+
+pub fn run(args: &Args) -> Result<String, Failure> {
+    let [path] = args.positionals.as_slice() else {
+        return Err(Failure::Usage(UsageError("certify needs one FILE".into())));
+    };
+    let name = args.option("weights").unwrap_or("bound");
+    let weighting = Weighting::from_name(name).ok_or_else(|| {
+        Failure::Usage(UsageError(format!(
+            "--weights must be sesync or bound, got '{name}'"
+        )))
+    })?;
+    let file = g2o::read_file(path).map_err(|e| Failure::Input(format!("{path}: {e}")))?;
+    let converted =
+        g2o::to_factor_graph(&file).map_err(|e| Failure::Input(format!("{path}: {e}")))?;
+    let graph = &converted.graph;
+    let started = Instant::now();
+    let config = GnConfig {
+        relative_tolerance: 1e-10,
+        ..GnConfig::default()
+    };
+    let solution = gauss_newton(graph, converted.values.clone(), &config)
+        .map_err(|e| Failure::Input(format!("{path}: {e}")))?;
+    let solve_ms = started.elapsed().as_secs_f64() * 1e3;
+    let j = solution.report.final_cost();
+
+    let started = Instant::now();
+    let verdict = certify(graph, &solution.values, weighting);
+    let certify_ms = started.elapsed().as_secs_f64() * 1e3;
+    let certificate = match verdict {
+        Ok(c) => c,
+        Err(e) if not_certifiable(&e) => {
+            return Ok(if args.switch("json") {
+                format!(
+                    "{}\n",
+                    json::object(&[
+                        ("file", json::string(path)),
+                        ("certifiable", "false".into()),
+                        ("reason", json::string(&e.to_string())),
+                        ("cost", json::number(j)),
+                    ])
+                )
+            } else {
+                format!("{path}: J = {j:.9}; {e}\n")
+            });
+        }
+        Err(e) => return Err(Failure::Input(format!("{path}: {e}"))),
+    };
+    // The way out, for a refused estimate.
+    let out = if certificate.certified {
+        None
+    } else {
+        let problem = ChordalProblem::from_graph(graph, solution.values.poses.len(), weighting)
+            .map_err(|e| Failure::Input(format!("{path}: {e}")))?;
+        escape(&problem, &certificate).map_err(|e| Failure::Input(format!("{path}: {e}")))?
+    };
+    let c = &certificate;
+    // The bound holds only for a certified estimate.
+    let when = |v: f64| {
+        if c.certified {
+            json::number(v)
+        } else {
+            "null".into()
+        }
+    };
+    if args.switch("json") {
+        let eigenvalue = c.escape.as_ref().map(|(l, _)| *l);
+        return Ok(format!(
+            "{}\n",
+            json::object(&[
+                ("file", json::string(path)),
+                ("certifiable", "true".into()),
+                ("weights", json::string(weighting.name())),
+                ("poses", json::number(solution.values.poses.len() as f64)),
+                ("cost", json::number(j)),
+                ("certified", c.certified.to_string()),
+                ("objective", json::number(c.objective)),
+                ("dual_bound", when(c.lower_bound)),
+                ("trace_lambda", json::number(c.multipliers_trace)),
+                ("eta", json::number(c.eta)),
+                ("suboptimality", when(c.suboptimality())),
+                ("relative_suboptimality", when(c.relative_suboptimality())),
+                (
+                    "cost_gap",
+                    c.geodesic_gap().map(json::number).unwrap_or("null".into())
+                ),
+                (
+                    "min_eigenvalue",
+                    eigenvalue.map(json::number).unwrap_or("null".into())
+                ),
+                (
+                    "escape_objective",
+                    out.as_ref()
+                        .map(|e| json::number(e.lifted_cost))
+                        .unwrap_or("null".into())
+                ),
+                (
+                    "refine_iterations",
+                    json::number(c.refinement.iterations as f64)
+                ),
+                ("solve_ms", json::number(solve_ms)),
+                ("certify_ms", json::number(certify_ms)),
+            ])
+        ));
+    }
+    let escape_objective = out.as_ref().map(|e| e.lifted_cost);
+    let poses = solution.values.poses.len();
+    Ok(report(
+        path,
+        poses,
+        j,
+        c,
+        escape_objective,
+        solve_ms,
+        certify_ms,
+    ))
+}
+
+/// Verdicts about the kind of graph, not errors in the file.
+fn not_certifiable(e: &CertifyError) -> bool {
+    matches!(
+        e,
+        CertifyError::Landmarks { .. }
+            | CertifyError::Unsupported { .. }
+            | CertifyError::RobustKernel { .. }
+            | CertifyError::Priors { .. }
+    )
+}
+
+fn report(
+    path: &str,
+    poses: usize,
+    j: f64,
+    c: &Certificate,
+    escape_objective: Option<f64>,
+    solve_ms: f64,
+    certify_ms: f64,
+) -> String {
+    let mut out = String::new();
+    outln!(
+        out,
+        "{path}: {poses} poses; Gauss-Newton from the file's values: J = {j:.9}"
+    );
+    outln!(
+        out,
+        "chordal objective ({} weights): F = {:.4e} at the critical point reached in {} iterations",
+        c.weighting.name(),
+        c.objective,
+        c.refinement.iterations
+    );
+    if c.certified {
+        outln!(
+            out,
+            "certified: F's global minimum is at least tr(Lambda) - 2n eta = {:.10e} (eta = {:.2e})",
+            c.lower_bound,
+            c.eta
+        );
+        outln!(
+            out,
+            "suboptimality F - bound = {:.3e} ({:.2e} relative)",
+            c.suboptimality(),
+            c.relative_suboptimality()
+        );
+        if let Some(gap) = c.geodesic_gap() {
+            outln!(
+                out,
+                "this map is within {:.4} % of the best possible: J = {j:.9}, J* >= {:.9}",
+                100.0 * gap,
+                c.lower_bound
+            );
+        }
+    } else {
+        let eigenvalue = c.escape.as_ref().map(|(l, _)| *l).unwrap_or(f64::NAN);
+        outln!(
+            out,
+            "not certified: a lower minimum may exist (S has eigenvalue {eigenvalue:.4e} < -eta = {:.2e})",
+            -c.eta
+        );
+        if let Some(f) = escape_objective {
+            outln!(
+                out,
+                "the escape direction leads lower: F = {f:.4e} in rank 3 (the relaxation), from {:.4e}",
+                c.objective
+            );
+        }
+    }
+    outln!(out, "solve {solve_ms:.1} ms, certify {certify_ms:.1} ms");
+    out
+}
