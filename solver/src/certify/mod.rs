@@ -77,6 +77,9 @@ mod refine;
 mod system;
 mod weights;
 
+#[cfg(test)]
+mod tests;
+
 pub use certificate::{multipliers, ETA_RELATIVE};
 pub use error::CertifyError;
 pub use escape::{escape, Escape};

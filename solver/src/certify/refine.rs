@@ -106,6 +106,11 @@ fn retract(poses: &[Se2], delta: &[f64], out: &mut Vec<Se2>) {
     }));
 }
 
+/// `‖∇F‖∞` relative to the largest diagonal entry of the Hessian below
+/// which a refinement converged in F stops (well under the certificate's
+/// η, [`ETA_RELATIVE`](super::ETA_RELATIVE)).
+const POLISH_GRADIENT: f64 = 1e-12;
+
 /// Levenberg–Marquardt on F from `initial` until the predicted decrease
 /// is below `1e-15 F` (or `max_iterations`).
 pub fn refine(
@@ -133,6 +138,7 @@ pub(crate) fn refine_with(
     let mut poses = initial.to_vec();
     let mut trial = Vec::with_capacity(n);
     let mut lambda = 1e-9;
+    let mut polished = 0;
     let mut iterations = 0;
     let mut gradient = f64::INFINITY;
     let mut cost = problem.cost(&poses);
@@ -152,12 +158,12 @@ pub(crate) fn refine_with(
         loop {
             // Damp by λ·diag (and anchor pose 0), solve, undo the damping.
             for (s, &d) in diag.iter().enumerate() {
-                let extra = lambda * d + if s < 3 { anchor } else { 0.0 };
+                let extra = lambda * d.abs().max(1e-9 * anchor) + if s < 3 { anchor } else { 0.0 };
                 system.add_diagonal(s, extra);
             }
             let factored = system.factorize();
             for (s, &d) in diag.iter().enumerate() {
-                let extra = lambda * d + if s < 3 { anchor } else { 0.0 };
+                let extra = lambda * d.abs().max(1e-9 * anchor) + if s < 3 { anchor } else { 0.0 };
                 system.add_diagonal(s, -extra);
             }
             if factored.is_ok() {
@@ -171,12 +177,19 @@ pub(crate) fn refine_with(
                     .zip(&hd)
                     .map(|((d, gi), h)| -2.0 * gi * d - d * h)
                     .sum();
-                if !(predicted > 1e-15 * cost) {
+                // F has converged to its last bits; the gradient, which the
+                // multipliers are made of, may not have: polish with a few
+                // Newton steps that leave F within rounding.
+                let converged = !(predicted > 1e-15 * cost);
+                let polish = converged && gradient > POLISH_GRADIENT * anchor && polished < 3;
+                if converged && !polish {
                     break 'outer;
                 }
                 retract(&poses, &delta, &mut trial);
                 let new_cost = problem.cost(&trial);
-                if new_cost < cost {
+                let slack = if polish { 1e-13 * cost } else { 0.0 };
+                polished += usize::from(polish);
+                if new_cost < cost + slack {
                     std::mem::swap(&mut poses, &mut trial);
                     cost = new_cost;
                     lambda = (lambda / 10.0).max(1e-15);

@@ -1,0 +1,209 @@
+//! The lower-bound weighting on random edges, and the sparse certificate
+//! against a dense eigenvalue computation on small graphs.
+
+use nalgebra::{DMatrix, Matrix3};
+
+use super::{certify, multipliers, ChordalProblem, Weighting};
+use crate::factors::{Between, PosePrior};
+use crate::{FactorGraph, Noise, Se2, Values};
+
+struct Rng(u64);
+
+impl Rng {
+    fn uniform(&mut self) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.uniform()
+    }
+}
+
+/// A random SPD information matrix with correlations and spread scales.
+fn information(rng: &mut Rng) -> Matrix3<f64> {
+    let a = Matrix3::from_fn(|_, _| rng.range(-1.0, 1.0));
+    let scale = Matrix3::from_diagonal(&nalgebra::Vector3::new(
+        rng.range(0.5, 30.0),
+        rng.range(0.5, 30.0),
+        rng.range(0.5, 100.0),
+    ));
+    scale * (a * a.transpose() + Matrix3::identity() * 0.05) * scale
+}
+
+#[test]
+fn the_bound_weighting_keeps_every_chordal_term_below_the_geodesic_one() {
+    let mut rng = Rng(0x1234_5678_9abc_def1);
+    for _ in 0..5000 {
+        let info = information(&mut rng);
+        let noise = Noise::from_information(info).unwrap();
+        let z = [
+            rng.range(-3.0, 3.0),
+            rng.range(-3.0, 3.0),
+            rng.range(-3.2, 3.2),
+        ];
+        let mut g = FactorGraph::new();
+        g.add(Between::new(0, 1, z, noise).unwrap());
+        // Errors from tiny to ±π.
+        let spread = [1e-3, 0.1, 1.0, 10.0][(rng.uniform() * 4.0) as usize];
+        let poses = vec![
+            Se2::new(
+                rng.range(-5.0, 5.0),
+                rng.range(-5.0, 5.0),
+                rng.range(-3.2, 3.2),
+            ),
+            Se2::new(
+                rng.range(-spread, spread),
+                rng.range(-spread, spread),
+                rng.range(-3.2, 3.2),
+            ),
+        ];
+        let values = Values {
+            poses,
+            ..Values::default()
+        };
+        let geodesic = g.cost(&values);
+        let chordal = ChordalProblem::from_graph(&g, 2, Weighting::Bound)
+            .unwrap()
+            .cost(&values.poses);
+        assert!(
+            chordal <= geodesic * (1.0 + 1e-12) + 1e-15,
+            "chordal {chordal} > geodesic {geodesic} for Ω = {info}"
+        );
+    }
+}
+
+/// A noisy loop with chords, solved by refinement from the truth.
+fn small_graph(seed: u64, n: usize, noise_level: f64) -> (FactorGraph, Values) {
+    let mut rng = Rng(seed);
+    let truth: Vec<Se2> = (0..n)
+        .map(|i| {
+            let a = i as f64 / n as f64 * std::f64::consts::TAU;
+            Se2::new(
+                3.0 * a.cos(),
+                3.0 * a.sin(),
+                a + std::f64::consts::FRAC_PI_2,
+            )
+        })
+        .collect();
+    let noise = Noise::from_sigmas([0.1, 0.1, 0.05]).unwrap();
+    let mut g = FactorGraph::new();
+    g.add(PosePrior::new(0, [truth[0].x(), truth[0].y(), truth[0].theta()], noise).unwrap());
+    let mut add = |i: usize, j: usize, rng: &mut Rng| {
+        use crate::geometry::LieGroup;
+        let d = truth[i].inverse().compose(&truth[j]);
+        let z = [
+            d.x() + noise_level * rng.range(-1.0, 1.0),
+            d.y() + noise_level * rng.range(-1.0, 1.0),
+            d.theta() + noise_level * rng.range(-1.0, 1.0),
+        ];
+        g.add(Between::new(i, j, z, noise).unwrap());
+    };
+    for i in 0..n {
+        add(i, (i + 1) % n, &mut rng);
+    }
+    for i in (0..n).step_by(3) {
+        add(i, (i + n / 2) % n, &mut rng);
+    }
+    (
+        g,
+        Values {
+            poses: truth,
+            ..Values::default()
+        },
+    )
+}
+
+/// `λ_min(Q − Λ)` by dense linear algebra: Q is S's Schur complement on the
+/// rotations with the translations (anchored at pose 0) eliminated.
+fn dense_min_eigenvalue(problem: &ChordalProblem, poses: &[Se2]) -> f64 {
+    let n = problem.poses;
+    let (lambda, _) = multipliers(problem, poses);
+    let mut s = DMatrix::zeros(3 * n, 3 * n);
+    for e in &problem.edges {
+        let rt = e.rotation_matrix();
+        let idx = [
+            3 * e.i,
+            3 * e.i + 1,
+            3 * e.i + 2,
+            3 * e.j,
+            3 * e.j + 1,
+            3 * e.j + 2,
+        ];
+        // Build A (6×2) and a (6) as in the module doc, then add κAAᵀ + τaaᵀ.
+        let mut a_r = DMatrix::zeros(6, 2);
+        for p in 0..2 {
+            for q in 0..2 {
+                a_r[(1 + p, q)] = -rt[(p, q)];
+            }
+            a_r[(4 + p, p)] = 1.0;
+        }
+        let a_t = nalgebra::DVector::from_vec(vec![
+            -1.0,
+            -e.translation.x,
+            -e.translation.y,
+            1.0,
+            0.0,
+            0.0,
+        ]);
+        let local = &a_r * a_r.transpose() * e.kappa + &a_t * a_t.transpose() * e.tau;
+        for r in 0..6 {
+            for c in 0..6 {
+                s[(idx[r], idx[c])] += local[(r, c)];
+            }
+        }
+    }
+    for (p, l) in lambda.iter().enumerate() {
+        for r in 0..2 {
+            for c in 0..2 {
+                s[(3 * p + 1 + r, 3 * p + 1 + c)] -= l[(r, c)];
+            }
+        }
+    }
+    let t: Vec<usize> = (1..n).map(|p| 3 * p).collect();
+    let rot: Vec<usize> = (0..n).flat_map(|p| [3 * p + 1, 3 * p + 2]).collect();
+    let pick = |rows: &[usize], cols: &[usize]| -> DMatrix<f64> {
+        DMatrix::from_fn(rows.len(), cols.len(), |r, c| s[(rows[r], cols[c])])
+    };
+    let (stt, str_, srr) = (pick(&t, &t), pick(&t, &rot), pick(&rot, &rot));
+    let q: DMatrix<f64> = srr - str_.transpose() * stt.cholesky().unwrap().solve(&str_);
+    q.symmetric_eigenvalues().min()
+}
+
+#[test]
+fn the_sparse_verdict_agrees_with_dense_eigenvalues() {
+    for (seed, level) in [
+        (1u64, 0.05),
+        (2, 0.2),
+        (3, 0.5),
+        (4, 1.5),
+        (5, 2.5),
+        (6, 3.0),
+    ] {
+        let (g, values) = small_graph(seed, 12, level);
+        for weighting in [Weighting::SeSync, Weighting::Bound] {
+            let c = certify(&g, &values, weighting).unwrap();
+            let problem = ChordalProblem::from_graph(&g, 12, weighting).unwrap();
+            let dense = dense_min_eigenvalue(&problem, &c.poses);
+            assert_eq!(
+                c.certified,
+                dense > -c.eta,
+                "seed {seed}, {weighting:?}: dense λ_min {dense}, η {}",
+                c.eta
+            );
+            if let Some((l, _)) = &c.escape {
+                assert!((l - dense).abs() <= 1e-6 * dense.abs(), "{l} vs {dense}");
+            }
+            // At a critical point F = tr Λ.
+            assert!(
+                (c.objective - c.multipliers_trace).abs() <= 1e-9 * c.objective.max(1.0),
+                "seed {seed}, {weighting:?}: F {} vs tr Λ {}, gradient {:e}, {} iterations",
+                c.objective,
+                c.multipliers_trace,
+                c.refinement.gradient,
+                c.refinement.iterations
+            );
+        }
+    }
+}
