@@ -73,7 +73,7 @@ pub fn escape(
     let scale = (0..n)
         .map(|p| (direction[3 * p + 1].powi(2) + direction[3 * p + 2].powi(2)).sqrt())
         .fold(0.0, f64::max);
-    if !(scale > 0.0) {
+    if scale.is_nan() || scale <= 0.0 {
         return Ok(None);
     }
     let base = certificate.objective;

@@ -53,7 +53,8 @@ fn linearize(e: &Edge, xi: &Se2, xj: &Se2) -> ([f64; 4], [[f64; 6]; 4]) {
     (r, j)
 }
 
-/// Assembles JᵀJ into `system` and Jᵀr into `g`; returns F.
+/// Assembles the Hessian into `system` and Jᵀr into `g`; returns F.
+#[allow(clippy::needless_range_loop)] // index loops over 4×6 and 6×6 arrays
 fn assemble(
     problem: &ChordalProblem,
     poses: &[Se2],
@@ -180,7 +181,7 @@ pub(crate) fn refine_with(
                 // F has converged to its last bits; the gradient, which the
                 // multipliers are made of, may not have: polish with a few
                 // Newton steps that leave F within rounding.
-                let converged = !(predicted > 1e-15 * cost);
+                let converged = predicted.is_nan() || predicted <= 1e-15 * cost;
                 let polish = converged && gradient > POLISH_GRADIENT * anchor && polished < 3;
                 if converged && !polish {
                     break 'outer;

@@ -111,9 +111,8 @@ impl SparseSystem {
         y.iter_mut().for_each(|v| *v = 0.0);
         let (col_ptr, row_idx) = (self.pattern.col_ptr(), self.pattern.row_idx());
         for c in 0..self.dim() {
-            for s in col_ptr[c]..col_ptr[c + 1] {
-                let r = row_idx[s];
-                let v = self.values[s];
+            let slots = col_ptr[c]..col_ptr[c + 1];
+            for (&r, &v) in row_idx[slots.clone()].iter().zip(&self.values[slots]) {
                 y[r] += v * x[c];
                 if r != c {
                     y[c] += v * x[r];
