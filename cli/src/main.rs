@@ -11,6 +11,7 @@ macro_rules! outln {
 
 mod args;
 mod chapter;
+mod incremental;
 mod json;
 mod order;
 mod render;
@@ -41,6 +42,7 @@ Usage:
   springs render smoother|sparsity|orderings|kernels --out FILE.png [--scene S] [--seed N] [--width W --height H] [--dpr D]
   springs scene apartment|hub|loop|chain[:N]|synthetic:N [--seed N] --out FILE.g2o
   springs chapter [--json]
+  springs incremental FILE.g2o [--threshold T] [--skip N] [--json]
   springs help COMMAND
 
 Run `springs COMMAND --help` for a command's options.";
@@ -57,6 +59,7 @@ fn main() -> ExitCode {
         "chapter" => (&chapter::SPEC, chapter::HELP, chapter::run),
         "render" => (&render::SPEC, render::HELP, render::run),
         "scene" => (&scene::SPEC, scene::HELP, scene::run),
+        "incremental" => (&incremental::SPEC, incremental::HELP, incremental::run),
         "help" | "--help" | "-h" => {
             match rest.first().map(String::as_str) {
                 Some("solve") => println!("{}", solve::HELP),
@@ -64,6 +67,7 @@ fn main() -> ExitCode {
                 Some("chapter") => println!("{}", chapter::HELP),
                 Some("render") => println!("{}", render::HELP),
                 Some("scene") => println!("{}", scene::HELP),
+                Some("incremental") => println!("{}", incremental::HELP),
                 _ => println!("{HELP}"),
             }
             return ExitCode::SUCCESS;

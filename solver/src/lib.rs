@@ -13,6 +13,7 @@ pub mod error;
 pub mod factors;
 pub mod geometry;
 pub mod graph;
+pub mod incremental;
 pub mod kernels;
 pub mod linear;
 pub mod marginals;

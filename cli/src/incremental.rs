@@ -1,0 +1,271 @@
+//! `springs incremental FILE`: drive a graph through the Bayes tree one
+//! pose at a time, as a robot would produce it, and time every update.
+
+use std::time::Instant;
+
+use springs_solver::factors::FactorModel;
+use springs_solver::incremental::{IncrementalParams, IncrementalSmoother, Value};
+use springs_solver::{Factor, Key, LieGroup, Se2, Values};
+
+use crate::args::{Args, Spec, UsageError};
+use crate::{json, source, Failure};
+
+pub const SPEC: Spec = Spec {
+    options: &["threshold", "skip", "wildfire"],
+    switches: &["json", "help"],
+    max_positionals: 1,
+};
+
+pub const HELP: &str = "\
+springs incremental FILE [options]
+
+Drives a g2o or TORO file through incremental smoothing (iSAM2 on a Bayes
+tree), one pose per step: step k adds pose k, started at the current
+estimate of pose k-1 composed with the odometry edge k-1 -> k (the file's
+value when there is none), with every factor whose newest pose is k; a
+landmark enters with its first sighting, at the file's value.
+
+Options:
+  --threshold T     relinearize a variable whose delta exceeds T in some
+                    component (default 0.1, GTSAM's)
+  --skip N          check for relinearization every N-th step (default 10)
+  --wildfire W      stop back-substitution below changes of at most W
+                    (default 0.001)
+  --json            print the report as JSON
+
+Each step's time covers the update, the estimate of the newest pose and its
+marginal covariance. After the last pose, one update relinearizes every
+variable and re-eliminates the whole tree (one Gauss-Newton step from the
+estimate), timed on its own. J = sum of rho(e), reported after the drive and
+after that final step (final_cost).
+Exit status: 0 driven, 1 bad input, 2 bad arguments.";
+
+/// What the drive measured.
+struct Drive {
+    step_ms: Vec<f64>,
+    reeliminated: Vec<usize>,
+    relinearized: usize,
+    /// J when the last pose is in, and after the final relinearization.
+    drive_cost: f64,
+    final_cost: f64,
+    final_ms: f64,
+}
+
+pub fn run(args: &Args) -> Result<String, Failure> {
+    let [path] = args.positionals.as_slice() else {
+        return Err(Failure::Usage(UsageError(
+            "incremental needs one FILE".into(),
+        )));
+    };
+    let defaults = IncrementalParams::default();
+    let params = IncrementalParams {
+        relinearize_threshold: args
+            .number("threshold", defaults.relinearize_threshold, 0.0, 1e6)
+            .map_err(Failure::Usage)?,
+        relinearize_skip: args
+            .number("skip", defaults.relinearize_skip, 1, 1_000_000)
+            .map_err(Failure::Usage)?,
+        wildfire_threshold: args
+            .number("wildfire", defaults.wildfire_threshold, 0.0, 1e6)
+            .map_err(Failure::Usage)?,
+    };
+    let problem = source::from_file(path)?;
+    let d = drive(problem.graph.factors(), &problem.values, params)
+        .map_err(|e| Failure::Input(format!("{path}: {e}")))?;
+
+    let steps = d.step_ms.len();
+    let total: f64 = d.step_ms.iter().sum();
+    let mut sorted = d.step_ms.clone();
+    sorted.sort_by(f64::total_cmp);
+    let pct = |p: f64| sorted[((p * steps as f64).ceil() as usize).clamp(1, steps) - 1];
+    let (p50, p99, max) = (pct(0.5), pct(0.99), sorted[steps - 1]);
+    let mean = total / steps as f64;
+    let re_total: usize = d.reeliminated.iter().sum();
+    let re_mean = re_total as f64 / steps as f64;
+    let re_max = d.reeliminated.iter().copied().max().unwrap_or(0);
+
+    if args.switch("json") {
+        let mut text = json::object(&[
+            ("file", json::string(path)),
+            ("steps", steps.to_string()),
+            ("drive_cost", json::number(d.drive_cost)),
+            ("final_cost", json::number(d.final_cost)),
+            ("final_ms", json::number(d.final_ms)),
+            ("total_ms", json::number(total)),
+            ("mean_ms", json::number(mean)),
+            ("p50_ms", json::number(p50)),
+            ("p99_ms", json::number(p99)),
+            ("max_ms", json::number(max)),
+            ("reeliminated_mean", json::number(re_mean)),
+            ("reeliminated_max", re_max.to_string()),
+            ("relinearized", d.relinearized.to_string()),
+            ("threshold", json::number(params.relinearize_threshold)),
+            ("skip", params.relinearize_skip.to_string()),
+            ("wildfire", json::number(params.wildfire_threshold)),
+        ]);
+        text.push('\n');
+        return Ok(text);
+    }
+    let mut out = String::new();
+    outln!(
+        out,
+        "{path}: {steps} steps (one pose each), iSAM2 on a Bayes tree"
+    );
+    outln!(
+        out,
+        "  relinearize threshold {}, skip {}, wildfire {}",
+        params.relinearize_threshold,
+        params.relinearize_skip,
+        params.wildfire_threshold
+    );
+    outln!(
+        out,
+        "  time per step   mean {mean:.3} ms   p50 {p50:.3} ms   p99 {p99:.3} ms   max {max:.3} ms"
+    );
+    outln!(out, "  total           {total:.1} ms");
+    outln!(
+        out,
+        "  re-eliminated   mean {re_mean:.1} variables per step, max {re_max}"
+    );
+    outln!(out, "  relinearized    {} variables in all", d.relinearized);
+    outln!(out, "  J after the drive {:.7}", d.drive_cost);
+    outln!(
+        out,
+        "  final J         {:.7} (after relinearizing everything once, {:.1} ms)",
+        d.final_cost,
+        d.final_ms
+    );
+    Ok(out)
+}
+
+/// The step at which each factor enters: its newest pose's index. A factor
+/// on landmarks only (a landmark prior) enters with its landmark's first
+/// sighting.
+fn entry_steps(factors: &[Factor]) -> Vec<usize> {
+    let newest_pose = |f: &Factor| {
+        f.keys()
+            .iter()
+            .filter_map(|k| match k {
+                Key::Pose(i) => Some(*i),
+                _ => None,
+            })
+            .max()
+    };
+    let mut first_sighting: std::collections::HashMap<Key, usize> = Default::default();
+    for f in factors {
+        if let Some(k) = newest_pose(f) {
+            for &key in f.keys() {
+                let at = first_sighting.entry(key).or_insert(k);
+                *at = (*at).min(k);
+            }
+        }
+    }
+    factors
+        .iter()
+        .map(|f| {
+            newest_pose(f).unwrap_or_else(|| {
+                f.keys()
+                    .iter()
+                    .filter_map(|k| first_sighting.get(k).copied())
+                    .max()
+                    .unwrap_or(0)
+            })
+        })
+        .collect()
+}
+
+/// The odometry edge into pose `k` among its step's factors, as the
+/// relative motion from pose k−1.
+fn odometry_into(k: usize, factors: &[&Factor]) -> Option<Se2> {
+    factors.iter().find_map(|f| match &f.model {
+        FactorModel::Between(b) if b.poses() == (k - 1, k) => Some(b.delta),
+        FactorModel::Between(b) if b.poses() == (k, k - 1) => Some(b.delta.inverse()),
+        _ => None,
+    })
+}
+
+fn drive(
+    factors: &[Factor],
+    initial: &Values,
+    params: IncrementalParams,
+) -> Result<Drive, springs_solver::incremental::IncrementalError> {
+    let steps = initial.poses.len();
+    let entry = entry_steps(factors);
+    let mut by_step: Vec<Vec<&Factor>> = vec![Vec::new(); steps.max(1)];
+    for (f, &k) in factors.iter().zip(&entry) {
+        by_step[k.min(steps.saturating_sub(1))].push(f);
+    }
+    let mut isam = IncrementalSmoother::new(params)?;
+    let mut d = Drive {
+        step_ms: Vec::with_capacity(steps),
+        reeliminated: Vec::with_capacity(steps),
+        relinearized: 0,
+        drive_cost: f64::NAN,
+        final_cost: f64::NAN,
+        final_ms: f64::NAN,
+    };
+    let mut previous: Option<Se2> = None;
+    for (k, step_factors) in by_step.iter().enumerate().take(steps) {
+        let start = Instant::now();
+        let odometry = if k > 0 {
+            odometry_into(k, step_factors)
+        } else {
+            None
+        };
+        let x = match (previous, odometry) {
+            (Some(prev), Some(delta)) => prev.compose(&delta),
+            _ => initial.poses[k],
+        };
+        let mut values = vec![(Key::Pose(k), Value::Pose(x))];
+        for f in step_factors {
+            for &key in f.keys() {
+                if let Key::Landmark(l) = key {
+                    if !isam.contains(key) && !values.iter().any(|(v, _)| *v == key) {
+                        values.push((key, Value::Landmark(initial.landmarks[l])));
+                    }
+                }
+            }
+        }
+        let new: Vec<Factor> = step_factors.iter().map(|&f| f.clone()).collect();
+        let report = isam.update(&new, &values)?;
+        let Value::Pose(now) = isam.estimate_of(Key::Pose(k))? else {
+            unreachable!("a pose key holds a pose")
+        };
+        let _sigma = isam.marginal_covariance(Key::Pose(k))?;
+        d.step_ms.push(start.elapsed().as_secs_f64() * 1e3);
+        d.reeliminated.push(report.reeliminated);
+        d.relinearized += report.relinearized;
+        previous = Some(now);
+    }
+    let cost = |isam: &IncrementalSmoother| {
+        let estimate = isam.estimate();
+        factors.iter().map(|f| f.cost(&estimate)).sum::<f64>()
+    };
+    d.drive_cost = cost(&isam);
+    let start = Instant::now();
+    isam.relinearize_all()?;
+    d.final_ms = start.elapsed().as_secs_f64() * 1e3;
+    d.final_cost = cost(&isam);
+    Ok(d)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use springs_solver::factors::{Between, PosePrior};
+    use springs_solver::Noise;
+
+    #[test]
+    fn factors_enter_with_their_newest_pose() {
+        let n = Noise::isotropic(0.1).unwrap();
+        let f: Vec<Factor> = vec![
+            PosePrior::new(0, [0.0; 3], n).unwrap().into(),
+            Between::new(0, 1, [1.0, 0.0, 0.0], n).unwrap().into(),
+            Between::new(3, 1, [1.0, 0.0, 0.0], n).unwrap().into(),
+        ];
+        assert_eq!(entry_steps(&f), vec![0, 1, 3]);
+        let refs: Vec<&Factor> = f.iter().collect();
+        assert!(odometry_into(1, &refs).is_some());
+        assert!(odometry_into(2, &refs).is_none());
+    }
+}
