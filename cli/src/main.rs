@@ -14,6 +14,7 @@ mod budget;
 mod certify;
 mod chapter;
 mod escape;
+mod incremental;
 mod json;
 mod order;
 mod out_file;
@@ -46,6 +47,7 @@ Usage:
   springs render smoother|sparsity|orderings|kernels --out FILE.png [--scene S] [--seed N] [--width W --height H] [--dpr D]
   springs scene apartment|hub|loop|chain[:N]|synthetic:N [--seed N] --out FILE.g2o
   springs chapter [--json]
+  springs incremental FILE.g2o [--threshold T] [--skip N] [--json]
   springs help COMMAND
 
 Run `springs COMMAND --help` for a command's options.";
@@ -63,6 +65,7 @@ fn main() -> ExitCode {
         "chapter" => (&chapter::SPEC, chapter::HELP, chapter::run),
         "render" => (&render::SPEC, render::HELP, render::run),
         "scene" => (&scene::SPEC, scene::HELP, scene::run),
+        "incremental" => (&incremental::SPEC, incremental::HELP, incremental::run),
         "help" | "--help" | "-h" => {
             match rest.first().map(String::as_str) {
                 Some("solve") => println!("{}", solve::HELP),
@@ -71,6 +74,7 @@ fn main() -> ExitCode {
                 Some("chapter") => println!("{}", chapter::HELP),
                 Some("render") => println!("{}", render::HELP),
                 Some("scene") => println!("{}", scene::HELP),
+                Some("incremental") => println!("{}", incremental::HELP),
                 _ => println!("{HELP}"),
             }
             return ExitCode::SUCCESS;

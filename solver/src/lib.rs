@@ -15,6 +15,7 @@ pub mod factors;
 pub mod geometry;
 pub mod graph;
 pub mod initialize;
+pub mod incremental;
 pub mod kernels;
 pub mod linear;
 pub mod marginals;
