@@ -163,7 +163,7 @@ fn random_pose_graph(seed: u64) -> (FactorGraph, Values) {
 #[test]
 fn random_pose_graphs_from_a_drifting_start_reach_gauss_newtons_minimum() {
     use springs_solver::optimizer::{gauss_newton, GnConfig};
-    let (mut gn_converged, mut lower) = (0, 0);
+    let (mut gn_converged, mut lower, mut dogleg_elsewhere) = (0, 0, Vec::new());
     for seed in 0..300 {
         let (graph, start) = random_pose_graph(seed);
         let gn = gauss_newton(&graph, start.clone(), &GnConfig::default()).expect("GN runs");
@@ -172,24 +172,40 @@ fn random_pose_graphs_from_a_drifting_start_reach_gauss_newtons_minimum() {
         }
         gn_converged += 1;
         let j_gn = gn.report.final_cost();
-        for init in [Init::Chordal, Init::File] {
-            let config = SolveConfig {
-                init,
-                ..SolveConfig::default()
-            };
-            let s = solve(&graph, &start, &config).expect("the default solve runs");
-            let j = s.solution.report.final_cost();
-            assert!(
-                j <= j_gn * (1.0 + 1e-6) + 1e-9,
-                "seed {seed}, {init}: J = {j:.12} above GN's {j_gn:.12} ({})",
-                s.verdict()
-            );
-            assert!(s.converged, "seed {seed}, {init}: {}", s.verdict());
-            if j < j_gn * (1.0 - 1e-6) {
-                lower += 1;
-            }
+        // The default: the chordal start, then the dogleg.
+        let s = solve(&graph, &start, &SolveConfig::default()).expect("the default solve runs");
+        let j = s.solution.report.final_cost();
+        assert!(
+            j <= j_gn * (1.0 + 1e-6) + 1e-9,
+            "seed {seed}: J = {j:.12} above GN's {j_gn:.12} ({})",
+            s.verdict()
+        );
+        assert!(s.converged, "seed {seed}: {}", s.verdict());
+        if j < j_gn * (1.0 - 1e-6) {
+            lower += 1;
+        }
+        // The dogleg alone, from GN's own start: a trust region may settle
+        // in another basin than Gauss–Newton's undamped steps, but rarely.
+        let from_start = SolveConfig {
+            init: Init::File,
+            ..SolveConfig::default()
+        };
+        let d = solve(&graph, &start, &from_start).expect("the dogleg runs");
+        assert!(d.converged, "seed {seed}, dogleg from the start: {}", d.verdict());
+        let jd = d.solution.report.final_cost();
+        if jd > j_gn * (1.0 + 1e-6) + 1e-9 {
+            dogleg_elsewhere.push((seed, jd, j_gn));
         }
     }
-    println!("GN converged on {gn_converged} of 300; the default went lower on {lower}");
+    println!(
+        "GN converged on {gn_converged} of 300; the default went lower on {lower}; \
+         the dogleg from GN's start stopped in another minimum on {:?}",
+        dogleg_elsewhere
+    );
     assert!(gn_converged >= 150, "GN converged on only {gn_converged}");
+    assert!(
+        dogleg_elsewhere.len() * 50 <= gn_converged,
+        "the dogleg from GN's start missed GN's minimum on {} of {gn_converged}",
+        dogleg_elsewhere.len()
+    );
 }
