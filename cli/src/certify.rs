@@ -7,22 +7,24 @@ use springs_scenes::g2o;
 use springs_solver::certify::{
     certify, escape, Certificate, CertifyError, ChordalProblem, Weighting,
 };
-use springs_solver::optimizer::{gauss_newton, GnConfig};
+use springs_solver::initialize::Init;
+use springs_solver::optimizer::{solve, Method, SolveConfig};
 
 use crate::args::{Args, Spec, UsageError};
 use crate::{json, Failure};
 
 pub const SPEC: Spec = Spec {
-    options: &["weights"],
+    options: &["weights", "init", "method"],
     switches: &["json", "help"],
     max_positionals: 1,
 };
 
 pub const HELP: &str = "\
-springs certify FILE [--weights sesync|bound] [--json]
+springs certify FILE [--weights sesync|bound] [--init I] [--method M] [--json]
 
-Reads a g2o or TORO pose graph, solves it by Gauss-Newton from the file's
-values, refines the solution to a critical point of the chordal objective
+Reads a g2o or TORO pose graph, solves it as `springs solve` does (by default
+from the chordal start with Powell's dogleg; `--init file --method gn` is
+Gauss-Newton from the file's values), refines the solution to a critical point of the chordal objective
 F = sum kappa |Rj - Ri Rij|_F^2 + tau |tj - ti - Ri tij|^2 (SE-Sync's) and
 tests the certificate S = M - diag(0, Lambda) by a sparse Cholesky of
 S + eta I. Certified: F's global minimum is at least the dual bound
@@ -51,17 +53,30 @@ pub fn run(args: &Args) -> Result<String, Failure> {
             "--weights must be sesync or bound, got '{name}'"
         )))
     })?;
+    let init: Init = args
+        .option("init")
+        .unwrap_or("chordal")
+        .parse()
+        .map_err(|e| Failure::Usage(UsageError(format!("--init: {e}"))))?;
+    let method_name = args.option("method").unwrap_or("dogleg");
+    let method = Method::from_name(method_name).ok_or_else(|| {
+        Failure::Usage(UsageError(format!(
+            "--method must be dogleg, lm or gn, got '{method_name}'"
+        )))
+    })?;
     let file = g2o::read_file(path).map_err(|e| Failure::Input(format!("{path}: {e}")))?;
     let converted =
         g2o::to_factor_graph(&file).map_err(|e| Failure::Input(format!("{path}: {e}")))?;
     let graph = &converted.graph;
     let started = Instant::now();
-    let config = GnConfig {
-        relative_tolerance: 1e-10,
-        ..GnConfig::default()
+    let config = SolveConfig {
+        init,
+        method,
+        ..SolveConfig::default()
     };
-    let solution = gauss_newton(graph, converted.values.clone(), &config)
-        .map_err(|e| Failure::Input(format!("{path}: {e}")))?;
+    let solution = solve(graph, &converted.values, &config)
+        .map_err(|e| Failure::Input(format!("{path}: {e}")))?
+        .solution;
     let solve_ms = started.elapsed().as_secs_f64() * 1e3;
     let j = solution.report.final_cost();
 

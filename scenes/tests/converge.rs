@@ -191,7 +191,11 @@ fn random_pose_graphs_from_a_drifting_start_reach_gauss_newtons_minimum() {
             ..SolveConfig::default()
         };
         let d = solve(&graph, &start, &from_start).expect("the dogleg runs");
-        assert!(d.converged, "seed {seed}, dogleg from the start: {}", d.verdict());
+        assert!(
+            d.converged,
+            "seed {seed}, dogleg from the start: {}",
+            d.verdict()
+        );
         let jd = d.solution.report.final_cost();
         if jd > j_gn * (1.0 + 1e-6) + 1e-9 {
             dogleg_elsewhere.push((seed, jd, j_gn));
