@@ -165,7 +165,7 @@ test('a malformed file shows the reader\'s error with its line number, and the f
   assert.deepEqual(problems, []);
 });
 
-test('a TORO .graph dropped on the map is solved and drawn; any control brings the Apartment back', async () => {
+test('a TORO .graph dropped on the map is solved and drawn; a control keeps it shown and says so; "Back to the Apartment" brings the Apartment back', async () => {
   const apartment = await canvasPrint();
   const toro = [
     'VERTEX2 0 0 0 0', 'VERTEX2 1 1.1 0 1.5', 'VERTEX2 2 1.2 1.1 3.0', 'VERTEX2 3 0.1 1.0 -1.6',
@@ -186,11 +186,39 @@ test('a TORO .graph dropped on the map is solved and drawn; any control brings t
   assert.ok(Number(await fig().getByTestId('file-status').getAttribute('data-cost')) < 1e-3);
   assert.notEqual(await canvasPrint(), apartment);
   await fig().screenshot({ path: join(ARTIFACTS, 'w15-1-toro-square.png') });
-  // Any control gives the canvas back to the Apartment.
+  // The anchor prior the reader added is named on the note line.
+  assert.match(await fig().getByTestId('file-notes').textContent(), /anchored the first pose \(vertex 0\)/);
+  // A control does not drop the reader's graph: it says so and points at the way back.
+  const shown = await canvasPrint();
   await fig().getByTestId('ellipses').click();
+  await fig().getByTestId('run').click();
+  await framesLanded();
+  assert.equal(await fileState(), 'drawn');
+  assert.equal(await canvasPrint(), shown, 'a control replaced the reader\'s graph');
+  assert.match(await fig().getByTestId('file-kept').textContent(), /square\.graph stays shown.*Back to the Apartment/);
+  assert.equal(await fig().getByTestId('run').textContent(), 'Run', 'a run started behind the graph');
+  await fig().getByTestId('apartment').click();
   assert.equal(await fileState(), '');
-  await fig().getByTestId('ellipses').click();
+  assert.equal(await fig().getByTestId('file-note').isVisible(), false);
+  await fig().getByTestId('ellipses').click(); // the change made behind the graph, undone
   await page.waitForTimeout(200);
   assert.equal(await canvasPrint(), apartment);
+  assert.deepEqual(problems, []);
+});
+
+test('the file row shows the parser\'s notes: skipped lines and the added anchor prior', async () => {
+  await fig().getByTestId('file').setInputFiles({
+    name: 'noted.g2o',
+    mimeType: 'text/plain',
+    buffer: Buffer.from('VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0\nMYSTERY 7 1 1\nEDGE_SE2 0 1 1 0 0 1 0 0 1 0 1\n'),
+  });
+  await waitState('drawn');
+  const notes = fig().getByTestId('file-notes');
+  assert.equal(await notes.isVisible(), true);
+  const text = await notes.textContent();
+  assert.match(text, /skipped 1 line\(s\) tagged MYSTERY/);
+  assert.match(text, /anchored the first pose \(vertex 0\)/);
+  await fig().getByTestId('apartment').click();
+  assert.equal(await notes.isVisible(), false);
   assert.deepEqual(problems, []);
 });

@@ -1,8 +1,12 @@
 // w15.1's file bar: a reader's own g2o / TORO file, picked or dropped on the
 // map, solved in a worker (worker.js, the same wasm package) with progress
 // and a cancel button; once solved, its drawing replaces the Apartment's
-// until any control, or "Back to the Apartment", brings the figure back.
-// The worker draws; here its bitmap is only put into the canvas.
+// until "Back to the Apartment" brings the figure back. The Apartment's
+// controls never drop the reader's graph silently: they change the
+// Apartment behind it and the note line says so (issue 17 item 7). The
+// parser's notes (skipped lines, the anchor prior it added) are shown on
+// that line too (item 6). The worker draws; here its bitmap is only put
+// into the canvas.
 
 import { h } from './dom.js';
 
@@ -32,6 +36,13 @@ export const FILE_STYLE = `
 .file-error { margin: 0; padding: 7px 14px; border-top: 1px solid var(--line); color: var(--warn);
   font-weight: 600; font-size: 13.5px; background: #fbe9df; }
 .file-error[hidden] { display: none; }
+/* Over the bottom of the map, not below it: a line appearing would shift
+   the page (see .filebar). */
+.file-note { position: absolute; left: 0; right: 0; bottom: 0; margin: 0; padding: 6px 14px;
+  border-top: 1px solid var(--line); font-size: 13.5px; color: #333; background: rgb(246 245 241 / .94);
+  white-space: pre-line; max-height: 50%; overflow: auto; }
+.file-note[hidden] { display: none; }
+.file-note .kept { color: var(--warn); font-weight: 600; }
 `;
 
 export class GraphFileView {
@@ -66,6 +77,11 @@ export class GraphFileView {
     ui.back = h('button', { type: 'button', 'data-testid': 'apartment', hidden: true, text: 'Back to the Apartment' });
     ui.status = h('p', { class: 'file-status', role: 'status', 'data-testid': 'file-status', 'data-state': '', text: IDLE });
     ui.error = h('p', { class: 'file-error', role: 'alert', 'data-testid': 'file-error', hidden: true });
+    // The parser's notes on the shown file, then (once a control is used
+    // while it is shown) what happened to the Apartment behind it.
+    ui.notes = h('span', { 'data-testid': 'file-notes' });
+    ui.kept = h('span', { class: 'kept', 'data-testid': 'file-kept' });
+    ui.note = h('p', { class: 'file-note', 'data-testid': 'file-note', hidden: true }, ui.notes, ui.kept);
     const bar = h('div', { class: 'filebar' },
       h('label', { for: 'file', text: 'Your pose graph' }), ui.file, ui.progress, ui.cancel, ui.back, ui.status);
     this.parts = [bar, ui.error];
@@ -83,8 +99,9 @@ export class GraphFileView {
     ui.back.addEventListener('click', () => this.close());
   }
 
-  /** Files dropped on `stage` are opened when `live()`. */
+  /** Files dropped on `stage` are opened when `live()`; the note line is laid over it. */
   acceptDrops(stage, live) {
+    stage.append(this.#ui.note);
     stage.addEventListener('dragover', (e) => {
       if (![...(e.dataTransfer?.types ?? [])].includes('Files')) return;
       e.preventDefault();
@@ -106,9 +123,27 @@ export class GraphFileView {
     return Boolean(this.#file?.frame);
   }
 
-  /** A control was used: a shown file gives way to the Apartment (one still being solved carries on). */
+  /**
+   * A control was used. A shown file stays (the reader's graph is never
+   * dropped silently): the note line says the control changed the
+   * Apartment behind it, and points at "Back to the Apartment". Returns
+   * whether a file is shown.
+   */
   leave() {
-    if (this.shown) this.close();
+    if (!this.shown) return false;
+    const ui = this.#ui;
+    ui.kept.textContent = `${ui.notes.textContent ? '\n' : ''}Your graph ${this.#file.name} stays shown: that control changed the Apartment behind it. Press “Back to the Apartment” to see it.`;
+    ui.note.hidden = false;
+    ui.back.focus({ preventScroll: true });
+    return true;
+  }
+
+  /** The parser's notes (one per line), or none. */
+  #setNotes(notes) {
+    const ui = this.#ui;
+    ui.notes.textContent = notes ? `Notes on the file: ${notes.trim().split('\n').join('; ')}.` : '';
+    ui.kept.textContent = '';
+    ui.note.hidden = !ui.notes.textContent;
   }
 
   /** Solves `file` in a worker: progress and a cancel button while it runs. */
@@ -154,6 +189,7 @@ export class GraphFileView {
         break;
       case 'parsed':
         f.summary = msg.summary;
+        f.notes = msg.notes; // shown with the drawing: a line appearing mid-solve would shift the page
         ui.progress.value = 0;
         this.#state('solving', `${msg.summary} · ${msg.status}`);
         break;
@@ -176,6 +212,7 @@ export class GraphFileView {
         f.frame = msg.bitmap;
         this.#canvas.setAttribute('aria-label', `${f.summary}, solved: the estimate with every factor as a spring coloured by its residual, and J per LM trial.`);
         ui.back.hidden = false;
+        this.#setNotes(f.notes);
         this.#state('drawn', `${f.summary} · ${f.status ?? ''}`);
         this.#onChange(true);
         break;
@@ -237,6 +274,7 @@ export class GraphFileView {
     ui.back.hidden = true;
     delete ui.status.dataset.iterations;
     delete ui.status.dataset.cost;
+    this.#setNotes('');
     this.#state('', IDLE);
     this.#onChange(false);
   }

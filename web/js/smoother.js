@@ -198,7 +198,7 @@ export class SpringsSmoother extends SpringsFigure {
     ui.reset.addEventListener('click', () => this.#change((sm) => sm.reset()));
     ui.run.addEventListener('click', () => this.guard((sm) => {
       if (this.running) return this.stop();
-      this.#file.leave();
+      if (this.#file.leave()) return; // a run behind the reader's graph would step unseen
       sm.reset();
       this.runPaced({
         button: ui.run,
@@ -239,7 +239,7 @@ export class SpringsSmoother extends SpringsFigure {
     }, { ignore: fileShown });
   }
 
-  /** A control was used: a shown file gives way to the Apartment, any run stops, the change applies (it re-solves). */
+  /** A control was used: any run stops, the change applies (it re-solves); a shown file stays and says so. */
   #change(apply) {
     this.guard((sm) => {
       this.#file.leave();
