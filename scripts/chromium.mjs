@@ -7,7 +7,7 @@ import { chromium } from 'playwright-core';
 export const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
 
 /** A persistent context on `profile` (a fresh directory). */
-export function launchChromium(profile, { viewport = { width: 1100, height: 900 }, deviceScaleFactor = 2 } = {}) {
+export function launchChromium(profile, { viewport = { width: 1100, height: 900 }, deviceScaleFactor = 2, hasTouch = false, isMobile = false } = {}) {
   return chromium.launchPersistentContext(profile, {
     executablePath: CHROMIUM,
     headless: true,
@@ -17,5 +17,7 @@ export function launchChromium(profile, { viewport = { width: 1100, height: 900 
     ],
     viewport,
     deviceScaleFactor,
+    hasTouch,
+    isMobile,
   });
 }

@@ -19,14 +19,15 @@ export const ARTIFACTS = join(ROOT, 'artifacts');
 export { CHROMIUM };
 
 /** `init` (optional) runs in the page before any of its scripts (page.addInitScript). */
-export async function openPage({ path = '', viewport = { width: 1100, height: 900 }, deviceScaleFactor = 2, init = null, route = null } = {}) {
+/** `touch`: a phone's touch screen (hasTouch, isMobile). */
+export async function openPage({ path = '', viewport = { width: 1100, height: 900 }, deviceScaleFactor = 2, init = null, route = null, touch = false } = {}) {
   assert.ok(existsSync(join(ROOT, 'web/pkg/springs_wasm_bg.wasm')), 'run scripts/build-wasm.sh first');
   assert.ok(existsSync(CHROMIUM), `no Chromium at ${CHROMIUM} (apt-get install chromium)`);
   await mkdir(ARTIFACTS, { recursive: true });
   const server = await serve({ root: join(ROOT, 'web'), port: 0 });
   const base = `http://127.0.0.1:${server.address().port}/`;
   const profile = await mkdtemp(join(tmpdir(), 'springs-chromium-'));
-  const context = await launchChromium(profile, { viewport, deviceScaleFactor });
+  const context = await launchChromium(profile, { viewport, deviceScaleFactor, hasTouch: touch, isMobile: touch });
   const page = context.pages()[0] ?? (await context.newPage());
   const problems = [];
   page.on('console', (m) => m.type() === 'error' && problems.push(`console.error: ${m.text()}`));

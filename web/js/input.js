@@ -19,16 +19,26 @@ export function walkKeys(walk, { pages = true } = {}) {
  */
 export function namePointed(el, { hover, leave, redraws = true, ignore = () => false }) {
   const c = el.ui.canvas;
-  c.addEventListener('pointermove', (e) => {
+  const point = (e) => {
     if (!el.figure || ignore()) return;
     const named = hover(el.figure, e.offsetX, e.offsetY) ?? null;
     if (named === el.hovered) return; // the same thing (or none): nothing to redraw
     el.hovered = named;
     el.hint(named);
     if (redraws) el.invalidate();
+  };
+  c.addEventListener('pointermove', (e) => {
+    if (e.pointerType === 'mouse') point(e);
   });
-  c.addEventListener('pointerleave', () => {
-    if (!el.figure) return;
+  // A tap (touch or pen) names what is under it, and the sentence stays
+  // until the next tap: a finger has no hover, and lifting it is no leave.
+  // A swipe scrolls the page (the canvas's touch-action lets it): the
+  // browser cancels the pointer, and nothing is named.
+  c.addEventListener('pointerup', (e) => {
+    if (e.pointerType !== 'mouse') point(e);
+  });
+  c.addEventListener('pointerleave', (e) => {
+    if (!el.figure || e.pointerType !== 'mouse') return;
     el.hovered = null;
     leave(el.figure);
     el.hint(null);

@@ -35,16 +35,26 @@ const STYLE = `
 table { width: 100%; border-collapse: collapse; border-top: 1px solid var(--line);
   font-variant-numeric: tabular-nums; font-size: 14px; }
 th, td { padding: 6px 10px; text-align: right; border-bottom: 1px solid var(--line); white-space: nowrap; }
-th { font-size: 12px; font-weight: 500; letter-spacing: .02em; text-transform: uppercase; color: #666; }
+th { font-size: 12.5px; font-weight: 500; color: #595959; }
 thead th:first-child { text-align: left; }
-th[scope=row] { text-align: left; text-transform: none; font-size: 13.5px; color: #333; letter-spacing: 0; }
+th[scope=row] { text-align: left; font-size: 13.5px; color: #333; letter-spacing: 0; }
 .swatch { display: inline-block; width: .7em; height: .7em; border-radius: 50%; margin-right: 6px; }
 .agree { display: flex; flex-wrap: wrap; gap: 4px 14px; padding: 8px 14px; font-variant-numeric: tabular-nums; }
 .agree [role=status] { font-weight: 650; }
 @media (max-width: 640px) {
   .stage { aspect-ratio: 420 / 640; }
   th, td { padding: 5px 6px; font-size: 13px; }
-  .table { overflow-x: auto; }
+}
+/* A phone: each ordering's row becomes a card of name–value pairs, so every
+   column (the factorization time and the exponent too) shows without
+   scrolling sideways. */
+@media (max-width: 560px) {
+  table, tbody, tr, th, td { display: block; }
+  thead { position: absolute; width: 1px; height: 1px; overflow: hidden; clip-path: inset(50%); }
+  tbody tr { display: grid; grid-template-columns: 1fr 1fr; border-bottom: 1px solid var(--line); padding: 4px 0; }
+  th[scope=row] { grid-column: 1 / -1; border: 0; padding: 6px 10px 2px; }
+  td { display: flex; justify-content: space-between; gap: 6px; border: 0; padding: 3px 10px; text-align: right; }
+  td::before { content: attr(data-label); color: #595959; font-size: 12.5px; text-align: left; }
 }
 `;
 
@@ -123,12 +133,12 @@ export class SpringsOrderings extends SpringsFigure {
     ui.names = names;
     ui.cells = {};
     ui.body.replaceChildren(...names.map((name) => {
-      const cell = (id, label) => {
+      const cell = (id, label, column = label) => {
         ui.cells[`${id}-${name}`] = readout(`${id}-${name}`, `${label}, ${name}`);
-        return h('td', {}, ui.cells[`${id}-${name}`]);
+        return h('td', { 'data-label': column }, ui.cells[`${id}-${name}`]);
       };
       return h('tr', {}, h('th', { scope: 'row' }, h('span', { class: 'swatch', style: `background:${SWATCH[name] ?? '#999'}` }), name),
-        ...METRICS.map(([id, metric]) => cell(id, metric)), cell('exponent', 'fitted exponent'));
+        ...METRICS.map(([id, metric]) => cell(id, metric)), cell('exponent', 'fitted exponent', 'nnz(L) ∝ nᵖ'));
     }));
   }
 

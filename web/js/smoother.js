@@ -60,7 +60,7 @@ button[data-testid="inject"][aria-pressed="true"]::before { content: "✓ "; }
 .tiles [role=status] { font-size: 18px; font-weight: 650; white-space: nowrap; overflow: hidden; text-overflow: ellipsis; }
 .alt { background: var(--wash); }
 .alt [role=status] { font-size: 14.5px; font-weight: 500; color: #444; }
-.tiles .unit { font-size: 12px; font-weight: 400; color: #777; margin-left: 2px; }
+.tiles .unit { font-size: 12px; font-weight: 400; color: #595959; margin-left: 2px; }
 @media (max-width: 640px) {
   .stage { aspect-ratio: 360 / 440; }
   .tilerow { grid-template-columns: repeat(4, minmax(0, 1fr)); }
