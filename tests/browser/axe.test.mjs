@@ -41,3 +41,45 @@ for (const [name, options] of [
     assert.deepEqual(problems, []);
   });
 }
+
+test('each figure has one polite live region for its changes (besides the hint the keys walk), announcing one summary per settled change', async () => {
+  const { page, problems, close } = await openFigures();
+  closers.push(close);
+  // Live: aria-live polite/assertive, or role=status/alert without aria-live=off.
+  const live = await page.evaluate((tags) => Object.fromEntries(tags.map((tag) => [tag,
+    [...document.querySelector(tag).shadowRoot.querySelectorAll('[role=status], [role=alert], [aria-live]')]
+      .filter((el) => el.getAttribute('aria-live') !== 'off' && el.getAttribute('role') !== 'alert')
+      .map((el) => el.dataset.testid ?? el.className)])), FIGURES);
+  // The hint line stays live too: it reads what the arrow keys walk to, a
+  // reader's own move, not a change of the figure.
+  assert.deepEqual(live, {
+    'springs-smoother': ['hint', 'file-status', 'announce'],
+    'springs-sparsity': ['hint', 'announce'],
+    'springs-orderings': ['hint', 'announce'],
+    'springs-kernels': ['live', 'announce'],
+  });
+  const fig = page.locator('springs-smoother');
+  const announce = fig.getByTestId('announce');
+  // Many slider ticks: one announcement, after the last, naming the settled numbers.
+  const writes = await page.evaluate(() => {
+    const el = document.querySelector('springs-smoother').shadowRoot.querySelector('[data-testid=announce]');
+    window.springsAnnounced = [];
+    new MutationObserver(() => window.springsAnnounced.push(el.textContent))
+      .observe(el, { childList: true, characterData: true, subtree: true });
+    return window.springsAnnounced.length;
+  });
+  assert.equal(writes, 0);
+  // The lie matters only with the false loop closure in: put it in, then tick the lie.
+  await fig.getByTestId('inject').click();
+  const lie = fig.getByTestId('lie');
+  await lie.focus();
+  for (let i = 0; i < 8; i += 1) await page.keyboard.press('ArrowRight');
+  await page.waitForTimeout(1500);
+  const said = await page.evaluate(() => window.springsAnnounced);
+  assert.equal(said.length, 1, `announcements: ${JSON.stringify(said)}`);
+  const rmse = Number(await fig.getByTestId('rmse').getAttribute('data-value')).toFixed(3);
+  assert.match(said[0], new RegExp(`^Trajectory RMSE ${rmse.replace('.', '\\.')} m, J [\\d.]+\\. converged.* after \\d+ LM trials`));
+  assert.equal(await announce.textContent(), said[0]);
+  await fig.getByTestId('inject').click();
+  assert.deepEqual(problems, []);
+});

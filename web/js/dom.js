@@ -17,8 +17,13 @@ export function setText(el, text) {
   if (el.textContent !== text) el.textContent = text;
 }
 
-/** A readout: role=status, its test id, and `data-value` (the raw number, empty until there is one). */
-export const readout = (id, label) => h('span', { role: 'status', 'data-testid': id, 'data-value': '', 'aria-label': label });
+/**
+ * A readout: role=status, its test id, and `data-value` (the raw number,
+ * empty until there is one). Not live (aria-live=off): one slider tick
+ * changes a dozen readouts, and a screen reader would read them all; the
+ * figure announces one summary instead, once the change settles (figure.js).
+ */
+export const readout = (id, label) => h('span', { role: 'status', 'aria-live': 'off', 'data-testid': id, 'data-value': '', 'aria-label': label });
 
 /** A readout's number: raw in `data-value` ('' when there is none), shown as `format(value)` with its unit, or "—". */
 export function showNumber(el, value, format, unit = '') {

@@ -49,6 +49,9 @@ export { springs };
 
 const messageOf = (e) => e?.message ?? String(e);
 
+/** A change is announced once nothing has changed for this long (a drag, a run). */
+const ANNOUNCE_AFTER_MS = 700;
+
 export class SpringsFigure extends HTMLElement {
   /** The attributes the wasm figure is made from: a change makes a new one (w15.1: scene, seed). */
   static madeFrom = [];
@@ -145,13 +148,15 @@ export class SpringsFigure extends HTMLElement {
   /** The stage (canvas and fallback), the element's parts, the status line. */
   #shell() {
     const ui = this.ui;
-    ui.status = h('p', { class: 'status', 'aria-live': 'polite' });
+    ui.status = h('p', { class: 'status' });
+    // The figure's one live region: a summary after each settled change.
+    ui.announce = h('p', { class: 'announce', role: 'status', 'aria-live': 'polite', 'data-testid': 'announce' });
     ui.fallback = h('div', { class: 'fallback', 'aria-hidden': 'true' }, h('slot'));
     ui.canvas = h('canvas', { tabindex: '0', role: 'img', 'aria-label': this.constructor.label });
     const parts = this.build();
     ui.stage = h('div', { class: 'stage' }, ui.canvas, ui.fallback);
     this.wire();
-    return h('div', { class: 'figure' }, ui.stage, ...parts, ui.status);
+    return h('div', { class: 'figure' }, ui.stage, ...parts, ui.status, ui.announce);
   }
 
   /**
@@ -291,6 +296,31 @@ export class SpringsFigure extends HTMLElement {
     const status = this.ui.status;
     if (this.error) status.replaceChildren(h('span', { class: 'error', text: this.error }), ` · ${text}`);
     else setText(status, text);
+    clearTimeout(this.#announcing);
+    this.#announcing = setTimeout(() => this.#announce(), ANNOUNCE_AFTER_MS);
+  }
+
+  /** The test ids of the readouts a settled change announces (the figure's first three by default). */
+  static announced = [];
+
+  #announcing = 0;
+
+  /**
+   * One polite announcement per settled change: the announced readouts'
+   * names and shown text, then the status line, e.g. "Trajectory RMSE
+   * 0.190 m, J 3.2. converged … after 6 LM trials". Only a change of summary is announced.
+   */
+  #announce() {
+    if (!this.figure) return;
+    const readouts = [...this.shadowRoot.querySelectorAll('[role=status][data-value]')];
+    const ids = this.constructor.announced;
+    const chosen = ids.length
+      ? ids.map((id) => readouts.find((el) => el.dataset.testid === id)).filter(Boolean)
+      : readouts.slice(0, 3);
+    const parts = chosen.filter((el) => el.dataset.value !== '')
+      .map((el) => `${el.getAttribute('aria-label')} ${[...el.childNodes].map((n) => n.textContent).join(' ')}`);
+    const text = [parts.join(', '), this.ui.status.textContent].filter(Boolean).join('. ');
+    setText(this.ui.announce, text);
   }
 
   /** A frame is drawn on the next animation frame (one, however many ask). */

@@ -74,6 +74,7 @@ button[data-testid="inject"][aria-pressed="true"]::before { content: "✓ "; }
 ${FILE_STYLE}`;
 
 export class SpringsSmoother extends SpringsFigure {
+  static announced = ['rmse', 'cost'];
   static observedAttributes = ['scene', 'seed', 'inject', 'lie', 'kernel', 'kernel-param', 'init', 'ellipses'];
   static madeFrom = ['scene', 'seed'];
   static style = STYLE;

@@ -39,6 +39,7 @@ input[type=range] { width: 150px; accent-color: var(--accent); touch-action: non
 output { font-variant-numeric: tabular-nums; min-width: 3.6em; font-size: 14px; }
 .tile { display: flex; flex-direction: column; gap: 1px; }
 .tile-name { font-size: 12px; line-height: 1.25; color: #595959; }
+.announce { position: absolute; width: 1px; height: 1px; overflow: hidden; clip-path: inset(50%); white-space: nowrap; margin: 0; }
 .status { margin: 0; padding: 7px 14px 9px; font-size: 13px; color: #555; }
 .error { color: var(--warn); font-weight: 600; }
 .stopped.status { color: var(--warn); font-weight: 600; background: #fbe9df; border-top: 1px solid var(--line); }
