@@ -89,9 +89,12 @@ test('w15.3 the size control compares on the synthetic loop; the sweep fits expo
   const size = fig().getByTestId('size');
   assert.equal(await size.getAttribute('min'), '50');
   assert.equal(await size.getAttribute('max'), '5000');
+  // Off unless the problem is the synthetic loop: no arrow press switches to it unasked.
+  assert.notEqual(await fig().getByTestId('preset').inputValue(), 'synthetic');
+  assert.equal(await size.isDisabled(), true);
+  await fig().getByTestId('preset').selectOption('synthetic');
+  assert.equal(await size.isDisabled(), false);
   await size.fill('1000');
-  await page.waitForFunction(() => document.querySelector('springs-orderings').shadowRoot
-    .querySelector('[data-testid=preset]').value === 'synthetic');
   const r = await table();
   assert.ok(r['min-degree'].nnz < r.chronological.nnz / 10, JSON.stringify(r));
   // Keyboard: the slider steps by 50 poses.

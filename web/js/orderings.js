@@ -187,7 +187,10 @@ export class SpringsOrderings extends SpringsFigure {
     this.#buildRows();
     ui.preset.value = o.preset;
     ui.size.value = String(o.size);
-    setText(ui.sizeOut, `${o.size} poses`);
+    // The size is the synthetic loop's: elsewhere the slider is off, so no
+    // arrow press switches the problem to a synthetic loop unasked.
+    ui.size.disabled = o.preset !== 'synthetic';
+    setText(ui.sizeOut, ui.size.disabled ? `${o.size} poses (synthetic loop only)` : `${o.size} poses`);
     ui.names.forEach((name, k) => {
       for (const [id, , getter] of METRICS) {
         const el = ui.cells[`${id}-${name}`];
