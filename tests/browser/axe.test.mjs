@@ -60,6 +60,10 @@ test('each figure has one polite live region for its changes (besides the hint t
   });
   const fig = page.locator('springs-smoother');
   const announce = fig.getByTestId('announce');
+  // The start-up's own announcement lands first (700 ms after the first frame's sync).
+  await page.waitForFunction(() => document.querySelector('springs-smoother').shadowRoot
+    .querySelector('[data-testid=announce]').textContent !== '', null, { polling: 100 });
+  await page.waitForTimeout(1000);
   // Many slider ticks: one announcement, after the last, naming the settled numbers.
   const writes = await page.evaluate(() => {
     const el = document.querySelector('springs-smoother').shadowRoot.querySelector('[data-testid=announce]');
