@@ -60,7 +60,7 @@ button[data-testid="inject"][aria-pressed="true"]::before { content: "✓ "; }
 .tiles [role=status] { font-size: 18px; font-weight: 650; white-space: nowrap; overflow: hidden; text-overflow: ellipsis; }
 .alt { background: var(--wash); }
 .alt [role=status] { font-size: 14.5px; font-weight: 500; color: #444; }
-.tiles .unit { font-size: 12px; font-weight: 400; color: #777; margin-left: 2px; }
+.tiles .unit { font-size: 12px; font-weight: 400; color: #595959; margin-left: 2px; }
 @media (max-width: 640px) {
   .stage { aspect-ratio: 360 / 440; }
   .tilerow { grid-template-columns: repeat(4, minmax(0, 1fr)); }
@@ -74,6 +74,7 @@ button[data-testid="inject"][aria-pressed="true"]::before { content: "✓ "; }
 ${FILE_STYLE}`;
 
 export class SpringsSmoother extends SpringsFigure {
+  static announced = ['rmse', 'cost'];
   static observedAttributes = ['scene', 'seed', 'inject', 'lie', 'kernel', 'kernel-param', 'init', 'ellipses'];
   static madeFrom = ['scene', 'seed'];
   static style = STYLE;
@@ -198,7 +199,7 @@ export class SpringsSmoother extends SpringsFigure {
     ui.reset.addEventListener('click', () => this.#change((sm) => sm.reset()));
     ui.run.addEventListener('click', () => this.guard((sm) => {
       if (this.running) return this.stop();
-      this.#file.leave();
+      if (this.#file.leave()) return; // a run behind the reader's graph would step unseen
       sm.reset();
       this.runPaced({
         button: ui.run,
@@ -239,7 +240,7 @@ export class SpringsSmoother extends SpringsFigure {
     }, { ignore: fileShown });
   }
 
-  /** A control was used: a shown file gives way to the Apartment, any run stops, the change applies (it re-solves). */
+  /** A control was used: any run stops, the change applies (it re-solves); a shown file stays and says so. */
   #change(apply) {
     this.guard((sm) => {
       this.#file.leave();
