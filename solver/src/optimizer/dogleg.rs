@@ -24,8 +24,10 @@
 //! candidates stay valid until the estimate moves. The first radius is
 //! `‖h_gn‖_D`, so a graph Gauss–Newton solves is solved in Gauss–Newton's
 //! steps. Convergence is declared on a full Gauss–Newton step whose
-//! relative decrease is below the tolerance (a step cut by the radius may
-//! decrease J little while far from a minimum).
+//! relative decrease is below the tolerance, or that is rejected while it
+//! promised less than that (at a minimum, rounding can make J rise by a
+//! hair); a step cut by the radius may decrease J little while far from a
+//! minimum, so it never ends the solve.
 //!
 //! This is Springs' default back end ([`super::solve`]), chosen by
 //! measurement against the chapter's Levenberg–Marquardt and Gauss–Newton;
@@ -344,6 +346,11 @@ impl Dogleg {
             } else if self.cost <= self.config.absolute_tolerance {
                 self.report.termination = Termination::ZeroCost;
             }
+        } else if leg == Leg::GaussNewton && predicted <= self.config.relative_tolerance * self.cost
+        {
+            // The full Gauss–Newton step promises less than the tolerance
+            // and rounding took even that: the estimate is at the minimum.
+            self.report.termination = Termination::Converged;
         } else if next < self.config.min_radius {
             self.report.termination = Termination::TrustRegionTooSmall;
         }

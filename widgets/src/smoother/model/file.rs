@@ -304,7 +304,17 @@ mod tests {
         let text = "VERTEX2 0 0 0 0\nVERTEX2 1 1.1 0 1.5\nVERTEX2 2 1.2 1.1 3.0\nVERTEX2 3 0.1 1.0 -1.6\n\
                     EDGE2 0 1 1 0 1.5708 100 0 100 400 0 0\nEDGE2 1 2 1 0 1.5708 100 0 100 400 0 0\n\
                     EDGE2 2 3 1 0 1.5708 100 0 100 400 0 0\nEDGE2 3 0 1 0 1.5708 100 0 100 400 0 0\n";
-        let mut s = FileSolve::parse("square.graph", text).unwrap();
+        // The default (chordal) start is already at the square's minimum;
+        // from the file's own values the solve has work to do.
+        let chordal = FileSolve::parse("square.graph", text).unwrap();
+        assert_eq!(chordal.init(), Init::Chordal);
+        let mut s = FileSolve::parse_from("square.graph", text, Init::File).unwrap();
+        assert!(
+            chordal.cost() < 1e-6 * s.cost(),
+            "{} vs {}",
+            chordal.cost(),
+            s.cost()
+        );
         assert_eq!(s.summary(), "square.graph: 4 poses, 5 factors");
         assert_eq!(s.progress(), 0.0);
         let j0 = s.cost();
