@@ -1,6 +1,7 @@
 //! `springs chapter`: every number the chapter cites, beside ours.
 
 use springs_scenes::chapter::chapter_numbers;
+use springs_widgets::format;
 
 use crate::args::{Args, Spec};
 use crate::{json, Failure};
@@ -80,6 +81,8 @@ fn format_number(v: f64) -> String {
     } else if v.abs() >= 0.01 {
         format!("{v:.4}")
     } else {
-        format!("{v:.3e}")
+        // As the figures write small numbers: the false closure's weight
+        // reads 2×10⁻⁵ here as on the canvas and in the tiles.
+        format::scientific(v, 4)
     }
 }

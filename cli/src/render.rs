@@ -1,10 +1,10 @@
 //! `springs render FIGURE`: the page's figures as PNG files, drawn by the
 //! same Rust renderer that draws into the page's canvases.
 
-use springs_widgets::kernels::{render_kernels, KernelsState};
-use springs_widgets::orderings::{render_orderings, OrderingsState, Problem};
+use springs_widgets::kernels::{render_kernels, KernelsView};
+use springs_widgets::orderings::{render_orderings, OrderingsView, Problem};
 use springs_widgets::smoother::SmootherFigure;
-use springs_widgets::sparsity::{render_sparsity, Preset, SparsityState};
+use springs_widgets::sparsity::{render_sparsity, Preset, SparsityView};
 
 use crate::args::{Args, Spec, UsageError};
 use crate::Failure;
@@ -70,7 +70,7 @@ pub fn run(args: &Args) -> Result<String, Failure> {
                 args.option("scene").unwrap_or("hub").parse().map_err(
                     |e: springs_widgets::sparsity::ParsePresetError| usage(e.to_string()),
                 )?;
-            let mut state = SparsityState::new(preset).map_err(|e| input(&e))?;
+            let mut state = SparsityView::new(preset).map_err(|e| input(&e))?;
             if let Some(o) = args.option("ordering") {
                 state.set_ordering(o).map_err(|e| usage(e.to_string()))?;
             }
@@ -78,7 +78,7 @@ pub fn run(args: &Args) -> Result<String, Failure> {
         }
         "orderings" => {
             let mut state =
-                OrderingsState::new(Problem::Preset(Preset::Hub)).map_err(|e| input(&e))?;
+                OrderingsView::new(Problem::Preset(Preset::Hub)).map_err(|e| input(&e))?;
             state
                 .set_problem(args.option("scene").unwrap_or("hub"))
                 .map_err(|e| usage(e.to_string()))?;
@@ -103,7 +103,7 @@ pub fn run(args: &Args) -> Result<String, Failure> {
             state.complete_series().map_err(|e| input(&e))?;
             render_orderings(&state, w, h, dpr)
         }
-        "kernels" => render_kernels(&KernelsState::new(), w, h, dpr),
+        "kernels" => render_kernels(&KernelsView::new(), w, h, dpr),
         other => {
             return Err(usage(format!(
                 "unknown figure '{other}': expected smoother, sparsity, orderings or kernels"

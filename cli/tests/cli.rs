@@ -33,6 +33,49 @@ EDGE_SE2 2 3 1 0 1.5707963 100 0 0 100 0 400
 EDGE_SE2 3 0 1 0 1.5707963 100 0 0 100 0 400
 ";
 
+/// The number after `"key":` in the flat JSON `solve --json` prints.
+fn json_number(json: &str, key: &str) -> f64 {
+    let at = json
+        .find(&format!("\"{key}\":"))
+        .unwrap_or_else(|| panic!("no {key} in {json}"));
+    let rest = &json[at + key.len() + 3..];
+    let end = rest.find([',', '}']).unwrap_or(rest.len());
+    rest[..end]
+        .trim()
+        .parse()
+        .unwrap_or_else(|e| panic!("{key}: {e} in {json}"))
+}
+
+/// `(initial_cost, final_cost)` of `springs solve <path> --json`.
+fn costs(path: &str) -> (f64, f64) {
+    let (code, stdout, stderr) = springs(&["solve", path, "--json"]);
+    assert_eq!(code, 0, "{stderr}");
+    (
+        json_number(&stdout, "initial_cost"),
+        json_number(&stdout, "final_cost"),
+    )
+}
+
+#[test]
+fn solve_lowers_j_and_writes_the_solution_back() {
+    let path = temp_file("square-j.g2o", SQUARE);
+    let out = temp_file("square-j-out.g2o", "");
+    let (initial, fin) = costs(&path);
+    // The square's guess is off by 0.1 m and 0.1 rad here and there, at
+    // σ = 0.1 m and 0.05 rad: J starts in the tens.
+    assert!(initial > 1.0, "J₀ = {initial}");
+    assert!(fin < 1e-3 * initial, "J {initial} → {fin}");
+    let (code, _, stderr) = springs(&["solve", &path, "--out", &out]);
+    assert_eq!(code, 0, "{stderr}");
+    // The file written is the solution: solving it again starts where the
+    // first solve ended, not where the input started.
+    let (again, _) = costs(&out);
+    assert!(
+        (again - fin).abs() <= 1e-6 * initial,
+        "the written file starts at J = {again}, the solve ended at {fin}"
+    );
+}
+
 #[test]
 fn solve_reports_and_writes_the_result() {
     let path = temp_file("square.g2o", SQUARE);

@@ -1,17 +1,19 @@
-//! What the facade refuses, and why, in words a reader of the page can act on.
+//! What the skin itself refuses: JavaScript values that are not the type an
+//! exported method takes (a number for a string, 1.5 for an index). The
+//! figures' own refusals (ranges, names, canvases) are springs-widgets'.
 
 use std::fmt;
 
 use wasm_bindgen::prelude::*;
 
-/// A refused input or a failed solve. Its `Display` is the message of the
-/// JavaScript exception the page sees.
+/// A JavaScript value of the wrong type. Its `Display` is the message of
+/// the exception the page sees.
 #[derive(Clone, Debug, PartialEq)]
-pub struct FigureError(String);
+pub(crate) struct ArgumentError(String);
 
-impl FigureError {
+impl ArgumentError {
     pub fn new(message: impl Into<String>) -> Self {
-        FigureError(message.into())
+        ArgumentError(message.into())
     }
 
     pub fn message(&self) -> &str {
@@ -19,62 +21,20 @@ impl FigureError {
     }
 }
 
-impl fmt::Display for FigureError {
+impl fmt::Display for ArgumentError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(&self.0)
     }
 }
 
-impl std::error::Error for FigureError {}
+impl std::error::Error for ArgumentError {}
 
-/// Any error of the crates below becomes a `FigureError` with its message.
-macro_rules! from_display {
-    ($($t:ty),* $(,)?) => {$(
-        impl From<$t> for FigureError {
-            fn from(e: $t) -> Self {
-                FigureError(e.to_string())
-            }
-        }
-    )*};
-}
-
-from_display!(
-    springs_solver::SolverError,
-    springs_solver::kernels::KernelError,
-    springs_scenes::scene::SceneError,
-    springs_scenes::outliers::OutlierError,
-    springs_scenes::apartment::ApartmentError,
-    springs_scenes::apartment::StartError,
-    springs_widgets::smoother::SmootherError,
-);
-
-/// Only for the `#[wasm_bindgen]` methods: building a `JsError` calls into
-/// JavaScript, which native tests cannot do.
-pub(crate) fn js(e: FigureError) -> JsError {
-    JsError::new(&e.0)
-}
-
-/// `value` when it is a finite number within `[lo, hi]`, else the message
-/// the page shows: "lie must be between 0 and 5 m, got 12".
-pub(crate) fn in_range(
-    what: &str,
-    value: f64,
-    lo: f64,
-    hi: f64,
-    unit: &str,
-) -> Result<f64, FigureError> {
-    if value.is_finite() && (lo..=hi).contains(&value) {
-        Ok(value)
-    } else {
-        let unit = if unit.is_empty() {
-            String::new()
-        } else {
-            format!(" {unit}")
-        };
-        Err(FigureError(format!(
-            "{what} must be between {lo} and {hi}{unit}, got {value}"
-        )))
-    }
+/// A refusal of any floor below, or of the skin, as the exception
+/// JavaScript sees: its message is the refusal's `Display`. Only for the
+/// `#[wasm_bindgen]` methods: building a `JsError` calls into JavaScript,
+/// which native code cannot do.
+pub(crate) fn js(e: impl fmt::Display) -> JsError {
+    JsError::new(&e.to_string())
 }
 
 #[wasm_bindgen]
@@ -90,7 +50,7 @@ extern "C" {
 
 /// The string a [`Text`] argument holds, or "preset must be a string, got
 /// the number 5".
-pub(crate) fn js_string(what: &str, value: &JsValue) -> Result<String, FigureError> {
+pub(crate) fn js_string(what: &str, value: &JsValue) -> Result<String, ArgumentError> {
     value.as_string().ok_or_else(|| {
         let got = if value.is_undefined() {
             "undefined".to_string()
@@ -103,18 +63,18 @@ pub(crate) fn js_string(what: &str, value: &JsValue) -> Result<String, FigureErr
         } else {
             "an object".to_string()
         };
-        FigureError(format!("{what} must be a string, got {got}"))
+        ArgumentError(format!("{what} must be a string, got {got}"))
     })
 }
 
 /// A canvas side from JavaScript, for the `u32` the renderers take. The
 /// exported `render`s take `f64`: a `u32` parameter would be wrapped modulo
 /// 2³² by wasm-bindgen, silently (2³² + 10 → 10, −1 → 4294967295, 1.5 → 1).
-pub(crate) fn side(what: &str, value: f64) -> Result<u32, FigureError> {
+pub(crate) fn side(what: &str, value: f64) -> Result<u32, ArgumentError> {
     if value.is_finite() && value.fract() == 0.0 && (0.0..=f64::from(u32::MAX)).contains(&value) {
         Ok(value as u32)
     } else {
-        Err(FigureError(format!(
+        Err(ArgumentError(format!(
             "canvas {what} must be a whole number of device pixels, got {value}"
         )))
     }
@@ -123,11 +83,11 @@ pub(crate) fn side(what: &str, value: f64) -> Result<u32, FigureError> {
 /// A count or an index from JavaScript: a whole number that fits a `u32`.
 /// wasm-bindgen would wrap a `u32` parameter modulo 2³² (2³² + 1 → 1) and
 /// truncate 1.5 to 1, so the facade takes `f64` and checks.
-pub(crate) fn whole(what: &str, value: f64) -> Result<u32, FigureError> {
+pub(crate) fn whole(what: &str, value: f64) -> Result<u32, ArgumentError> {
     if value.is_finite() && value.fract() == 0.0 && (0.0..=f64::from(u32::MAX)).contains(&value) {
         Ok(value as u32)
     } else {
-        Err(FigureError(format!(
+        Err(ArgumentError(format!(
             "{what} must be a whole number from 0 to {}, got {value}",
             u32::MAX
         )))
@@ -159,4 +119,14 @@ mod tests {
             "canvas height must be a whole number of device pixels, got 4294967306"
         );
     }
+}
+
+/// The string a [`Text`] argument holds, or the exception naming `what`.
+pub(crate) fn text(what: &str, value: &Text) -> Result<String, JsError> {
+    js_string(what, value).map_err(js)
+}
+
+/// An index or a count from JavaScript, or the exception naming `what`.
+pub(crate) fn index(what: &str, value: f64) -> Result<u32, JsError> {
+    whole(what, value).map_err(js)
 }

@@ -1,74 +1,24 @@
-//! The last picture a figure drew, as JavaScript reads it: the size it was
-//! drawn at (hit tests map CSS pixels through it) and its straight-alpha
-//! RGBA pixels, which `ImageData` views in wasm memory.
+//! The last picture a figure drew, as JavaScript reads it: straight-alpha
+//! RGBA pixels, which `ImageData` views in wasm memory. The figure in
+//! springs-widgets checks the canvas and keeps its size for hit tests; the
+//! skin keeps only the pixels.
 //!
-//! Every figure struct holds a [`Frame`], checks its canvas with
-//! [`FrameSize::new`] (or lets its widget check it: w15.1 and a reader's
-//! file), and gets its exported `render`, `pixels_ptr` and `pixels_len`
-//! from [`canvas_api!`].
+//! Every figure struct holds a [`Frame`] beside its `figure` and gets its
+//! exported `render`, `pixels_ptr` and `pixels_len` from [`canvas_api!`].
 
-use springs_widgets::canvas::MAX_SIDE_PX;
 use springs_widgets::into_straight_rgba;
 use tiny_skia::Pixmap;
 
-use crate::error::{in_range, FigureError};
-
-/// A canvas a renderer accepts: `1..=4096` device pixels a side, and a
-/// device-pixel ratio within `[0.25, 8]`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct FrameSize {
-    pub width: u32,
-    pub height: u32,
-    pub dpr: f32,
-}
-
-impl FrameSize {
-    pub fn new(width: u32, height: u32, dpr: f64) -> Result<FrameSize, FigureError> {
-        if !(1..=MAX_SIDE_PX).contains(&width) || !(1..=MAX_SIDE_PX).contains(&height) {
-            return Err(FigureError::new(format!(
-                "canvas must be between 1 and {MAX_SIDE_PX} device pixels on each side, got {width} × {height}"
-            )));
-        }
-        let dpr = in_range("devicePixelRatio", dpr, 0.25, 8.0, "")? as f32;
-        Ok(FrameSize { width, height, dpr })
-    }
-}
-
-/// The pixels of the last render and the size they were drawn at.
-#[derive(Clone, Debug)]
+/// The pixels of the last render: empty until the first.
+#[derive(Clone, Debug, Default)]
 pub(crate) struct Frame {
-    size: FrameSize,
     pixels: Vec<u8>,
 }
 
-impl Default for Frame {
-    /// Nothing drawn yet: no pixels, and hit tests see a 1 × 1 canvas.
-    fn default() -> Frame {
-        Frame {
-            size: FrameSize {
-                width: 1,
-                height: 1,
-                dpr: 1.0,
-            },
-            pixels: Vec::new(),
-        }
-    }
-}
-
 impl Frame {
-    /// Keeps `pixmap` (premultiplied, drawn at a checked `dpr`) as straight
-    /// alpha, in its own buffer; its size is the pixmap's.
-    pub fn store(&mut self, pixmap: Pixmap, dpr: f32) {
-        self.size = FrameSize {
-            width: pixmap.width(),
-            height: pixmap.height(),
-            dpr,
-        };
+    /// Keeps `pixmap` (premultiplied) as straight alpha, in its own buffer.
+    pub fn store(&mut self, pixmap: Pixmap) {
         self.pixels = into_straight_rgba(pixmap);
-    }
-
-    pub fn size(&self) -> FrameSize {
-        self.size
     }
 
     pub fn pixels(&self) -> &[u8] {
@@ -77,8 +27,8 @@ impl Frame {
 }
 
 /// The exported `render`, `pixels_ptr` and `pixels_len` of a figure struct
-/// that has a `frame: Frame` field and a
-/// `try_render(&mut self, u32, u32, f64) -> Result<(), FigureError>`.
+/// with a `frame: Frame` field and a `figure` whose
+/// `render(u32, u32, f64) -> Result<Pixmap, impl Display>` checks the size.
 macro_rules! canvas_api {
     ($figure:ident) => {
         #[wasm_bindgen::prelude::wasm_bindgen]
@@ -93,8 +43,12 @@ macro_rules! canvas_api {
             ) -> Result<(), wasm_bindgen::JsError> {
                 let width = $crate::error::side("width", width).map_err($crate::error::js)?;
                 let height = $crate::error::side("height", height).map_err($crate::error::js)?;
-                self.try_render(width, height, dpr)
-                    .map_err($crate::error::js)
+                let pixmap = self
+                    .figure
+                    .render(width, height, dpr)
+                    .map_err($crate::error::js)?;
+                self.frame.store(pixmap);
+                Ok(())
             }
 
             /// Where the straight-alpha RGBA pixels of the last render start
@@ -118,34 +72,12 @@ mod tests {
     use super::*;
 
     #[test]
-    fn a_size_outside_the_canvas_limits_is_refused_with_both_sides() {
-        let e = FrameSize::new(5000, 10, 1.0).unwrap_err();
-        assert_eq!(
-            e.message(),
-            "canvas must be between 1 and 4096 device pixels on each side, got 5000 × 10"
-        );
-        assert!(FrameSize::new(10, 0, 1.0).is_err());
-        assert!(FrameSize::new(4096, 4096, 8.0).is_ok());
-    }
-
-    #[test]
-    fn a_pixel_ratio_must_be_finite_and_sane() {
-        for dpr in [f64::NAN, f64::INFINITY, 0.0, 9.0] {
-            let e = FrameSize::new(10, 10, dpr).unwrap_err();
-            assert!(e
-                .message()
-                .starts_with("devicePixelRatio must be between 0.25 and 8"));
-        }
-    }
-
-    #[test]
-    fn a_stored_frame_is_straight_alpha_at_its_size() {
+    fn a_stored_frame_is_straight_alpha() {
         let mut pixmap = Pixmap::new(2, 1).unwrap();
         pixmap.fill(tiny_skia::Color::from_rgba8(255, 255, 255, 128));
         let mut frame = Frame::default();
         assert!(frame.pixels().is_empty());
-        frame.store(pixmap, 2.0);
+        frame.store(pixmap);
         assert_eq!(frame.pixels(), &[255, 255, 255, 128, 255, 255, 255, 128]);
-        assert_eq!(frame.size(), FrameSize::new(2, 1, 2.0).unwrap());
     }
 }

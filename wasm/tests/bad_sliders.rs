@@ -1,11 +1,11 @@
 //! A slider value outside its range (the bad-input table's row), through
-//! w15.1's plain-Rust API — the `try_*` methods the `#[wasm_bindgen]`
-//! setters wrap (each `Err` becomes a JS exception): the value is refused
+//! w15.1's figure — the `SmootherFigure` methods the `#[wasm_bindgen]`
+//! setters forward to (each `Err` becomes a JS exception): the value is refused
 //! with a message naming the slider, its range and the value, and nothing
 //! is lost — settings and readouts are what they were, and the figure keeps
 //! working. Runs natively and inside wasm (Node).
 
-use springs_wasm::Smoother;
+use springs_widgets::smoother::SmootherFigure as Smoother;
 use wasm_bindgen_test::wasm_bindgen_test;
 
 fn figure() -> Smoother {
@@ -14,14 +14,7 @@ fn figure() -> Smoother {
 
 /// Settings and readouts, to show a refused value changed neither.
 fn state(s: &Smoother) -> String {
-    format!(
-        "{} {} {} {} {:?}",
-        s.lie(),
-        s.kernel(),
-        s.kernel_param(),
-        s.init(),
-        s.readouts()
-    )
+    format!("{:?} {:?}", s.settings(), s.readouts())
 }
 
 #[wasm_bindgen_test]
@@ -55,15 +48,15 @@ fn out_of_range_slider_values_are_refused_and_nothing_is_lost() {
     let e = s.try_set_init("teleport").expect_err("an unknown start");
     assert!(e.to_string().contains("teleport"), "{e}");
     for (w, h) in [(0, 10), (10, 0), (100_000, 10)] {
-        assert!(s.try_render(w, h, 1.0).is_err(), "{w}×{h}");
+        assert!(s.render(w, h, 1.0).is_err(), "{w}×{h}");
     }
-    assert!(s.try_render(100, 80, f64::NAN).is_err());
+    assert!(s.render(100, 80, f64::NAN).is_err());
     assert_eq!(state(&s), before);
     // Still alive: a good value after the bad ones is taken.
     s.try_set_lie(2.5).unwrap_or_else(|e| panic!("{e}"));
-    assert_eq!(s.lie(), 2.5);
-    s.try_render(120, 90, 2.0).unwrap_or_else(|e| panic!("{e}"));
-    assert_eq!(s.pixels().len(), 120 * 90 * 4);
+    assert_eq!(s.settings().lie, 2.5);
+    let pixmap = s.render(120, 90, 2.0).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!((pixmap.width(), pixmap.height()), (120, 90));
 }
 
 #[wasm_bindgen_test]

@@ -14,11 +14,14 @@
 //!    values of `solver/tests/common/every_factor.rs`;
 //! 3. w = ρ′(e)/e, and ρ′ = dρ/de, for all four kernels;
 //! 4. the Schur-reduced solve equals the full solve to 1e-7 on the Apartment;
-//! 5. the figure's pixels equal every one of the widgets' golden PNGs
-//!    (rendered natively), case for case from `demo::cases()`.
+//! 5. every figure's pixels equal every one of the widgets' golden PNGs
+//!    (rendered natively), case for case from `widgets/tests/golden/cases/`;
+//!    and the exported structs throw the figures' messages.
 //!
 //! Natively the same file runs as ordinary tests (`cargo test -p springs-wasm`).
 
+#[path = "../../widgets/tests/golden/cases/mod.rs"]
+mod cases;
 #[path = "../../solver/tests/common/every_factor.rs"]
 mod every_factor;
 
@@ -29,7 +32,7 @@ use springs_solver::linear::{linearize_graph, schur_marginalize, NormalEquations
 use springs_solver::optimizer::{gauss_newton, GnConfig, Workspace};
 use springs_solver::ordering::Ordering;
 use springs_solver::{FactorGraph, Values, VarKind};
-use springs_wasm::Smoother;
+use springs_widgets::smoother::SmootherFigure;
 use wasm_bindgen_test::wasm_bindgen_test;
 
 fn close(a: f64, b: f64) -> bool {
@@ -181,55 +184,110 @@ fn schur_reduced_solve_equals_the_full_solve_on_the_apartment() {
     }
 }
 
-// 5. The facade end to end, and pixels identical to the native goldens ----
+// 5. The figures end to end, and pixels identical to the native goldens ---
 
 #[wasm_bindgen_test]
 #[cfg_attr(not(target_arch = "wasm32"), test)]
-fn the_facade_solves_injects_and_refuses_bad_input() {
-    let mut s = Smoother::apartment().unwrap();
+fn the_smoother_solves_injects_and_refuses_bad_input() {
+    let mut s = SmootherFigure::apartment().unwrap();
     let clean = s.readouts().rmse;
     s.try_set_inject(true).unwrap();
     assert!(s.readouts().rmse > clean);
     s.try_set_kernel("gm").unwrap();
     assert!(s.readouts().false_weight.unwrap() < 1e-2);
     let e = s.try_set_lie(12.0).unwrap_err();
-    assert_eq!(e.message(), "lie must be between 0 and 5 m, got 12");
-    s.try_render(320, 200, 1.5).unwrap();
-    assert_eq!(s.pixels().len(), 320 * 200 * 4);
+    assert_eq!(e.to_string(), "lie must be between 0 and 5 m, got 12");
+    let pixmap = s.render(320, 200, 1.5).unwrap();
+    assert_eq!((pixmap.width(), pixmap.height()), (320, 200));
+}
+
+/// The skin itself, as JavaScript calls it: a refusal is an exception with
+/// the figure's message, and pixels land in wasm memory.
+#[cfg(target_arch = "wasm32")]
+#[wasm_bindgen_test]
+fn the_skin_throws_the_figures_messages() {
+    use springs_wasm::{Kernels, Orderings, Smoother, Sparsity};
+    use wasm_bindgen::{JsCast, JsValue};
+    let text = |s: &str| JsValue::from_str(s).unchecked_into();
+    let message = |e: wasm_bindgen::JsError| format!("{:?}", JsValue::from(e));
+    let mut s = Smoother::new(text("apartment"), 42.0).unwrap();
+    let m = message(s.set_lie(12.0).unwrap_err());
+    assert!(m.contains("lie must be between 0 and 5 m, got 12"), "{m}");
+    s.render(64.0, 40.0, 1.0).unwrap();
+    assert_eq!(s.pixels_len(), 64 * 40 * 4);
+    let mut k = Kernels::new();
+    let m = message(k.set_param(50.0).unwrap_err());
+    assert!(
+        m.contains("param must be between 0.1 and 10 σ, got 50"),
+        "{m}"
+    );
+    let mut o = Orderings::new(text("hub")).unwrap();
+    let m = message(o.prepare(1.5).unwrap_err());
+    assert!(m.contains("ordering index must be a whole number"), "{m}");
+    let m = message(o.prepare(4.0).unwrap_err());
+    assert!(
+        m.contains("ordering index must be between 0 and 3, got 4"),
+        "{m}"
+    );
+    let mut p = Sparsity::new(text("hub")).unwrap();
+    let m = message(
+        p.set_preset(JsValue::from_f64(5.0).unchecked_into())
+            .unwrap_err(),
+    );
+    assert!(
+        m.contains("preset must be a string, got the number 5"),
+        "{m}"
+    );
 }
 
 /// The widgets' golden PNGs, embedded (wasm in Node has no file system).
-const GOLDENS: [(&str, &[u8]); 4] = [
-    (
-        "smoother/small_loop_dpr1",
-        include_bytes!("../../widgets/tests/images/smoother/small_loop_dpr1.png"),
-    ),
-    (
-        "smoother/small_loop_dpr2",
-        include_bytes!("../../widgets/tests/images/smoother/small_loop_dpr2.png"),
-    ),
-    (
-        "smoother/narrow_hover",
-        include_bytes!("../../widgets/tests/images/smoother/narrow_hover.png"),
-    ),
-    (
-        "smoother/robust_faded",
-        include_bytes!("../../widgets/tests/images/smoother/robust_faded.png"),
-    ),
+macro_rules! golden {
+    ($name:literal) => {
+        (
+            $name,
+            include_bytes!(concat!("../../widgets/tests/images/", $name, ".png")).as_slice(),
+        )
+    };
+}
+
+const GOLDENS: &[(&str, &[u8])] = &[
+    golden!("canvas/palette_glyphs_ellipses"),
+    golden!("canvas/text_dpr1"),
+    golden!("canvas/text_dpr2"),
+    golden!("kernels/default_dpr1"),
+    golden!("kernels/default_dpr2"),
+    golden!("kernels/gnc_end"),
+    golden!("kernels/gnc_mid"),
+    golden!("kernels/log_all"),
+    golden!("kernels/narrow"),
+    golden!("orderings/hub"),
+    golden!("orderings/loop_dpr2"),
+    golden!("orderings/loop_narrow_in_progress"),
+    golden!("smoother/narrow_hover"),
+    golden!("smoother/robust_faded"),
+    golden!("smoother/small_loop_dpr1"),
+    golden!("smoother/small_loop_dpr2"),
+    golden!("sparsity/hub_landmarks_first_step1"),
+    golden!("sparsity/hub_poses_first_dpr2"),
+    golden!("sparsity/loop_chronological_step12_hover"),
+    golden!("sparsity/loop_landmarks_first"),
+    golden!("sparsity/loop_narrow_step7"),
 ];
 
+/// Every golden case of every figure (`widgets/tests/golden/cases/`), drawn
+/// here and compared with the PNG the native golden test compares with.
 #[wasm_bindgen_test]
 #[cfg_attr(not(target_arch = "wasm32"), test)]
-fn smoother_pixels_equal_the_widgets_golden_pngs() {
-    use springs_widgets::smoother::{demo, render_smoother};
-    for case in demo::cases() {
+fn every_figures_pixels_equal_the_widgets_golden_pngs() {
+    let mut checked = Vec::new();
+    for case in cases::all() {
         let bytes = GOLDENS
             .iter()
             .find(|(name, _)| *name == case.name)
             .map(|(_, b)| *b)
             .unwrap_or_else(|| panic!("no embedded golden for {}: add it to GOLDENS", case.name));
         let golden = tiny_skia::Pixmap::decode_png(bytes).expect("the golden PNG decodes");
-        let ours = render_smoother(&case.state, case.width_px, case.height_px, case.dpr);
+        let ours = (case.draw)();
         assert_eq!(
             (ours.width(), ours.height()),
             (golden.width(), golden.height()),
@@ -247,5 +305,9 @@ fn smoother_pixels_equal_the_widgets_golden_pngs() {
             "{}: {differ} pixels differ from the native golden",
             case.name
         );
+        checked.push(case.name);
     }
+    let embedded: Vec<&str> = GOLDENS.iter().map(|(name, _)| *name).collect();
+    checked.sort_unstable();
+    assert_eq!(checked, embedded, "every embedded golden is a case");
 }

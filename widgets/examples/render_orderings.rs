@@ -7,7 +7,7 @@
 
 use std::time::Instant;
 
-use springs_widgets::orderings::{render_orderings, OrderingsState, Problem};
+use springs_widgets::orderings::{render_orderings, OrderingsView, Problem};
 use springs_widgets::sparsity::Preset;
 
 fn main() {
@@ -16,7 +16,7 @@ fn main() {
         eprintln!("usage: render_orderings OUT.png [PROBLEM [SIZE [W H DPR]]]");
         std::process::exit(2);
     };
-    let mut state = OrderingsState::new(Problem::Preset(Preset::Apartment)).unwrap_or_else(fail);
+    let mut state = OrderingsView::new(Problem::Preset(Preset::Apartment)).unwrap_or_else(fail);
     if let Some(size) = args.get(2).and_then(|s| s.parse().ok()) {
         state.set_size(size).unwrap_or_else(fail);
     }

@@ -5,7 +5,7 @@
 //! WIDTH and HEIGHT are CSS pixels; the PNG is WIDTH·DPR × HEIGHT·DPR.
 //! STEP is the number of variables eliminated (`end` for all).
 
-use springs_widgets::sparsity::{render_sparsity, Hover, Matrix, Preset, SparsityState};
+use springs_widgets::sparsity::{render_sparsity, Hover, Matrix, Preset, SparsityView};
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -22,7 +22,7 @@ fn main() {
         .first()
         .map_or(Ok(Preset::Hub), |p| p.parse())
         .unwrap_or_else(|e| fail(&e.to_string()));
-    let mut state = SparsityState::new(preset).unwrap_or_else(|e| fail(&e.to_string()));
+    let mut state = SparsityView::new(preset).unwrap_or_else(|e| fail(&e.to_string()));
     if let Some(o) = positional.get(1) {
         state
             .set_ordering(o)

@@ -53,6 +53,8 @@
 #![forbid(unsafe_code)]
 
 pub mod canvas;
+pub mod format;
+pub mod input;
 pub mod kernels;
 pub mod orderings;
 mod pixels;

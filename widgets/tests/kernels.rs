@@ -1,71 +1,13 @@
-//! w15.4, the kernel influence plot: golden PNGs under
-//! `tests/images/kernels/` (`SPRINGS_BLESS=1` rewrites them), hit tests,
-//! purity and hostile states.
+//! w15.4, the kernel influence plot: hit tests, purity and hostile states
+//! (its golden PNGs are `golden/cases/kernels.rs`).
 
-#[path = "golden/harness.rs"]
-mod harness;
-
-use harness::check;
 use springs_widgets::kernels::{
-    drag_value, hit_test, render_kernels, Axis, KernelsState, PlotKernel, Target,
+    drag_value, hit_test, render_kernels, Axis, KernelsView, PlotKernel, Target,
 };
 
 #[test]
-fn chapter_default_dpr1() {
-    check(
-        "kernels/default_dpr1",
-        &render_kernels(&KernelsState::new(), 760, 600, 1.0),
-    );
-}
-
-#[test]
-fn chapter_default_dpr2() {
-    check(
-        "kernels/default_dpr2",
-        &render_kernels(&KernelsState::new(), 1520, 1200, 2.0),
-    );
-}
-
-/// Log–log axes show the power laws; all six kernels on.
-#[test]
-fn log_axes_all_kernels() {
-    let mut s = KernelsState::new();
-    s.set_axis(Axis::Log);
-    for k in PlotKernel::ALL {
-        s.set_shown(k.name(), true).unwrap();
-    }
-    check("kernels/log_all", &render_kernels(&s, 760, 600, 1.0));
-}
-
-/// GNC half way: the surrogate between least squares and Geman–McClure.
-#[test]
-fn gnc_mid_anneal() {
-    let mut s = KernelsState::new();
-    let mid = s.gnc_frame_count() / 2;
-    s.set_gnc(Some(mid));
-    check("kernels/gnc_mid", &render_kernels(&s, 760, 600, 1.0));
-}
-
-/// GNC's last frame: Geman–McClure itself, the estimate among the inliers.
-#[test]
-fn gnc_end() {
-    let mut s = KernelsState::new();
-    while s.gnc_step() {}
-    check("kernels/gnc_end", &render_kernels(&s, 760, 600, 1.0));
-}
-
-/// Phone width: two columns, the legend beside the weight panel.
-#[test]
-fn narrow() {
-    let mut s = KernelsState::new();
-    s.set_e(3.0);
-    s.set_param(2.0);
-    check("kernels/narrow", &render_kernels(&s, 360, 640, 1.0));
-}
-
-#[test]
 fn hits_name_what_is_under_the_pointer() {
-    let s = KernelsState::new();
+    let s = KernelsView::new();
     let (w, h) = (760, 600);
     // In a kernel panel: the marker, at the e under the pointer.
     let hit = hit_test(&s, w, h, 1.0, 350.0, 120.0).unwrap();
@@ -83,7 +25,7 @@ fn hits_name_what_is_under_the_pointer() {
 
 #[test]
 fn the_outlier_and_the_start_are_grabbed_on_the_location_axis() {
-    let mut s = KernelsState::new();
+    let mut s = KernelsView::new();
     let (w, h) = (760, 600);
     // Scan the bottom band for the outlier's diamond.
     let y = (300..600)
@@ -118,7 +60,7 @@ fn the_outlier_and_the_start_are_grabbed_on_the_location_axis() {
 
 #[test]
 fn legend_entries_toggle() {
-    let mut s = KernelsState::new();
+    let mut s = KernelsView::new();
     let (w, h) = (760, 600);
     let mut found = None;
     'scan: for y in 200..360 {
@@ -139,7 +81,7 @@ fn legend_entries_toggle() {
 
 #[test]
 fn rendering_is_a_pure_function_of_state() {
-    let s = KernelsState::new();
+    let s = KernelsView::new();
     let a = render_kernels(&s, 500, 420, 1.5);
     let b = render_kernels(&s.clone(), 500, 420, 1.5);
     assert_eq!(a.data(), b.data());
@@ -147,14 +89,14 @@ fn rendering_is_a_pure_function_of_state() {
 
 #[test]
 fn hostile_states_render_without_panicking() {
-    let mut s = KernelsState::new();
+    let mut s = KernelsView::new();
     s.set_param(f64::NAN);
     s.set_e(f64::INFINITY);
     s.set_outlier(-1e300);
     s.set_start(f64::NEG_INFINITY);
     s.set_gnc(Some(usize::MAX));
     for k in PlotKernel::ALL {
-        s.set_shown(k.name(), false).unwrap();
+        s.set_shown(k, false);
     }
     for (w, h, dpr) in [
         (0, 0, 0.0),
@@ -168,7 +110,7 @@ fn hostile_states_render_without_panicking() {
     for axis in [Axis::Linear, Axis::Log] {
         s.set_axis(axis);
         for k in PlotKernel::ALL {
-            s.set_shown(k.name(), true).unwrap();
+            s.set_shown(k, true);
         }
         for p in [0.1, 10.0] {
             s.set_param(p);

@@ -5,26 +5,26 @@ use springs_scenes::apartment::{apartment, DEFAULT_SEED};
 use springs_solver::ordering::Ordering;
 use springs_solver::symbolic::eliminate;
 use springs_widgets::orderings::{
-    count_elimination, render_orderings, OrderingsState, Problem, COMPARED,
+    count_elimination, render_orderings, OrderingsView, Problem, COMPARED,
 };
 use springs_widgets::sparsity::Preset;
 
-fn nnz(s: &OrderingsState, name: &str) -> usize {
+fn nnz(s: &OrderingsView, name: &str) -> usize {
     s.row(name).unwrap().counts.nnz_l
 }
 
 #[test]
 fn hub_loop_and_apartment_rank_as_the_chapter_says() {
-    let hub = OrderingsState::new(Problem::Preset(Preset::Hub)).unwrap();
+    let hub = OrderingsView::new(Problem::Preset(Preset::Hub)).unwrap();
     let lf = hub.row("landmarks-first").unwrap().counts;
     let pf = hub.row("poses-first").unwrap().counts;
     assert_eq!((lf.nnz_l, lf.fill_edges), (351, 20));
     assert_eq!((pf.nnz_l, pf.fill_edges), (216, 5));
 
-    let lp = OrderingsState::new(Problem::Preset(Preset::Loop)).unwrap();
+    let lp = OrderingsView::new(Problem::Preset(Preset::Loop)).unwrap();
     assert!(nnz(&lp, "landmarks-first") < nnz(&lp, "chronological"));
 
-    let apt = OrderingsState::new(Problem::Preset(Preset::Apartment)).unwrap();
+    let apt = OrderingsView::new(Problem::Preset(Preset::Apartment)).unwrap();
     let (md, ch, pf, lf) = (
         nnz(&apt, "min-degree"),
         nnz(&apt, "chronological"),
@@ -63,7 +63,7 @@ fn counts_agree_with_the_game_on_the_apartment() {
 #[test]
 fn each_ordering_factors_once_with_the_counted_nnz() {
     for preset in Preset::ALL {
-        let s = OrderingsState::new(Problem::Preset(preset)).unwrap();
+        let s = OrderingsView::new(Problem::Preset(preset)).unwrap();
         for (k, row) in s.rows().iter().enumerate() {
             let mut f = s.factorization(k).unwrap();
             assert_eq!(
@@ -82,7 +82,7 @@ fn each_ordering_factors_once_with_the_counted_nnz() {
 #[test]
 fn ordering_never_changes_the_answer() {
     for preset in [Preset::Hub, Preset::Loop, Preset::Apartment, Preset::Chain] {
-        let mut s = OrderingsState::new(Problem::Preset(preset)).unwrap();
+        let mut s = OrderingsView::new(Problem::Preset(preset)).unwrap();
         let d = s.compute_agreement().unwrap();
         let a = s.agreement().unwrap();
         eprintln!("{preset}: max |Δ| {d:.2e}, iterations {:?}", a.iterations);
@@ -96,7 +96,7 @@ fn ordering_never_changes_the_answer() {
 /// landmark along to the end) close to quadratically.
 #[test]
 fn fitted_exponents_on_the_synthetic_loop() {
-    let mut s = OrderingsState::new(Problem::synthetic(500)).unwrap();
+    let mut s = OrderingsView::new(Problem::synthetic(500)).unwrap();
     s.complete_series().unwrap();
     let p: Vec<f64> = (0..4).map(|k| s.series().exponent(k).unwrap()).collect();
     eprintln!("exponents {p:?}");
@@ -119,7 +119,7 @@ fn fitted_exponents_on_the_synthetic_loop() {
 
 #[test]
 fn the_size_control_rebuilds_only_the_synthetic_loop() {
-    let mut s = OrderingsState::new(Problem::Preset(Preset::Loop)).unwrap();
+    let mut s = OrderingsView::new(Problem::Preset(Preset::Loop)).unwrap();
     let before = nnz(&s, "min-degree");
     s.set_size(2000).unwrap();
     assert_eq!(nnz(&s, "min-degree"), before);
@@ -136,7 +136,7 @@ fn the_size_control_rebuilds_only_the_synthetic_loop() {
 
 #[test]
 fn hostile_sizes_render_without_panicking() {
-    let mut s = OrderingsState::new(Problem::Preset(Preset::Chain)).unwrap();
+    let mut s = OrderingsView::new(Problem::Preset(Preset::Chain)).unwrap();
     s.set_times(&[f64::INFINITY, -3.0, f64::NAN, 1e300]);
     for (w, h, dpr) in [
         (0, 0, 0.0),

@@ -3,7 +3,7 @@
 
 use springs_widgets::sparsity::{
     hit_test_sparsity, layout, render_sparsity, CellContent, Hover, Matrix, Preset, SparsityError,
-    SparsityState,
+    SparsityView,
 };
 
 const ORDERINGS: [&str; 4] = [
@@ -13,8 +13,8 @@ const ORDERINGS: [&str; 4] = [
     "landmarks-first",
 ];
 
-fn state(preset: Preset, ordering: &str) -> SparsityState {
-    let mut s = SparsityState::new(preset).unwrap();
+fn state(preset: Preset, ordering: &str) -> SparsityView {
+    let mut s = SparsityView::new(preset).unwrap();
     s.set_ordering(ordering).unwrap();
     s
 }
@@ -236,20 +236,20 @@ fn rendering_is_a_pure_function_of_state() {
 #[test]
 fn scenes_from_outside_are_drawn_too() {
     use springs_scenes::presets::chain;
-    let empty = SparsityState::from_scene(&chain(0), "empty").unwrap();
+    let empty = SparsityView::from_scene(&chain(0), "empty").unwrap();
     assert_eq!(empty.steps(), 0);
     assert_eq!(empty.readouts().nnz_l, 0);
     assert_eq!(empty.status(), "An empty graph.");
     let _ = render_sparsity(&empty, 960, 420, 1.0);
     assert_eq!(hit_test_sparsity(&empty, 960, 420, 1.0, 500.0, 200.0), None);
 
-    let one = SparsityState::from_scene(&chain(1), "one pose").unwrap();
+    let one = SparsityView::from_scene(&chain(1), "one pose").unwrap();
     assert_eq!(one.readouts().nnz_l, 6);
     let _ = render_sparsity(&one, 960, 420, 1.0);
 
     let mut scene = chain(12);
     scene.truth = None;
-    let mut s = SparsityState::from_scene(&scene, "no truth").unwrap();
+    let mut s = SparsityView::from_scene(&scene, "no truth").unwrap();
     assert_eq!(s.preset(), None);
     s.set_step(3);
     let _ = render_sparsity(&s, 640, 300, 1.0);

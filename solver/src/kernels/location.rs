@@ -99,9 +99,10 @@ impl fmt::Display for LocationError {
 
 impl std::error::Error for LocationError {}
 
-/// One frame of the GNC animation.
+/// One stage of graduated non-convexity: one μ of the schedule, shown as
+/// one frame of w15.4's animation.
 #[derive(Clone, Debug, PartialEq)]
-pub struct GncFrame {
+pub struct GncStage {
     /// The surrogate's μ; `None` for the least-squares frames that open the
     /// animation (the start, then the mean).
     pub mu: Option<f64>,
@@ -272,7 +273,7 @@ impl Location {
         c: Scale,
         start: f64,
         config: &IrlsConfig,
-    ) -> Vec<GncFrame> {
+    ) -> Vec<GncStage> {
         let start = if start.is_finite() {
             start.clamp(-MAX_ABS, MAX_ABS)
         } else {
@@ -280,7 +281,7 @@ impl Location {
         };
         let frame = |mu: Option<f64>, kernel: Kernel, path: Vec<f64>| {
             let estimate = path.last().copied().unwrap_or(start);
-            GncFrame {
+            GncStage {
                 mu,
                 kernel,
                 estimate,

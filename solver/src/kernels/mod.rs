@@ -35,7 +35,7 @@ mod scale;
 
 pub use dcs::dcs_scaling;
 pub use gnc::{GncFamily, GM_MU_MAX, MU_STEP, TLS_MU_MAX};
-pub use location::{GncFrame, IrlsConfig, Location, LocationError, DEMO_INLIERS};
+pub use location::{GncStage, IrlsConfig, Location, LocationError, DEMO_INLIERS};
 pub use scale::{KernelError, Scale};
 
 use crate::geometry::ln_1p;

@@ -136,7 +136,7 @@ pub fn ellipse_path(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::canvas::{Bounds, Frame};
+    use crate::canvas::{Area, Bounds};
 
     #[test]
     fn axes_of_a_rotated_covariance() {
@@ -158,7 +158,7 @@ mod tests {
     #[test]
     fn ellipse_path_spans_its_axes_on_screen() {
         let world = Bounds::new([-10.0, -10.0], [10.0, 10.0]).unwrap();
-        let view = ViewTransform::fit(world, Frame::new(0.0, 0.0, 200.0, 200.0), 0.0);
+        let view = ViewTransform::fit(world, Area::new(0.0, 0.0, 200.0, 200.0), 0.0);
         let cov = Covariance2::new([[4.0, 0.0], [0.0, 1.0]]).unwrap();
         let p = ellipse_path(&view, [0.0, 0.0], &cov, 1.0, 0.0).unwrap();
         let b = p.bounds();

@@ -20,4 +20,4 @@ pub use surface::{
     circle_path, line_path, polygon_path, polyline_path, rect_path, Canvas, Dpr, Pen, MAX_SIDE_PX,
 };
 pub use text::{draw_text, text_width, Align, Baseline, Font, TextStyle};
-pub use view::{Bounds, Frame, ViewTransform};
+pub use view::{Area, Bounds, ViewTransform};

@@ -11,7 +11,7 @@ use tiny_skia::{
     StrokeDash, Transform,
 };
 
-use super::Frame;
+use super::Area;
 
 /// The largest pixmap side a figure renders, in device pixels. Larger requests
 /// are clamped, so a bad size from the page cannot exhaust wasm memory.
@@ -193,8 +193,8 @@ impl Canvas {
     }
 
     /// Fills a rectangle given in CSS pixels.
-    pub fn fill_rect(&mut self, frame: Frame, color: ColorU8) {
-        if let Some(r) = Rect::from_xywh(frame.x, frame.y, frame.w, frame.h) {
+    pub fn fill_rect(&mut self, area: Area, color: ColorU8) {
+        if let Some(r) = Rect::from_xywh(area.x, area.y, area.w, area.h) {
             if color.alpha() == 0 {
                 return;
             }
@@ -259,8 +259,8 @@ pub fn circle_path(center: (f32, f32), r: f32) -> Option<Path> {
 }
 
 /// A rectangle outline or fill area.
-pub fn rect_path(frame: Frame) -> Option<Path> {
-    Rect::from_xywh(frame.x, frame.y, frame.w, frame.h).map(PathBuilder::from_rect)
+pub fn rect_path(area: Area) -> Option<Path> {
+    Rect::from_xywh(area.x, area.y, area.w, area.h).map(PathBuilder::from_rect)
 }
 
 #[cfg(test)]

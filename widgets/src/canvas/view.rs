@@ -13,9 +13,9 @@
 //! `dpr`, so a figure at dpr 2 is the same drawing at twice the resolution.
 //!
 //! ```
-//! use springs_widgets::canvas::{Bounds, Frame, ViewTransform};
+//! use springs_widgets::canvas::{Bounds, Area, ViewTransform};
 //! let world = Bounds::from_points([[0.0, 0.0], [4.0, 2.0]]).unwrap();
-//! let view = ViewTransform::fit(world, Frame::new(0.0, 0.0, 220.0, 120.0), 10.0);
+//! let view = ViewTransform::fit(world, Area::new(0.0, 0.0, 220.0, 120.0), 10.0);
 //! assert_eq!(view.scale(), 50.0); // CSS px per metre
 //! assert_eq!(view.to_css([0.0, 0.0]), (10.0, 110.0)); // bottom left, y up
 //! assert_eq!(view.to_css([4.0, 2.0]), (210.0, 10.0));
@@ -103,17 +103,17 @@ impl Bounds {
 
 /// A rectangle in CSS pixels, y down. Negative sizes are clamped to 0.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Frame {
+pub struct Area {
     pub x: f32,
     pub y: f32,
     pub w: f32,
     pub h: f32,
 }
 
-impl Frame {
+impl Area {
     pub fn new(x: f32, y: f32, w: f32, h: f32) -> Self {
         let clean = |v: f32| if v.is_finite() { v } else { 0.0 };
-        Frame {
+        Area {
             x: clean(x),
             y: clean(y),
             w: clean(w).max(0.0),
@@ -122,8 +122,8 @@ impl Frame {
     }
 
     /// This frame less `d` on every side (never below zero size).
-    pub fn inset(&self, d: f32) -> Frame {
-        Frame::new(self.x + d, self.y + d, self.w - 2.0 * d, self.h - 2.0 * d)
+    pub fn inset(&self, d: f32) -> Area {
+        Area::new(self.x + d, self.y + d, self.w - 2.0 * d, self.h - 2.0 * d)
     }
 
     pub fn right(&self) -> f32 {
@@ -153,8 +153,8 @@ impl ViewTransform {
     /// The largest uniform scale that fits `world` inside `frame` less
     /// `margin` CSS pixels on every side, centred. Degenerate bounds (a single
     /// point, a line) get a scale as if they were a 1 m square, centred.
-    pub fn fit(world: Bounds, frame: Frame, margin: f32) -> Self {
-        let inner = frame.inset(if margin.is_finite() { margin } else { 0.0 });
+    pub fn fit(world: Bounds, area: Area, margin: f32) -> Self {
+        let inner = area.inset(if margin.is_finite() { margin } else { 0.0 });
         let (w, h) = (f64::from(inner.w).max(1.0), f64::from(inner.h).max(1.0));
         let (bw, bh) = (world.width(), world.height());
         let sx = if bw > 1e-12 { w / bw } else { f64::INFINITY };
@@ -241,7 +241,7 @@ mod tests {
     #[test]
     fn fit_is_uniform_centred_and_y_up() {
         let b = Bounds::new([0.0, 0.0], [2.0, 1.0]).unwrap();
-        let v = ViewTransform::fit(b, Frame::new(0.0, 0.0, 100.0, 100.0), 0.0);
+        let v = ViewTransform::fit(b, Area::new(0.0, 0.0, 100.0, 100.0), 0.0);
         assert_eq!(v.scale(), 50.0);
         assert_eq!(v.to_css([0.0, 0.0]), (0.0, 75.0));
         assert_eq!(v.to_css([2.0, 1.0]), (100.0, 25.0));
@@ -255,7 +255,7 @@ mod tests {
     #[test]
     fn degenerate_bounds_still_give_a_finite_view() {
         let p = Bounds::new([3.0, 3.0], [3.0, 3.0]).unwrap();
-        let v = ViewTransform::fit(p, Frame::new(0.0, 0.0, 0.0, 0.0), 50.0);
+        let v = ViewTransform::fit(p, Area::new(0.0, 0.0, 0.0, 0.0), 50.0);
         assert!(v.scale().is_finite() && v.scale() > 0.0);
         let (x, y) = v.to_css([3.0, 3.0]);
         assert!(x.is_finite() && y.is_finite());

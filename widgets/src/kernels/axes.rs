@@ -196,60 +196,8 @@ pub(crate) fn decade_label(k: i32) -> String {
         1 => "10".into(),
         2 => "100".into(),
         3 => "1000".into(),
-        _ => format!("10{}", superscript(k)),
+        _ => crate::format::decade(k),
     }
-}
-
-pub(crate) fn superscript(n: i32) -> String {
-    const DIGITS: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
-    let mut s = String::new();
-    if n < 0 {
-        s.push('⁻');
-    }
-    for c in n.unsigned_abs().to_string().chars() {
-        if let Some(d) = c.to_digit(10) {
-            s.push(DIGITS[d as usize]);
-        }
-    }
-    s
-}
-
-/// A readout number: 3 significant figures, `a.bc×10⁻ⁿ` below 10⁻³,
-/// no exponent up to 10⁵.
-pub fn format_value(v: f64) -> String {
-    if v.is_nan() {
-        return "—".into();
-    }
-    if v.is_infinite() {
-        return if v > 0.0 {
-            "∞".into()
-        } else {
-            "−∞".into()
-        };
-    }
-    if v == 0.0 {
-        return "0".into();
-    }
-    let a = v.abs();
-    let sign = if v < 0.0 { "−" } else { "" };
-    if (1e-3..1e5).contains(&a) {
-        let decimals = (2 - libm::floor(libm::log10(a)) as i32).clamp(0, 5) as usize;
-        let s = format!("{a:.decimals$}");
-        let s = if s.contains('.') {
-            s.trim_end_matches('0').trim_end_matches('.').to_string()
-        } else {
-            s
-        };
-        return format!("{sign}{s}");
-    }
-    // std's exponent formatting is exact for every double, subnormals
-    // included (dividing by 10^k overflows to ∞ below 1e-308), and rounds
-    // 9.999e5 up to 1.00e6 by itself.
-    let text = format!("{a:.2e}");
-    let (m, k) = text.split_once('e').unwrap_or((text.as_str(), "0"));
-    let k: i32 = k.parse().unwrap_or(0);
-    let m = m.trim_end_matches('0').trim_end_matches('.');
-    format!("{sign}{m}×10{}", superscript(k))
 }
 
 #[cfg(test)]
@@ -271,14 +219,6 @@ mod tests {
     }
 
     #[test]
-    fn labels_every_double_even_subnormals() {
-        assert_eq!(format_value(5e-324), "4.94×10⁻³²⁴");
-        assert_eq!(format_value(-2.5e-7), "−2.5×10⁻⁷");
-        assert_eq!(format_value(9.999e5), "1×10⁶");
-        assert_eq!(format_value(f64::MAX), "1.8×10³⁰⁸");
-    }
-
-    #[test]
     fn ticks_and_labels() {
         let x = AxisMap::new(0.0, 40.0, false, 0.0, 200.0);
         let labels: Vec<String> = x.ticks().into_iter().filter_map(|t| t.label).collect();
@@ -288,18 +228,5 @@ mod tests {
         assert_eq!(labels, ["10⁻⁶", "10⁻⁴", "0.01", "1"]);
         assert_eq!(format_number(-0.5, 0.5), "−0.5");
         assert_eq!(nice_step(3.3), 5.0);
-    }
-
-    #[test]
-    fn readout_numbers() {
-        assert_eq!(format_value(1.0 / 30.0), "0.0333");
-        assert_eq!(format_value(1.0 / 901.0), "0.00111");
-        assert_eq!(format_value(1.0 / (901.0 * 901.0)), "1.23×10⁻⁶");
-        assert_eq!(format_value(29.5), "29.5");
-        assert_eq!(format_value(450.0), "450");
-        assert_eq!(format_value(1.0), "1");
-        assert_eq!(format_value(0.0), "0");
-        assert_eq!(format_value(f64::NAN), "—");
-        assert_eq!(format_value(9.999e-4), "1×10⁻³");
     }
 }

@@ -3,7 +3,7 @@
 //! layout the renderer used.
 
 use super::layout::{layout, KernelsLayout};
-use super::state::{KernelsState, Target};
+use super::view::{KernelsView, Target};
 
 /// How near the outlier's diamond (CSS px) a press grabs it rather than
 /// moving the start.
@@ -27,11 +27,11 @@ pub struct Hit {
 /// corner (a `PointerEvent`'s `offsetX`/`offsetY`). Anywhere in a kernel
 /// panel grabs the e-marker; in the location plot, near the outlier grabs
 /// the outlier and anywhere else places the start; a legend entry toggles
-/// its kernel. Apply it with [`KernelsState::set`].
+/// its kernel. Apply it with [`KernelsView::set`].
 ///
 /// [`render_kernels`]: super::render_kernels
 pub fn hit_test(
-    state: &KernelsState,
+    state: &KernelsView,
     width_px: u32,
     height_px: u32,
     dpr: f32,
@@ -46,8 +46,8 @@ pub fn hit_test(
         let grab = p.plot;
         if x_css >= grab.x - 4.0
             && x_css <= grab.right() + 4.0
-            && y_css >= p.frame.y
-            && y_css <= p.frame.bottom()
+            && y_css >= p.area.y
+            && y_css <= p.area.bottom()
         {
             return Some(Hit {
                 target: Target::E,
@@ -66,7 +66,7 @@ pub fn hit_test(
         }
     }
     let plot = lay.location_plot;
-    let grab = crate::canvas::Frame::new(plot.x - 6.0, plot.y, plot.w + 12.0, plot.h + 14.0);
+    let grab = crate::canvas::Area::new(plot.x - 6.0, plot.y, plot.w + 12.0, plot.h + 14.0);
     if grab.contains(x_css, y_css) {
         let ox = lay.lx.px(state.outlier());
         let near_axis = (y_css - plot.bottom()).abs() <= OUTLIER_SLOP + 4.0;
@@ -88,7 +88,7 @@ pub fn hit_test(
 /// at pointer x on the same axis, clamped to it, wherever the pointer has
 /// wandered. `None` for a legend entry.
 pub fn drag_value(
-    state: &KernelsState,
+    state: &KernelsView,
     width_px: u32,
     height_px: u32,
     dpr: f32,

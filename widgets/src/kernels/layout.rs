@@ -6,10 +6,10 @@
 //! and ρ′ in the first row, w and the legend (one entry a line) in the
 //! second, the location problem below.
 
-use crate::canvas::{Dpr, Frame, MAX_SIDE_PX};
+use crate::canvas::{Area, Dpr, MAX_SIDE_PX};
 
 use super::axes::AxisMap;
-use super::state::{Axis, KernelsState, PlotKernel, E_MAX, E_MIN_LOG, X_RANGE};
+use super::view::{Axis, KernelsView, PlotKernel, E_MAX, E_MIN_LOG, X_RANGE};
 
 pub(crate) const PAD: f32 = 14.0;
 const GAP: f32 = 18.0;
@@ -39,8 +39,8 @@ impl Quantity {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Panel {
     pub quantity: Quantity,
-    pub frame: Frame,
-    pub plot: Frame,
+    pub area: Area,
+    pub plot: Area,
     pub x: AxisMap,
 }
 
@@ -51,17 +51,17 @@ pub(crate) struct KernelsLayout {
     pub height: f32,
     pub panels: [Panel; 3],
     /// One entry per [`PlotKernel::ALL`], with its clickable area.
-    pub legend: [(PlotKernel, Frame); 6],
-    pub location: Frame,
+    pub legend: [(PlotKernel, Area); 6],
+    pub location: Area,
     /// The location problem's plot area and its estimate axis.
-    pub location_plot: Frame,
+    pub location_plot: Area,
     pub lx: AxisMap,
 }
 
 /// Lays the figure out on a `width_px × height_px` device-pixel surface
 /// (sizes and `dpr` clamped as the canvas clamps them).
 pub(crate) fn layout(
-    state: &KernelsState,
+    state: &KernelsView,
     width_px: u32,
     height_px: u32,
     dpr: f32,
@@ -74,29 +74,28 @@ pub(crate) fn layout(
     let (frames, legend, location) = if w >= WIDE {
         let top = (0.42 * h).clamp(150.0, 280.0);
         let pw = ((inner_w - 2.0 * GAP) / 3.0).max(1.0);
-        let frames = [0.0, 1.0, 2.0].map(|i| Frame::new(PAD + i * (pw + GAP), PAD, pw, top));
+        let frames = [0.0, 1.0, 2.0].map(|i| Area::new(PAD + i * (pw + GAP), PAD, pw, top));
         let ly = PAD + top + 10.0;
         let ew = inner_w / 3.0;
-        let legend: [Frame; 6] = std::array::from_fn(|i| {
+        let legend: [Area; 6] = std::array::from_fn(|i| {
             let (row, col) = ((i / 3) as f32, (i % 3) as f32);
-            Frame::new(PAD + col * ew, ly + row * 34.0, ew - 8.0, 32.0)
+            Area::new(PAD + col * ew, ly + row * 34.0, ew - 8.0, 32.0)
         });
         let loc_y = ly + 2.0 * 34.0 + 8.0;
-        let location = Frame::new(PAD, loc_y, inner_w, h - loc_y - PAD);
+        let location = Area::new(PAD, loc_y, inner_w, h - loc_y - PAD);
         (frames, legend, location)
     } else {
         let pw = ((inner_w - GAP) / 2.0).max(1.0);
         let ph = (0.3 * h).clamp(130.0, 230.0);
-        let a = Frame::new(PAD, PAD, pw, ph);
-        let b = Frame::new(PAD + pw + GAP, PAD, pw, ph);
-        let c = Frame::new(PAD, PAD + ph + 8.0, pw, ph);
+        let a = Area::new(PAD, PAD, pw, ph);
+        let b = Area::new(PAD + pw + GAP, PAD, pw, ph);
+        let c = Area::new(PAD, PAD + ph + 8.0, pw, ph);
         let lx = PAD + pw + GAP;
         let entry_h = ((ph - TITLE_H) / 6.0).clamp(14.0, 32.0);
-        let legend: [Frame; 6] = std::array::from_fn(|i| {
-            Frame::new(lx, c.y + TITLE_H + i as f32 * entry_h, pw, entry_h)
-        });
+        let legend: [Area; 6] =
+            std::array::from_fn(|i| Area::new(lx, c.y + TITLE_H + i as f32 * entry_h, pw, entry_h));
         let loc_y = c.bottom() + 10.0;
-        let location = Frame::new(PAD, loc_y, inner_w, h - loc_y - PAD);
+        let location = Area::new(PAD, loc_y, inner_w, h - loc_y - PAD);
         ([a, b, c], legend, location)
     };
 
@@ -106,17 +105,17 @@ pub(crate) fn layout(
     };
     let quantities = Quantity::ALL;
     let panels = std::array::from_fn(|i| {
-        let frame = frames[i];
-        let plot = plot_area(frame);
+        let area = frames[i];
+        let plot = plot_area(area);
         Panel {
             quantity: quantities[i],
-            frame,
+            area,
             plot,
             x: AxisMap::new(e_lo, E_MAX, log, plot.x, plot.right()),
         }
     });
     // Two title lines: the title and estimate, then the note or GNC's state.
-    let location_plot = Frame::new(
+    let location_plot = Area::new(
         location.x + Y_LABELS,
         location.y + LOCATION_TITLE_H + 6.0,
         location.w - Y_LABELS - 6.0,
@@ -141,12 +140,12 @@ pub(crate) fn layout(
 }
 
 /// A panel less its title row and tick-label margins.
-fn plot_area(frame: Frame) -> Frame {
-    Frame::new(
-        frame.x + Y_LABELS,
-        frame.y + TITLE_H + 6.0,
-        frame.w - Y_LABELS - 6.0,
-        frame.h - TITLE_H - 6.0 - X_LABELS,
+fn plot_area(area: Area) -> Area {
+    Area::new(
+        area.x + Y_LABELS,
+        area.y + TITLE_H + 6.0,
+        area.w - Y_LABELS - 6.0,
+        area.h - TITLE_H - 6.0 - X_LABELS,
     )
 }
 
@@ -156,12 +155,12 @@ mod tests {
 
     #[test]
     fn regions_do_not_overlap() {
-        let s = KernelsState::new();
+        let s = KernelsView::new();
         for (w, h) in [(760, 600), (360, 640)] {
             let l = layout(&s, w, h, 1.0);
             for p in &l.panels {
                 assert!(p.plot.w > 20.0 && p.plot.h > 20.0, "{w}×{h}");
-                assert!(p.frame.bottom() <= l.location.y);
+                assert!(p.area.bottom() <= l.location.y);
             }
             assert!(l
                 .legend
@@ -173,7 +172,7 @@ mod tests {
 
     #[test]
     fn hostile_sizes_still_lay_out() {
-        let s = KernelsState::new();
+        let s = KernelsView::new();
         let l = layout(&s, 0, u32::MAX, f32::NAN);
         assert!(l.width >= 1.0 && l.lx.px(0.0).is_finite());
     }

@@ -3,33 +3,33 @@
 //! A hidden kernel's entry stays, greyed, so a click can bring it back.
 
 use crate::canvas::{
-    draw_text, line_path, rect_path, text_width, Baseline, Canvas, Frame, Pen, TextStyle, PALETTE,
+    draw_text, line_path, rect_path, text_width, Area, Baseline, Canvas, Pen, TextStyle, PALETTE,
 };
 
-use super::axes::format_value;
 use super::layout::KernelsLayout;
-use super::state::KernelsState;
 use super::style;
+use super::view::KernelsView;
+use crate::format;
 
 const NAME: f32 = 11.0;
 const VALUES: f32 = 9.5;
 
-pub(crate) fn draw_legend(canvas: &mut Canvas, state: &KernelsState, lay: &KernelsLayout) {
+pub(crate) fn draw_legend(canvas: &mut Canvas, state: &KernelsView, lay: &KernelsLayout) {
     let two_lines = lay.legend.first().is_some_and(|(_, f)| f.h >= 26.0);
-    for &(k, frame) in &lay.legend {
+    for &(k, area) in &lay.legend {
         let on = state.is_shown(k);
         let mid = if two_lines {
-            frame.y + 8.0
+            area.y + 8.0
         } else {
-            frame.y + 0.5 * frame.h
+            area.y + 0.5 * area.h
         };
         // The swatch: the curve's own pen, or an empty box when hidden.
-        let (sx, sw) = (frame.x, 22.0);
+        let (sx, sw) = (area.x, 22.0);
         if on {
             if let Some(l) = line_path((sx, mid), (sx + sw, mid)) {
                 canvas.stroke(&l, &style::pen(k, 1.0));
             }
-        } else if let Some(r) = rect_path(Frame::new(sx + 5.0, mid - 5.0, 10.0, 10.0)) {
+        } else if let Some(r) = rect_path(Area::new(sx + 5.0, mid - 5.0, 10.0, 10.0)) {
             canvas.stroke(&r, &Pen::new(PALETTE.rule, 1.0));
         }
         let ink = if on { PALETTE.text } else { PALETTE.text_muted };
@@ -45,12 +45,12 @@ pub(crate) fn draw_legend(canvas: &mut Canvas, state: &KernelsState, lay: &Kerne
         if on && two_lines {
             let r = state.readout(k);
             let (rho, influence, weight) = (
-                format_value(r.rho),
-                format_value(r.influence),
-                format_value(r.weight),
+                format::value(r.rho),
+                format::value(r.influence),
+                format::value(r.weight),
             );
             // Narrow entries drop the gaps, then ρ, rather than overflow.
-            let room = frame.right() - (sx + sw + 6.0);
+            let room = area.right() - (sx + sw + 6.0);
             let text = [
                 format!("ρ {rho}   ρ′ {influence}   $w$ {weight}"),
                 format!("ρ {rho}  ρ′ {influence}  $w$ {weight}"),
@@ -62,7 +62,7 @@ pub(crate) fn draw_legend(canvas: &mut Canvas, state: &KernelsState, lay: &Kerne
             let s = TextStyle::new(VALUES)
                 .color(PALETTE.text_muted)
                 .baseline(Baseline::Middle);
-            draw_text(canvas, &text, (sx + sw + 6.0, frame.y + 23.0), &s);
+            draw_text(canvas, &text, (sx + sw + 6.0, area.y + 23.0), &s);
         }
     }
 }

@@ -9,17 +9,18 @@ use tiny_skia::ColorU8;
 
 use crate::canvas::{
     circle_path, diamond, draw_outlined, draw_text, line_path, mix, okabe_ito, polygon_path,
-    polyline_path, text_width, with_opacity, Align, Baseline, Canvas, Frame, Pen, TextStyle,
+    polyline_path, text_width, with_opacity, Align, Area, Baseline, Canvas, Pen, TextStyle,
     PALETTE,
 };
 
-use super::axes::{format_value, AxisMap};
+use super::axes::AxisMap;
 use super::layout::KernelsLayout;
 use super::panels::{clip_y, draw_axes, TICK, TITLE};
-use springs_solver::kernels::{GncFrame, Kernel, Location};
+use crate::format;
+use springs_solver::kernels::{GncStage, Kernel, Location};
 
-use super::state::{KernelsState, PlotKernel};
 use super::style::{self, GNC_INK};
+use super::view::{KernelsView, PlotKernel};
 
 /// Inlier dots.
 const INLIER: ColorU8 = ColorU8::from_rgba(0x44, 0x44, 0x44, 0xFF);
@@ -33,7 +34,7 @@ struct Scaled {
 }
 
 impl Scaled {
-    fn new(problem: &Location, kernel: &Kernel, xs: &[f64], plot: Frame) -> Scaled {
+    fn new(problem: &Location, kernel: &Kernel, xs: &[f64], plot: Area) -> Scaled {
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
         for &x in xs {
             let c = problem.cost(kernel, x);
@@ -61,10 +62,10 @@ impl Scaled {
     }
 }
 
-pub(crate) fn draw_location(canvas: &mut Canvas, state: &KernelsState, lay: &KernelsLayout) {
-    let frame = lay.location;
+pub(crate) fn draw_location(canvas: &mut Canvas, state: &KernelsView, lay: &KernelsLayout) {
+    let area = lay.location;
     let plot = lay.location_plot;
-    let estimate = format!("estimate $x̂$ = {}", format_value(state.estimate()));
+    let estimate = format!("estimate $x̂$ = {}", format::value(state.estimate()));
     let est_w = text_width(&estimate, TITLE);
     // The longest title that fits beside the estimate.
     let title = [
@@ -73,14 +74,14 @@ pub(crate) fn draw_location(canvas: &mut Canvas, state: &KernelsState, lay: &Ker
         "total cost $C$($x$)",
     ]
     .into_iter()
-    .find(|t| text_width(t, TITLE) + est_w + 16.0 <= frame.w)
+    .find(|t| text_width(t, TITLE) + est_w + 16.0 <= area.w)
     .unwrap_or("");
     let top = TextStyle::new(TITLE).baseline(Baseline::Top);
-    draw_text(canvas, title, (frame.x, frame.y + 2.0), &top);
+    draw_text(canvas, title, (area.x, area.y + 2.0), &top);
     draw_text(
         canvas,
         &estimate,
-        (frame.right(), frame.y + 2.0),
+        (area.right(), area.y + 2.0),
         &top.align(Align::Right),
     );
     if plot.w < 20.0 || plot.h < 20.0 {
@@ -92,8 +93,8 @@ pub(crate) fn draw_location(canvas: &mut Canvas, state: &KernelsState, lay: &Ker
     let n = ((plot.w * canvas.dpr().get()) as usize).clamp(60, 3200);
     let xs = lay.lx.samples(n);
     let gnc = state.gnc().and_then(|f| {
-        let frames = state.gnc_frames();
-        frames.get(f).cloned().map(|frame| (f, frame, frames))
+        let stages = state.gnc_stages();
+        stages.get(f).cloned().map(|stage| (f, stage, stages))
     });
     let fade = if gnc.is_some() { 0.28 } else { 1.0 };
     if gnc.is_none() {
@@ -102,13 +103,13 @@ pub(crate) fn draw_location(canvas: &mut Canvas, state: &KernelsState, lay: &Ker
         let s = TextStyle::new(TICK)
             .color(PALETTE.text_muted)
             .baseline(Baseline::Top);
-        if text_width(note, TICK) <= frame.w {
-            draw_text(canvas, note, (frame.x, frame.y + 20.0), &s);
+        if text_width(note, TICK) <= area.w {
+            draw_text(canvas, note, (area.x, area.y + 20.0), &s);
         } else {
             draw_text(
                 canvas,
                 "each curve scaled to its own range",
-                (frame.x, frame.y + 20.0),
+                (area.x, area.y + 20.0),
                 &s,
             );
         }
@@ -136,9 +137,9 @@ pub(crate) fn draw_location(canvas: &mut Canvas, state: &KernelsState, lay: &Ker
 
     draw_start(canvas, state, &lay.lx, plot);
     match &gnc {
-        Some((index, f, frames)) => {
-            draw_gnc(canvas, &problem, *index, f, frames, &xs, &lay.lx, plot);
-            draw_gnc_status(canvas, *index, f, frames.len(), frame);
+        Some((index, f, stages)) => {
+            draw_gnc(canvas, &problem, *index, f, stages, &xs, &lay.lx, plot);
+            draw_gnc_status(canvas, *index, f, stages.len(), area);
         }
         None => draw_observations(canvas, &problem, None, &lay.lx, plot),
     }
@@ -147,7 +148,7 @@ pub(crate) fn draw_location(canvas: &mut Canvas, state: &KernelsState, lay: &Ker
 /// IRLS iterates as dots on the kernel's curve, the last one ringed.
 fn draw_irls(
     canvas: &mut Canvas,
-    state: &KernelsState,
+    state: &KernelsView,
     k: PlotKernel,
     problem: &Location,
     scaled: &Scaled,
@@ -171,7 +172,7 @@ fn draw_irls(
 }
 
 /// The start: a dotted rule up through the curves and a handle on the axis.
-fn draw_start(canvas: &mut Canvas, state: &KernelsState, lx: &AxisMap, plot: Frame) {
+fn draw_start(canvas: &mut Canvas, state: &KernelsView, lx: &AxisMap, plot: Area) {
     let x = lx.px(state.start());
     if !x.is_finite() {
         return;
@@ -200,7 +201,7 @@ fn draw_observations(
     problem: &Location,
     weights: Option<&[f64]>,
     lx: &AxisMap,
-    plot: Frame,
+    plot: Area,
 ) {
     let y0 = plot.bottom().round() + 0.5;
     let points = problem.points();
@@ -241,16 +242,16 @@ fn draw_gnc(
     canvas: &mut Canvas,
     problem: &Location,
     index: usize,
-    frame: &GncFrame,
-    frames: &[GncFrame],
+    stage: &GncStage,
+    stages: &[GncStage],
     xs: &[f64],
     lx: &AxisMap,
-    plot: Frame,
+    plot: Area,
 ) {
-    let scaled = Scaled::new(problem, &frame.kernel, xs, plot);
+    let scaled = Scaled::new(problem, &stage.kernel, xs, plot);
     let pts: Vec<(f32, f32)> = xs
         .iter()
-        .map(|&x| (lx.px(x), scaled.y(problem.cost(&frame.kernel, x))))
+        .map(|&x| (lx.px(x), scaled.y(problem.cost(&stage.kernel, x))))
         .collect();
     for piece in clip_y(&pts, plot.y, plot.bottom()) {
         if let Some(p) = polyline_path(piece) {
@@ -258,16 +259,16 @@ fn draw_gnc(
             canvas.stroke(&p, &Pen::new(GNC_INK, 2.6));
         }
     }
-    draw_observations(canvas, problem, Some(&frame.weights), lx, plot);
+    draw_observations(canvas, problem, Some(&stage.weights), lx, plot);
     // The trail: where the estimate stood after each frame so far.
     let y_trail = plot.bottom() - 9.0;
-    for f in frames.iter().take(index) {
+    for f in stages.iter().take(index) {
         if let Some(c) = circle_path((lx.px(f.estimate), y_trail), 1.8) {
             canvas.fill(&c, with_opacity(GNC_INK, 0.55));
         }
     }
-    let x = frame.estimate;
-    let at = (lx.px(x), scaled.y(problem.cost(&frame.kernel, x)));
+    let x = stage.estimate;
+    let at = (lx.px(x), scaled.y(problem.cost(&stage.kernel, x)));
     if let Some(l) = line_path(at, (at.0, plot.bottom())) {
         canvas.stroke(
             &l,
@@ -280,18 +281,12 @@ fn draw_gnc(
 }
 
 /// GNC's state on the panel's second title line.
-fn draw_gnc_status(
-    canvas: &mut Canvas,
-    index: usize,
-    frame: &GncFrame,
-    count: usize,
-    panel: Frame,
-) {
-    let what = match frame.mu {
+fn draw_gnc_status(canvas: &mut Canvas, index: usize, stage: &GncStage, count: usize, panel: Area) {
+    let what = match stage.mu {
         None if index == 0 => "GNC: the start, under least squares".to_string(),
         None => "GNC: least squares (μ = ∞) — wherever it started".to_string(),
         Some(mu) if mu <= 1.0 => "GNC: μ = 1, Geman–McClure itself".to_string(),
-        Some(mu) => format!("GNC: Geman–McClure surrogate at μ = {}", format_value(mu)),
+        Some(mu) => format!("GNC: Geman–McClure surrogate at μ = {}", format::value(mu)),
     };
     let s = TextStyle::new(TICK + 0.5)
         .color(GNC_INK)

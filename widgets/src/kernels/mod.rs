@@ -14,24 +14,27 @@
 //!
 //! ## DOM contract (what the wasm layer maps to what)
 //!
-//! | control / readout | state |
+//! The controls go to [`KernelsFigure`], which checks them and holds the
+//! pointer's grab; the renderer draws its [`KernelsView`].
+//!
+//! | control / readout | figure |
 //! |---|---|
-//! | `kernel-<name>` toggle | [`KernelsState::set_shown`]`(name, on)` |
-//! | `param` slider (k = c, σ; DCS Φ = param²) | [`KernelsState::set_param`] |
-//! | `e` slider / marker drag / arrow keys | [`KernelsState::set_e`], [`KernelsState::nudge`] |
-//! | `outlier` slider / drag | [`KernelsState::set_outlier`] |
-//! | `start` slider / drag | [`KernelsState::set_start`] |
-//! | `gnc` button | [`KernelsState::gnc_step`] per animation tick (`set_gnc(None)` stops) |
-//! | `rho-<name>`, `influence-<name>`, `weight-<name>` | [`KernelsState::readout`] |
-//! | `estimate` | [`KernelsState::estimate`] |
+//! | `kernel-<name>` toggle | [`KernelsFigure::set_kernel`]`(name, on)` |
+//! | `param` slider (k = c, σ; DCS Φ = param²) | [`KernelsFigure::set_param`] |
+//! | `e` slider / marker drag / arrow keys | [`KernelsFigure::set_e`], [`KernelsFigure::press`], [`KernelsFigure::nudge`] |
+//! | `outlier` slider / drag | [`KernelsFigure::set_outlier`] |
+//! | `start` slider / drag | [`KernelsFigure::set_start`] |
+//! | `gnc` button | [`KernelsFigure::gnc_step`] per animation tick ([`KernelsFigure::gnc_off`] stops) |
+//! | `rho-<name>`, `influence-<name>`, `weight-<name>` | [`KernelsFigure::readout`] |
+//! | `estimate` | [`KernelsView::estimate`] |
 //!
 //! `<name>` is the solver's kernel name: `l2`, `huber`, `cauchy`, `gm`
-//! (and `dcs`, `tls`). Format readouts with [`format_value`] to match the
-//! figure.
+//! (and `dcs`, `tls`). Format readouts with [`crate::format::value`] to match
+//! the figure.
 //!
 //! ```
-//! use springs_widgets::kernels::{hit_test, render_kernels, KernelsState, PlotKernel, Target};
-//! let mut state = KernelsState::new();
+//! use springs_widgets::kernels::{hit_test, render_kernels, KernelsView, PlotKernel, Target};
+//! let mut state = KernelsView::new();
 //! // Exercise 3: at 30σ with k = c = 1.
 //! assert_eq!(state.readout(PlotKernel::Huber).weight, 1.0 / 30.0);
 //! let pixmap = render_kernels(&state, 760, 600, 1.0);
@@ -46,19 +49,20 @@
 //! ```
 
 mod axes;
+mod figure;
 mod hit;
 mod layout;
 mod legend;
 mod location;
 mod panels;
 mod render;
-mod state;
 mod style;
+mod view;
 
-pub use axes::format_value;
+pub use figure::{kernel_named, KernelsError, KernelsFigure};
 pub use hit::{drag_value, hit_test, Hit, OUTLIER_SLOP};
 pub use render::render_kernels;
-pub use state::{
-    Axis, KernelsState, PlotKernel, Readout, Target, E_MAX, E_MIN_LOG, LOG_NUDGE_DECADES, MAX_PATH,
+pub use view::{
+    Axis, KernelsView, PlotKernel, Readout, Target, E_MAX, E_MIN_LOG, LOG_NUDGE_DECADES, MAX_PATH,
     NUDGE, OUTLIER_RANGE, PARAM_RANGE, X_RANGE,
 };

@@ -5,20 +5,20 @@
 use tiny_skia::LineCap;
 
 use crate::canvas::{
-    circle_path, draw_outlined, draw_text, line_path, polyline_path, Align, Baseline, Canvas,
-    Frame, Pen, TextStyle, PALETTE,
+    circle_path, draw_outlined, draw_text, line_path, polyline_path, Align, Area, Baseline, Canvas,
+    Pen, TextStyle, PALETTE,
 };
 
 use super::axes::{nice_step, AxisMap};
 use super::layout::{KernelsLayout, Panel, Quantity};
-use super::state::{Axis, KernelsState, PlotKernel, E_MIN_LOG};
 use super::style;
+use super::view::{Axis, KernelsView, PlotKernel, E_MIN_LOG};
 
 pub(crate) const TITLE: f32 = 12.0;
 pub(crate) const TICK: f32 = 9.5;
 
 /// The value of `quantity` for `kernel` at `e`.
-pub(crate) fn value(state: &KernelsState, kernel: PlotKernel, quantity: Quantity, e: f64) -> f64 {
+pub(crate) fn value(state: &KernelsView, kernel: PlotKernel, quantity: Quantity, e: f64) -> f64 {
     let k = state.kernel(kernel);
     match quantity {
         Quantity::Rho => k.rho(e),
@@ -28,7 +28,7 @@ pub(crate) fn value(state: &KernelsState, kernel: PlotKernel, quantity: Quantity
 }
 
 /// The value axis of a panel, fitted to the shown curves.
-pub(crate) fn value_axis(state: &KernelsState, panel: &Panel) -> AxisMap {
+pub(crate) fn value_axis(state: &KernelsView, panel: &Panel) -> AxisMap {
     let (a, b) = (panel.plot.bottom(), panel.plot.y);
     let shown = state.shown();
     let es = panel.x.samples(160);
@@ -110,7 +110,7 @@ pub(crate) fn value_axis(state: &KernelsState, panel: &Panel) -> AxisMap {
     }
 }
 
-pub(crate) fn draw_panels(canvas: &mut Canvas, state: &KernelsState, lay: &KernelsLayout) {
+pub(crate) fn draw_panels(canvas: &mut Canvas, state: &KernelsView, lay: &KernelsLayout) {
     for panel in &lay.panels {
         draw_panel(canvas, state, panel);
     }
@@ -124,12 +124,12 @@ fn title(q: Quantity) -> &'static str {
     }
 }
 
-fn draw_panel(canvas: &mut Canvas, state: &KernelsState, panel: &Panel) {
+fn draw_panel(canvas: &mut Canvas, state: &KernelsView, panel: &Panel) {
     let plot = panel.plot;
     draw_text(
         canvas,
         title(panel.quantity),
-        (panel.frame.x, panel.frame.y + 2.0),
+        (panel.area.x, panel.area.y + 2.0),
         &TextStyle::new(TITLE).baseline(Baseline::Top),
     );
     if plot.w < 10.0 || plot.h < 10.0 {
@@ -180,14 +180,14 @@ fn draw_panel(canvas: &mut Canvas, state: &KernelsState, panel: &Panel) {
 }
 
 /// The surrogate of the GNC frame shown, once μ is finite.
-fn gnc_surrogate(state: &KernelsState) -> Option<springs_solver::Kernel> {
+fn gnc_surrogate(state: &KernelsView) -> Option<springs_solver::Kernel> {
     let f = state.gnc()?;
-    let frame = state.gnc_frames().into_iter().nth(f)?;
-    frame.mu.map(|_| frame.kernel)
+    let stage = state.gnc_stages().into_iter().nth(f)?;
+    stage.mu.map(|_| stage.kernel)
 }
 
 /// The e-marker: a dashed rule, its label, and a dot on every shown curve.
-fn draw_marker(canvas: &mut Canvas, state: &KernelsState, panel: &Panel, y: &AxisMap) {
+fn draw_marker(canvas: &mut Canvas, state: &KernelsView, panel: &Panel, y: &AxisMap) {
     let plot = panel.plot;
     let e = if panel.x.is_log() {
         state.e().max(E_MIN_LOG)
@@ -203,7 +203,7 @@ fn draw_marker(canvas: &mut Canvas, state: &KernelsState, panel: &Panel, y: &Axi
         canvas.stroke(&l, &rule);
     }
     // The label sits between the title row and the plot, clear of both.
-    let label = format!("$e$ = {}$σ$", super::axes::format_value(state.e()));
+    let label = format!("$e$ = {}$σ$", crate::format::value(state.e()));
     let right_side = x < plot.x + 0.7 * plot.w;
     let style = TextStyle::new(TICK + 0.5)
         .color(PALETTE.text)
@@ -232,7 +232,7 @@ fn draw_marker(canvas: &mut Canvas, state: &KernelsState, panel: &Panel, y: &Axi
 /// value axis (the location panel's scaled costs).
 pub(crate) fn draw_axes(
     canvas: &mut Canvas,
-    plot: Frame,
+    plot: Area,
     x: &AxisMap,
     y: Option<&AxisMap>,
     x_name: &str,

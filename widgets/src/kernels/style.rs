@@ -5,7 +5,7 @@ use tiny_skia::ColorU8;
 
 use crate::canvas::{okabe_ito, with_opacity, Pen};
 
-use super::state::PlotKernel;
+use super::view::PlotKernel;
 
 /// Least squares is the reference: a neutral dark grey.
 const L2_GREY: ColorU8 = ColorU8::from_rgba(0x55, 0x55, 0x55, 0xFF);
@@ -39,7 +39,7 @@ pub(crate) fn pen(k: PlotKernel, opacity: f32) -> Pen {
 /// The parameter's symbol and value as the legend prints it:
 /// `$k$ = 1`, `$c$ = 2.5`, `Φ = 1` (DCS's Φ = p²).
 pub(crate) fn parameter(k: PlotKernel, p: f64) -> Option<String> {
-    let v = |x: f64| super::axes::format_value(x);
+    let v = |x: f64| crate::format::value(x);
     match k {
         PlotKernel::L2 => None,
         PlotKernel::Huber => Some(format!("$k$ = {}", v(p))),

@@ -3,13 +3,13 @@
 //! largest value, its number at its end.
 
 use crate::canvas::{
-    circle_path, draw_text, line_path, text_width, Baseline, Canvas, Frame, Pen, TextStyle, PALETTE,
+    circle_path, draw_text, line_path, text_width, Area, Baseline, Canvas, Pen, TextStyle, PALETTE,
 };
-use crate::sparsity::format::{count, flops, millis, percent, scientific};
+use crate::format::{count, flops, millis, percent, scientific_in_text};
 
 use super::layout::{OrderingsLayout, LABEL};
 use super::render::ordering_color;
-use super::{OrderingRow, OrderingsState};
+use super::{OrderingRow, OrderingsView};
 
 const HEADER: f32 = 26.0;
 /// Room under the rows for the best-against-worst and agreement sentences.
@@ -18,7 +18,7 @@ const SUMMARY: f32 = 44.0;
 /// The table's grid: where the rows start, the metric columns' width and
 /// the rows' height, CSS px — `None` when the table is too small to draw.
 /// Shared by the renderer and the hit test.
-pub(crate) fn grid(state: &OrderingsState, lay: &OrderingsLayout) -> Option<Grid> {
+pub(crate) fn grid(state: &OrderingsView, lay: &OrderingsLayout) -> Option<Grid> {
     let t = lay.table;
     let rows = state.rows().len();
     if rows == 0 || t.w < 40.0 || t.h < HEADER + 20.0 {
@@ -91,7 +91,7 @@ impl Metric {
     }
 }
 
-pub(crate) fn draw_bars(canvas: &mut Canvas, state: &OrderingsState, lay: &OrderingsLayout) {
+pub(crate) fn draw_bars(canvas: &mut Canvas, state: &OrderingsView, lay: &OrderingsLayout) {
     let t = lay.table;
     let rows = state.rows();
     let Some(Grid { col_w, row_h, .. }) = grid(state, lay) else {
@@ -142,7 +142,7 @@ pub(crate) fn draw_bars(canvas: &mut Canvas, state: &OrderingsState, lay: &Order
                 Some(v) if max > 0.0 && v.is_finite() => (room as f64 * v / max) as f32,
                 _ => 0.0,
             };
-            let bar = Frame::new(x, y_mid - 0.5 * bar_h, len.max(1.0), bar_h);
+            let bar = Area::new(x, y_mid - 0.5 * bar_h, len.max(1.0), bar_h);
             if metric.value(row).is_some() {
                 canvas.fill_rect(bar, color);
             }
@@ -178,12 +178,12 @@ pub(crate) fn draw_bars(canvas: &mut Canvas, state: &OrderingsState, lay: &Order
 
 /// The agreement sentence, longest first: the renderer takes the first
 /// that fits.
-pub(crate) fn agreement_texts(state: &OrderingsState) -> Vec<String> {
+pub(crate) fn agreement_texts(state: &OrderingsView) -> Vec<String> {
     let Some(a) = state.agreement() else {
         return vec!["Largest difference between the solutions: not computed yet.".to_string()];
     };
     let n = a.num_solved();
-    let d = scientific(a.max_diff);
+    let d = scientific_in_text(a.max_diff, 2);
     if n == state.rows().len() {
         vec![
             format!("Largest difference between the four solutions: {d} — the same answer."),
@@ -213,7 +213,7 @@ pub(crate) fn agreement_texts(state: &OrderingsState) -> Vec<String> {
 
 /// "min-degree against landmarks-first: 4.0× less storage, 19.9× fewer
 /// flops" — the best and worst by flops; `None` when they tie.
-pub(crate) fn summary(state: &OrderingsState) -> Option<String> {
+pub(crate) fn summary(state: &OrderingsView) -> Option<String> {
     let rows = state.rows();
     // Ties go to the first in table order.
     let first = rows.first()?;

@@ -1,11 +1,11 @@
 //! What is under the pointer in the ordering comparer, and the sentence
 //! that names it: an ordering's row of bars, or the log–log plot.
 
-use crate::sparsity::format::{count, flops, millis, percent};
+use crate::format::{count, flops, millis, percent};
 
 use super::bars::grid;
 use super::layout::layout;
-use super::OrderingsState;
+use super::OrderingsView;
 
 /// Something the pointer can be over.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -20,7 +20,7 @@ pub enum OrderingsHover {
 /// under exactly the layout [`render_orderings`](super::render_orderings)
 /// used for the same size and `dpr`.
 pub fn hit_test_orderings(
-    state: &OrderingsState,
+    state: &OrderingsView,
     width_px: u32,
     height_px: u32,
     dpr: f32,
@@ -45,7 +45,7 @@ pub fn hit_test_orderings(
     })
 }
 
-impl OrderingsState {
+impl OrderingsView {
     /// One line naming what `hover` points at; `None` for a row out of
     /// range.
     pub fn describe(&self, hover: &OrderingsHover) -> Option<String> {
@@ -114,7 +114,7 @@ mod tests {
 
     #[test]
     fn rows_and_the_plot_are_found_and_named() {
-        let s = OrderingsState::new(Problem::Preset(Preset::Hub)).unwrap();
+        let s = OrderingsView::new(Problem::Preset(Preset::Hub)).unwrap();
         for dpr in [1.0f32, 2.0] {
             let (w, h) = ((960.0 * dpr) as u32, (420.0 * dpr) as u32);
             let lay = layout(&s, w, h, dpr);

@@ -2,9 +2,9 @@
 //! ≥ 640 CSS px) or stacked, a title above.
 //! Shared by rendering and by anyone who needs to know where a bar is.
 
-use crate::canvas::{text_width, Dpr, Frame, MAX_SIDE_PX};
+use crate::canvas::{text_width, Area, Dpr, MAX_SIDE_PX};
 
-use super::OrderingsState;
+use super::OrderingsView;
 
 const PAD: f32 = 12.0;
 const WIDE: f32 = 640.0;
@@ -17,22 +17,22 @@ pub(crate) const LABEL: f32 = 10.5;
 pub struct OrderingsLayout {
     pub width: f32,
     pub height: f32,
-    pub title: Frame,
+    pub title: Area,
     /// The bar table: a name column, then one column per metric.
-    pub table: Frame,
+    pub table: Area,
     /// The width of the name column, inside `table`.
     pub names: f32,
     /// The log–log plot's axes box (ticks and labels outside it).
-    pub plot: Frame,
+    pub plot: Area,
 }
 
 /// Lays the figure out on a `width_px × height_px` device-pixel surface,
 /// clamped as the canvas clamps, at `dpr` clamped as [`Dpr::clamped`].
-pub fn layout(_state: &OrderingsState, width_px: u32, height_px: u32, dpr: f32) -> OrderingsLayout {
+pub fn layout(_state: &OrderingsView, width_px: u32, height_px: u32, dpr: f32) -> OrderingsLayout {
     let dpr = Dpr::clamped(dpr);
     let w = width_px.clamp(1, MAX_SIDE_PX) as f32 / dpr.get();
     let h = height_px.clamp(1, MAX_SIDE_PX) as f32 / dpr.get();
-    let title = Frame::new(PAD, PAD, w - 2.0 * PAD, TITLE);
+    let title = Area::new(PAD, PAD, w - 2.0 * PAD, TITLE);
     let top = title.bottom() + 6.0;
     let bottom = h - PAD;
     let names = text_width("landmarks-first", LABEL) + 22.0;
@@ -40,9 +40,9 @@ pub fn layout(_state: &OrderingsState, width_px: u32, height_px: u32, dpr: f32) 
     let (left, below, above) = (40.0, 34.0, 20.0);
     let (table, plot) = if w >= WIDE {
         let tw = (0.56 * w).min(w - 2.0 * PAD - 260.0).max(200.0);
-        let table = Frame::new(PAD, top, tw, bottom - top);
+        let table = Area::new(PAD, top, tw, bottom - top);
         let px = table.right() + PAD + left;
-        let plot = Frame::new(
+        let plot = Area::new(
             px,
             top + above,
             (w - PAD - px).max(10.0),
@@ -51,9 +51,9 @@ pub fn layout(_state: &OrderingsState, width_px: u32, height_px: u32, dpr: f32) 
         (table, plot)
     } else {
         let th = (0.45 * (bottom - top)).clamp(120.0, 230.0);
-        let table = Frame::new(PAD, top, w - 2.0 * PAD, th);
+        let table = Area::new(PAD, top, w - 2.0 * PAD, th);
         let py = table.bottom() + PAD + above;
-        let plot = Frame::new(
+        let plot = Area::new(
             PAD + left,
             py,
             (w - 2.0 * PAD - left).max(10.0),

@@ -8,11 +8,10 @@ use crate::canvas::{
     circle_path, draw_text, line_path, polyline_path, text_width, with_opacity, Align, Baseline,
     Canvas, Pen, TextStyle, PALETTE,
 };
-use crate::sparsity::format::superscript;
 
 use super::layout::{OrderingsLayout, LABEL};
 use super::render::ordering_color;
-use super::OrderingsState;
+use super::OrderingsView;
 
 /// Log-space position of `v` between `lo` and `hi`, in `[0, 1]` for values
 /// inside.
@@ -20,7 +19,7 @@ fn t(v: f64, lo: f64, hi: f64) -> f32 {
     ((libm::log10(v) - libm::log10(lo)) / (libm::log10(hi) - libm::log10(lo))) as f32
 }
 
-pub(crate) fn draw_loglog(canvas: &mut Canvas, state: &OrderingsState, lay: &OrderingsLayout) {
+pub(crate) fn draw_loglog(canvas: &mut Canvas, state: &OrderingsView, lay: &OrderingsLayout) {
     let f = lay.plot;
     if f.w < 30.0 || f.h < 30.0 {
         return;
@@ -79,7 +78,7 @@ pub(crate) fn draw_loglog(canvas: &mut Canvas, state: &OrderingsState, lay: &Ord
         }
         draw_text(
             canvas,
-            &format!("10{}", superscript(e)),
+            &crate::format::decade(e),
             (f.x - 5.0, y),
             &tick_style.align(Align::Right).baseline(Baseline::Middle),
         );

@@ -6,15 +6,15 @@
 //! each ordering's fitted exponent.
 //!
 //! The time is the one number Rust does not make: the caller prepares a
-//! [`Factorization`] per ordering ([`OrderingsState::factorization`]),
+//! [`Factorization`] per ordering ([`OrderingsView::factorization`]),
 //! times [`Factorization::factorize_once`] with its own clock
 //! (`performance.now()` in wasm, `Instant` natively) and hands the four
-//! numbers back with [`OrderingsState::set_times`].
+//! numbers back with [`OrderingsView::set_times`].
 //!
 //! ```
-//! use springs_widgets::orderings::{render_orderings, OrderingsState, Problem};
+//! use springs_widgets::orderings::{render_orderings, OrderingsView, Problem};
 //! use springs_widgets::sparsity::Preset;
-//! let mut s = OrderingsState::new(Problem::Preset(Preset::Hub)).unwrap();
+//! let mut s = OrderingsView::new(Problem::Preset(Preset::Hub)).unwrap();
 //! let nnz: Vec<usize> = s.rows().iter().map(|r| r.counts.nnz_l).collect();
 //! assert_eq!(nnz, [216, 216, 216, 351]);
 //! assert!(s.compute_agreement().unwrap() < 1e-9);
@@ -26,16 +26,18 @@
 mod agreement;
 mod bars;
 mod factorize;
+mod figure;
 mod hit;
 mod layout;
 mod loglog;
 mod problem;
 mod render;
 mod series;
-mod state;
+mod view;
 
 pub use agreement::{agreement, compare, max_difference, solve_in, Agreement};
 pub use factorize::Factorization;
+pub use figure::{OrderingsFigure, MAX_REPEATS};
 pub use hit::{hit_test_orderings, OrderingsHover};
 pub use layout::{layout, OrderingsLayout};
 pub use problem::{ParseProblemError, Problem, MAX_POSES, MIN_POSES, SYNTHETIC_SEED};
@@ -44,6 +46,6 @@ pub use series::{fit_slope, ScalingSeries, SeriesPoint, SERIES_SIZES};
 /// The counts live beside `eliminate` in springs-solver; the name `Counts`
 /// is the figure's.
 pub use springs_solver::symbolic::{count_elimination, EliminationCounts as Counts};
-pub use state::{
-    OrderingRow, OrderingsError, OrderingsState, COMPARED, SOLVE_FLOP_BUDGET, TIMING_FLOP_BUDGET,
+pub use view::{
+    OrderingRow, OrderingsError, OrderingsView, COMPARED, SOLVE_FLOP_BUDGET, TIMING_FLOP_BUDGET,
 };

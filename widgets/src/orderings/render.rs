@@ -3,12 +3,12 @@
 use tiny_skia::{ColorU8, Pixmap};
 
 use crate::canvas::{okabe_ito, Canvas, Dpr, TextStyle, PALETTE};
-use crate::sparsity::format::count;
+use crate::format::count;
 
 use super::bars::draw_bars;
 use super::layout::{layout, OrderingsLayout};
 use super::loglog::draw_loglog;
-use super::OrderingsState;
+use super::OrderingsView;
 
 /// The colour of ordering `k` in [`COMPARED`](super::COMPARED) order:
 /// min-degree blue, chronological orange, poses-first reddish purple,
@@ -29,7 +29,7 @@ pub fn ordering_color(k: usize) -> ColorU8 {
 ///
 /// Never panics: sizes are clamped to `1..=4096` device pixels a side,
 /// `dpr` to `[0.25, 8]` (non-finite → 1).
-pub fn render_orderings(state: &OrderingsState, width_px: u32, height_px: u32, dpr: f32) -> Pixmap {
+pub fn render_orderings(state: &OrderingsView, width_px: u32, height_px: u32, dpr: f32) -> Pixmap {
     let lay = layout(state, width_px, height_px, dpr);
     let mut canvas = Canvas::new(width_px, height_px, Dpr::clamped(dpr));
     canvas.clear(PALETTE.background);
@@ -39,7 +39,7 @@ pub fn render_orderings(state: &OrderingsState, width_px: u32, height_px: u32, d
     canvas.into_pixmap()
 }
 
-fn draw_title(canvas: &mut Canvas, state: &OrderingsState, lay: &OrderingsLayout) {
+fn draw_title(canvas: &mut Canvas, state: &OrderingsView, lay: &OrderingsLayout) {
     let s = state.structure();
     let nnz_omega = state.rows().first().map_or(0, |r| r.counts.nnz_omega);
     let text = format!(

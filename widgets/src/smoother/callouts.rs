@@ -4,12 +4,12 @@
 
 use tiny_skia::ColorU8;
 
-use crate::canvas::{draw_text, residual_color, text_width, Align, Baseline, Canvas, Frame};
+use crate::canvas::{draw_text, residual_color, text_width, Align, Area, Baseline, Canvas};
 use crate::canvas::{with_opacity, TextStyle, PALETTE};
 
 use super::layout::SmootherLayout;
 use super::map::PRIOR_RING;
-use super::state::{drawable, sigma_markup};
+use super::view::{drawable, sigma_markup};
 use super::{SmootherView, Spring, SpringKind};
 
 const GAP: f32 = 7.0;
@@ -52,7 +52,7 @@ pub(crate) fn draw_callouts(canvas: &mut Canvas, state: &SmootherView, lay: &Smo
     }
 
     let center = content_center(state, lay);
-    let mut placed: Vec<Frame> = Vec::new();
+    let mut placed: Vec<Area> = Vec::new();
     for (i, lines) in plan {
         let s = &state.springs[i];
         let block = place(s, &lines, lay, center, &placed);
@@ -87,20 +87,7 @@ pub(crate) fn weight_text(w: f64) -> Option<String> {
     if !(0.0..0.9995).contains(&w) {
         return None;
     }
-    if w >= 0.01 {
-        return Some(format!("$w$ = {w:.3}"));
-    }
-    if w <= 0.0 {
-        return Some("$w$ = 0".to_string());
-    }
-    let exp = libm::floor(libm::log10(w));
-    let mantissa = w / libm::pow(10.0, exp);
-    let m = format!("{mantissa:.1}");
-    let m = m.trim_end_matches(".0");
-    Some(format!(
-        "$w$ = {m}×10{}",
-        super::inset::superscript(exp as i32)
-    ))
+    Some(format!("$w$ = {}", crate::format::weight(w)))
 }
 
 fn note(text: &str, color: ColorU8) -> Line {
@@ -158,8 +145,8 @@ fn place(
     lines: &[Line],
     lay: &SmootherLayout,
     center: (f32, f32),
-    placed: &[Frame],
-) -> Frame {
+    placed: &[Area],
+) -> Area {
     let (w, h) = block_size(lines);
     let a = lay.view.to_css(s.from);
     let (mid, normal, reach) = if s.kind == SpringKind::Prior {
@@ -177,7 +164,7 @@ fn place(
         };
         (mid, n, GAP + 2.0)
     };
-    let boxed = |n: (f32, f32)| -> Frame {
+    let boxed = |n: (f32, f32)| -> Area {
         let anchor = (mid.0 + n.0 * reach, mid.1 + n.1 * reach);
         // Which corner or edge of the box touches the anchor follows n.
         let x = if n.0 > 0.35 {
@@ -194,7 +181,7 @@ fn place(
         } else {
             anchor.1 - 0.5 * h
         };
-        clamp_into(Frame::new(x, y, w, h), lay.map.inset(8.0))
+        clamp_into(Area::new(x, y, w, h), lay.map.inset(8.0))
     };
     let first = boxed(normal);
     if !placed.iter().any(|p| overlaps(p, &first)) {
@@ -211,13 +198,13 @@ fn place(
     shifted
 }
 
-fn clamp_into(f: Frame, area: Frame) -> Frame {
+fn clamp_into(f: Area, area: Area) -> Area {
     let x = f.x.min(area.right() - f.w).max(area.x);
     let y = f.y.min(area.bottom() - f.h).max(area.y);
-    Frame::new(x, y, f.w, f.h)
+    Area::new(x, y, f.w, f.h)
 }
 
-fn overlaps(a: &Frame, b: &Frame) -> bool {
+fn overlaps(a: &Area, b: &Area) -> bool {
     a.x < b.right() && b.x < a.right() && a.y < b.bottom() && b.y < a.bottom()
 }
 
@@ -226,10 +213,10 @@ fn unit(d: (f32, f32)) -> Option<(f32, f32)> {
     (n.is_finite() && n > 1e-3).then(|| (d.0 / n, d.1 / n))
 }
 
-fn draw_block(canvas: &mut Canvas, lines: &[Line], block: Frame) {
+fn draw_block(canvas: &mut Canvas, lines: &[Line], block: Area) {
     // A translucent knockout: lines under the label fade instead of
     // threading between the glyphs.
-    let knockout = Frame::new(block.x - 3.0, block.y - 1.0, block.w + 6.0, block.h + 2.0);
+    let knockout = Area::new(block.x - 3.0, block.y - 1.0, block.w + 6.0, block.h + 2.0);
     canvas.fill_rect(knockout, with_opacity(PALETTE.background, 0.85));
     let mut y = block.y;
     for l in lines {

@@ -1,7 +1,8 @@
 //! A small hand-built smoother state: 12 poses once around an island in a
 //! room, 3 corner reflectors, one false loop closure (through the island),
 //! ellipses on. The golden PNGs render
-//! it, and the wasm tests render the same state to prove the pixels match.
+//! it (`tests/golden/cases/smoother.rs`), and the wasm tests render the same
+//! cases to prove the pixels match.
 //!
 //! The numbers are made up but shaped like the chapter's: odometry with a
 //! turn bias, an estimate early in Levenberg–Marquardt with the injected
@@ -9,6 +10,7 @@
 //! trial.
 
 use super::{Layers, Pose, SmootherView, Spring, SpringKind, Trial};
+use crate::format::subscript as sub;
 
 const N: usize = 12;
 
@@ -295,44 +297,6 @@ pub fn robust_ending() -> SmootherView {
     s
 }
 
-/// One golden image: a name under `tests/images/`, a state and a surface.
-pub struct Case {
-    pub name: &'static str,
-    pub state: SmootherView,
-    pub width_px: u32,
-    pub height_px: u32,
-    pub dpr: f32,
-}
-
-/// The smoother's golden cases, shared by the native golden test and the
-/// wasm test that proves the same state gives the same pixels there.
-pub fn cases() -> Vec<Case> {
-    let case = |name, state, width_px, height_px, dpr| Case {
-        name,
-        state,
-        width_px,
-        height_px,
-        dpr,
-    };
-    vec![
-        case("smoother/small_loop_dpr1", small_loop(), 720, 440, 1.0),
-        case("smoother/small_loop_dpr2", small_loop(), 1440, 880, 2.0),
-        case("smoother/narrow_hover", narrow_hover(), 360, 420, 1.0),
-        case("smoother/robust_faded", robust_ending(), 720, 440, 1.0),
-    ]
-}
-
-/// Subscript digits: 12 → "₁₂".
-pub fn sub(n: usize) -> String {
-    n.to_string()
-        .chars()
-        .map(|c| match c.to_digit(10) {
-            Some(d) => char::from_u32(0x2080 + d).unwrap_or(c),
-            None => c,
-        })
-        .collect()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -350,7 +314,6 @@ mod tests {
             s.springs[s.worst_spring().unwrap()].kind,
             SpringKind::FalseClosure
         );
-        assert_eq!(sub(12), "₁₂");
     }
 
     #[test]

@@ -3,7 +3,7 @@
 
 use super::layout::layout;
 use super::map::{spring_width, PRIOR_RING};
-use super::state::drawable;
+use super::view::drawable;
 use super::{SmootherView, SpringKind};
 
 /// How far from a spring's centre line a pointer still names it, in CSS

@@ -4,8 +4,8 @@
 //! it was tried from.
 
 use crate::canvas::{
-    circle_path, cross, draw_outlined, draw_text, line_path, okabe_ito, polyline_path, Align,
-    Baseline, Canvas, Frame, Pen, TextStyle, PALETTE,
+    circle_path, cross, draw_outlined, draw_text, line_path, okabe_ito, polyline_path, Align, Area,
+    Baseline, Canvas, Pen, TextStyle, PALETTE,
 };
 
 use super::{SmootherView, Trial};
@@ -13,11 +13,11 @@ use super::{SmootherView, Trial};
 const TITLE: f32 = 11.5;
 const TICK: f32 = 9.5;
 
-pub(crate) fn draw_inset(canvas: &mut Canvas, state: &SmootherView, frame: Frame) {
+pub(crate) fn draw_inset(canvas: &mut Canvas, state: &SmootherView, area: Area) {
     draw_text(
         canvas,
         "$J$ per LM trial",
-        (frame.x, frame.y + 1.0),
+        (area.x, area.y + 1.0),
         &TextStyle::new(TITLE).baseline(Baseline::Top),
     );
     // (trial number, cost, accepted); trial 0 is the starting point.
@@ -28,12 +28,7 @@ pub(crate) fn draw_inset(canvas: &mut Canvas, state: &SmootherView, frame: Frame
     for (i, Trial { cost, accepted }) in state.trials.iter().enumerate() {
         points.push((i + 1, *cost, *accepted));
     }
-    let plot = Frame::new(
-        frame.x + 34.0,
-        frame.y + 24.0,
-        frame.w - 40.0,
-        frame.h - 60.0,
-    );
+    let plot = Area::new(area.x + 34.0, area.y + 24.0, area.w - 40.0, area.h - 60.0);
     let valid: Vec<f64> = points
         .iter()
         .map(|p| p.1)
@@ -41,7 +36,7 @@ pub(crate) fn draw_inset(canvas: &mut Canvas, state: &SmootherView, frame: Frame
         .collect();
     if valid.is_empty() || plot.w < 20.0 || plot.h < 20.0 {
         let muted = TextStyle::new(TICK).color(PALETTE.text_muted);
-        draw_text(canvas, "no trials yet", (frame.x, frame.y + 34.0), &muted);
+        draw_text(canvas, "no trials yet", (area.x, area.y + 34.0), &muted);
         return;
     }
     let lo_v = valid.iter().copied().fold(f64::INFINITY, f64::min);
@@ -108,15 +103,15 @@ pub(crate) fn draw_inset(canvas: &mut Canvas, state: &SmootherView, frame: Frame
             Some(j0) => format!("{} → {}", format_cost(j0), format_cost(cost)),
             None => format_cost(cost),
         };
-        draw_text(canvas, &text, (frame.right(), frame.y + 2.0), &style);
+        draw_text(canvas, &text, (area.right(), area.y + 2.0), &style);
     }
 
-    draw_key(canvas, frame, plot);
+    draw_key(canvas, area, plot);
 }
 
 fn draw_axes(
     canvas: &mut Canvas,
-    plot: Frame,
+    plot: Area,
     lo: f64,
     hi: f64,
     last_x: usize,
@@ -142,7 +137,7 @@ fn draw_axes(
             canvas.stroke(&t, &rule);
         }
         if k % every == 0 {
-            let label = format!("10{}", superscript(lo as i32 + k));
+            let label = crate::format::decade(lo as i32 + k);
             draw_text(canvas, &label, (plot.x - 5.0, y), &tick_style);
         }
     }
@@ -179,9 +174,9 @@ fn draw_axes(
     }
 }
 
-fn draw_key(canvas: &mut Canvas, frame: Frame, plot: Frame) {
+fn draw_key(canvas: &mut Canvas, area: Area, plot: Area) {
     let y = plot.bottom() + 30.0;
-    if y > frame.bottom() + 2.0 {
+    if y > area.bottom() + 2.0 {
         return;
     }
     let style = TextStyle::new(TICK)
@@ -224,29 +219,12 @@ pub(crate) fn format_cost(v: f64) -> String {
     }
 }
 
-/// Superscript digits for a decade exponent: -2 → "⁻²".
-pub(crate) fn superscript(n: i32) -> String {
-    const DIGITS: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
-    let mut s = String::new();
-    if n < 0 {
-        s.push('⁻');
-    }
-    for c in n.unsigned_abs().to_string().chars() {
-        if let Some(d) = c.to_digit(10) {
-            s.push(DIGITS[d as usize]);
-        }
-    }
-    s
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
     fn labels() {
-        assert_eq!(superscript(3), "³");
-        assert_eq!(superscript(-12), "⁻¹²");
         assert_eq!(format_cost(116.5), "116.5");
         assert_eq!(format_cost(599.0), "599");
         assert_eq!(format_cost(3780.0), "3780");

@@ -5,7 +5,7 @@
 //! the right: the J-per-trial inset above the legend. Narrow ones stack: the
 //! map above, a strip below with the inset and the legend side by side.
 
-use crate::canvas::{Bounds, Dpr, Frame, ViewTransform, MAX_SIDE_PX};
+use crate::canvas::{Area, Bounds, Dpr, ViewTransform, MAX_SIDE_PX};
 
 use super::SmootherView;
 
@@ -20,11 +20,11 @@ pub struct SmootherLayout {
     /// Figure size in CSS pixels.
     pub width: f32,
     pub height: f32,
-    pub map: Frame,
-    pub inset: Option<Frame>,
-    pub legend: Option<Frame>,
+    pub map: Area,
+    pub inset: Option<Area>,
+    pub legend: Option<Area>,
     /// The world bounds the view was fitted to, on screen.
-    pub content: Frame,
+    pub content: Area,
     pub view: ViewTransform,
 }
 
@@ -63,7 +63,7 @@ pub fn layout(state: &SmootherView, width_px: u32, height_px: u32, dpr: f32) -> 
         // height below it too.
         (false, true) => match (panel, a, b) {
             (Panel::Side, Some(a), Some(b)) => {
-                (None, Some(Frame::new(a.x, a.y, a.w, b.bottom() - a.y)))
+                (None, Some(Area::new(a.x, a.y, a.w, b.bottom() - a.y)))
             }
             _ => (None, a),
         },
@@ -79,7 +79,7 @@ pub fn layout(state: &SmootherView, width_px: u32, height_px: u32, dpr: f32) -> 
         map,
         inset,
         legend,
-        content: Frame::new(x0, y0, x1 - x0, y1 - y0),
+        content: Area::new(x0, y0, x1 - x0, y1 - y0),
         view,
     }
 }
@@ -92,16 +92,16 @@ enum Panel {
 }
 
 /// The map, then the inset's and the legend's places.
-fn regions(w: f32, h: f32, panel: Panel) -> (Frame, Option<Frame>, Option<Frame>) {
+fn regions(w: f32, h: f32, panel: Panel) -> (Area, Option<Area>, Option<Area>) {
     match panel {
-        Panel::None => (Frame::new(0.0, 0.0, w, h), None, None),
+        Panel::None => (Area::new(0.0, 0.0, w, h), None, None),
         Panel::Side => {
             let p = (0.3 * w).clamp(180.0, 240.0);
             let (x, inner_w) = (w - p, p - PAD);
-            let inset = Frame::new(x, PAD, inner_w, (0.42 * h).clamp(120.0, 190.0));
+            let inset = Area::new(x, PAD, inner_w, (0.42 * h).clamp(120.0, 190.0));
             let ly = inset.bottom() + PAD;
-            let legend = Frame::new(x, ly, inner_w, h - ly - PAD);
-            (Frame::new(0.0, 0.0, w - p, h), Some(inset), Some(legend))
+            let legend = Area::new(x, ly, inner_w, h - ly - PAD);
+            (Area::new(0.0, 0.0, w - p, h), Some(inset), Some(legend))
         }
         Panel::Strip => {
             let strip = (0.36 * h).clamp(112.0, 160.0);
@@ -111,10 +111,10 @@ fn regions(w: f32, h: f32, panel: Panel) -> (Frame, Option<Frame>, Option<Frame>
             } else {
                 (0.36 * w).clamp(200.0, 300.0)
             };
-            let inset = Frame::new(PAD, y, inset_w, strip - PAD);
+            let inset = Area::new(PAD, y, inset_w, strip - PAD);
             let lx = inset.right() + 2.0 * PAD;
-            let legend = Frame::new(lx, y, w - lx - PAD, strip - PAD);
-            (Frame::new(0.0, 0.0, w, y), Some(inset), Some(legend))
+            let legend = Area::new(lx, y, w - lx - PAD, strip - PAD);
+            (Area::new(0.0, 0.0, w, y), Some(inset), Some(legend))
         }
     }
 }
@@ -186,6 +186,6 @@ mod tests {
         };
         let l = layout(&s, 0, u32::MAX, f32::NAN);
         assert!(l.view.scale().is_finite());
-        assert_eq!(l.map, Frame::new(0.0, 0.0, 1.0, MAX_SIDE_PX as f32));
+        assert_eq!(l.map, Area::new(0.0, 0.0, 1.0, MAX_SIDE_PX as f32));
     }
 }

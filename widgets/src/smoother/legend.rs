@@ -3,7 +3,7 @@
 
 use crate::canvas::{
     circle_path, diamond, draw_outlined, draw_text, line_path, pose_glyph, residual_color,
-    with_opacity, Baseline, Canvas, Frame, Pen, TextStyle, PALETTE, RESIDUAL_STOPS,
+    with_opacity, Area, Baseline, Canvas, Pen, TextStyle, PALETTE, RESIDUAL_STOPS,
 };
 
 use super::map::{dead_reckoning_pen, truth_pen, PRIOR_RING};
@@ -26,7 +26,7 @@ enum Item {
     Prior,
 }
 
-pub(crate) fn draw_legend(canvas: &mut Canvas, state: &SmootherView, frame: Frame) {
+pub(crate) fn draw_legend(canvas: &mut Canvas, state: &SmootherView, area: Area) {
     let mut items = vec![Item::Estimate];
     if state.layers.dead_reckoning && !state.dead_reckoning.is_empty() {
         items.push(Item::DeadReckoning);
@@ -57,41 +57,41 @@ pub(crate) fn draw_legend(canvas: &mut Canvas, state: &SmootherView, frame: Fram
     let style = TextStyle::new(LABEL)
         .color(PALETTE.text)
         .baseline(Baseline::Middle);
-    let (count, ramp) = arrange(items.len(), frame);
-    let col_w = column_width(frame);
-    let per_col = rows_per_column(frame);
+    let (count, ramp) = arrange(items.len(), area);
+    let col_w = column_width(area);
+    let per_col = rows_per_column(area);
     for (j, item) in items.into_iter().take(count).enumerate() {
-        let x = frame.x + col_w * (j / per_col) as f32;
-        let y = frame.y + ROW * ((j % per_col) as f32 + 0.5);
+        let x = area.x + col_w * (j / per_col) as f32;
+        let y = area.y + ROW * ((j % per_col) as f32 + 0.5);
         let label = sample(canvas, item, state, (x, x + 0.5 * SAMPLE, y));
         draw_text(canvas, &label, (x + SAMPLE + 8.0, y), &style);
     }
     if let Some((x, y)) = ramp {
-        draw_ramp(canvas, Frame::new(x, y, col_w.min(frame.w), RAMP_HEIGHT));
+        draw_ramp(canvas, Area::new(x, y, col_w.min(area.w), RAMP_HEIGHT));
     }
 }
 
 const COLUMN: f32 = 150.0;
 const RAMP_GAP: f32 = 12.0;
 
-fn columns(frame: Frame) -> usize {
-    ((frame.w / COLUMN).floor() as usize).max(1)
+fn columns(area: Area) -> usize {
+    ((area.w / COLUMN).floor() as usize).max(1)
 }
 
-fn column_width(frame: Frame) -> f32 {
-    frame.w / columns(frame) as f32
+fn column_width(area: Area) -> f32 {
+    area.w / columns(area) as f32
 }
 
-fn rows_per_column(frame: Frame) -> usize {
-    ((frame.h / ROW).floor() as usize).max(1)
+fn rows_per_column(area: Area) -> usize {
+    ((area.h / ROW).floor() as usize).max(1)
 }
 
 /// How many of `n` rows to draw, column by column, and where the ramp goes:
 /// below the last row if it fits there, else atop the next column. Rows are
 /// dropped from the end until the ramp fits; with no room for it, as many
 /// rows as fit and no ramp.
-fn arrange(n: usize, frame: Frame) -> (usize, Option<(f32, f32)>) {
-    let (cols, per_col, col_w) = (columns(frame), rows_per_column(frame), column_width(frame));
+fn arrange(n: usize, area: Area) -> (usize, Option<(f32, f32)>) {
+    let (cols, per_col, col_w) = (columns(area), rows_per_column(area), column_width(area));
     for k in (0..=n).rev() {
         let (last_col, used) = if k == 0 {
             (0, 0)
@@ -106,13 +106,13 @@ fn arrange(n: usize, frame: Frame) -> (usize, Option<(f32, f32)>) {
         } else {
             0.0
         };
-        if below + RAMP_HEIGHT <= frame.h {
-            let x = frame.x + col_w * last_col as f32;
-            return (k, Some((x, frame.y + below)));
+        if below + RAMP_HEIGHT <= area.h {
+            let x = area.x + col_w * last_col as f32;
+            return (k, Some((x, area.y + below)));
         }
-        if last_col + 1 < cols && RAMP_HEIGHT <= frame.h {
-            let x = frame.x + col_w * (last_col + 1) as f32;
-            return (k, Some((x, frame.y)));
+        if last_col + 1 < cols && RAMP_HEIGHT <= area.h {
+            let x = area.x + col_w * (last_col + 1) as f32;
+            return (k, Some((x, area.y)));
         }
     }
     (n.min(cols * per_col), None)
@@ -195,28 +195,23 @@ fn trim_k(k: f64) -> String {
 }
 
 /// "spring tension e" over a bar of the ramp, ticked at its stops.
-fn draw_ramp(canvas: &mut Canvas, frame: Frame) {
+fn draw_ramp(canvas: &mut Canvas, area: Area) {
     let title = TextStyle::new(LABEL)
         .color(PALETTE.text)
         .baseline(Baseline::Top);
     draw_text(
         canvas,
         "spring residual $e$",
-        (frame.x, frame.y + 2.0),
+        (area.x, area.y + 2.0),
         &title,
     );
     let (e_lo, e_hi) = (0.0f64, 6.0f64);
-    let bar = Frame::new(
-        frame.x + 1.0,
-        frame.y + 17.0,
-        (frame.w - 12.0).min(150.0),
-        6.0,
-    );
+    let bar = Area::new(area.x + 1.0, area.y + 17.0, (area.w - 12.0).min(150.0), 6.0);
     let steps = bar.w.max(1.0) as usize;
     for i in 0..steps {
         let t = (i as f64 + 0.5) / steps as f64;
         let e = e_lo + (e_hi - e_lo) * t;
-        let cell = Frame::new(bar.x + i as f32, bar.y, 1.0, bar.h);
+        let cell = Area::new(bar.x + i as f32, bar.y, 1.0, bar.h);
         canvas.fill_rect(cell, residual_color(e));
     }
     let tick = TextStyle::new(9.5)

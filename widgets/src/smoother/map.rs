@@ -10,7 +10,7 @@ use crate::canvas::{
 };
 
 use super::layout::SmootherLayout;
-use super::state::drawable;
+use super::view::drawable;
 use super::{Pose, SmootherView, Spring, SpringKind};
 
 /// Pose glyph length in CSS pixels.

@@ -26,20 +26,20 @@
 
 mod callouts;
 pub mod demo;
+mod figure;
 mod hit;
 mod inset;
 mod layout;
 mod legend;
 mod map;
-mod model;
 mod render;
-mod state;
+mod view;
 
+pub use figure::{
+    FileSolve, Readouts, Settings, SmootherError, SmootherFigure, StartName, KERNELS,
+    KERNEL_PARAM_MAX, KERNEL_PARAM_MIN, MAX_LIE, MAX_SEED,
+};
 pub use hit::{hit_test, HIT_SLOP};
 pub use layout::{layout, SmootherLayout, MAP_MARGIN};
-pub use model::{
-    FileSolve, Readouts, Settings, SmootherError, SmootherFigure, StartName, KERNELS,
-    KERNEL_PARAM_MAX, KERNEL_PARAM_MIN, MAX_LIE, MAX_SEED, MAX_SIDE,
-};
 pub use render::render_smoother;
-pub use state::{format_sigma, Layers, Pose, SmootherView, Spring, SpringKind, Trial};
+pub use view::{Layers, Pose, SmootherView, Spring, SpringKind, Trial};

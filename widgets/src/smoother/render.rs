@@ -2,7 +2,7 @@
 
 use tiny_skia::Pixmap;
 
-use crate::canvas::{Canvas, Dpr, Frame, PALETTE};
+use crate::canvas::{Area, Canvas, Dpr, PALETTE};
 
 use super::callouts::draw_callouts;
 use super::inset::draw_inset;
@@ -37,16 +37,16 @@ pub fn render_smoother(state: &SmootherView, width_px: u32, height_px: u32, dpr:
 }
 
 /// Everything outside the map, if the map does not fill the figure.
-fn panel_area(lay: &super::layout::SmootherLayout) -> Option<Frame> {
+fn panel_area(lay: &super::layout::SmootherLayout) -> Option<Area> {
     if lay.map.right() < lay.width - 0.5 {
-        Some(Frame::new(
+        Some(Area::new(
             lay.map.right(),
             0.0,
             lay.width - lay.map.right(),
             lay.height,
         ))
     } else if lay.map.bottom() < lay.height - 0.5 {
-        Some(Frame::new(
+        Some(Area::new(
             0.0,
             lay.map.bottom(),
             lay.width,

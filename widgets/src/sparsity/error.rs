@@ -7,6 +7,7 @@ use springs_solver::ordering::{OrderingError, ParseOrderingError};
 use springs_solver::SolverError;
 
 use super::ParsePresetError;
+use crate::input::{CanvasError, OutOfRange};
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum SparsityError {
@@ -24,6 +25,21 @@ pub enum SparsityError {
     },
     /// The scene's graph and values disagree.
     Scene(SolverError),
+    /// A reader's variable id that is not a whole number in range.
+    NotAVariable {
+        id: f64,
+        num_variables: usize,
+    },
+    /// A move with nothing selected to move.
+    NothingSelected,
+    /// A step outside `0..=steps`.
+    Step(OutOfRange),
+    /// A step between two whole ones.
+    StepNotWhole {
+        step: f64,
+        steps: usize,
+    },
+    Canvas(CanvasError),
 }
 
 impl fmt::Display for SparsityError {
@@ -41,6 +57,20 @@ impl fmt::Display for SparsityError {
                 num_variables.saturating_sub(1)
             ),
             SparsityError::Scene(e) => write!(f, "scene: {e}"),
+            SparsityError::NotAVariable { id, num_variables } => write!(
+                f,
+                "variable must be a whole number between 0 and {}, got {id}",
+                num_variables.saturating_sub(1)
+            ),
+            SparsityError::NothingSelected => f.write_str(
+                "no variable is selected: click one, or focus the figure and use the arrow keys",
+            ),
+            SparsityError::Step(e) => e.fmt(f),
+            SparsityError::StepNotWhole { step, steps } => write!(
+                f,
+                "step must be a whole number between 0 and {steps}, got {step}"
+            ),
+            SparsityError::Canvas(e) => e.fmt(f),
         }
     }
 }
@@ -68,5 +98,11 @@ impl From<OrderingError> for SparsityError {
 impl From<SolverError> for SparsityError {
     fn from(e: SolverError) -> Self {
         SparsityError::Scene(e)
+    }
+}
+
+impl From<CanvasError> for SparsityError {
+    fn from(e: CanvasError) -> Self {
+        SparsityError::Canvas(e)
     }
 }

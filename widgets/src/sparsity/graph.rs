@@ -12,7 +12,7 @@ use springs_solver::VarKind;
 
 use super::layout::SparsityLayout;
 use super::style::{block_color, CURRENT};
-use super::{BlockKind, Hover, Matrix, SparsityState};
+use super::{BlockKind, Hover, Matrix, SparsityView};
 
 /// Radius of a pose's disc, half-diagonal of a landmark's diamond (small
 /// graphs; larger ones use [`glyph_scale`] of these).
@@ -23,7 +23,7 @@ const SMALL: usize = 40;
 /// Opacity of a spring whose variable is eliminated: gone, but remembered.
 const GONE: f32 = 0.13;
 
-pub(crate) fn draw_graph(canvas: &mut Canvas, state: &SparsityState, lay: &SparsityLayout) {
+pub(crate) fn draw_graph(canvas: &mut Canvas, state: &SparsityView, lay: &SparsityLayout) {
     let model = state.model();
     let view = &lay.view;
     let n = model.num_variables();
@@ -163,7 +163,7 @@ pub(crate) fn draw_graph(canvas: &mut Canvas, state: &SparsityState, lay: &Spars
 /// Where to put each named variable's label: of eight spots around it, the
 /// one farthest from other glyphs, springs and labels already placed
 /// (greedy, in id order), preferring outward from the graph's centre.
-fn label_spots(state: &SparsityState, lay: &SparsityLayout, named: &[usize]) -> Vec<(f32, f32)> {
+fn label_spots(state: &SparsityView, lay: &SparsityLayout, named: &[usize]) -> Vec<(f32, f32)> {
     const R: f32 = 11.5;
     let model = state.model();
     let pts: Vec<(f32, f32)> = model
@@ -247,7 +247,7 @@ pub(crate) fn spring_pen(kind: BlockKind) -> Pen {
     Pen::new(color, width)
 }
 
-fn draw_factor_squares(canvas: &mut Canvas, state: &SparsityState, lay: &SparsityLayout) {
+fn draw_factor_squares(canvas: &mut Canvas, state: &SparsityView, lay: &SparsityLayout) {
     let model = state.model();
     let at = |v: usize| lay.view.to_css(model.variables[v].position);
     let centroid = centroid(state, lay);
@@ -295,7 +295,7 @@ fn draw_factor_squares(canvas: &mut Canvas, state: &SparsityState, lay: &Sparsit
 }
 
 /// Glyphs shrink on graphs too big to name every variable.
-fn glyph_scale(state: &SparsityState) -> f32 {
+fn glyph_scale(state: &SparsityView) -> f32 {
     match state.model().num_variables() {
         n if n <= SMALL => 1.0,
         n if n <= 5 * SMALL => 0.72,
@@ -303,7 +303,7 @@ fn glyph_scale(state: &SparsityState) -> f32 {
     }
 }
 
-fn draw_variable(canvas: &mut Canvas, state: &SparsityState, v: usize, p: (f32, f32)) {
+fn draw_variable(canvas: &mut Canvas, state: &SparsityView, v: usize, p: (f32, f32)) {
     let var = &state.model().variables[v];
     let live = state.drawn_live(v);
     let g = glyph_scale(state);
@@ -320,7 +320,7 @@ fn draw_variable(canvas: &mut Canvas, state: &SparsityState, v: usize, p: (f32, 
     }
 }
 
-fn ring(canvas: &mut Canvas, state: &SparsityState, v: usize, p: (f32, f32), gap: f32, pen: Pen) {
+fn ring(canvas: &mut Canvas, state: &SparsityView, v: usize, p: (f32, f32), gap: f32, pen: Pen) {
     let g = glyph_scale(state);
     let path = match state.model().variables[v].kind() {
         VarKind::Landmark => diamond(p, LANDMARK_R * g + gap * 1.3),
@@ -332,7 +332,7 @@ fn ring(canvas: &mut Canvas, state: &SparsityState, v: usize, p: (f32, f32), gap
 }
 
 /// The variables a hover points at: one, or a cell's two.
-pub(crate) fn hovered_variables(state: &SparsityState) -> Vec<usize> {
+pub(crate) fn hovered_variables(state: &SparsityView) -> Vec<usize> {
     let n = state.model().num_variables();
     let mut out = match state.hover {
         Some(Hover::Variable { id }) => vec![id],
@@ -350,7 +350,7 @@ pub(crate) fn hovered_variables(state: &SparsityState) -> Vec<usize> {
     out
 }
 
-fn centroid(state: &SparsityState, lay: &SparsityLayout) -> (f32, f32) {
+fn centroid(state: &SparsityView, lay: &SparsityLayout) -> (f32, f32) {
     let vars = &state.model().variables;
     if vars.is_empty() {
         return (0.0, 0.0);

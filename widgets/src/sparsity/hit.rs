@@ -2,8 +2,8 @@
 //! matrix axis, or a variable on the graph — measured under exactly the
 //! layout the renderer used.
 
-use super::layout::{layout, MatrixFrame, AXIS};
-use super::{Hover, Matrix, SparsityState};
+use super::layout::{layout, MatrixArea, AXIS};
+use super::{Hover, Matrix, SparsityView};
 
 /// How far from a variable's centre a pointer still names it, CSS px.
 pub const VARIABLE_SLOP: f32 = 9.0;
@@ -16,7 +16,7 @@ pub const VARIABLE_SLOP: f32 = 9.0;
 /// (`PointerEvent.offsetX/Y`). L's upper triangle is empty by construction
 /// and hits nothing.
 pub fn hit_test_sparsity(
-    state: &SparsityState,
+    state: &SparsityView,
     width_px: u32,
     height_px: u32,
     dpr: f32,
@@ -47,8 +47,8 @@ pub fn hit_test_sparsity(
     best.map(|(id, _)| Hover::Variable { id })
 }
 
-fn hit_matrix(m: &MatrixFrame, matrix: Matrix, x: f32, y: f32) -> Option<Hover> {
-    let (dx, dy) = (x - m.frame.x, y - m.frame.y);
+fn hit_matrix(m: &MatrixArea, matrix: Matrix, x: f32, y: f32) -> Option<Hover> {
+    let (dx, dy) = (x - m.area.x, y - m.area.y);
     let col = m.position_at(dx);
     let row = m.position_at(dy);
     match (row, col) {
@@ -77,7 +77,7 @@ mod tests {
 
     #[test]
     fn cells_axes_and_variables_are_found_at_any_dpr() {
-        let s = SparsityState::new(Preset::Hub).unwrap();
+        let s = SparsityView::new(Preset::Hub).unwrap();
         for dpr in [1.0, 2.0] {
             let (w, h) = ((960.0 * dpr) as u32, (420.0 * dpr) as u32);
             let lay = layout(&s, w, h, dpr);
@@ -92,10 +92,10 @@ mod tests {
                 })
             );
             let l = &lay.l;
-            let top = hit_test_sparsity(&s, w, h, dpr, l.frame.x + 2.0, l.frame.y - 5.0);
+            let top = hit_test_sparsity(&s, w, h, dpr, l.area.x + 2.0, l.area.y - 5.0);
             assert_eq!(top, Some(Hover::Variable { id: l.order[0] }));
             // Upper triangle of L: nothing.
-            let ur = (l.frame.right() - 2.0, l.frame.y + 2.0);
+            let ur = (l.area.right() - 2.0, l.area.y + 2.0);
             assert_eq!(hit_test_sparsity(&s, w, h, dpr, ur.0, ur.1), None);
             let p = lay.view.to_css(s.model().variables[5].position);
             assert_eq!(

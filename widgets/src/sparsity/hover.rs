@@ -7,8 +7,8 @@
 use springs_solver::symbolic::BlockOrigin;
 use springs_solver::VarKind;
 
-use super::format::count;
-use super::SparsityState;
+use super::SparsityView;
+use crate::format::count;
 
 /// Which matrix a cell belongs to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -45,7 +45,7 @@ pub enum CellContent {
     Fill { created_by: usize },
 }
 
-impl SparsityState {
+impl SparsityView {
     /// What makes the block `(row, col)` of `matrix` nonzero; `None` if an
     /// id is out of range or the cell is in L's (empty) upper triangle.
     pub fn cell_content(&self, matrix: Matrix, row: usize, col: usize) -> Option<CellContent> {
@@ -228,7 +228,7 @@ mod tests {
 
     #[test]
     fn hub_cells_name_their_factors_and_fill() {
-        let mut s = SparsityState::new(Preset::Hub).unwrap();
+        let mut s = SparsityView::new(Preset::Hub).unwrap();
         s.set_ordering("landmarks-first").unwrap();
         let omega = |r, c| Hover::Cell {
             matrix: Matrix::Omega,

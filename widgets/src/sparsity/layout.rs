@@ -7,9 +7,9 @@
 //! block row and column, so areas are honest about nnz. Block boundaries are
 //! snapped to the device-pixel grid, so blocks are crisp at any dpr.
 
-use crate::canvas::{Bounds, Dpr, Frame, ViewTransform, MAX_SIDE_PX};
+use crate::canvas::{Area, Bounds, Dpr, ViewTransform, MAX_SIDE_PX};
 
-use super::SparsityState;
+use super::SparsityView;
 
 const PAD: f32 = 12.0;
 const WIDE: f32 = 640.0;
@@ -26,9 +26,9 @@ const GRAPH_MARGIN: f32 = 18.0;
 
 /// One matrix on screen: its square, and the block boundaries.
 #[derive(Clone, Debug, PartialEq)]
-pub struct MatrixFrame {
+pub struct MatrixArea {
     /// The matrix itself, without axis labels.
-    pub frame: Frame,
+    pub area: Area,
     /// The variable at each block position (natural order for Ω,
     /// elimination order for L).
     pub order: Vec<usize>,
@@ -42,35 +42,35 @@ pub struct MatrixFrame {
     pub pixel: f32,
 }
 
-impl MatrixFrame {
-    fn new(frame: Frame, order: Vec<usize>, dims: &[usize], dpr: Dpr) -> Self {
+impl MatrixArea {
+    fn new(area: Area, order: Vec<usize>, dims: &[usize], dpr: Dpr) -> Self {
         let total: usize = order.iter().map(|&v| dims[v]).sum();
         let scale = if total > 0 {
-            frame.w / total as f32
+            area.w / total as f32
         } else {
             0.0
         };
         let d = dpr.get();
         let snap = |css: f32| (css * d).round() / d;
         // Snap the origin and every boundary, so each block is crisp.
-        let (x0, y0) = (snap(frame.x), snap(frame.y));
+        let (x0, y0) = (snap(area.x), snap(area.y));
         let mut edges = Vec::with_capacity(order.len() + 1);
         let mut at = 0usize;
         edges.push(0.0);
         for &v in &order {
             at += dims[v];
-            edges.push(snap(frame.x + at as f32 * scale) - x0);
+            edges.push(snap(area.x + at as f32 * scale) - x0);
         }
         let side = edges.last().copied().unwrap_or(0.0);
-        let frame = Frame::new(x0, y0, side, side);
+        let area = Area::new(x0, y0, side, side);
         let mut positions = vec![usize::MAX; order.len()];
         for (p, &v) in order.iter().enumerate() {
             if let Some(slot) = positions.get_mut(v) {
                 *slot = p;
             }
         }
-        MatrixFrame {
-            frame,
+        MatrixArea {
+            area,
             order,
             edges,
             positions,
@@ -102,12 +102,12 @@ impl MatrixFrame {
     }
 
     /// The rectangle of the block at positions `(row, col)`.
-    pub fn block(&self, row: usize, col: usize) -> Option<Frame> {
+    pub fn block(&self, row: usize, col: usize) -> Option<Area> {
         let (y0, y1) = (*self.edges.get(row)?, *self.edges.get(row + 1)?);
         let (x0, x1) = (*self.edges.get(col)?, *self.edges.get(col + 1)?);
-        Some(Frame::new(
-            self.frame.x + x0,
-            self.frame.y + y0,
+        Some(Area::new(
+            self.area.x + x0,
+            self.area.y + y0,
             x1 - x0,
             y1 - y0,
         ))
@@ -128,11 +128,11 @@ pub struct SparsityLayout {
     pub width: f32,
     pub height: f32,
     /// The graph drawing, below its title.
-    pub graph: Frame,
-    pub omega: MatrixFrame,
-    pub l: MatrixFrame,
-    pub legend: Frame,
-    pub status: Frame,
+    pub graph: Area,
+    pub omega: MatrixArea,
+    pub l: MatrixArea,
+    pub legend: Area,
+    pub status: Area,
     /// World → CSS for the graph.
     pub view: ViewTransform,
     /// Whether variable names fit along the matrices' axes.
@@ -142,7 +142,7 @@ pub struct SparsityLayout {
 /// Lays the figure out on a `width_px × height_px` device-pixel surface
 /// (clamped as [`Canvas::new`](crate::canvas::Canvas::new) clamps) at `dpr`
 /// (clamped as [`Dpr::clamped`]).
-pub fn layout(state: &SparsityState, width_px: u32, height_px: u32, dpr: f32) -> SparsityLayout {
+pub fn layout(state: &SparsityView, width_px: u32, height_px: u32, dpr: f32) -> SparsityLayout {
     let dpr = Dpr::clamped(dpr);
     let w = width_px.clamp(1, MAX_SIDE_PX) as f32 / dpr.get();
     let h = height_px.clamp(1, MAX_SIDE_PX) as f32 / dpr.get();
@@ -154,9 +154,9 @@ pub fn layout(state: &SparsityState, width_px: u32, height_px: u32, dpr: f32) ->
     // The narrow strip wraps the legend onto a second row.
     let strip = if wide { STRIP } else { STRIP + LEGEND_ROW };
     let strip_top = (h - strip).max(0.0);
-    let (graph, omega_frame, l_frame) = if wide {
+    let (graph, omega_area, l_area) = if wide {
         let gw = (0.34 * w).clamp(200.0, 420.0);
-        let graph = Frame::new(PAD, PAD + TITLE, gw, strip_top - PAD - TITLE - 4.0);
+        let graph = Area::new(PAD, PAD + TITLE, gw, strip_top - PAD - TITLE - 4.0);
         let left = graph.right() + PAD;
         let (room_w, room_h) = (w - left - PAD, strip_top - PAD - 4.0);
         let side = ((room_w - PAD) / 2.0 - AXIS)
@@ -167,8 +167,8 @@ pub fn layout(state: &SparsityState, width_px: u32, height_px: u32, dpr: f32) ->
         let y0 = PAD + TITLE + AXIS;
         (
             graph,
-            Frame::new(x0 + AXIS, y0, side, side),
-            Frame::new(x0 + 2.0 * AXIS + side + PAD, y0, side, side),
+            Area::new(x0 + AXIS, y0, side, side),
+            Area::new(x0 + 2.0 * AXIS + side + PAD, y0, side, side),
         )
     } else {
         // Matrices as wide as the figure allows, the graph above takes the
@@ -177,7 +177,7 @@ pub fn layout(state: &SparsityState, width_px: u32, height_px: u32, dpr: f32) ->
             .min(0.6 * strip_top - TITLE - AXIS - PAD)
             .max(8.0);
         let y0 = strip_top - 4.0 - side;
-        let graph = Frame::new(
+        let graph = Area::new(
             PAD,
             PAD + TITLE,
             w - 2.0 * PAD,
@@ -187,17 +187,17 @@ pub fn layout(state: &SparsityState, width_px: u32, height_px: u32, dpr: f32) ->
         let x0 = PAD + ((w - 2.0 * PAD - pair_w) * 0.5).max(0.0);
         (
             graph,
-            Frame::new(x0 + AXIS, y0, side, side),
-            Frame::new(x0 + 2.0 * AXIS + side + PAD, y0, side, side),
+            Area::new(x0 + AXIS, y0, side, side),
+            Area::new(x0 + 2.0 * AXIS + side + PAD, y0, side, side),
         )
     };
-    let omega = MatrixFrame::new(omega_frame, (0..n).collect(), &dims, dpr);
-    let l = MatrixFrame::new(l_frame, state.order().to_vec(), &dims, dpr);
+    let omega = MatrixArea::new(omega_area, (0..n).collect(), &dims, dpr);
+    let l = MatrixArea::new(l_area, state.order().to_vec(), &dims, dpr);
     let axis_labels = n > 0 && omega.smallest_block() >= 10.0;
 
     let legend_h = strip - 24.0;
-    let legend = Frame::new(PAD, strip_top, w - 2.0 * PAD, legend_h);
-    let status = Frame::new(PAD, strip_top + legend_h, w - 2.0 * PAD, 20.0);
+    let legend = Area::new(PAD, strip_top, w - 2.0 * PAD, legend_h);
+    let status = Area::new(PAD, strip_top + legend_h, w - 2.0 * PAD, 20.0);
     let view = ViewTransform::fit(world_bounds(state), graph, GRAPH_MARGIN).with_dpr(dpr);
     SparsityLayout {
         width: w,
@@ -212,7 +212,7 @@ pub fn layout(state: &SparsityState, width_px: u32, height_px: u32, dpr: f32) ->
     }
 }
 
-fn world_bounds(state: &SparsityState) -> Bounds {
+fn world_bounds(state: &SparsityView) -> Bounds {
     let points = state.model().variables.iter().map(|v| v.position);
     Bounds::from_points(points)
         .or_else(|| Bounds::new([-1.0, -1.0], [1.0, 1.0]))
@@ -226,26 +226,26 @@ mod tests {
 
     #[test]
     fn panels_do_not_overlap_and_blocks_tile_the_matrix() {
-        let s = SparsityState::new(Preset::Loop).unwrap();
+        let s = SparsityView::new(Preset::Loop).unwrap();
         for (w, h) in [(960, 420), (420, 640)] {
             let lay = layout(&s, w, h, 1.0);
-            assert!(lay.omega.frame.right() < lay.l.frame.x);
-            assert!(lay.l.frame.right() <= lay.width);
-            assert!(lay.l.frame.bottom() <= lay.legend.y);
+            assert!(lay.omega.area.right() < lay.l.area.x);
+            assert!(lay.l.area.right() <= lay.width);
+            assert!(lay.l.area.bottom() <= lay.legend.y);
             assert_eq!(lay.omega.edges.len(), 31);
-            assert!((lay.omega.edges[30] - lay.omega.frame.w).abs() <= 1.0);
+            assert!((lay.omega.edges[30] - lay.omega.area.w).abs() <= 1.0);
             assert!(lay.omega.edges.windows(2).all(|e| e[1] > e[0]));
         }
     }
 
     #[test]
     fn positions_are_found_by_offset() {
-        let s = SparsityState::new(Preset::Hub).unwrap();
+        let s = SparsityView::new(Preset::Hub).unwrap();
         let lay = layout(&s, 960, 420, 2.0);
         let m = &lay.omega;
         assert_eq!(m.position_at(0.0), Some(0));
         assert_eq!(m.position_at(m.edges[3] + 0.1), Some(3));
-        assert_eq!(m.position_at(m.frame.w + 5.0), None);
+        assert_eq!(m.position_at(m.area.w + 5.0), None);
         assert_eq!(m.position_at(f32::NAN), None);
         assert_eq!(m.position_at(-1.0), None);
     }

@@ -3,17 +3,17 @@
 
 use springs_solver::VarKind;
 
-use crate::canvas::{draw_text, text_width, Baseline, Canvas, Frame, TextStyle, PALETTE};
+use crate::canvas::{draw_text, text_width, Area, Baseline, Canvas, TextStyle, PALETTE};
 
-use super::format::count;
 use super::layout::{SparsityLayout, AXIS, LEGEND_ROW, TITLE};
 use super::style::{block_color, EMPTY_HATCH, EMPTY_TINT, PENDING_OPACITY, PENDING_TINT};
-use super::{BlockKind, SparsityState};
+use super::{BlockKind, SparsityView};
+use crate::format::count;
 
 const TITLE_SIZE: f32 = 12.0;
 const LABEL: f32 = 10.5;
 
-pub(crate) fn draw_titles(canvas: &mut Canvas, state: &SparsityState, lay: &SparsityLayout) {
+pub(crate) fn draw_titles(canvas: &mut Canvas, state: &SparsityView, lay: &SparsityLayout) {
     let style = TextStyle::new(TITLE_SIZE)
         .color(PALETTE.text)
         .baseline(Baseline::Alphabetic);
@@ -27,12 +27,12 @@ pub(crate) fn draw_titles(canvas: &mut Canvas, state: &SparsityState, lay: &Spar
         lay.graph.w,
         &style,
     );
-    let omega_top = lay.omega.frame.y - AXIS;
+    let omega_top = lay.omega.area.y - AXIS;
     fit_text(
         canvas,
         &format!("Ω, natural order · nnz {}", count(r.nnz_omega as u64)),
-        (lay.omega.frame.x - AXIS, baseline(omega_top)),
-        lay.omega.frame.w + AXIS,
+        (lay.omega.area.x - AXIS, baseline(omega_top)),
+        lay.omega.area.w + AXIS,
         &style,
     );
     let name = state.ordering_name();
@@ -45,7 +45,7 @@ pub(crate) fn draw_titles(canvas: &mut Canvas, state: &SparsityState, lay: &Spar
     } else {
         vec![format!("$L$, {name} order")]
     };
-    let room = lay.l.frame.w + AXIS;
+    let room = lay.l.area.w + AXIS;
     let l_title = candidates
         .iter()
         .find(|t| text_width(t, TITLE_SIZE) <= room)
@@ -53,7 +53,7 @@ pub(crate) fn draw_titles(canvas: &mut Canvas, state: &SparsityState, lay: &Spar
     fit_text(
         canvas,
         l_title,
-        (lay.l.frame.x - AXIS, baseline(lay.l.frame.y - AXIS)),
+        (lay.l.area.x - AXIS, baseline(lay.l.area.y - AXIS)),
         room,
         &style,
     );
@@ -66,7 +66,7 @@ enum Swatch {
     Pending,
 }
 
-pub(crate) fn draw_legend(canvas: &mut Canvas, state: &SparsityState, frame: Frame) {
+pub(crate) fn draw_legend(canvas: &mut Canvas, state: &SparsityView, area: Area) {
     let model = state.model();
     let kinds: Vec<BlockKind> = model
         .edges()
@@ -95,23 +95,22 @@ pub(crate) fn draw_legend(canvas: &mut Canvas, state: &SparsityState, frame: Fra
     let style = TextStyle::new(LABEL)
         .color(PALETTE.text)
         .baseline(Baseline::Middle);
-    let rows = ((frame.h / LEGEND_ROW).floor() as usize).max(1);
+    let rows = ((area.h / LEGEND_ROW).floor() as usize).max(1);
     let mut row = 0;
-    let row_y =
-        |row: usize| frame.y + frame.h - LEGEND_ROW * (rows - row) as f32 + 0.5 * LEGEND_ROW;
+    let row_y = |row: usize| area.y + area.h - LEGEND_ROW * (rows - row) as f32 + 0.5 * LEGEND_ROW;
     let mut y = row_y(0);
-    let mut x = frame.x;
+    let mut x = area.x;
     for (swatch, label) in items {
         let w = 10.0 + 5.0 + text_width(label, LABEL) + 16.0;
-        if x + w - 16.0 > frame.right() {
+        if x + w - 16.0 > area.right() {
             row += 1;
             if row >= rows {
                 break;
             }
-            x = frame.x;
+            x = area.x;
             y = row_y(row);
         }
-        let sq = Frame::new(x, y - 5.0, 10.0, 10.0);
+        let sq = Area::new(x, y - 5.0, 10.0, 10.0);
         match swatch {
             Swatch::Kind(k) => canvas.fill_rect(sq, block_color(k)),
             Swatch::Empty => {
@@ -132,7 +131,7 @@ pub(crate) fn draw_legend(canvas: &mut Canvas, state: &SparsityState, frame: Fra
     }
 }
 
-fn hatch_swatch(canvas: &mut Canvas, sq: Frame) {
+fn hatch_swatch(canvas: &mut Canvas, sq: Area) {
     let pen = crate::canvas::Pen::new(EMPTY_HATCH, 0.8).with_cap(tiny_skia::LineCap::Butt);
     for c in [-5.0f32, 0.0, 5.0] {
         let y0 = (-c).max(0.0);
@@ -145,7 +144,7 @@ fn hatch_swatch(canvas: &mut Canvas, sq: Frame) {
     }
 }
 
-pub(crate) fn draw_status(canvas: &mut Canvas, state: &SparsityState, frame: Frame) {
+pub(crate) fn draw_status(canvas: &mut Canvas, state: &SparsityView, area: Area) {
     let text = state
         .hover
         .and_then(|h| state.describe(&h))
@@ -156,8 +155,8 @@ pub(crate) fn draw_status(canvas: &mut Canvas, state: &SparsityState, frame: Fra
     fit_text(
         canvas,
         &text,
-        (frame.x, frame.y + 0.5 * frame.h),
-        frame.w,
+        (area.x, area.y + 0.5 * area.h),
+        area.w,
         &style,
     );
 }

@@ -8,23 +8,23 @@ use springs_solver::VarKind;
 use tiny_skia::{ColorU8, LineCap};
 
 use crate::canvas::{
-    draw_text, line_path, rect_path, with_opacity, Align, Baseline, Canvas, Frame, Pen, TextStyle,
+    draw_text, line_path, rect_path, with_opacity, Align, Area, Baseline, Canvas, Pen, TextStyle,
     PALETTE,
 };
 
-use super::format::{count, flops, percent};
 use super::graph::hovered_variables;
-use super::layout::{MatrixFrame, SparsityLayout, AXIS};
+use super::layout::{MatrixArea, SparsityLayout, AXIS};
 use super::style::{block_color, CURRENT, EMPTY_HATCH, EMPTY_TINT, PENDING_OPACITY, PENDING_TINT};
-use super::{BlockKind, Hover, Matrix, SparsityState};
+use super::{BlockKind, Hover, Matrix, SparsityView};
+use crate::format::{count, flops, percent};
 
 /// Blocks at least this many CSS px get a hairline gap around them.
 const GAP_FROM: f32 = 5.0;
 
-pub(crate) fn draw_omega(canvas: &mut Canvas, state: &SparsityState, lay: &SparsityLayout) {
+pub(crate) fn draw_omega(canvas: &mut Canvas, state: &SparsityView, lay: &SparsityLayout) {
     let m = &lay.omega;
     let model = state.model();
-    canvas.fill_rect(m.frame, PALETTE.background);
+    canvas.fill_rect(m.area, PALETTE.background);
     // The landmark–landmark block: landmarks sit together in natural order.
     let landmarks: Vec<usize> = (0..model.num_variables())
         .filter(|&v| model.variables[v].kind() == VarKind::Landmark)
@@ -32,10 +32,10 @@ pub(crate) fn draw_omega(canvas: &mut Canvas, state: &SparsityState, lay: &Spars
     if landmarks.len() >= 2 {
         let (first, last) = (landmarks[0], landmarks[landmarks.len() - 1]);
         if last - first + 1 == landmarks.len() {
-            let x0 = m.frame.x + m.edges[first];
-            let x1 = m.frame.x + m.edges[last + 1];
-            let y0 = m.frame.y + m.edges[first];
-            let region = Frame::new(x0, y0, x1 - x0, x1 - x0);
+            let x0 = m.area.x + m.edges[first];
+            let x1 = m.area.x + m.edges[last + 1];
+            let y0 = m.area.y + m.edges[first];
+            let region = Area::new(x0, y0, x1 - x0, x1 - x0);
             canvas.fill_rect(region, EMPTY_TINT);
             hatch(canvas, region, 5.0, EMPTY_HATCH);
         }
@@ -56,18 +56,18 @@ pub(crate) fn draw_omega(canvas: &mut Canvas, state: &SparsityState, lay: &Spars
     }
     partition_rules(canvas, state, m);
     outline_hovered_cell(canvas, state, m, Matrix::Omega);
-    frame_rule(canvas, m.frame);
+    outline_area(canvas, m.area);
 }
 
-pub(crate) fn draw_l(canvas: &mut Canvas, state: &SparsityState, lay: &SparsityLayout) {
+pub(crate) fn draw_l(canvas: &mut Canvas, state: &SparsityView, lay: &SparsityLayout) {
     let m = &lay.l;
     let model = state.model();
     let n = model.num_variables();
     let k = state.step().min(n);
-    canvas.fill_rect(m.frame, PALETTE.background);
+    canvas.fill_rect(m.area, PALETTE.background);
     if k < n {
         let t = m.edges[k];
-        let pending = Frame::new(m.frame.x + t, m.frame.y + t, m.frame.w - t, m.frame.h - t);
+        let pending = Area::new(m.area.x + t, m.area.y + t, m.area.w - t, m.area.h - t);
         canvas.fill_rect(pending, PENDING_TINT);
     }
     for &v in &hovered_variables(state) {
@@ -96,23 +96,23 @@ pub(crate) fn draw_l(canvas: &mut Canvas, state: &SparsityState, lay: &SparsityL
     // The column written at this step.
     if let Some(c) = state.highlighted() {
         let p = e.position(c.variable);
-        let x0 = m.frame.x + m.edges[p];
-        let x1 = m.frame.x + m.edges[p + 1];
-        let y0 = m.frame.y + m.edges[p];
-        let col = Frame::new(x0, y0, x1 - x0, m.frame.bottom() - y0);
+        let x0 = m.area.x + m.edges[p];
+        let x1 = m.area.x + m.edges[p + 1];
+        let y0 = m.area.y + m.edges[p];
+        let col = Area::new(x0, y0, x1 - x0, m.area.bottom() - y0);
         if let Some(r) = rect_path(col) {
             canvas.stroke(&r, &Pen::new(PALETTE.halo, 3.4));
             canvas.stroke(&r, &Pen::new(CURRENT, 1.4));
         }
     }
     outline_hovered_cell(canvas, state, m, Matrix::L);
-    frame_rule(canvas, m.frame);
+    outline_area(canvas, m.area);
     draw_l_readouts(canvas, state, m);
 }
 
 /// Names along the axes when they fit, else a strip coloured by kind, so
 /// the order (landmarks first? poses first?) reads at a glance.
-pub(crate) fn draw_axes(canvas: &mut Canvas, state: &SparsityState, m: &MatrixFrame, labels: bool) {
+pub(crate) fn draw_axes(canvas: &mut Canvas, state: &SparsityView, m: &MatrixArea, labels: bool) {
     let model = state.model();
     let hovered = hovered_variables(state);
     let current = state.highlighted().map(|c| c.variable);
@@ -134,15 +134,10 @@ pub(crate) fn draw_axes(canvas: &mut Canvas, state: &SparsityState, m: &MatrixFr
             draw_text(
                 canvas,
                 &label,
-                (m.frame.x + mid, m.frame.y - 0.5 * AXIS + 1.0),
+                (m.area.x + mid, m.area.y - 0.5 * AXIS + 1.0),
                 &s,
             );
-            draw_text(
-                canvas,
-                &label,
-                (m.frame.x - 0.5 * AXIS, m.frame.y + mid),
-                &s,
-            );
+            draw_text(canvas, &label, (m.area.x - 0.5 * AXIS, m.area.y + mid), &s);
         }
     } else {
         let t = 4.0;
@@ -154,8 +149,8 @@ pub(crate) fn draw_axes(canvas: &mut Canvas, state: &SparsityState, m: &MatrixFr
                 c
             };
             let (a, b) = (m.edges[p], m.edges[p + 1]);
-            canvas.fill_rect(Frame::new(m.frame.x + a, m.frame.y - t - 3.0, b - a, t), c);
-            canvas.fill_rect(Frame::new(m.frame.x - t - 3.0, m.frame.y + a, t, b - a), c);
+            canvas.fill_rect(Area::new(m.area.x + a, m.area.y - t - 3.0, b - a, t), c);
+            canvas.fill_rect(Area::new(m.area.x - t - 3.0, m.area.y + a, t, b - a), c);
         }
     }
 }
@@ -168,7 +163,7 @@ fn kind_color(kind: VarKind) -> ColorU8 {
     }
 }
 
-fn gap(m: &MatrixFrame) -> f32 {
+fn gap(m: &MatrixArea) -> f32 {
     if m.smallest_block() >= GAP_FROM {
         0.5
     } else {
@@ -179,7 +174,7 @@ fn gap(m: &MatrixFrame) -> f32 {
 /// Fills the block of variable `row`'s block row and `col`'s block column.
 fn fill_block(
     canvas: &mut Canvas,
-    m: &MatrixFrame,
+    m: &MatrixArea,
     row: usize,
     col: usize,
     color: ColorU8,
@@ -191,34 +186,23 @@ fn fill_block(
     if let Some(f) = m.block(r, c) {
         let w = (f.w - 2.0 * gap).max(m.pixel);
         let h = (f.h - 2.0 * gap).max(m.pixel);
-        canvas.fill_rect(Frame::new(f.x + gap, f.y + gap, w, h), color);
+        canvas.fill_rect(Area::new(f.x + gap, f.y + gap, w, h), color);
     }
 }
 
-fn position(m: &MatrixFrame, v: usize) -> Option<usize> {
+fn position(m: &MatrixArea, v: usize) -> Option<usize> {
     m.position_of(v)
 }
 
 /// A translucent band over variable `v`'s block row and column.
-fn band(canvas: &mut Canvas, m: &MatrixFrame, v: usize, color: ColorU8) {
+fn band(canvas: &mut Canvas, m: &MatrixArea, v: usize, color: ColorU8) {
     let Some(p) = position(m, v) else { return };
     let (a, b) = (m.edges[p], m.edges[p + 1]);
-    canvas.fill_rect(
-        Frame::new(m.frame.x, m.frame.y + a, m.frame.w, b - a),
-        color,
-    );
-    canvas.fill_rect(
-        Frame::new(m.frame.x + a, m.frame.y, b - a, m.frame.h),
-        color,
-    );
+    canvas.fill_rect(Area::new(m.area.x, m.area.y + a, m.area.w, b - a), color);
+    canvas.fill_rect(Area::new(m.area.x + a, m.area.y, b - a, m.area.h), color);
 }
 
-fn outline_hovered_cell(
-    canvas: &mut Canvas,
-    state: &SparsityState,
-    m: &MatrixFrame,
-    which: Matrix,
-) {
+fn outline_hovered_cell(canvas: &mut Canvas, state: &SparsityView, m: &MatrixArea, which: Matrix) {
     let Some(Hover::Cell { matrix, row, col }) = state.hover else {
         return;
     };
@@ -236,14 +220,14 @@ fn outline_hovered_cell(
 
 /// Thin rules between the poses and the landmarks in natural order: the
 /// "bordered" of bordered-block-diagonal.
-fn partition_rules(canvas: &mut Canvas, state: &SparsityState, m: &MatrixFrame) {
+fn partition_rules(canvas: &mut Canvas, state: &SparsityView, m: &MatrixArea) {
     let model = state.model();
     let n = model.num_variables();
     let pen = Pen::new(with_opacity(PALETTE.text_muted, 0.55), 0.75).with_cap(LineCap::Butt);
     for p in 1..n {
         if model.variables[m.order[p]].kind() != model.variables[m.order[p - 1]].kind() {
             let t = m.edges[p];
-            let f = m.frame;
+            let f = m.area;
             if let Some(l) = line_path((f.x + t, f.y), (f.x + t, f.bottom())) {
                 canvas.stroke(&l, &pen);
             }
@@ -254,14 +238,14 @@ fn partition_rules(canvas: &mut Canvas, state: &SparsityState, m: &MatrixFrame) 
     }
 }
 
-fn frame_rule(canvas: &mut Canvas, f: Frame) {
+fn outline_area(canvas: &mut Canvas, f: Area) {
     if let Some(r) = rect_path(f) {
         canvas.stroke(&r, &Pen::new(PALETTE.rule, 1.0));
     }
 }
 
 /// 45° hatching clipped to `f` by hand (the canvas has no clip).
-fn hatch(canvas: &mut Canvas, f: Frame, spacing: f32, color: ColorU8) {
+fn hatch(canvas: &mut Canvas, f: Area, spacing: f32, color: ColorU8) {
     if !(f.w > 0.0 && f.h > 0.0) {
         return;
     }
@@ -284,8 +268,8 @@ fn hatch(canvas: &mut Canvas, f: Frame, spacing: f32, color: ColorU8) {
 }
 
 /// The readouts in L's empty upper triangle, right-aligned at the top.
-fn draw_l_readouts(canvas: &mut Canvas, state: &SparsityState, m: &MatrixFrame) {
-    if m.frame.w < 150.0 {
+fn draw_l_readouts(canvas: &mut Canvas, state: &SparsityView, m: &MatrixArea) {
+    if m.area.w < 150.0 {
         return;
     }
     let r = state.readouts();
@@ -315,8 +299,8 @@ fn draw_l_readouts(canvas: &mut Canvas, state: &SparsityState, m: &MatrixFrame) 
             format!("{} columns to go", count((r.steps - r.step) as u64)),
         ]
     };
-    let x = m.frame.right() - 6.0;
-    let mut y = m.frame.y + 8.0;
+    let x = m.area.right() - 6.0;
+    let mut y = m.area.y + 8.0;
     for (i, line) in lines.iter().enumerate() {
         let (size, color) = if i == 0 {
             (12.0, PALETTE.text)

@@ -12,15 +12,15 @@
 //! — the variable, its clique, the fill it makes, the column written — and
 //! the running counts that end at nnz(L).
 //!
-//! - [`SparsityState`]: preset × ordering × step, custom moves, readouts,
-//!   [`describe`](SparsityState::describe) for hovers;
+//! - [`SparsityView`]: preset × ordering × step, custom moves, readouts,
+//!   [`describe`](SparsityView::describe) for hovers;
 //! - [`render_sparsity`]: state → pixels;
 //! - [`hit_test_sparsity`]: pointer (CSS px) → [`Hover`], a matrix cell or
 //!   a variable.
 //!
 //! ```
-//! use springs_widgets::sparsity::{hit_test_sparsity, render_sparsity, Preset, SparsityState};
-//! let mut s = SparsityState::new(Preset::Hub).unwrap();
+//! use springs_widgets::sparsity::{hit_test_sparsity, render_sparsity, Preset, SparsityView};
+//! let mut s = SparsityView::new(Preset::Hub).unwrap();
 //! s.set_ordering("landmarks-first").unwrap();
 //! let r = s.readouts();
 //! assert_eq!((r.nnz_l, r.fill_edges), (351, 20));
@@ -33,7 +33,7 @@
 //! ```
 
 mod error;
-pub mod format;
+mod figure;
 mod graph;
 mod hit;
 mod hover;
@@ -43,16 +43,17 @@ mod matrix;
 mod model;
 mod preset;
 mod render;
-mod state;
 mod style;
+mod view;
 
 pub use error::SparsityError;
+pub use figure::SparsityFigure;
 pub use hit::hit_test_sparsity;
 pub use hover::{CellContent, Hover, Matrix};
-pub use layout::{layout, MatrixFrame, SparsityLayout};
+pub use layout::{layout, MatrixArea, SparsityLayout};
 pub(crate) use legend::fit_text;
 pub use model::{BlockKind, FactorView, GraphModel, Variable};
 pub use preset::{ParsePresetError, Preset};
 pub use render::render_sparsity;
-pub use state::{Readouts, SparsityState};
 pub use style::block_color;
+pub use view::{Readouts, SparsityView};

@@ -13,7 +13,7 @@ use springs_scenes::scene::{FactorKind, Scene};
 use springs_solver::symbolic::GraphStructure;
 use springs_solver::{Key, SolverError, VarKind};
 
-use super::format::key_name;
+use crate::format::key_name;
 
 /// One variable: its key, the chapter's name for it and where to draw it.
 #[derive(Clone, Debug, PartialEq)]

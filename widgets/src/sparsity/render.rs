@@ -8,7 +8,7 @@ use super::graph::draw_graph;
 use super::layout::layout;
 use super::legend::{draw_legend, draw_status, draw_titles};
 use super::matrix::{draw_axes, draw_l, draw_omega};
-use super::SparsityState;
+use super::SparsityView;
 
 /// Renders the Sparsity Scope on a `width_px × height_px` device-pixel
 /// pixmap at `dpr` device pixels per CSS pixel: the graph, Ω and L side by
@@ -17,14 +17,14 @@ use super::SparsityState;
 /// Never panics: sizes are clamped to `1..=4096` device pixels a side,
 /// `dpr` to `[0.25, 8]` (non-finite → 1), and hover or selection ids out of
 /// range are ignored.
-pub fn render_sparsity(state: &SparsityState, width_px: u32, height_px: u32, dpr: f32) -> Pixmap {
+pub fn render_sparsity(state: &SparsityView, width_px: u32, height_px: u32, dpr: f32) -> Pixmap {
     let lay = layout(state, width_px, height_px, dpr);
     let mut canvas = Canvas::new(width_px, height_px, Dpr::clamped(dpr));
     canvas.clear(PALETTE.background);
     draw_graph(&mut canvas, state, &lay);
     // The matrices are painted over anything of the graph that spilled.
     canvas.fill_rect(
-        crate::canvas::Frame::new(lay.graph.right(), 0.0, lay.width, lay.height),
+        crate::canvas::Area::new(lay.graph.right(), 0.0, lay.width, lay.height),
         PALETTE.background,
     );
     draw_titles(&mut canvas, state, &lay);

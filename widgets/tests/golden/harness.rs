@@ -3,10 +3,9 @@
 //! `check("smoother/small_loop_dpr1", &pixmap)` compares the pixmap with
 //! `tests/images/smoother/small_loop_dpr1.png`, pixel for pixel, as straight
 //! RGBA. `SPRINGS_BLESS=1 cargo test -p springs-widgets --test golden`
-//! rewrites the goldens instead. On a mismatch the actual image and a diff
+//! rewrites every golden instead. On a mismatch the actual image and a diff
 //! (differing pixels red on a faded copy of the golden) are written to
-//! `target/golden-failures/`, and the test fails naming how many pixels
-//! differ.
+//! `target/golden-failures/`, and the error names how many pixels differ.
 
 use std::path::{Path, PathBuf};
 
@@ -94,26 +93,55 @@ fn diff_image(expected: &[u8], actual: &[u8]) -> Vec<u8> {
         .collect()
 }
 
-/// Compares `pixmap` with the golden `name` (or rewrites it when blessing).
-pub fn check(name: &str, pixmap: &Pixmap) {
+/// Every golden's name (`figure/name`, no extension) under `tests/images/`.
+pub fn golden_names() -> Vec<String> {
+    let root = manifest_dir().join("tests/images");
+    let mut names = Vec::new();
+    let figures = std::fs::read_dir(&root).unwrap_or_else(|e| panic!("{}: {e}", root.display()));
+    for figure in figures.flatten() {
+        let Ok(files) = std::fs::read_dir(figure.path()) else {
+            continue;
+        };
+        for file in files.flatten() {
+            let path = file.path();
+            if path.extension().is_some_and(|x| x == "png") {
+                if let Some(stem) = path.file_stem() {
+                    let dir = figure.file_name();
+                    names.push(format!(
+                        "{}/{}",
+                        dir.to_string_lossy(),
+                        stem.to_string_lossy()
+                    ));
+                }
+            }
+        }
+    }
+    names
+}
+
+/// Compares `pixmap` with the golden `name` (or rewrites it when blessing);
+/// the error says how they differ and where the evidence was written.
+pub fn check(name: &str, pixmap: &Pixmap) -> Result<(), String> {
     let actual = to_straight_rgba(pixmap);
     let (w, h) = (pixmap.width(), pixmap.height());
     let golden = golden_path(name);
     if blessing() {
         write_png(&golden, &actual, w, h);
-        return;
+        return Ok(());
     }
     let out = failures_dir().join(name);
     let (expected, ew, eh) = match read_png(&golden) {
         Ok(x) => x,
         Err(e) => {
             write_png(&out.with_extension("png"), &actual, w, h);
-            panic!("{name}: no readable golden ({e}); SPRINGS_BLESS=1 writes one");
+            return Err(format!(
+                "{name}: no readable golden ({e}); SPRINGS_BLESS=1 writes one"
+            ));
         }
     };
     if (ew, eh) != (w, h) {
         write_png(&out.with_extension("png"), &actual, w, h);
-        panic!("{name}: golden is {ew}×{eh}, rendered {w}×{h}");
+        return Err(format!("{name}: golden is {ew}×{eh}, rendered {w}×{h}"));
     }
     let differing = expected
         .chunks_exact(4)
@@ -125,12 +153,13 @@ pub fn check(name: &str, pixmap: &Pixmap) {
         let diff_path = failures_dir().join(format!("{name}.diff.png"));
         write_png(&actual_path, &actual, w, h);
         write_png(&diff_path, &diff_image(&expected, &actual), w, h);
-        panic!(
+        return Err(format!(
             "{name}: {differing} of {} pixels differ from {}; actual: {}, diff: {}",
             w * h,
             golden.display(),
             actual_path.display(),
             diff_path.display()
-        );
+        ));
     }
+    Ok(())
 }

@@ -196,28 +196,10 @@ pub(crate) fn drawable(s: &Spring) -> bool {
     finite(s.from) && (s.kind == SpringKind::Prior || finite(s.to))
 }
 
-/// `e` as the chapter prints it: `"e = 35σ"`, `"e = 6.6σ"`, `"e = 0.31σ"`.
-pub fn format_sigma(e: f64) -> String {
-    format!("e = {}σ", sigma_number(e))
-}
-
-/// [`format_sigma`] with math markup for the figure: `"$e$ = 35$σ$"`.
+/// `e` with math markup for the figure: `"$e$ = 35$σ$"` (the DOM's
+/// spelling is [`crate::format::sigma`]).
 pub(crate) fn sigma_markup(e: f64) -> String {
-    format!("$e$ = {}$σ$", sigma_number(e))
-}
-
-fn sigma_number(e: f64) -> String {
-    if !e.is_finite() {
-        return "∞".to_string();
-    }
-    let a = e.abs();
-    if a >= 9.95 {
-        format!("{a:.0}")
-    } else if a >= 0.995 {
-        format!("{a:.1}")
-    } else {
-        format!("{a:.2}")
-    }
+    format!("$e$ = {}$σ$", crate::format::sigma_number(e))
 }
 
 #[cfg(test)]
@@ -225,11 +207,9 @@ mod tests {
     use super::*;
 
     #[test]
-    fn sigma_labels_match_the_chapter() {
-        assert_eq!(format_sigma(35.2), "e = 35σ");
-        assert_eq!(format_sigma(6.6), "e = 6.6σ");
-        assert_eq!(format_sigma(0.31), "e = 0.31σ");
-        assert_eq!(format_sigma(f64::NAN), "e = ∞σ");
+    fn sigma_markup_is_the_dom_spelling_in_math() {
+        assert_eq!(sigma_markup(35.2), "$e$ = 35$σ$");
+        assert_eq!(sigma_markup(f64::NAN), "$e$ = ∞$σ$");
     }
 
     #[test]

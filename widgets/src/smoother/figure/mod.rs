@@ -35,7 +35,7 @@ mod file;
 mod run;
 mod settings;
 mod text;
-mod view;
+mod to_view;
 mod workspaces;
 
 #[cfg(test)]
@@ -47,8 +47,6 @@ pub use settings::{
     Settings, StartName, KERNELS, KERNEL_PARAM_MAX, KERNEL_PARAM_MIN, MAX_LIE, MAX_SEED,
 };
 
-pub(crate) use error::in_range;
-
 use std::fmt::Write as _;
 
 use springs_scenes::apartment::{initial_estimate, ApartmentConfig, FloorPlan, DEFAULT_SEED};
@@ -56,14 +54,14 @@ use springs_scenes::scene::Scene;
 use springs_solver::{Kernel, Values};
 use tiny_skia::Pixmap;
 
-use super::{format_sigma, hit_test, render_smoother, SmootherView};
+use crate::input::{in_range, CanvasSize};
+
+use super::{hit_test, render_smoother, SmootherView};
+use crate::format::{self, sigma as format_sigma};
 use run::Run;
 use settings::kernel_name;
-use text::{label, plain, weight_text};
+use text::{label, plain};
 use workspaces::Workspaces;
-
-/// Largest canvas side, in device pixels.
-pub const MAX_SIDE: u32 = 4096;
 
 /// What the stat tiles show, for one estimate.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -83,6 +81,26 @@ pub struct Readouts {
     pub false_sigma: Option<f64>,
 }
 
+impl Readouts {
+    /// Tile `id` (the DOM's test id: `rmse`, `landmark-rmse`, `drift`,
+    /// `cost`, `iterations`, `false-weight`, `false-sigma`) written as the
+    /// figure writes it, the weight and the σ as the canvas does; `None`
+    /// for an unknown id or a closure that is not in the graph.
+    pub fn text(&self, id: &str) -> Option<String> {
+        Some(match id {
+            "rmse" => format!("{:.3}", self.rmse),
+            "landmark-rmse" => format!("{:.3}", self.landmark_rmse),
+            "drift" => format!("{:.2}", self.drift),
+            "cost" if self.cost >= 1000.0 => format!("{:.0}", self.cost),
+            "cost" => format!("{:.1}", self.cost),
+            "iterations" => self.iterations.to_string(),
+            "false-weight" => format::weight(self.false_weight?),
+            "false-sigma" => format::sigma_number(self.false_sigma?),
+            _ => return None,
+        })
+    }
+}
+
 /// w15.1: the Apartment loop, smoothed, with a false loop closure to inject
 /// and a robust back end to defend against it.
 pub struct SmootherFigure {
@@ -98,8 +116,8 @@ pub struct SmootherFigure {
     ellipses: bool,
     /// The highlighted spring (hovered or focused), a factor index.
     selected: Option<usize>,
-    /// The last render's size (device px) and pixel ratio, for hit tests.
-    frame: (u32, u32, f32),
+    /// The last render's size, for hit tests.
+    drawn: CanvasSize,
     /// Symbolic analyses of earlier solves, reused while the topology holds.
     workspaces: Workspaces,
 }
@@ -149,7 +167,7 @@ impl SmootherFigure {
             bad_row: None,
             ellipses: false,
             selected: None,
-            frame: (1, 1, 1.0),
+            drawn: CanvasSize::UNDRAWN,
             workspaces,
         })
     }
@@ -311,15 +329,16 @@ impl SmootherFigure {
         height: u32,
         dpr: f64,
     ) -> Result<Pixmap, SmootherError> {
-        let dpr = check_frame(width, height, dpr)?;
-        Ok(render_smoother(&self.view()?, width, height, dpr))
+        let size = CanvasSize::new(width, height, dpr)?;
+        Ok(render_smoother(&self.view()?, width, height, size.dpr))
     }
 
     /// [`render_pixmap`](Self::render_pixmap), remembering the frame for
     /// [`hover`](Self::hover).
     pub fn render(&mut self, width: u32, height: u32, dpr: f64) -> Result<Pixmap, SmootherError> {
-        let pixmap = self.render_pixmap(width, height, dpr)?;
-        self.frame = (width, height, dpr as f32);
+        let size = CanvasSize::new(width, height, dpr)?;
+        let pixmap = render_smoother(&self.view()?, width, height, size.dpr);
+        self.drawn = size;
         Ok(pixmap)
     }
 
@@ -327,9 +346,9 @@ impl SmootherFigure {
     /// render and describes it, or clears the highlight.
     pub fn hover(&mut self, x: f64, y: f64) -> Option<String> {
         let view = self.view().ok()?;
-        let (w, h, dpr) = self.frame;
+        let CanvasSize { width, height, dpr } = self.drawn;
         self.selected = if x.is_finite() && y.is_finite() {
-            hit_test(&view, w, h, dpr, x as f32, y as f32)
+            hit_test(&view, width, height, dpr, x as f32, y as f32)
         } else {
             None
         };
@@ -372,7 +391,7 @@ impl SmootherFigure {
         let e = f.error(self.run.values());
         let mut s = format!("{}: {}", plain(&label(&self.run.scene, k)), format_sigma(e));
         if f.kernel != Kernel::L2 {
-            let _ = write!(s, ", weight {}", weight_text(f.kernel.weight(e)));
+            let _ = write!(s, ", weight {}", format::weight(f.kernel.weight(e)));
         }
         s
     }
@@ -396,18 +415,6 @@ impl SmootherFigure {
 
     /// The figure's state: the scene and the current estimate as plain data.
     pub fn view(&self) -> Result<SmootherView, SmootherError> {
-        view::smoother_view(&self.run, &self.plan, self.selected, self.ellipses)
+        to_view::smoother_view(&self.run, &self.plan, self.selected, self.ellipses)
     }
-}
-
-/// Checks a canvas size and pixel ratio; the ratio as the renderer takes it.
-pub(crate) fn check_frame(width: u32, height: u32, dpr: f64) -> Result<f32, SmootherError> {
-    if !(1..=MAX_SIDE).contains(&width) || !(1..=MAX_SIDE).contains(&height) {
-        return Err(SmootherError::CanvasSize {
-            width,
-            height,
-            max: MAX_SIDE,
-        });
-    }
-    Ok(in_range("devicePixelRatio", dpr, 0.25, 8.0, "")? as f32)
 }

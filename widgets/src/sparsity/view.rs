@@ -9,7 +9,7 @@
 //! `k = n` L is complete and its nonzeros are the `nnz(L)` readout.
 //!
 //! Changing the preset or the ordering shows the finished factor (`k = n`);
-//! [`reset`](SparsityState::reset) goes back to `k = 0` to play the game.
+//! [`reset`](SparsityView::reset) goes back to `k = 0` to play the game.
 
 use springs_scenes::scene::Scene;
 use springs_solver::ordering::Ordering;
@@ -42,7 +42,7 @@ pub struct Readouts {
 
 /// The w15.2 figure's state; the module docs say what it holds.
 #[derive(Clone, Debug)]
-pub struct SparsityState {
+pub struct SparsityView {
     preset: Option<Preset>,
     model: GraphModel,
     ordering: Ordering,
@@ -58,7 +58,7 @@ pub struct SparsityState {
     pub selected: Option<usize>,
 }
 
-impl SparsityState {
+impl SparsityView {
     /// A preset under minimum degree, game finished.
     pub fn new(preset: Preset) -> Result<Self, SparsityError> {
         let mut s = Self::from_scene(&preset.scene(), preset.title())?;
@@ -71,7 +71,7 @@ impl SparsityState {
         let model = GraphModel::from_scene(scene, title)?;
         let ordering = Ordering::MinimumDegree;
         let elimination = play(&model, &ordering)?;
-        let mut s = SparsityState {
+        let mut s = SparsityView {
             preset: None,
             column_nnz: Vec::new(),
             step: 0,
@@ -335,7 +335,7 @@ mod tests {
 
     #[test]
     fn moving_the_hub_landmark_first_and_last() {
-        let mut s = SparsityState::new(Preset::Hub).unwrap();
+        let mut s = SparsityView::new(Preset::Hub).unwrap();
         s.move_first(8).unwrap();
         assert_eq!(s.ordering_name(), "custom");
         assert_eq!((s.readouts().nnz_l, s.readouts().fill_edges), (351, 20));
@@ -351,7 +351,7 @@ mod tests {
 
     #[test]
     fn stepping_clamps_and_counts_columns() {
-        let mut s = SparsityState::new(Preset::Loop).unwrap();
+        let mut s = SparsityView::new(Preset::Loop).unwrap();
         assert_eq!(s.step(), s.steps());
         assert!(!s.step_forward());
         s.reset();

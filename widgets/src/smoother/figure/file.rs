@@ -33,10 +33,10 @@ use springs_solver::optimizer::{LevenbergMarquardt, LmConfig, Termination, Works
 use springs_solver::{FactorGraph, Key};
 use tiny_skia::Pixmap;
 
-use super::check_frame;
 use super::error::SmootherError;
-use super::text::key_markup;
-use super::view::{point, poses};
+use super::to_view::{point, poses};
+use crate::format::key_markup;
+use crate::input::CanvasSize;
 use crate::smoother::{render_smoother, Layers, SmootherView, Spring, SpringKind, Trial};
 
 /// A file's graph and its solve in progress.
@@ -221,14 +221,9 @@ impl FileSolve {
     }
 
     /// The view as a premultiplied pixmap, `width × height` device pixels.
-    pub fn render_pixmap(
-        &self,
-        width: u32,
-        height: u32,
-        dpr: f64,
-    ) -> Result<Pixmap, SmootherError> {
-        let dpr = check_frame(width, height, dpr)?;
-        Ok(render_smoother(&self.view(), width, height, dpr))
+    pub fn render(&self, width: u32, height: u32, dpr: f64) -> Result<Pixmap, SmootherError> {
+        let size = CanvasSize::new(width, height, dpr)?;
+        Ok(render_smoother(&self.view(), width, height, size.dpr))
     }
 }
 
@@ -306,9 +301,9 @@ mod tests {
         );
         assert_eq!(view.trials.len(), s.iterations());
         assert!(s.status().starts_with("converged"), "{}", s.status());
-        let pixmap = s.render_pixmap(400, 200, 1.0).unwrap();
+        let pixmap = s.render(400, 200, 1.0).unwrap();
         assert!(pixmap.pixels().iter().any(|p| p.red() < 200));
-        assert!(s.render_pixmap(0, 200, 1.0).is_err());
+        assert!(s.render(0, 200, 1.0).is_err());
     }
 
     /// city10000 reaches the reference J = 255.9937253 (as `springs solve`).
@@ -328,7 +323,7 @@ mod tests {
         }
         let solved = t.elapsed();
         assert!((s.cost() - 255.9937253).abs() < 1e-6, "J = {}", s.cost());
-        let pixmap = s.render_pixmap(1760, 840, 2.0).unwrap();
+        let pixmap = s.render(1760, 840, 2.0).unwrap();
         println!(
             "parse {parsed:?}, solve {:?}, render {:?}; progress {progress:.2?}",
             solved - parsed,

@@ -12,17 +12,13 @@ use springs_solver::kernels::KernelError;
 use springs_solver::optimizer::GncError;
 use springs_solver::SolverError;
 
+use crate::input::{CanvasError, OutOfRange};
+
 /// A refused setting, or a solve that failed.
 #[derive(Clone, Debug, PartialEq)]
 pub enum SmootherError {
     /// A number outside its range: "lie must be between 0 and 5 m, got 12".
-    OutOfRange {
-        what: &'static str,
-        value: f64,
-        lo: f64,
-        hi: f64,
-        unit: &'static str,
-    },
+    OutOfRange(OutOfRange),
     /// w15.1 runs on the Apartment only.
     UnknownScene {
         name: String,
@@ -37,11 +33,7 @@ pub enum SmootherError {
     UnknownStart {
         name: String,
     },
-    CanvasSize {
-        width: u32,
-        height: u32,
-        max: u32,
-    },
+    Canvas(CanvasError),
     /// A graph file that did not read: the reader's error names the line.
     File(G2oError),
     /// A graph file that read but does not make a solvable graph.
@@ -58,20 +50,7 @@ pub enum SmootherError {
 impl fmt::Display for SmootherError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            SmootherError::OutOfRange {
-                what,
-                value,
-                lo,
-                hi,
-                unit,
-            } => {
-                let unit = if unit.is_empty() {
-                    String::new()
-                } else {
-                    format!(" {unit}")
-                };
-                write!(f, "{what} must be between {lo} and {hi}{unit}, got {value}")
-            }
+            SmootherError::OutOfRange(e) => write!(f, "{e}"),
             SmootherError::UnknownScene { name } => {
                 write!(f, "unknown scene '{name}': w15.1 runs on 'apartment'")
             }
@@ -87,10 +66,7 @@ impl fmt::Display for SmootherError {
             SmootherError::UnknownStart { name } => {
                 write!(f, "init must be 'odometry' or 'bad', got '{name}'")
             }
-            SmootherError::CanvasSize { width, height, max } => write!(
-                f,
-                "canvas must be between 1 and {max} device pixels on each side, got {width} × {height}"
-            ),
+            SmootherError::Canvas(e) => write!(f, "{e}"),
             SmootherError::File(e) => write!(f, "{e}"),
             SmootherError::Convert(e) => write!(f, "{e}"),
             SmootherError::Solver(e) => write!(f, "{e}"),
@@ -117,6 +93,8 @@ macro_rules! wrap {
 }
 
 wrap!(
+    OutOfRange => OutOfRange,
+    CanvasError => Canvas,
     G2oError => File,
     ConvertError => Convert,
     SolverError => Solver,
@@ -127,25 +105,3 @@ wrap!(
     ApartmentError => Apartment,
     StartError => Start,
 );
-
-/// `value` when it is a finite number within `[lo, hi]`, else
-/// [`SmootherError::OutOfRange`].
-pub(crate) fn in_range(
-    what: &'static str,
-    value: f64,
-    lo: f64,
-    hi: f64,
-    unit: &'static str,
-) -> Result<f64, SmootherError> {
-    if value.is_finite() && (lo..=hi).contains(&value) {
-        Ok(value)
-    } else {
-        Err(SmootherError::OutOfRange {
-            what,
-            value,
-            lo,
-            hi,
-            unit,
-        })
-    }
-}

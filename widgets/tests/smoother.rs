@@ -1,58 +1,7 @@
-//! w15.1: the loop-closure smoother.
+//! w15.1, the loop-closure smoother: purity and hostile states (its golden
+//! PNGs are `golden/cases/smoother.rs`).
 
 use springs_widgets::smoother::{demo, render_smoother, SmootherView, Trial};
-
-use crate::harness::check;
-
-fn golden(name: &str) {
-    let Some(c) = demo::cases().into_iter().find(|c| c.name == name) else {
-        panic!("no demo case {name}");
-    };
-    check(
-        c.name,
-        &render_smoother(&c.state, c.width_px, c.height_px, c.dpr),
-    );
-}
-
-/// 12 poses, 3 landmarks, one false closure, ellipses on.
-#[test]
-fn small_loop_dpr1() {
-    golden("smoother/small_loop_dpr1");
-}
-
-/// The same figure at twice the resolution.
-#[test]
-fn small_loop_dpr2() {
-    golden("smoother/small_loop_dpr2");
-}
-
-/// Phone width: the panel becomes a strip under the map; a hovered odometry
-/// spring is highlighted and named; ellipses off.
-#[test]
-fn narrow_with_hover() {
-    golden("smoother/narrow_hover");
-}
-
-/// Under a redescending kernel the false closure is drawn faded, with its
-/// weight in the callout.
-#[test]
-fn robust_kernel_switches_the_false_closure_off() {
-    golden("smoother/robust_faded");
-}
-
-#[test]
-fn every_demo_case_has_a_test() {
-    let names: Vec<&str> = demo::cases().iter().map(|c| c.name).collect();
-    assert_eq!(
-        names,
-        [
-            "smoother/small_loop_dpr1",
-            "smoother/small_loop_dpr2",
-            "smoother/narrow_hover",
-            "smoother/robust_faded"
-        ]
-    );
-}
 
 #[test]
 fn rendering_is_a_pure_function_of_state() {

@@ -243,3 +243,23 @@ fn a_deferred_bad_row_is_the_full_construction_s_once_solved() {
     assert_eq!(changed.bad_row(), reference.bad_row());
     assert!(changed.bad_row().is_some());
 }
+
+#[test]
+fn tiles_write_the_weight_as_the_canvas_does() {
+    let mut fig = SmootherFigure::apartment().unwrap();
+    assert_eq!(fig.readouts().text("false-weight"), None);
+    assert_eq!(fig.readouts().text("nope"), None);
+    fig.try_set_inject(true).unwrap();
+    fig.try_set_kernel("gm").unwrap();
+    let r = *fig.readouts();
+    let w = r.false_weight.unwrap();
+    assert!(w < 0.01, "{w}");
+    let text = r.text("false-weight").unwrap();
+    assert!(text.contains("×10"), "{text}");
+    assert_eq!(text, crate::format::weight(w));
+    assert_eq!(r.text("iterations"), Some(r.iterations.to_string()));
+    // The hover names the same weight the same way.
+    let hovered = (0..400).find_map(|_| fig.focus_spring(1).filter(|t| t.starts_with("false")));
+    let hovered = hovered.expect("the false closure can be focused");
+    assert!(hovered.ends_with(&format!("weight {text}")), "{hovered}");
+}

@@ -6,7 +6,7 @@
 //! by the solver's kernels.
 
 use springs_solver::kernels::{
-    GncFamily, GncFrame, IrlsConfig, Kernel, KernelError, Location, Scale,
+    GncFamily, GncStage, IrlsConfig, Kernel, KernelError, Location, Scale,
 };
 
 /// A kernel the figure can draw. DCS's parameter is Φ = p² for the
@@ -147,10 +147,10 @@ pub const LOG_NUDGE_DECADES: f64 = 0.05;
 /// Grid for finding the minima of C(x) over [`X_RANGE`] (0.01σ apart).
 const MINIMA_SAMPLES: usize = 4801;
 
-/// The whole state of the w15.4 figure. Build with [`KernelsState::new`]
+/// The whole state of the w15.4 figure. Build with [`KernelsView::new`]
 /// (the chapter's defaults) and change it through the setters.
 #[derive(Clone, Debug, PartialEq)]
-pub struct KernelsState {
+pub struct KernelsView {
     shown: [bool; 6],
     param: f64,
     e: f64,
@@ -160,7 +160,7 @@ pub struct KernelsState {
     gnc: Option<usize>,
 }
 
-impl Default for KernelsState {
+impl Default for KernelsView {
     fn default() -> Self {
         Self::new()
     }
@@ -174,13 +174,13 @@ fn clamp_or(v: f64, (lo, hi): (f64, f64), keep: f64) -> f64 {
     }
 }
 
-impl KernelsState {
+impl KernelsView {
     /// L2, Huber, Cauchy and Geman–McClure on (DCS and TLS off), k = c = 1,
     /// the marker at exercise 3's 30σ, linear axes, the outlier at 12σ and
     /// the start at 9σ — next to the outlier, in Geman–McClure's wrong
     /// basin. GNC not running.
     pub fn new() -> Self {
-        KernelsState {
+        KernelsView {
             shown: [true, true, true, true, false, false],
             param: 1.0,
             e: 30.0,
@@ -192,17 +192,14 @@ impl KernelsState {
     }
 
     /// `kernel-<name>`: shows or hides one kernel.
-    pub fn set_shown(&mut self, name: &str, on: bool) -> Result<(), KernelError> {
-        let k = PlotKernel::from_name(name)?;
-        self.shown[k.index()] = on;
-        Ok(())
+    pub fn set_shown(&mut self, kernel: PlotKernel, on: bool) {
+        self.shown[kernel.index()] = on;
     }
 
     /// Flips one kernel; returns whether it is now shown.
-    pub fn toggle(&mut self, name: &str) -> Result<bool, KernelError> {
-        let k = PlotKernel::from_name(name)?;
-        self.shown[k.index()] = !self.shown[k.index()];
-        Ok(self.shown[k.index()])
+    pub fn toggle(&mut self, kernel: PlotKernel) -> bool {
+        self.shown[kernel.index()] = !self.shown[kernel.index()];
+        self.shown[kernel.index()]
     }
 
     pub fn is_shown(&self, kernel: PlotKernel) -> bool {
@@ -268,22 +265,22 @@ impl KernelsState {
     /// `gnc`: the GNC frame to show (`None`: GNC off). Clamped to the last
     /// frame; the frames follow the parameter, outlier and start, so the
     /// index is kept (and re-clamped) when they change.
-    pub fn set_gnc(&mut self, frame: Option<usize>) -> Option<usize> {
-        self.gnc = frame.map(|f| f.min(self.gnc_frame_count().saturating_sub(1)));
+    pub fn set_gnc(&mut self, stage: Option<usize>) -> Option<usize> {
+        self.gnc = stage.map(|f| f.min(self.gnc_stage_count().saturating_sub(1)));
         self.gnc
     }
 
     /// The frame shown, clamped to the frames there are.
     pub fn gnc(&self) -> Option<usize> {
         self.gnc
-            .map(|f| f.min(self.gnc_frame_count().saturating_sub(1)))
+            .map(|f| f.min(self.gnc_stage_count().saturating_sub(1)))
     }
 
     /// Advances the animation one frame (starting it if off). Returns false
     /// once the last frame is showing, so `while state.gnc_step() { … }`
     /// plays it through.
     pub fn gnc_step(&mut self) -> bool {
-        let last = self.gnc_frame_count().saturating_sub(1);
+        let last = self.gnc_stage_count().saturating_sub(1);
         match self.gnc() {
             None => {
                 self.gnc = Some(0);
@@ -346,22 +343,22 @@ impl KernelsState {
 
     /// GNC towards Geman–McClure(c = param) from the start: the start, the
     /// least-squares mean, then one frame per μ down to 1.
-    pub fn gnc_frames(&self) -> Vec<GncFrame> {
+    pub fn gnc_stages(&self) -> Vec<GncStage> {
         let Ok(c) = Scale::new(self.param) else {
             return Vec::new();
         };
-        let mut frames = self.location().gnc(
+        let mut stages = self.location().gnc(
             GncFamily::GemanMcClure,
             c,
             self.start,
             &IrlsConfig::default(),
         );
-        frames.truncate(MAX_PATH);
-        frames
+        stages.truncate(MAX_PATH);
+        stages
     }
 
-    pub fn gnc_frame_count(&self) -> usize {
-        self.gnc_frames().len()
+    pub fn gnc_stage_count(&self) -> usize {
+        self.gnc_stages().len()
     }
 
     /// The kernel the `estimate` readout follows: Geman–McClure if it is
@@ -378,8 +375,8 @@ impl KernelsState {
     /// on; otherwise where IRLS from the start ends under [`Self::focus`].
     pub fn estimate(&self) -> f64 {
         if let Some(f) = self.gnc() {
-            if let Some(frame) = self.gnc_frames().get(f) {
-                return frame.estimate;
+            if let Some(stage) = self.gnc_stages().get(f) {
+                return stage.estimate;
             }
         }
         self.irls_path(self.focus())
@@ -442,20 +439,19 @@ mod tests {
 
     #[test]
     fn setters_clamp_and_ignore_garbage() {
-        let mut s = KernelsState::new();
+        let mut s = KernelsView::new();
         assert_eq!(s.set_param(100.0), 10.0);
         assert_eq!(s.set_param(f64::NAN), 10.0);
         assert_eq!(s.set_e(-3.0), 0.0);
         assert_eq!(s.set_outlier(f64::INFINITY), 12.0);
         assert_eq!(s.set_start(1e9), X_RANGE.1);
-        assert!(s.set_shown("tukey", true).is_err());
-        assert_eq!(s.toggle("dcs"), Ok(true));
-        assert_eq!(s.set_gnc(Some(10_000)), Some(s.gnc_frame_count() - 1));
+        assert!(s.toggle(PlotKernel::Dcs));
+        assert_eq!(s.set_gnc(Some(10_000)), Some(s.gnc_stage_count() - 1));
     }
 
     #[test]
     fn exercise_3_readouts() {
-        let s = KernelsState::new();
+        let s = KernelsView::new();
         let w: Vec<f64> = s.readouts().iter().map(|r| r.weight).collect();
         assert_eq!(
             w[..4],
@@ -472,7 +468,7 @@ mod tests {
 
     #[test]
     fn minima_and_nudges() {
-        let mut s = KernelsState::new();
+        let mut s = KernelsView::new();
         assert_eq!(s.minima(PlotKernel::GemanMcClure).len(), 2);
         assert_eq!(s.minima(PlotKernel::Huber).len(), 1);
         assert_eq!(s.focus(), PlotKernel::GemanMcClure);
@@ -483,19 +479,19 @@ mod tests {
         s.set_axis(Axis::Log);
         s.set_e(2.0);
         assert!((s.nudge(Target::E, 20.0) - 20.0).abs() < 1e-9);
-        s.set_shown("gm", false).unwrap();
+        s.set_shown(PlotKernel::GemanMcClure, false);
         assert_eq!(s.focus(), PlotKernel::Cauchy);
     }
 
     #[test]
     fn the_default_start_shows_the_price_and_gnc_pays_it() {
-        let mut s = KernelsState::new();
+        let mut s = KernelsView::new();
         assert!(
             (s.estimate() - 12.0).abs() < 0.1,
             "GM from 9σ stays on the outlier"
         );
         while s.gnc_step() {}
         assert!(s.estimate().abs() < 0.5, "GNC: {}", s.estimate());
-        assert_eq!(s.gnc(), Some(s.gnc_frame_count() - 1));
+        assert_eq!(s.gnc(), Some(s.gnc_stage_count() - 1));
     }
 }

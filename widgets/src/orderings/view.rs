@@ -13,9 +13,11 @@ use springs_solver::Values;
 
 use super::agreement::{agreement, compare, solve_in, Agreement};
 use super::factorize::Factorization;
+use super::figure::MAX_REPEATS;
 use super::problem::{ParseProblemError, Problem, MAX_POSES, MIN_POSES};
 use super::series::{ScalingSeries, SERIES_SIZES};
 use super::{count_elimination, Counts};
+use crate::input::{CanvasError, OutOfRange};
 
 /// The four orderings compared, in the chapter's table order.
 pub const COMPARED: [Ordering; 4] = [
@@ -43,6 +45,23 @@ pub enum OrderingsError {
     NoSuchOrdering {
         index: usize,
     },
+    /// A size or a measured time outside its range.
+    OutOfRange(OutOfRange),
+    /// A size between two whole numbers of poses.
+    SizeNotWhole {
+        poses: f64,
+    },
+    /// A timed batch of no factorizations, or of too many.
+    Repeats {
+        repeats: u32,
+    },
+    /// A time recorded for no factorization.
+    NoRepeats,
+    /// A batch asked of an ordering that was not prepared.
+    NotPrepared {
+        index: usize,
+    },
+    Canvas(CanvasError),
 }
 
 impl fmt::Display for OrderingsError {
@@ -51,9 +70,26 @@ impl fmt::Display for OrderingsError {
             OrderingsError::Problem(e) => e.fmt(f),
             OrderingsError::Ordering(e) => e.fmt(f),
             OrderingsError::Solver(e) => e.fmt(f),
-            OrderingsError::NoSuchOrdering { index } => {
-                write!(f, "ordering {index} does not exist: there are 4 (0 to 3)")
-            }
+            OrderingsError::NoSuchOrdering { index } => write!(
+                f,
+                "ordering index must be between 0 and {}, got {index}",
+                COMPARED.len() - 1
+            ),
+            OrderingsError::OutOfRange(e) => e.fmt(f),
+            OrderingsError::SizeNotWhole { poses } => write!(
+                f,
+                "size must be a whole number of poses between {MIN_POSES} and {MAX_POSES}, got {poses}"
+            ),
+            OrderingsError::Repeats { repeats } => write!(
+                f,
+                "repeats must be between 1 and {MAX_REPEATS}, got {repeats}"
+            ),
+            OrderingsError::NoRepeats => f.write_str("repeats must be at least 1, got 0"),
+            OrderingsError::NotPrepared { index } => write!(
+                f,
+                "ordering {index} is not prepared: call prepare({index}) before timing it"
+            ),
+            OrderingsError::Canvas(e) => e.fmt(f),
         }
     }
 }
@@ -69,6 +105,18 @@ impl From<ParseProblemError> for OrderingsError {
 impl From<OrderingError> for OrderingsError {
     fn from(e: OrderingError) -> Self {
         OrderingsError::Ordering(e)
+    }
+}
+
+impl From<OutOfRange> for OrderingsError {
+    fn from(e: OutOfRange) -> Self {
+        OrderingsError::OutOfRange(e)
+    }
+}
+
+impl From<CanvasError> for OrderingsError {
+    fn from(e: CanvasError) -> Self {
+        OrderingsError::Canvas(e)
     }
 }
 
@@ -97,7 +145,7 @@ impl OrderingRow {
 
 /// The w15.3 figure's state.
 #[derive(Clone, Debug)]
-pub struct OrderingsState {
+pub struct OrderingsView {
     problem: Problem,
     size: usize,
     scene: Scene,
@@ -110,7 +158,7 @@ pub struct OrderingsState {
     series: ScalingSeries,
 }
 
-impl OrderingsState {
+impl OrderingsView {
     /// The four orderings' costs on `problem`. Neither the agreement check
     /// nor the size sweep is computed yet: call
     /// [`compute_agreement`](Self::compute_agreement) and
@@ -122,7 +170,7 @@ impl OrderingsState {
             Problem::Preset(_) => 500,
         };
         let (scene, structure, rows) = build(problem)?;
-        Ok(OrderingsState {
+        Ok(OrderingsView {
             problem,
             size,
             scene,
@@ -333,7 +381,7 @@ mod tests {
 
     #[test]
     fn times_are_validated_and_problems_switch() {
-        let mut s = OrderingsState::new(Problem::Preset(Preset::Hub)).unwrap();
+        let mut s = OrderingsView::new(Problem::Preset(Preset::Hub)).unwrap();
         s.set_times(&[0.5, f64::NAN, -1.0, 2.0]);
         let t: Vec<Option<f64>> = s.rows().iter().map(|r| r.time_ms).collect();
         assert_eq!(t, [Some(0.5), None, None, Some(2.0)]);
@@ -354,7 +402,7 @@ mod tests {
 
     #[test]
     fn the_agreement_one_solve_at_a_time_equals_all_at_once() {
-        let mut s = OrderingsState::new(Problem::Preset(Preset::Loop)).unwrap();
+        let mut s = OrderingsView::new(Problem::Preset(Preset::Loop)).unwrap();
         let mut solves = 0;
         while s.advance_agreement().unwrap() {
             solves += 1;

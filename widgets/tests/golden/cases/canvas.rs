@@ -3,13 +3,24 @@
 
 use springs_widgets::canvas::{
     circle_path, cross, diamond, draw_arrow, draw_outlined, draw_text, ellipse_path, line_path,
-    okabe_ito, pose_glyph, residual_color, residual_width, Align, Baseline, Bounds, Canvas,
-    Covariance2, Dpr, Frame, Pen, TextStyle, ViewTransform, PALETTE,
+    okabe_ito, pose_glyph, residual_color, residual_width, Align, Area, Baseline, Bounds, Canvas,
+    Covariance2, Dpr, Pen, TextStyle, ViewTransform, PALETTE,
 };
 
-use crate::harness::check;
+use tiny_skia::Pixmap;
 
-fn specimen(dpr: f32) -> tiny_skia::Pixmap {
+use super::Case;
+
+pub const CASES: &[Case] = &[
+    Case::new("canvas/text_dpr1", || specimen(1.0)),
+    Case::new("canvas/text_dpr2", || specimen(2.0)),
+    Case::new(
+        "canvas/palette_glyphs_ellipses",
+        palette_glyphs_and_ellipses,
+    ),
+];
+
+fn specimen(dpr: f32) -> Pixmap {
     let d = Dpr::new(dpr).expect("valid dpr");
     let mut c = Canvas::new((420.0 * dpr) as u32, (230.0 * dpr) as u32, d);
     c.clear(PALETTE.background);
@@ -65,20 +76,9 @@ fn specimen(dpr: f32) -> tiny_skia::Pixmap {
     c.into_pixmap()
 }
 
-#[test]
-fn text_specimen_dpr1() {
-    check("canvas/text_dpr1", &specimen(1.0));
-}
-
-#[test]
-fn text_specimen_dpr2() {
-    check("canvas/text_dpr2", &specimen(2.0));
-}
-
 /// The tension ramp (colour and width) from 0 to 6σ, the role colours, pose
 /// glyphs at eight headings, an arrow and three k-sigma ellipses.
-#[test]
-fn palette_glyphs_and_ellipses() {
+fn palette_glyphs_and_ellipses() -> Pixmap {
     let mut c = Canvas::new(420, 200, Dpr::ONE);
     c.clear(PALETTE.background);
     for i in 0..=12 {
@@ -105,7 +105,7 @@ fn palette_glyphs_and_ellipses() {
         PALETTE.text,
     ];
     for (i, color) in roles.into_iter().enumerate() {
-        c.fill_rect(Frame::new(20.0 + 26.0 * i as f32, 72.0, 20.0, 20.0), color);
+        c.fill_rect(Area::new(20.0 + 26.0 * i as f32, 72.0, 20.0, 20.0), color);
     }
     for k in 0..8 {
         let theta = f64::from(k) * std::f64::consts::FRAC_PI_4;
@@ -129,7 +129,7 @@ fn palette_glyphs_and_ellipses() {
         c.stroke(&r, &Pen::new(PALETTE.dead_reckoning, 1.25).dashed(3.0, 2.0));
     }
     let world = Bounds::new([0.0, 0.0], [4.0, 2.0]).expect("bounds");
-    let view = ViewTransform::fit(world, Frame::new(190.0, 100.0, 220.0, 100.0), 8.0);
+    let view = ViewTransform::fit(world, Area::new(190.0, 100.0, 220.0, 100.0), 8.0);
     let cov = Covariance2::new([[0.09, 0.05], [0.05, 0.05]]).expect("PSD");
     for (k, x) in [(1.0, 0.8), (2.0, 2.0), (3.0, 3.2)] {
         if let Some(p) = ellipse_path(&view, [x, 1.0], &cov, k, 1.0) {
@@ -140,5 +140,5 @@ fn palette_glyphs_and_ellipses() {
             c.stroke(&p, &Pen::new(PALETTE.estimate, 1.0));
         }
     }
-    check("canvas/palette_glyphs_ellipses", &c.into_pixmap());
+    c.into_pixmap()
 }
