@@ -11,16 +11,6 @@ use wasm_bindgen::prelude::*;
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct ArgumentError(String);
 
-impl ArgumentError {
-    pub fn new(message: impl Into<String>) -> Self {
-        ArgumentError(message.into())
-    }
-
-    pub fn message(&self) -> &str {
-        &self.0
-    }
-}
-
 impl fmt::Display for ArgumentError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(&self.0)
@@ -115,7 +105,7 @@ mod tests {
             assert!(side("width", bad).is_err(), "{bad}");
         }
         assert_eq!(
-            side("height", 4294967306.0).unwrap_err().message(),
+            side("height", 4294967306.0).unwrap_err().to_string(),
             "canvas height must be a whole number of device pixels, got 4294967306"
         );
     }
