@@ -84,6 +84,16 @@ pub(crate) fn whole(what: &str, value: f64) -> Result<u32, ArgumentError> {
     }
 }
 
+/// The string a [`Text`] argument holds, or the exception naming `what`.
+pub(crate) fn text(what: &str, value: &Text) -> Result<String, JsError> {
+    js_string(what, value).map_err(js)
+}
+
+/// An index or a count from JavaScript, or the exception naming `what`.
+pub(crate) fn index(what: &str, value: f64) -> Result<u32, JsError> {
+    whole(what, value).map_err(js)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -109,14 +119,4 @@ mod tests {
             "canvas height must be a whole number of device pixels, got 4294967306"
         );
     }
-}
-
-/// The string a [`Text`] argument holds, or the exception naming `what`.
-pub(crate) fn text(what: &str, value: &Text) -> Result<String, JsError> {
-    js_string(what, value).map_err(js)
-}
-
-/// An index or a count from JavaScript, or the exception naming `what`.
-pub(crate) fn index(what: &str, value: f64) -> Result<u32, JsError> {
-    whole(what, value).map_err(js)
 }
