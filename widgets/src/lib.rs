@@ -7,7 +7,17 @@
 //! same state gives the same pixels natively and in wasm32, and the figures
 //! are tested as exact-pixel golden PNGs under `tests/images/`.
 //!
+//! Each figure's folder holds its *figure* (`SmootherFigure`,
+//! `SparsityFigure`, `OrderingsFigure`, `KernelsFigure`: the state a reader
+//! changes, every check of a reader's input, hovers, keyboard focus,
+//! readouts, and `render` that keeps the canvas size for hit tests) and its
+//! *view* (what is drawn, plain data); the wasm skin and the CLI both drive
+//! the figures.
+//!
 //! - [`canvas`]: view transform, palette, pens, glyphs, ellipses, text.
+//! - [`input`]: control ranges and canvas limits, refused with one message each.
+//! - [`format`]: one spelling per number (subscripts, exponents, scientific
+//!   notation, weights, counts).
 //! - [`smoother`]: w15.1, the loop-closure smoother — trajectories, springs
 //!   coloured by whitened residual, the worst one labelled, the LM cost inset,
 //!   and [`smoother::hit_test`] for naming the spring under the cursor.

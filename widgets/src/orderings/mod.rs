@@ -5,6 +5,10 @@
 //! answer); and exercise 7's sweep, nnz(L) against size on log–log axes with
 //! each ordering's fitted exponent.
 //!
+//! [`OrderingsFigure`] is the figure the page drives (the problem and size
+//! controls, the timing batches, keyboard focus, readouts); it draws an
+//! [`OrderingsView`].
+//!
 //! The time is the one number Rust does not make: the caller prepares a
 //! [`Factorization`] per ordering ([`OrderingsView::factorization`]),
 //! times [`Factorization::factorize_once`] with its own clock

@@ -12,8 +12,10 @@
 //! — the variable, its clique, the fill it makes, the column written — and
 //! the running counts that end at nnz(L).
 //!
+//! - [`SparsityFigure`]: the controls checked, the selection, hovers and
+//!   keyboard focus, readouts as text — the figure the page drives;
 //! - [`SparsityView`]: preset × ordering × step, custom moves, readouts,
-//!   [`describe`](SparsityView::describe) for hovers;
+//!   [`describe`](SparsityView::describe) for hovers — what is drawn;
 //! - [`render_sparsity`]: state → pixels;
 //! - [`hit_test_sparsity`]: pointer (CSS px) → [`Hover`], a matrix cell or
 //!   a variable.
