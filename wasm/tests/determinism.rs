@@ -21,15 +21,23 @@ use springs_scenes::outliers::{with_false_closure, FalseClosure, KernelScope};
 use springs_scenes::presets::{hub, loop_graph};
 use springs_scenes::scene::Scene;
 use springs_scenes::synthetic::synthetic_loop;
-use springs_solver::optimizer::{gauss_newton, levenberg_marquardt, GnConfig, LmConfig};
+use springs_solver::initialize::Init;
+use springs_solver::optimizer::{
+    gauss_newton, levenberg_marquardt, GnConfig, LmConfig, SolveConfig,
+};
 use springs_solver::{Kernel, Ordering, Values};
 use wasm_bindgen_test::wasm_bindgen_test;
 
 const GOLDEN: &str = include_str!("determinism.golden");
 
 enum Method {
-    Lm { ordering: Ordering, schur: bool },
+    Lm {
+        ordering: Ordering,
+        schur: bool,
+    },
     Gn(Ordering),
+    /// The default solve (`optimizer::solve`: a start, then the dogleg).
+    Default(Init),
 }
 
 fn solve(scene: &Scene, initial: &Values, method: Method) -> Values {
@@ -50,6 +58,13 @@ fn solve(scene: &Scene, initial: &Values, method: Method) -> Values {
                 ..GnConfig::default()
             };
             gauss_newton(graph, initial, &config)
+        }
+        Method::Default(init) => {
+            let config = SolveConfig {
+                init,
+                ..SolveConfig::default()
+            };
+            springs_solver::optimizer::solve(graph, &initial, &config).map(|s| s.solution)
         }
     };
     match solution {
@@ -139,6 +154,24 @@ fn digests() -> Vec<(&'static str, u64)> {
         &syn,
         &syn.initial,
         Method::Gn(Ordering::Amd),
+    );
+    push(
+        "apartment_default_chordal_dogleg",
+        &clean,
+        &clean.initial,
+        Method::Default(Init::Chordal),
+    );
+    push(
+        "apartment_bad_start_default_odometry_dogleg",
+        &clean,
+        &apartment_bad_start(42),
+        Method::Default(Init::Odometry),
+    );
+    push(
+        "synthetic_300_default_file_dogleg",
+        &syn,
+        &syn.initial,
+        Method::Default(Init::File),
     );
     out
 }

@@ -32,6 +32,7 @@
 
 use springs_scenes::g2o;
 use springs_solver::initialize::{initialize, Init};
+use springs_solver::linear::{check_budget, PAGE_MEMORY_BUDGET};
 use springs_solver::optimizer::{Dogleg, DoglegConfig, Termination, Workspace};
 use springs_solver::{FactorGraph, Key};
 use tiny_skia::Pixmap;
@@ -71,6 +72,14 @@ impl FileSolve {
         let converted = g2o::to_factor_graph(&file)?;
         let config = DoglegConfig::default();
         let graph = converted.graph;
+        // The page's fixed memory budget: a graph whose factor would not fit
+        // is refused with its estimate before anything large is allocated.
+        check_budget(
+            &graph,
+            &converted.values,
+            &config.ordering,
+            PAGE_MEMORY_BUDGET,
+        )?;
         let start = initialize(&graph, &converted.values, init)?;
         let mut workspace = Workspace::new(&graph, &start, &config.ordering)?;
         let solver = Dogleg::new(&graph, &mut workspace, start, config.clone())?;
