@@ -7,8 +7,7 @@ use springs_scenes::g2o;
 use springs_solver::certify::{
     certify, escape, Certificate, CertifyError, ChordalProblem, Weighting,
 };
-use springs_solver::initialize::Init;
-use springs_solver::optimizer::{solve, Method, SolveConfig};
+use springs_solver::optimizer::{solve, SolveConfig};
 
 use crate::args::{Args, Spec, UsageError};
 use crate::{json, Failure};
@@ -53,17 +52,7 @@ pub fn run(args: &Args) -> Result<String, Failure> {
             "--weights must be sesync or bound, got '{name}'"
         )))
     })?;
-    let init: Init = args
-        .option("init")
-        .unwrap_or("chordal")
-        .parse()
-        .map_err(|e| Failure::Usage(UsageError(format!("--init: {e}"))))?;
-    let method_name = args.option("method").unwrap_or("dogleg");
-    let method = Method::from_name(method_name).ok_or_else(|| {
-        Failure::Usage(UsageError(format!(
-            "--method must be dogleg, lm or gn, got '{method_name}'"
-        )))
-    })?;
+    let (init, method) = crate::solve::parse_start(args).map_err(Failure::Usage)?;
     let file = g2o::read_file(path).map_err(|e| Failure::Input(format!("{path}: {e}")))?;
     let converted =
         g2o::to_factor_graph(&file).map_err(|e| Failure::Input(format!("{path}: {e}")))?;

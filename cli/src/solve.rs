@@ -83,22 +83,25 @@ pub fn parse_ordering(text: &str) -> Result<Ordering, UsageError> {
         .map_err(|_| UsageError(format!("--ordering: unknown ordering '{text}'")))
 }
 
+/// `--init` and `--method`, defaulting to the chordal start and the dogleg.
+pub fn parse_start(args: &Args) -> Result<(Init, Method), UsageError> {
+    let init: Init = args
+        .option("init")
+        .unwrap_or(Init::Chordal.name())
+        .parse()
+        .map_err(|e| UsageError(format!("--init: {e}")))?;
+    let name = args.option("method").unwrap_or(Method::Dogleg.name());
+    let method = Method::from_name(name)
+        .ok_or_else(|| UsageError(format!("--method must be dogleg, lm or gn, got '{name}'")))?;
+    Ok((init, method))
+}
+
 pub fn run(args: &Args) -> Result<String, Failure> {
     let mut out = String::new();
     let [path] = args.positionals.as_slice() else {
         return Err(Failure::Usage(UsageError("solve needs one FILE".into())));
     };
-    let method_name = args.option("method").unwrap_or("dogleg");
-    let method = Method::from_name(method_name).ok_or_else(|| {
-        Failure::Usage(UsageError(format!(
-            "--method must be dogleg, lm or gn, got '{method_name}'"
-        )))
-    })?;
-    let init: Init = args
-        .option("init")
-        .unwrap_or("chordal")
-        .parse()
-        .map_err(|e| Failure::Usage(UsageError(format!("--init: {e}"))))?;
+    let (init, method) = parse_start(args).map_err(Failure::Usage)?;
     let kernel = parse_kernel(args.option("kernel").unwrap_or("l2")).map_err(Failure::Usage)?;
     let ordering =
         parse_ordering(args.option("ordering").unwrap_or("amd")).map_err(Failure::Usage)?;

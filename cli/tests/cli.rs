@@ -46,9 +46,11 @@ fn json_number(json: &str, key: &str) -> f64 {
         .unwrap_or_else(|e| panic!("{key}: {e} in {json}"))
 }
 
-/// `(initial_cost, final_cost)` of `springs solve <path> --json`.
+/// `(initial_cost, final_cost)` of `springs solve <path> --init file --json`
+/// (from the file's own values: the default chordal start would already be
+/// at the square's minimum).
 fn costs(path: &str) -> (f64, f64) {
-    let (code, stdout, stderr) = springs(&["solve", path, "--json"]);
+    let (code, stdout, stderr) = springs(&["solve", path, "--init", "file", "--json"]);
     assert_eq!(code, 0, "{stderr}");
     (
         json_number(&stdout, "initial_cost"),
@@ -65,7 +67,7 @@ fn solve_lowers_j_and_writes_the_solution_back() {
     // σ = 0.1 m and 0.05 rad: J starts in the tens.
     assert!(initial > 1.0, "J₀ = {initial}");
     assert!(fin < 1e-3 * initial, "J {initial} → {fin}");
-    let (code, _, stderr) = springs(&["solve", &path, "--out", &out]);
+    let (code, _, stderr) = springs(&["solve", &path, "--init", "file", "--out", &out]);
     assert_eq!(code, 0, "{stderr}");
     // The file written is the solution: solving it again starts where the
     // first solve ended, not where the input started.
@@ -239,4 +241,54 @@ fn scene_writes_a_g2o_file_that_solve_reads() {
     );
     assert_eq!(springs(&["scene", "moon", "--out", &out]).0, 2);
     assert_eq!(springs(&["scene", "apartment"]).0, 2);
+}
+
+/// `tests/datasets/NAME` in the repository.
+fn dataset(name: &str) -> String {
+    format!("{}/../tests/datasets/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+#[test]
+fn the_default_solve_escapes_mitbs_local_minimum_and_says_it_converged() {
+    let mitb = dataset("MITb.g2o");
+    let (code, out, err) = springs(&["solve", &mitb, "--json"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("\"init\":\"chordal\""), "{out}");
+    assert!(out.contains("\"method\":\"dogleg\""), "{out}");
+    assert!(out.contains("\"converged\":true"), "{out}");
+    let j = json_number(&out, "final_cost");
+    assert!(j <= 262.663969, "J = {j}");
+
+    // The chapter's LM from the file's values: the cap, said plainly.
+    let (code, out, _) = springs(&["solve", &mitb, "--init", "file", "--method", "lm"]);
+    assert_eq!(code, 0);
+    let last = out
+        .lines()
+        .rev()
+        .find(|l| l.contains("converged"))
+        .unwrap_or("");
+    assert!(
+        last.starts_with("not converged: stopped on the cap of 100 trials"),
+        "{out}"
+    );
+    let (code, _, err) = springs(&["solve", &mitb, "--init", "lago"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("--init: unknown start 'lago'"), "{err}");
+}
+
+#[test]
+fn certify_certifies_mitbs_default_map_and_refuses_its_gauss_newton_minimum() {
+    let mitb = dataset("MITb.g2o");
+    let (code, out, err) = springs(&["certify", &mitb]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("\ncertified:") || out.starts_with("certified:"),
+        "{out}"
+    );
+    let (code, out, err) = springs(&["certify", &mitb, "--init", "file", "--method", "gn"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("not certified: a lower minimum may exist"),
+        "{out}"
+    );
 }
