@@ -150,8 +150,10 @@ pub fn run(args: &Args) -> Result<String, Failure> {
     }
     let escape_objective = out.as_ref().map(|e| e.lifted_cost);
     let poses = solution.values.poses.len();
+    let how = format!("the {init} start and {}", method.name());
     Ok(report(
         path,
+        &how,
         poses,
         j,
         c,
@@ -172,8 +174,10 @@ fn not_certifiable(e: &CertifyError) -> bool {
     )
 }
 
+#[allow(clippy::too_many_arguments)]
 fn report(
     path: &str,
+    how: &str,
     poses: usize,
     j: f64,
     c: &Certificate,
@@ -182,10 +186,7 @@ fn report(
     certify_ms: f64,
 ) -> String {
     let mut out = String::new();
-    outln!(
-        out,
-        "{path}: {poses} poses; Gauss-Newton from the file's values: J = {j:.9}"
-    );
+    outln!(out, "{path}: {poses} poses; solved from {how}: J = {j:.9}");
     outln!(
         out,
         "chordal objective ({} weights): F = {:.4e} at the critical point reached in {} iterations",
@@ -231,4 +232,28 @@ fn report(
     }
     outln!(out, "solve {solve_ms:.1} ms, certify {certify_ms:.1} ms");
     out
+}
+
+/// The certificate of a solved estimate in one line, for `solve --certify`
+/// (the lower-bound weighting, so it speaks of J itself).
+pub fn verdict_line(
+    graph: &springs_solver::FactorGraph,
+    values: &springs_solver::Values,
+) -> String {
+    match certify(graph, values, Weighting::Bound) {
+        Ok(c) if c.certified => match c.geodesic_gap() {
+            Some(gap) => format!(
+                "certified: this map is within {:.4} % of the best possible (J* >= {:.9})",
+                100.0 * gap,
+                c.lower_bound
+            ),
+            None => format!("certified (F* >= {:.9e})", c.lower_bound),
+        },
+        Ok(_) => {
+            "not certified: a lower minimum may exist (springs certify FILE shows the way out)"
+                .to_string()
+        }
+        Err(e) if not_certifiable(&e) => format!("not certifiable: {e}"),
+        Err(e) => format!("no certificate: {e}"),
+    }
 }

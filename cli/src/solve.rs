@@ -23,7 +23,7 @@ pub const SPEC: Spec = Spec {
         "lambda0",
         "memory-limit",
     ],
-    switches: &["json", "help", "force"],
+    switches: &["json", "help", "force", "certify"],
     max_positionals: 1,
 };
 
@@ -58,6 +58,8 @@ Options:
   --memory-limit SIZE         refuse a solve whose estimated memory is over
                               SIZE (4G, 512M, bytes); default: the least of
                               MemAvailable, half of MemTotal, a cgroup limit
+  --certify                   test the certificate of global optimality at the
+                              result (as springs certify, bound weights)
   --json                      print the report as JSON
 
 Files over 268435456 bytes (256 MiB) and lines over 1048576 bytes are refused.
@@ -167,6 +169,10 @@ pub fn run(args: &Args) -> Result<String, Failure> {
         crate::out_file::write_result(out, path, &file, c, v)?;
     }
 
+    let certificate = args
+        .switch("certify")
+        .then(|| crate::certify::verdict_line(graph, &solution.values));
+
     if args.switch("json") {
         let trials: Vec<String> = report
             .trials
@@ -214,6 +220,13 @@ pub fn run(args: &Args) -> Result<String, Failure> {
                 (
                     "predicted_decrease",
                     json::number(solved.predicted_decrease)
+                ),
+                (
+                    "certificate",
+                    certificate
+                        .as_deref()
+                        .map(json::string)
+                        .unwrap_or("null".into())
                 ),
                 ("nnz_omega", json::number(report.nnz_omega as f64)),
                 ("nnz_l", json::number(report.nnz_l as f64)),
@@ -282,6 +295,9 @@ pub fn run(args: &Args) -> Result<String, Failure> {
             solved.verdict(),
             solved.gradient_norm
         );
+        if let Some(line) = &certificate {
+            outln!(out, "{line}");
+        }
         outln!(out, "read {read_ms:.1} ms, solve {solve_ms:.1} ms");
     }
     Ok(out)

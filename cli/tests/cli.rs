@@ -292,3 +292,31 @@ fn certify_certifies_mitbs_default_map_and_refuses_its_gauss_newton_minimum() {
         "{out}"
     );
 }
+
+#[test]
+fn solve_certify_says_whether_the_map_is_the_global_optimum() {
+    let mitb = dataset("MITb.g2o");
+    let (code, out, err) = springs(&["solve", &mitb, "--certify"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("\ncertified: this map is within "), "{out}");
+    let (code, out, err) = springs(&[
+        "solve",
+        &mitb,
+        "--certify",
+        "--init",
+        "file",
+        "--method",
+        "gn",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("\nnot certified: a lower minimum may exist"),
+        "{out}"
+    );
+    let (code, out, _) = springs(&["solve", &mitb, "--certify", "--json"]);
+    assert_eq!(code, 0);
+    assert!(
+        out.contains("\"certificate\":\"certified: this map is within "),
+        "{out}"
+    );
+}
