@@ -16,7 +16,7 @@
 //!
 //! - [`canvas`]: view transform, palette, pens, glyphs, ellipses, text.
 //! - [`input`]: control ranges and canvas limits, refused with one message each.
-//! - [`format`]: one spelling per number (subscripts, exponents, scientific
+//! - [`format`](mod@format): one spelling per number (subscripts, exponents, scientific
 //!   notation, weights, counts).
 //! - [`smoother`]: w15.1, the loop-closure smoother — trajectories, springs
 //!   coloured by whitened residual, the worst one labelled, the LM cost inset,

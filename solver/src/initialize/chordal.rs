@@ -15,7 +15,7 @@
 //! residual `R(δθ)ᵀ(R(θᵢ)ᵀ(tⱼ − tᵢ) − δt)` is linear in t; weighted by the
 //! factor's translation information `Ω_tt`, it is a second linear
 //! least-squares problem. Both are solved by the solver's own sparse
-//! Cholesky ([`super::linear_2d`]).
+//! Cholesky (`linear_2d.rs` beside this file).
 //!
 //! Only the poses of a part of the between-factor graph that holds a pose
 //! prior are moved; any other pose keeps its value.
