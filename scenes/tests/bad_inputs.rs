@@ -264,6 +264,16 @@ fn a_false_closure_of_a_million_metres_is_survived() {
     }
 }
 
+/// A fresh file name in Cargo's temporary folder for integration tests. Not
+/// `std::process::id()` nor `std::env::temp_dir()`: they panic on
+/// wasm32-wasip1, where these tests run too.
+fn temp_path(what: &str) -> std::path::PathBuf {
+    let nanos = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_nanos());
+    std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("springs-{what}-{nanos}.g2o"))
+}
+
 #[test]
 fn a_byte_order_mark_is_skipped_by_every_reader() {
     // The mark on the first line, which is an edge: it used to stick to the
@@ -279,7 +289,7 @@ fn a_byte_order_mark_is_skipped_by_every_reader() {
     assert_eq!(from_str.edge_lines, [1]);
     let from_stream = g2o::read_from(text.as_bytes()).unwrap();
     assert_eq!(from_stream, from_str);
-    let path = std::env::temp_dir().join(format!("springs-bom-{}.g2o", std::process::id()));
+    let path = temp_path("bom");
     std::fs::write(&path, &text).unwrap();
     let from_file = g2o::read_file(&path);
     let _ = std::fs::remove_file(&path);
@@ -316,7 +326,7 @@ fn control_characters_from_a_file_are_escaped_in_every_message() {
 #[test]
 fn a_file_over_the_size_limit_is_refused_with_its_size() {
     // A sparse file: 300 MiB long, no disk used, refused before reading.
-    let path = std::env::temp_dir().join(format!("springs-huge-{}.g2o", std::process::id()));
+    let path = temp_path("huge");
     let f = std::fs::File::create(&path).unwrap();
     f.set_len(300 << 20).unwrap();
     drop(f);
