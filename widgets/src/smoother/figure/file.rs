@@ -1,20 +1,18 @@
-//! A reader's own pose graph on w15.1: a g2o or TORO file, read, converted,
-//! started and solved by Springs' default back end (the chordal start and
-//! Powell's dogleg, as `springs solve`; see `springs_solver::optimizer::solve`)
-//! one trial at a time (so a worker can report progress between trials), and
-//! drawn as the smoother draws the Apartment — poses, and every factor a
-//! spring coloured by its residual.
+//! A reader's own pose graph on w15.1: a g2o or TORO file, read, converted
+//! and solved by Levenberg–Marquardt one trial at a time (so a worker can
+//! report progress between trials), and drawn as the smoother draws the
+//! Apartment — poses, and every factor a spring coloured by its residual.
 //!
 //! The reading and the conversion are springs-scenes' (`g2o::read`,
 //! `g2o::to_factor_graph`: line-numbered errors, the σ = 1e-3 anchor when a
 //! file has no gauge); the solve is springs-solver's. Here: the glue, the
 //! progress estimate and the view.
 //!
-//! **Progress.** The solve stops when a step lowers J by less than the
+//! **Progress.** LM stops when an accepted step lowers J by less than the
 //! relative tolerance τ, and on these graphs the relative decrease dₖ falls
 //! roughly geometrically, so `ln(d₁/dₖ) / ln(d₁/τ)` estimates the fraction of
 //! the way to that stop. [`FileSolve::progress`] is the running maximum of
-//! that and of trials / the trial cap, and 1 once the solve has stopped.
+//! that and of trials / the trial cap, and 1 once LM has stopped.
 //!
 //! ```
 //! use springs_widgets::smoother::FileSolve;
@@ -31,9 +29,7 @@
 //! ```
 
 use springs_scenes::g2o;
-use springs_solver::initialize::{initialize, Init};
-use springs_solver::linear::{check_budget, PAGE_MEMORY_BUDGET};
-use springs_solver::optimizer::{Dogleg, DoglegConfig, Termination, Workspace};
+use springs_solver::optimizer::{LevenbergMarquardt, LmConfig, Termination, Workspace};
 use springs_solver::{FactorGraph, Key};
 use tiny_skia::Pixmap;
 
@@ -50,39 +46,23 @@ pub struct FileSolve {
     kinds: Vec<SpringKind>,
     notes: Vec<String>,
     workspace: Workspace,
-    solver: Dogleg,
-    config: DoglegConfig,
-    /// The start the solve began from.
-    init: Init,
+    lm: LevenbergMarquardt,
+    config: LmConfig,
     /// The relative decrease of the first accepted step.
     first_decrease: Option<f64>,
     progress: f64,
 }
 
 impl FileSolve {
-    /// Reads `text` (g2o or TORO, detected), converts it and sets up the
-    /// default solve from the chordal start. `name` is for messages only.
+    /// Reads `text` (g2o or TORO, detected), converts it and sets up LM from
+    /// the file's initial values. `name` is for messages only.
     pub fn parse(name: &str, text: &str) -> Result<FileSolve, SmootherError> {
-        Self::parse_from(name, text, Init::Chordal)
-    }
-
-    /// As [`parse`](Self::parse), from the start `init` makes of the file.
-    pub fn parse_from(name: &str, text: &str, init: Init) -> Result<FileSolve, SmootherError> {
         let file = g2o::read(text)?;
         let converted = g2o::to_factor_graph(&file)?;
-        let config = DoglegConfig::default();
+        let config = LmConfig::default();
         let graph = converted.graph;
-        // The page's fixed memory budget: a graph whose factor would not fit
-        // is refused with its estimate before anything large is allocated.
-        check_budget(
-            &graph,
-            &converted.values,
-            &config.ordering,
-            PAGE_MEMORY_BUDGET,
-        )?;
-        let start = initialize(&graph, &converted.values, init)?;
-        let mut workspace = Workspace::new(&graph, &start, &config.ordering)?;
-        let solver = Dogleg::new(&graph, &mut workspace, start, config.clone())?;
+        let mut workspace = Workspace::new(&graph, &converted.values, &config.ordering)?;
+        let lm = LevenbergMarquardt::new(&graph, &mut workspace, converted.values, config.clone())?;
         let kinds = graph.factors().iter().map(|f| kind(f.keys())).collect();
         Ok(FileSolve {
             name: name.to_string(),
@@ -90,22 +70,20 @@ impl FileSolve {
             kinds,
             notes: converted.conversion.notes,
             workspace,
-            solver,
+            lm,
             config,
-            init,
             first_decrease: None,
             progress: 0.0,
         })
     }
 
-    /// One trial; false once the solve has stopped.
+    /// One LM trial; false once LM has stopped.
     pub fn step(&mut self) -> Result<bool, SmootherError> {
-        let Some(trial) = self.solver.step(&self.graph, &mut self.workspace)? else {
+        let Some(trial) = self.lm.step(&self.graph, &mut self.workspace)? else {
             return Ok(false);
         };
         let (before, after, accepted) = (trial.cost_before, trial.cost, trial.accepted);
-        let mut estimate =
-            self.solver.report().iterations() as f64 / self.config.max_iterations as f64;
+        let mut estimate = self.lm.report().iterations() as f64 / self.config.max_iterations as f64;
         if accepted && before > 0.0 {
             let d = (before - after) / before;
             let tau = self.config.relative_tolerance;
@@ -122,7 +100,7 @@ impl FileSolve {
         &self.name
     }
 
-    /// How far the solve is, in [0, 1]: an estimate while the solve runs (see the
+    /// How far the solve is, in [0, 1]: an estimate while LM runs (see the
     /// module docs), 1 once it has stopped.
     pub fn progress(&self) -> f64 {
         if self.done() {
@@ -133,12 +111,12 @@ impl FileSolve {
     }
 
     pub fn done(&self) -> bool {
-        self.solver.is_done()
+        self.lm.is_done()
     }
 
-    /// Trials so far.
+    /// LM trials so far.
     pub fn iterations(&self) -> usize {
-        self.solver.report().iterations()
+        self.lm.report().iterations()
     }
 
     /// The trial cap.
@@ -148,24 +126,19 @@ impl FileSolve {
 
     /// J = ½ Σ ‖r̃‖² at the current estimate.
     pub fn cost(&self) -> f64 {
-        self.solver.cost()
-    }
-
-    /// The start the solve began from.
-    pub fn init(&self) -> Init {
-        self.init
+        self.lm.cost()
     }
 
     pub fn initial_cost(&self) -> f64 {
-        self.solver.report().initial_cost
+        self.lm.report().initial_cost
     }
 
     pub fn poses(&self) -> usize {
-        self.solver.values().poses.len()
+        self.lm.values().poses.len()
     }
 
     pub fn landmarks(&self) -> usize {
-        self.solver.values().landmarks.len()
+        self.lm.values().landmarks.len()
     }
 
     pub fn factors(&self) -> usize {
@@ -188,23 +161,21 @@ impl FileSolve {
 
     /// Where the solve stands, in words.
     pub fn status(&self) -> String {
-        let report = self.solver.report();
+        let report = self.lm.report();
         let n = report.iterations();
         let trials = if n == 1 { "trial" } else { "trials" };
         let j = format!("J = {}", cost_text(self.cost()));
         match report.termination {
-            Termination::Running if n == 0 => {
-                format!("{j} from the {} start, before any trial", self.init)
-            }
-            Termination::Running => format!("{j} after {n} dogleg {trials}"),
-            t => format!("{}: {j} after {n} dogleg {trials}", t.describe()),
+            Termination::Running if n == 0 => format!("{j}, before any LM trial"),
+            Termination::Running => format!("{j} after {n} LM {trials}"),
+            t => format!("{}: {j} after {n} LM {trials}", t.describe()),
         }
     }
 
     /// The graph as the smoother draws it: the estimate, every factor a
     /// spring, the cost inset; no floor plan, truth or dead reckoning.
     pub fn view(&self) -> SmootherView {
-        let values = self.solver.values();
+        let values = self.lm.values();
         let springs = self
             .graph
             .factors()
@@ -225,7 +196,7 @@ impl FileSolve {
                 }
             })
             .collect();
-        let report = self.solver.report();
+        let report = self.lm.report();
         SmootherView {
             estimate: poses(values),
             landmarks: values.landmarks.iter().map(|m| [m.x, m.y]).collect(),
@@ -308,17 +279,7 @@ mod tests {
         let text = "VERTEX2 0 0 0 0\nVERTEX2 1 1.1 0 1.5\nVERTEX2 2 1.2 1.1 3.0\nVERTEX2 3 0.1 1.0 -1.6\n\
                     EDGE2 0 1 1 0 1.5708 100 0 100 400 0 0\nEDGE2 1 2 1 0 1.5708 100 0 100 400 0 0\n\
                     EDGE2 2 3 1 0 1.5708 100 0 100 400 0 0\nEDGE2 3 0 1 0 1.5708 100 0 100 400 0 0\n";
-        // The default (chordal) start is already at the square's minimum;
-        // from the file's own values the solve has work to do.
-        let chordal = FileSolve::parse("square.graph", text).unwrap();
-        assert_eq!(chordal.init(), Init::Chordal);
-        let mut s = FileSolve::parse_from("square.graph", text, Init::File).unwrap();
-        assert!(
-            chordal.cost() < 1e-6 * s.cost(),
-            "{} vs {}",
-            chordal.cost(),
-            s.cost()
-        );
+        let mut s = FileSolve::parse("square.graph", text).unwrap();
         assert_eq!(s.summary(), "square.graph: 4 poses, 5 factors");
         assert_eq!(s.progress(), 0.0);
         let j0 = s.cost();
