@@ -143,7 +143,7 @@ impl Kernels {
     }
 
     #[wasm_bindgen(getter)]
-    pub fn gnc_stages(&self) -> u32 {
+    pub fn gnc_frames(&self) -> u32 {
         self.figure.view().gnc_stage_count() as u32
     }
 
