@@ -47,15 +47,24 @@ pub(crate) fn chordal_poses(graph: &FactorGraph, values: &mut Values) -> Result<
         return Ok(());
     }
     let identity = Matrix2::identity();
+    // The anchored between factors and pose priors, in factor order (the
+    // order both solves assemble in).
+    let factors: Vec<&FactorModel> = graph
+        .factors()
+        .iter()
+        .map(|f| &f.model)
+        .filter(|m| match m {
+            FactorModel::Between(b) => anchored[b.poses().0],
+            FactorModel::PosePrior(p) => anchored[p.pose()],
+            _ => false,
+        })
+        .collect();
 
     let mut terms = Vec::new();
-    for f in graph.factors() {
-        match &f.model {
+    for model in &factors {
+        match model {
             FactorModel::Between(b) => {
                 let (i, j) = b.poses();
-                if !anchored[i] {
-                    continue;
-                }
                 let kappa = b.noise.information()[(2, 2)];
                 let turn = b.delta.rotation().matrix();
                 terms.push(Term::binary(
@@ -65,7 +74,7 @@ pub(crate) fn chordal_poses(graph: &FactorGraph, values: &mut Values) -> Result<
                     identity * kappa,
                 ));
             }
-            FactorModel::PosePrior(p) if anchored[p.pose()] => {
+            FactorModel::PosePrior(p) => {
                 let kappa = p.noise.information()[(2, 2)];
                 let r = p.mean.rotation();
                 terms.push(Term::unary(
@@ -85,13 +94,10 @@ pub(crate) fn chordal_poses(graph: &FactorGraph, values: &mut Values) -> Result<
         .collect();
 
     terms.clear();
-    for f in graph.factors() {
-        match &f.model {
+    for model in &factors {
+        match model {
             FactorModel::Between(b) => {
                 let (i, j) = b.poses();
-                if !anchored[i] {
-                    continue;
-                }
                 let info = b.noise.information();
                 let w = info.fixed_view::<2, 2>(0, 0).into_owned();
                 let turn = b.delta.rotation().matrix();
@@ -104,7 +110,7 @@ pub(crate) fn chordal_poses(graph: &FactorGraph, values: &mut Values) -> Result<
                     w,
                 ));
             }
-            FactorModel::PosePrior(p) if anchored[p.pose()] => {
+            FactorModel::PosePrior(p) => {
                 let info = p.noise.information();
                 let w = info.fixed_view::<2, 2>(0, 0).into_owned();
                 let rt = p.mean.rotation().matrix().transpose();
