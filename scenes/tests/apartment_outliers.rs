@@ -8,6 +8,7 @@ use springs_scenes::outliers::{
     KernelScope, OutlierError, DEFAULT_LIE,
 };
 use springs_scenes::scene::{FactorKind, SceneError};
+use springs_solver::optimizer::TrialMethod;
 use springs_solver::optimizer::{LevenbergMarquardt, LmConfig, Workspace};
 use springs_solver::ordering::Ordering;
 use springs_solver::Kernel;

@@ -13,6 +13,7 @@
 use nalgebra::{Matrix3, Vector2, Vector3};
 use springs_scenes::rng::Rng;
 use springs_solver::factors::{Bearing, Between, PointObservation, PosePrior, RangeBearing};
+use springs_solver::optimizer::TrialMethod;
 use springs_solver::optimizer::{
     gauss_newton, levenberg_marquardt, GnConfig, LevenbergMarquardt, LmConfig, Workspace,
 };

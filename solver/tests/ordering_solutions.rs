@@ -4,6 +4,7 @@
 mod common;
 
 use springs_solver::factors::{Between, FactorModel};
+use springs_solver::optimizer::TrialMethod;
 use springs_solver::optimizer::{levenberg_marquardt, LevenbergMarquardt, LmConfig, Workspace};
 use springs_solver::ordering::Ordering;
 use springs_solver::symbolic::eliminate;

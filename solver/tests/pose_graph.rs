@@ -3,6 +3,7 @@
 
 mod common;
 
+use springs_solver::optimizer::TrialMethod;
 use springs_solver::optimizer::{
     gauss_newton, levenberg_marquardt, GnConfig, LevenbergMarquardt, LmConfig, Workspace,
 };

@@ -24,6 +24,7 @@
 //! run the figures inside wasm (Node, `tests/node_selfcheck.rs`), and
 //! tests/node runs this API itself.
 
+mod back_ends;
 mod error;
 mod frame;
 mod graph_file;
@@ -33,6 +34,7 @@ mod panic_hook;
 mod smoother;
 mod sparsity;
 
+pub use back_ends::BackEndEntry;
 pub use graph_file::GraphFile;
 pub use kernels::Kernels;
 pub use orderings::Orderings;

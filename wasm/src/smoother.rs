@@ -14,9 +14,10 @@
 //! keyboard focus, the view) is [`SmootherFigure`] in springs-widgets; each
 //! method here forwards, and a refusal becomes a `JsError` with its message.
 
-use springs_widgets::smoother::{Readouts, SmootherFigure};
+use springs_widgets::smoother::{Readouts, SmootherFigure, BACK_ENDS};
 use wasm_bindgen::prelude::*;
 
+use crate::back_ends::BackEndEntry;
 use crate::error::{js, text, Text};
 use crate::frame::{canvas_api, Frame};
 
@@ -182,7 +183,13 @@ impl Smoother {
 
     #[wasm_bindgen(getter)]
     pub fn kernel(&self) -> String {
-        self.figure.settings().kernel.to_string()
+        self.figure.settings().kernel.name().to_string()
+    }
+
+    /// The back-end menu, in order: names, labels, parameter symbols,
+    /// units and ranges (JS lists none of its own).
+    pub fn back_ends() -> Vec<BackEndEntry> {
+        BACK_ENDS.into_iter().map(BackEndEntry::of).collect()
     }
 
     #[wasm_bindgen(getter)]

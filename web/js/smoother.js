@@ -32,19 +32,16 @@ const READOUTS = [
   ['false-sigma', 'False closure e', 'σ', 'false_sigma', (v) => (v >= 9.95 ? v.toFixed(0) : v.toFixed(1))],
 ];
 
-/** The back ends on the loop closures, in the facade's menu order (the facade does not export its menu yet). */
-const KERNEL_NAMES = {
-  l2: 'L2 (least squares)',
-  huber: 'Huber',
-  cauchy: 'Cauchy',
-  gm: 'Geman–McClure',
-  dcs: 'Dynamic covariance scaling',
-  'gnc-gm': 'GNC → Geman–McClure',
-};
-/** Each back end's parameter: its name and unit (DCS's Φ is in σ²). */
-const KERNEL_PARAM = {
-  l2: ['scale', 'σ'], huber: ['k', 'σ'], cauchy: ['c', 'σ'], gm: ['c', 'σ'], dcs: ['Φ', 'σ²'], 'gnc-gm': ['c', 'σ'],
-};
+/** The back-end menu, from Rust (names, labels, parameter symbols, units, ranges); read once the wasm is in. */
+let backEnds = null;
+function menu() {
+  backEnds ??= new Map(springs.Smoother.back_ends().map((b) => {
+    const entry = { name: b.name, label: b.label, symbol: b.symbol, unit: b.unit, min: b.min, max: b.max, step: b.step };
+    b.free();
+    return [entry.name, entry];
+  }));
+  return backEnds;
+}
 
 /** w15.1's own rules: the stage's shape, the inject toggle, two rows of tiles; then the file bar's. */
 const STYLE = `
@@ -129,9 +126,9 @@ export class SpringsSmoother extends SpringsFigure {
       'aria-label': 'False closure error in metres', id: 'lie',
     });
     ui.lieOut = h('output', { for: 'lie' });
-    ui.kernel = select('kernel', Object.entries(KERNEL_NAMES));
+    ui.kernel = select('kernel', []); // filled from Rust's menu once the wasm is in (sync)
     ui.param = h('input', {
-      type: 'range', min: '0.1', max: '5', step: '0.1', value: '1', 'data-testid': 'kernel-param',
+      type: 'range', value: '1', 'data-testid': 'kernel-param',
       id: 'kernel-param', 'aria-label': 'Kernel parameter in sigmas',
     });
     ui.paramOut = h('output', { for: 'kernel-param' });
@@ -275,14 +272,18 @@ export class SpringsSmoother extends SpringsFigure {
     ui.lie.disabled = !inject;
     ui.lie.value = String(sm.lie);
     setText(ui.lieOut, `${sm.lie.toFixed(1)} m`);
+    if (ui.kernel.options.length === 0) {
+      for (const b of menu().values()) ui.kernel.add(new Option(b.label, b.name));
+    }
     ui.kernel.value = sm.kernel;
-    const robust = sm.kernel !== 'l2';
+    const b = menu().get(sm.kernel);
+    const robust = b.symbol !== '';
+    Object.assign(ui.param, { min: String(b.min), max: String(b.max), step: String(b.step) });
     ui.param.disabled = !robust;
     ui.param.value = String(sm.kernel_param);
-    const [param, unit] = KERNEL_PARAM[sm.kernel] ?? ['scale', 'σ'];
-    setText(ui.paramOut, robust ? `${sm.kernel_param.toFixed(1)} ${unit}` : '—');
-    setText(ui.paramName, robust ? `Kernel ${param}` : 'Kernel scale');
-    ui.param.setAttribute('aria-label', `Kernel parameter ${param} in ${unit === 'σ²' ? 'sigmas squared' : 'sigmas'}`);
+    setText(ui.paramOut, robust ? `${sm.kernel_param.toFixed(1)} ${b.unit}` : '—');
+    setText(ui.paramName, robust ? `Kernel ${b.symbol}` : 'Kernel scale');
+    ui.param.setAttribute('aria-label', `Kernel parameter ${robust ? b.symbol : 'scale'} in ${b.unit === 'σ²' ? 'sigmas squared' : 'sigmas'}`);
     // Graduated non-convexity steps one stage of its μ schedule at a time.
     ui.step.title = sm.kernel === 'gnc-gm' ? 'One GNC stage: an LM solve at the next μ' : 'One LM trial';
     ui.init.value = sm.init;

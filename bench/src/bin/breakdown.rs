@@ -16,6 +16,7 @@
 use springs_bench::median_ms;
 use springs_scenes::apartment::{apartment, DEFAULT_SEED};
 use springs_scenes::g2o;
+use springs_solver::optimizer::TrialMethod;
 use springs_solver::optimizer::{LevenbergMarquardt, LmConfig, Workspace};
 use springs_solver::{FactorGraph, Ordering, Values};
 

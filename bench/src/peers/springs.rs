@@ -4,6 +4,7 @@
 //! LM re-run with the workspace of the first solve kept — what w15.1 does on
 //! every input, where the topology does not change.
 
+use springs_solver::optimizer::TrialMethod;
 use springs_solver::optimizer::{
     gauss_newton, levenberg_marquardt, GnConfig, LevenbergMarquardt, LmConfig, Workspace,
 };

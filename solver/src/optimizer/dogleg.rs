@@ -42,7 +42,8 @@
 //! assert!((s.values.scalars[0] - 2.0).abs() < 1e-9);
 //! ```
 
-use super::{Report, Solution, Termination, Trial, Workspace};
+use super::stepper::{Iterate, Linearization};
+use super::{Solution, Termination, Trial, TrialMethod, Workspace};
 use crate::error::SolverError;
 use crate::graph::FactorGraph;
 use crate::ordering::Ordering;
@@ -107,15 +108,12 @@ struct Candidates {
 #[derive(Clone, Debug)]
 pub struct Dogleg {
     config: DoglegConfig,
-    values: Values,
-    cost: f64,
+    at: Iterate,
     /// Δ, in the scaled norm; `None` until the first linearization.
     radius: Option<f64>,
-    report: Report,
-    /// The candidates belong to `values`.
-    linearized: bool,
-    /// The workspace already holds the linearization at `values`.
-    prelinearized: bool,
+    /// What the workspace holds for `at.values` ([`Ready`](Linearization::Ready):
+    /// the candidates belong to it).
+    linearization: Linearization,
     candidates: Candidates,
     step: Vec<f64>,
     omega_step: Vec<f64>,
@@ -137,32 +135,15 @@ impl Dogleg {
                 what: "the cost at the initial estimate",
             });
         }
-        let mut report = Report::new(
-            cost,
-            workspace.pattern().nnz(),
-            workspace.cholesky().nnz_l(),
-        );
-        report.trials.reserve(config.max_iterations.min(1000));
         Ok(Dogleg {
+            at: Iterate::start(initial, cost, workspace, config.max_iterations),
             config,
-            values: initial,
-            cost,
             radius: None,
-            report,
-            linearized: false,
-            prelinearized: true,
+            linearization: Linearization::Adopted,
             candidates: Candidates::default(),
             step: Vec::new(),
             omega_step: Vec::new(),
         })
-    }
-
-    pub fn values(&self) -> &Values {
-        &self.values
-    }
-
-    pub fn cost(&self) -> f64 {
-        self.cost
     }
 
     /// The trust-region radius Δ the next trial uses (scaled norm).
@@ -170,21 +151,15 @@ impl Dogleg {
         self.radius
     }
 
-    pub fn report(&self) -> &Report {
-        &self.report
-    }
-
-    pub fn is_done(&self) -> bool {
-        self.report.termination != Termination::Running
-    }
-
     /// Linearizes at the current estimate (unless the workspace holds it)
     /// and computes both candidate steps.
     fn linearize(&mut self, graph: &FactorGraph, ws: &mut Workspace) -> Result<(), SolverError> {
-        if std::mem::replace(&mut self.prelinearized, false) {
+        if std::mem::replace(&mut self.linearization, Linearization::Stale)
+            == Linearization::Adopted
+        {
             ws.check_linearization()?;
         } else {
-            ws.linearize(graph, &self.values)?;
+            ws.linearize(graph, &self.at.values)?;
         }
         let (lo, hi) = (self.config.min_diagonal, self.config.max_diagonal);
         let c = &mut self.candidates;
@@ -228,7 +203,7 @@ impl Dogleg {
         if self.radius.is_none() {
             self.radius = Some(c.gn_norm.max(self.config.min_radius));
         }
-        self.linearized = true;
+        self.linearization = Linearization::Ready;
         Ok(())
     }
 
@@ -282,15 +257,15 @@ impl Dogleg {
         if self.is_done() {
             return Ok(None);
         }
-        if self.report.trials.len() >= self.config.max_iterations {
-            self.report.termination = Termination::MaxIterations;
+        if self.at.report.trials.len() >= self.config.max_iterations {
+            self.at.report.termination = Termination::MaxIterations;
             return Ok(None);
         }
-        if self.cost <= self.config.absolute_tolerance {
-            self.report.termination = Termination::ZeroCost;
+        if self.at.cost <= self.config.absolute_tolerance {
+            self.at.report.termination = Termination::ZeroCost;
             return Ok(None);
         }
-        if !self.linearized {
+        if self.linearization != Linearization::Ready {
             self.linearize(graph, ws)?;
         }
         let radius = self.radius.unwrap_or(self.config.min_radius);
@@ -302,7 +277,7 @@ impl Dogleg {
         let step_norm = self.step.iter().map(|d| d * d).sum::<f64>().sqrt();
         let scaled = scaled_norm(&self.step, &self.candidates.scale);
         ws.delta.clone_from(&self.step);
-        ws.retract_trial(&self.values);
+        ws.retract_trial(&self.at.values);
         let trial_cost = graph.cost(&ws.trial);
         if trial_cost.is_nan() {
             return Err(SolverError::NonFinite {
@@ -310,21 +285,21 @@ impl Dogleg {
             });
         }
         let gain_ratio = if predicted > 0.0 {
-            (self.cost - trial_cost) / predicted
+            (self.at.cost - trial_cost) / predicted
         } else {
             0.0
         };
-        let accepted = trial_cost < self.cost;
+        let accepted = trial_cost < self.at.cost;
         let trial = Trial {
-            iteration: self.report.trials.len() + 1,
-            cost_before: self.cost,
+            iteration: self.at.report.trials.len() + 1,
+            cost_before: self.at.cost,
             cost: trial_cost,
             accepted,
             lambda: radius,
             step_norm,
             gain_ratio,
         };
-        self.report.trials.push(trial);
+        self.at.report.trials.push(trial);
 
         let mut next = radius;
         if gain_ratio > 0.75 {
@@ -335,40 +310,64 @@ impl Dogleg {
         self.radius = Some(next);
 
         if accepted {
-            let decrease = (self.cost - trial_cost) / self.cost;
-            std::mem::swap(&mut self.values, &mut ws.trial);
-            self.cost = trial_cost;
-            self.linearized = false;
+            let decrease = (self.at.cost - trial_cost) / self.at.cost;
+            std::mem::swap(&mut self.at.values, &mut ws.trial);
+            self.at.cost = trial_cost;
+            self.linearization = Linearization::Stale;
             if leg == Leg::GaussNewton && decrease < self.config.relative_tolerance {
-                self.report.termination = Termination::Converged;
+                self.at.report.termination = Termination::Converged;
             } else if step_norm < self.config.step_tolerance {
-                self.report.termination = Termination::SmallStep;
-            } else if self.cost <= self.config.absolute_tolerance {
-                self.report.termination = Termination::ZeroCost;
+                self.at.report.termination = Termination::SmallStep;
+            } else if self.at.cost <= self.config.absolute_tolerance {
+                self.at.report.termination = Termination::ZeroCost;
             }
-        } else if leg == Leg::GaussNewton && predicted <= self.config.relative_tolerance * self.cost
+        } else if leg == Leg::GaussNewton
+            && predicted <= self.config.relative_tolerance * self.at.cost
         {
             // The full Gauss–Newton step promises less than the tolerance
             // and rounding took even that: the estimate is at the minimum.
-            self.report.termination = Termination::Converged;
+            self.at.report.termination = Termination::Converged;
         } else if next < self.config.min_radius {
-            self.report.termination = Termination::TrustRegionTooSmall;
+            self.at.report.termination = Termination::TrustRegionTooSmall;
         }
         Ok(Some(trial))
     }
+}
 
-    /// Steps until the optimizer stops.
-    pub fn run(mut self, graph: &FactorGraph, ws: &mut Workspace) -> Result<Solution, SolverError> {
-        while self.step(graph, ws)?.is_some() {}
-        Ok(self.finish())
+impl TrialMethod for Dogleg {
+    type Config = DoglegConfig;
+
+    fn start(
+        graph: &FactorGraph,
+        workspace: &mut Workspace,
+        initial: Values,
+        config: DoglegConfig,
+    ) -> Result<Self, SolverError> {
+        Dogleg::new(graph, workspace, initial, config)
     }
 
-    /// The estimate and report as they stand.
-    pub fn finish(self) -> Solution {
-        Solution {
-            values: self.values,
-            report: self.report,
-        }
+    fn config(&self) -> &DoglegConfig {
+        &self.config
+    }
+
+    fn ordering(config: &DoglegConfig) -> &Ordering {
+        &config.ordering
+    }
+
+    fn trial(
+        &mut self,
+        graph: &FactorGraph,
+        workspace: &mut Workspace,
+    ) -> Result<Option<Trial>, SolverError> {
+        self.step(graph, workspace)
+    }
+
+    fn iterate(&self) -> &Iterate {
+        &self.at
+    }
+
+    fn into_iterate(self) -> Iterate {
+        self.at
     }
 }
 

@@ -2,7 +2,8 @@
 //! `Ω Δ = −b`, retract, until the relative decrease of J is below tolerance.
 //! No damping: a step may raise the cost, and Gauss–Newton takes it anyway.
 
-use super::{Report, Solution, Termination, Trial, Workspace};
+use super::stepper::Iterate;
+use super::{Solution, Termination, Trial, TrialMethod, Workspace};
 use crate::error::SolverError;
 use crate::graph::FactorGraph;
 use crate::ordering::Ordering;
@@ -28,30 +29,62 @@ impl Default for GnConfig {
     }
 }
 
-/// Solves `graph` from `initial` with Gauss–Newton in a given workspace.
-pub fn gauss_newton_with(
-    graph: &FactorGraph,
-    ws: &mut Workspace,
-    initial: Values,
-    config: &GnConfig,
-) -> Result<Solution, SolverError> {
-    ws.check(graph, &initial)?;
-    let mut values = initial;
-    let mut cost = graph.cost(&values);
-    if !cost.is_finite() {
-        return Err(SolverError::NonFinite {
-            what: "the cost at the initial estimate",
-        });
-    }
-    let mut report = Report::new(cost, ws.pattern().nnz(), ws.cholesky().nnz_l());
-    report.termination = Termination::MaxIterations;
-    report.trials.reserve(config.max_iterations.min(1000));
-    for iteration in 1..=config.max_iterations {
-        if cost <= config.absolute_tolerance {
-            report.termination = Termination::ZeroCost;
-            break;
+/// Gauss–Newton as a state machine: [`trial`](TrialMethod::trial) takes
+/// one undamped step.
+#[derive(Clone, Debug)]
+pub struct GaussNewton {
+    config: GnConfig,
+    at: Iterate,
+}
+
+impl TrialMethod for GaussNewton {
+    type Config = GnConfig;
+
+    fn start(
+        graph: &FactorGraph,
+        ws: &mut Workspace,
+        initial: Values,
+        config: GnConfig,
+    ) -> Result<Self, SolverError> {
+        ws.check(graph, &initial)?;
+        let cost = graph.cost(&initial);
+        if !cost.is_finite() {
+            return Err(SolverError::NonFinite {
+                what: "the cost at the initial estimate",
+            });
         }
-        ws.linearize(graph, &values)?;
+        Ok(GaussNewton {
+            at: Iterate::start(initial, cost, ws, config.max_iterations),
+            config,
+        })
+    }
+
+    fn config(&self) -> &GnConfig {
+        &self.config
+    }
+
+    fn ordering(config: &GnConfig) -> &Ordering {
+        &config.ordering
+    }
+
+    fn trial(
+        &mut self,
+        graph: &FactorGraph,
+        ws: &mut Workspace,
+    ) -> Result<Option<Trial>, SolverError> {
+        if self.is_done() {
+            return Ok(None);
+        }
+        let at = &mut self.at;
+        if at.report.trials.len() >= self.config.max_iterations {
+            at.report.termination = Termination::MaxIterations;
+            return Ok(None);
+        }
+        if at.cost <= self.config.absolute_tolerance {
+            at.report.termination = Termination::ZeroCost;
+            return Ok(None);
+        }
+        ws.linearize(graph, &at.values)?;
         ws.solve(None)?;
         let predicted: f64 = -0.5
             * ws.delta
@@ -60,35 +93,53 @@ pub fn gauss_newton_with(
                 .map(|(d, b)| d * b)
                 .sum::<f64>();
         let step_norm = ws.delta.iter().map(|d| d * d).sum::<f64>().sqrt();
-        ws.retract_trial(&values);
-        std::mem::swap(&mut values, &mut ws.trial);
-        let new_cost = graph.cost(&values);
+        ws.retract_trial(&at.values);
+        std::mem::swap(&mut at.values, &mut ws.trial);
+        let new_cost = graph.cost(&at.values);
         if !new_cost.is_finite() {
             return Err(SolverError::NonFinite {
                 what: "the cost after a Gauss–Newton step",
             });
         }
-        report.trials.push(Trial {
-            iteration,
-            cost_before: cost,
+        let trial = Trial {
+            iteration: at.report.trials.len() + 1,
+            cost_before: at.cost,
             cost: new_cost,
             accepted: true,
             lambda: 0.0,
             step_norm,
             gain_ratio: if predicted > 0.0 {
-                (cost - new_cost) / predicted
+                (at.cost - new_cost) / predicted
             } else {
                 0.0
             },
-        });
-        let relative = (cost - new_cost).abs() / cost;
-        cost = new_cost;
-        if relative < config.relative_tolerance {
-            report.termination = Termination::Converged;
-            break;
+        };
+        at.report.trials.push(trial);
+        let relative = (at.cost - new_cost).abs() / at.cost;
+        at.cost = new_cost;
+        if relative < self.config.relative_tolerance {
+            at.report.termination = Termination::Converged;
         }
+        Ok(Some(trial))
     }
-    Ok(Solution { values, report })
+
+    fn iterate(&self) -> &Iterate {
+        &self.at
+    }
+
+    fn into_iterate(self) -> Iterate {
+        self.at
+    }
+}
+
+/// Solves `graph` from `initial` with Gauss–Newton in a given workspace.
+pub fn gauss_newton_with(
+    graph: &FactorGraph,
+    ws: &mut Workspace,
+    initial: Values,
+    config: &GnConfig,
+) -> Result<Solution, SolverError> {
+    GaussNewton::start(graph, ws, initial, config.clone())?.run(graph, ws)
 }
 
 /// Solves `graph` from `initial` with Gauss–Newton.

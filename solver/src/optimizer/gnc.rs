@@ -54,7 +54,9 @@
 
 use std::fmt;
 
-use super::{LevenbergMarquardt, LmConfig, Report, Workspace};
+use super::{
+    LevenbergMarquardt, LmConfig, Progress, Report, Stepper, Trial, TrialMethod, Workspace,
+};
 use crate::error::SolverError;
 use crate::graph::FactorGraph;
 use crate::kernels::{GncFamily, Kernel, KernelError, Scale, MU_STEP};
@@ -308,7 +310,7 @@ impl GraduatedNonConvexity {
     }
 
     /// Runs one outer iteration. Returns it, or `None` once GNC has stopped.
-    pub fn step(&mut self) -> Result<Option<&GncIteration>, GncError> {
+    pub fn step(&mut self) -> Result<Option<&GncIteration>, SolverError> {
         if self.is_done() {
             return Ok(None);
         }
@@ -361,7 +363,7 @@ impl GraduatedNonConvexity {
     }
 
     /// Step 0: the annealed factors under L2, then μ₀.
-    fn least_squares_start(&mut self) -> Result<&GncIteration, GncError> {
+    fn least_squares_start(&mut self) -> Result<&GncIteration, SolverError> {
         for &(k, _) in &self.targets {
             set_kernel(&mut self.graph, k, Kernel::L2);
         }
@@ -393,17 +395,14 @@ impl GraduatedNonConvexity {
         self.last()
     }
 
-    fn last(&self) -> Result<&GncIteration, GncError> {
-        self.report
-            .iterations
-            .last()
-            .ok_or(GncError::Solver(SolverError::NonFinite {
-                what: "the GNC iteration just solved",
-            }))
+    fn last(&self) -> Result<&GncIteration, SolverError> {
+        self.report.iterations.last().ok_or(SolverError::NonFinite {
+            what: "the GNC iteration just solved",
+        })
     }
 
     /// One LM solve of the current graph from the current values.
-    fn solve(&mut self, mu: Option<f64>) -> Result<(), GncError> {
+    fn solve(&mut self, mu: Option<f64>) -> Result<(), SolverError> {
         let lm = LevenbergMarquardt::new(
             &self.graph,
             &mut self.workspace,
@@ -443,6 +442,72 @@ impl GraduatedNonConvexity {
     }
 }
 
+impl Stepper for GraduatedNonConvexity {
+    fn step(&mut self) -> Result<bool, SolverError> {
+        Ok(GraduatedNonConvexity::step(self)?.is_some())
+    }
+
+    fn is_done(&self) -> bool {
+        GraduatedNonConvexity::is_done(self)
+    }
+
+    fn values(&self) -> &Values {
+        &self.values
+    }
+
+    fn graph(&self) -> &FactorGraph {
+        &self.graph
+    }
+
+    /// The last stage's J under its surrogates (before any, J at the start).
+    fn cost(&self) -> f64 {
+        self.report
+            .iterations
+            .last()
+            .map_or_else(|| self.graph.cost(&self.values), |it| it.cost)
+    }
+
+    fn trials(&self) -> (f64, Vec<&Trial>) {
+        let its = &self.report.iterations;
+        let initial = its
+            .first()
+            .map_or_else(|| self.graph.cost(&self.values), |it| it.lm.initial_cost);
+        (initial, its.iter().flat_map(|it| &it.lm.trials).collect())
+    }
+
+    fn progress(&self) -> Progress {
+        Progress::Stages {
+            stages: self.report.iterations.len(),
+            last_mu: self.report.iterations.last().and_then(|i| i.mu),
+            next_mu: self.mu(),
+            trials: self.report.lm_trials(),
+            termination: self.report.termination,
+        }
+    }
+
+    /// Back to `start` with the target kernels, before the least-squares
+    /// stage; the workspace (its symbolic analysis) is kept.
+    fn restart(&mut self, start: Values) -> Result<(), SolverError> {
+        self.workspace.check(&self.graph, &start)?;
+        if let Some(family) = self.family {
+            for &(k, c) in &self.targets {
+                set_kernel(&mut self.graph, k, family.target(c));
+            }
+        }
+        self.values = start;
+        self.mu = None;
+        self.report.iterations.clear();
+        self.report.termination = GncTermination::Running;
+        Ok(())
+    }
+
+    /// GNC's workspace carries its own settings (Schur, ordering): none is
+    /// handed on.
+    fn into_workspace(self: Box<Self>) -> Option<Box<Workspace>> {
+        None
+    }
+}
+
 fn set_kernel(graph: &mut FactorGraph, k: usize, kernel: Kernel) {
     if let Some(f) = graph.factor_mut(k) {
         f.kernel = kernel;
@@ -460,10 +525,11 @@ fn target_weights(graph: &FactorGraph, targets: &[(usize, Scale)], values: &Valu
         .collect()
 }
 
-fn bad_mu(_: &KernelError, mu: f64) -> GncError {
-    GncError::BadConfig {
-        what: "mu",
-        value: mu,
+/// A μ whose surrogate cannot be built: it (or its square) is not finite,
+/// as when a residual of absurd size sets μ₀.
+fn bad_mu(_: &KernelError, _mu: f64) -> SolverError {
+    SolverError::NonFinite {
+        what: "graduated non-convexity's μ",
     }
 }
 
@@ -475,102 +541,4 @@ pub fn graduated_non_convexity(
     config: &GncConfig,
 ) -> Result<GncSolution, GncError> {
     GraduatedNonConvexity::new(graph, initial, config.clone())?.run()
-}
-
-/// A robust back end by name, as w15.1's kernel menu lists them: a kernel
-/// solved by LM (`l2`, `huber`, `cauchy`, `gm`, `dcs`, `tls`), or graduated
-/// non-convexity towards GM or TLS (`gnc-gm`, `gnc-tls`).
-///
-/// ```
-/// use springs_solver::optimizer::BackEnd;
-/// let b = BackEnd::from_name("gnc-gm", 1.0).unwrap();
-/// assert_eq!(b.kernel().name(), "gm"); // what goes on the robust factors
-/// assert!(b.is_gnc());
-/// assert_eq!(BackEnd::from_name("dcs", 1.0).unwrap().name(), "dcs");
-/// ```
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum BackEnd {
-    /// One LM solve with this kernel on the robust factors.
-    Kernel(Kernel),
-    /// GNC towards the family's kernel with this c.
-    Gnc(GncFamily, Scale),
-}
-
-/// What a [`BackEnd`] returns.
-#[derive(Clone, Debug, PartialEq)]
-pub struct BackEndSolution {
-    pub values: Values,
-    /// The (last) LM solve.
-    pub lm: Report,
-    /// The annealing, for a GNC back end.
-    pub gnc: Option<GncReport>,
-}
-
-impl BackEnd {
-    pub const NAMES: [&'static str; 8] = [
-        "l2", "huber", "cauchy", "gm", "dcs", "tls", "gnc-gm", "gnc-tls",
-    ];
-
-    pub fn from_name(name: &str, param: f64) -> Result<BackEnd, KernelError> {
-        match GncFamily::from_name(name) {
-            Some(family) => Ok(BackEnd::Gnc(family, Scale::new(param)?)),
-            None => Ok(BackEnd::Kernel(Kernel::from_name(name, param)?)),
-        }
-    }
-
-    pub fn name(&self) -> &'static str {
-        match self {
-            BackEnd::Kernel(k) => k.name(),
-            BackEnd::Gnc(f, _) => f.name(),
-        }
-    }
-
-    pub fn is_gnc(&self) -> bool {
-        matches!(self, BackEnd::Gnc(..))
-    }
-
-    /// The kernel to put on the robust factors (for GNC, the one it ends on).
-    pub fn kernel(&self) -> Kernel {
-        match *self {
-            BackEnd::Kernel(k) => k,
-            BackEnd::Gnc(f, c) => f.target(c),
-        }
-    }
-
-    /// Solves `graph` (whose robust factors already carry
-    /// [`kernel`](Self::kernel)) from `initial`: LM with `config.lm`, or GNC.
-    pub fn solve(
-        &self,
-        graph: &FactorGraph,
-        initial: Values,
-        config: &GncConfig,
-    ) -> Result<BackEndSolution, GncError> {
-        match self {
-            BackEnd::Kernel(_) => {
-                let mut ws = Workspace::new(graph, &initial, &config.lm.ordering)?;
-                ws.set_schur(config.lm.schur);
-                let s = LevenbergMarquardt::new(graph, &mut ws, initial, config.lm.clone())?
-                    .run(graph, &mut ws)?;
-                Ok(BackEndSolution {
-                    values: s.values,
-                    lm: s.report,
-                    gnc: None,
-                })
-            }
-            BackEnd::Gnc(..) => {
-                let s = graduated_non_convexity(graph, initial, config)?;
-                let lm = s
-                    .report
-                    .iterations
-                    .last()
-                    .map(|i| i.lm.clone())
-                    .ok_or(GncError::Solver(SolverError::EmptyGraph))?;
-                Ok(BackEndSolution {
-                    values: s.values,
-                    lm,
-                    gnc: Some(s.report),
-                })
-            }
-        }
-    }
 }

@@ -21,14 +21,12 @@
 //! assert!((s.values.scalars[0] - 2.0).abs() < 1e-6);
 //! ```
 
-use super::{Report, Solution, Termination, Trial, Workspace};
+use super::stepper::{Iterate, Linearization};
+use super::{Solution, Termination, Trial, TrialMethod, Workspace};
 use crate::error::SolverError;
 use crate::graph::FactorGraph;
 use crate::ordering::Ordering;
 use crate::variables::Values;
-
-/// Trials whose log is reserved up front (a larger cap grows it as usual).
-const MAX_RESERVED_TRIALS: usize = 1000;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct LmConfig {
@@ -69,23 +67,19 @@ impl Default for LmConfig {
     }
 }
 
-/// Levenberg–Marquardt as a state machine: [`step`](Self::step) runs one
-/// trial, so a figure can animate iterations.
+/// Levenberg–Marquardt as a state machine: [`trial`](TrialMethod::trial)
+/// runs one trial, so a figure can animate iterations.
 #[derive(Clone, Debug)]
 pub struct LevenbergMarquardt {
     config: LmConfig,
-    values: Values,
-    cost: f64,
+    at: Iterate,
     lambda: f64,
-    report: Report,
-    linearized: bool,
-    /// The workspace already holds the linearization at `values`, made
-    /// when the accepted trial was evaluated (still to be checked).
-    prelinearized: bool,
-    /// Evaluate the next trial point by linearizing it (cost and
-    /// linearization from one pass) rather than by its cost alone: chosen
-    /// after an accepted trial, when the next is likely accepted too.
-    fuse_next: bool,
+    /// What the workspace holds for `at.values`. After an accepted trial it
+    /// is [`Adopted`](Linearization::Adopted) when that trial was evaluated
+    /// by linearizing it (cost and linearization from one pass), which LM
+    /// does whenever the trial before was accepted too (the next is likely
+    /// to be); after a rejected one, [`Ready`](Linearization::Ready).
+    linearization: Linearization,
     scaled_diagonal: Vec<f64>,
     /// λ·D for the current trial (kept to reuse its allocation).
     damping: Vec<f64>,
@@ -108,47 +102,18 @@ impl LevenbergMarquardt {
                 what: "the cost at the initial estimate",
             });
         }
-        let mut report = Report::new(
-            cost,
-            workspace.pattern().nnz(),
-            workspace.cholesky().nnz_l(),
-        );
-        // No reallocation of the trial log inside the iteration loop.
-        report
-            .trials
-            .reserve(config.max_iterations.min(MAX_RESERVED_TRIALS));
         Ok(LevenbergMarquardt {
             lambda: config.lambda_initial,
+            at: Iterate::start(initial, cost, workspace, config.max_iterations),
             config,
-            values: initial,
-            cost,
-            report,
-            linearized: false,
-            prelinearized: true,
-            fuse_next: true,
+            linearization: Linearization::Adopted,
             scaled_diagonal: Vec::new(),
             damping: Vec::new(),
         })
     }
 
-    pub fn values(&self) -> &Values {
-        &self.values
-    }
-
-    pub fn cost(&self) -> f64 {
-        self.cost
-    }
-
     pub fn lambda(&self) -> f64 {
         self.lambda
-    }
-
-    pub fn report(&self) -> &Report {
-        &self.report
-    }
-
-    pub fn is_done(&self) -> bool {
-        self.report.termination != Termination::Running
     }
 
     /// Runs one trial. Returns it, or `None` once the optimizer has stopped.
@@ -160,20 +125,25 @@ impl LevenbergMarquardt {
         if self.is_done() {
             return Ok(None);
         }
-        if self.report.trials.len() >= self.config.max_iterations {
-            self.report.termination = Termination::MaxIterations;
+        let at = &mut self.at;
+        if at.report.trials.len() >= self.config.max_iterations {
+            at.report.termination = Termination::MaxIterations;
             return Ok(None);
         }
-        if self.cost <= self.config.absolute_tolerance {
-            self.report.termination = Termination::ZeroCost;
+        if at.cost <= self.config.absolute_tolerance {
+            at.report.termination = Termination::ZeroCost;
             return Ok(None);
         }
-        if !self.linearized {
-            if self.prelinearized {
-                self.prelinearized = false;
+        // A fresh linearization also evaluates the next trial by
+        // linearizing it; a re-solve at a rejected point by its cost alone.
+        let fuse = self.linearization != Linearization::Ready;
+        if fuse {
+            if std::mem::replace(&mut self.linearization, Linearization::Stale)
+                == Linearization::Adopted
+            {
                 ws.check_linearization()?;
             } else {
-                ws.linearize(graph, &self.values)?;
+                ws.linearize(graph, &at.values)?;
             }
             let (lo, hi) = (self.config.min_diagonal, self.config.max_diagonal);
             let omega = &ws.normal.omega;
@@ -184,7 +154,7 @@ impl LevenbergMarquardt {
                     .iter()
                     .map(|&s| omega[s].clamp(lo, hi)),
             );
-            self.linearized = true;
+            self.linearization = Linearization::Ready;
         }
         let lambda = self.lambda;
         self.damping.clear();
@@ -202,9 +172,8 @@ impl LevenbergMarquardt {
                 .map(|((d, a), b)| d * (a * d - b))
                 .sum::<f64>();
         let step_norm = ws.delta.iter().map(|d| d * d).sum::<f64>().sqrt();
-        ws.retract_trial(&self.values);
-        let fused = self.fuse_next;
-        let trial_cost = if fused {
+        ws.retract_trial(&at.values);
+        let trial_cost = if fuse {
             ws.linearize_trial(graph)
         } else {
             graph.cost(&ws.trial)
@@ -215,62 +184,85 @@ impl LevenbergMarquardt {
             });
         }
         let gain_ratio = if predicted > 0.0 {
-            (self.cost - trial_cost) / predicted
+            (at.cost - trial_cost) / predicted
         } else {
             0.0
         };
-        let accepted = trial_cost < self.cost;
+        let accepted = trial_cost < at.cost;
         let trial = Trial {
-            iteration: self.report.trials.len() + 1,
-            cost_before: self.cost,
+            iteration: at.report.trials.len() + 1,
+            cost_before: at.cost,
             cost: trial_cost,
             accepted,
             lambda,
             step_norm,
             gain_ratio,
         };
-        self.report.trials.push(trial);
-        self.fuse_next = accepted;
+        at.report.trials.push(trial);
 
         if accepted {
-            let decrease = (self.cost - trial_cost) / self.cost;
-            std::mem::swap(&mut self.values, &mut ws.trial);
-            self.cost = trial_cost;
-            self.linearized = false;
-            if fused {
+            let decrease = (at.cost - trial_cost) / at.cost;
+            std::mem::swap(&mut at.values, &mut ws.trial);
+            at.cost = trial_cost;
+            self.linearization = if fuse {
                 ws.adopt_trial_linearization();
-                self.prelinearized = true;
-            }
+                Linearization::Adopted
+            } else {
+                Linearization::Stale
+            };
             let factor = (1.0 - (2.0 * gain_ratio - 1.0).powi(3)).max(1.0 / 3.0);
             self.lambda = (self.lambda * factor).max(self.config.lambda_min);
             if decrease < self.config.relative_tolerance {
-                self.report.termination = Termination::Converged;
+                at.report.termination = Termination::Converged;
             } else if step_norm < self.config.step_tolerance {
-                self.report.termination = Termination::SmallStep;
-            } else if self.cost <= self.config.absolute_tolerance {
-                self.report.termination = Termination::ZeroCost;
+                at.report.termination = Termination::SmallStep;
+            } else if at.cost <= self.config.absolute_tolerance {
+                at.report.termination = Termination::ZeroCost;
             }
         } else {
             self.lambda *= 10.0;
             if self.lambda > self.config.lambda_max {
-                self.report.termination = Termination::LambdaTooLarge;
+                at.report.termination = Termination::LambdaTooLarge;
             }
         }
         Ok(Some(trial))
     }
+}
 
-    /// Steps until the optimizer stops.
-    pub fn run(mut self, graph: &FactorGraph, ws: &mut Workspace) -> Result<Solution, SolverError> {
-        while self.step(graph, ws)?.is_some() {}
-        Ok(self.finish())
+impl TrialMethod for LevenbergMarquardt {
+    type Config = LmConfig;
+
+    fn start(
+        graph: &FactorGraph,
+        workspace: &mut Workspace,
+        initial: Values,
+        config: LmConfig,
+    ) -> Result<Self, SolverError> {
+        LevenbergMarquardt::new(graph, workspace, initial, config)
     }
 
-    /// The estimate and report as they stand.
-    pub fn finish(self) -> Solution {
-        Solution {
-            values: self.values,
-            report: self.report,
-        }
+    fn config(&self) -> &LmConfig {
+        &self.config
+    }
+
+    fn ordering(config: &LmConfig) -> &Ordering {
+        &config.ordering
+    }
+
+    fn trial(
+        &mut self,
+        graph: &FactorGraph,
+        workspace: &mut Workspace,
+    ) -> Result<Option<Trial>, SolverError> {
+        self.step(graph, workspace)
+    }
+
+    fn iterate(&self) -> &Iterate {
+        &self.at
+    }
+
+    fn into_iterate(self) -> Iterate {
+        self.at
     }
 }
 

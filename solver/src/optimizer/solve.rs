@@ -41,7 +41,8 @@
 
 use super::{
     dogleg::{Dogleg, DoglegConfig},
-    gauss_newton_with, GnConfig, LevenbergMarquardt, LmConfig, Solution, Termination, Workspace,
+    gauss_newton_with, GnConfig, LevenbergMarquardt, LmConfig, Solution, Termination, TrialMethod,
+    Workspace,
 };
 use crate::error::SolverError;
 use crate::graph::FactorGraph;

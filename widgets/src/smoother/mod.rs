@@ -36,10 +36,12 @@ mod render;
 mod view;
 
 pub use figure::{
-    FileSolve, Readouts, Settings, SmootherError, SmootherFigure, StartName, KERNELS,
-    KERNEL_PARAM_MAX, KERNEL_PARAM_MIN, MAX_LIE, MAX_SEED,
+    FileSolve, Readouts, Settings, SmootherError, SmootherFigure, StartName, BACK_ENDS, MAX_LIE,
+    MAX_SEED,
 };
 pub use hit::{hit_test, HIT_SLOP};
 pub use layout::{layout, SmootherLayout, MAP_MARGIN};
 pub use render::render_smoother;
+/// The menu's entries, typed in the solver.
+pub use springs_solver::optimizer::{BackEndKind, Parameter, Unit};
 pub use view::{Layers, Pose, SmootherView, Spring, SpringKind, Trial};

@@ -9,7 +9,7 @@ use springs_scenes::g2o::{ConvertError, G2oError};
 use springs_scenes::outliers::OutlierError;
 use springs_scenes::scene::SceneError;
 use springs_solver::kernels::KernelError;
-use springs_solver::optimizer::GncError;
+use springs_solver::optimizer::{GncError, OutOfRange as BackEndRange};
 use springs_solver::SolverError;
 
 use crate::input::{CanvasError, OutOfRange};
@@ -41,6 +41,8 @@ pub enum SmootherError {
     Solver(SolverError),
     Gnc(GncError),
     Kernel(KernelError),
+    /// A back end's parameter outside its range.
+    BackEndRange(BackEndRange),
     Scene(SceneError),
     Outlier(OutlierError),
     Apartment(ApartmentError),
@@ -61,7 +63,7 @@ impl fmt::Display for SmootherError {
             SmootherError::UnknownKernel { name } => write!(
                 f,
                 "kernel must be one of {}, got '{name}'",
-                super::settings::KERNELS.join(", ")
+                super::settings::BACK_ENDS.map(|k| k.name()).join(", ")
             ),
             SmootherError::UnknownStart { name } => {
                 write!(f, "init must be 'odometry' or 'bad', got '{name}'")
@@ -72,6 +74,7 @@ impl fmt::Display for SmootherError {
             SmootherError::Solver(e) => write!(f, "{e}"),
             SmootherError::Gnc(e) => write!(f, "{e}"),
             SmootherError::Kernel(e) => write!(f, "{e}"),
+            SmootherError::BackEndRange(e) => write!(f, "{e}"),
             SmootherError::Scene(e) => write!(f, "{e}"),
             SmootherError::Outlier(e) => write!(f, "{e}"),
             SmootherError::Apartment(e) => write!(f, "{e}"),
@@ -100,6 +103,7 @@ wrap!(
     SolverError => Solver,
     GncError => Gnc,
     KernelError => Kernel,
+    BackEndRange => BackEndRange,
     SceneError => Scene,
     OutlierError => Outlier,
     ApartmentError => Apartment,

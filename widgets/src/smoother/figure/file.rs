@@ -29,6 +29,7 @@
 //! ```
 
 use springs_scenes::g2o;
+use springs_solver::optimizer::TrialMethod;
 use springs_solver::optimizer::{LevenbergMarquardt, LmConfig, Termination, Workspace};
 use springs_solver::{FactorGraph, Key};
 use tiny_skia::Pixmap;

@@ -43,9 +43,7 @@ mod tests;
 
 pub use error::SmootherError;
 pub use file::FileSolve;
-pub use settings::{
-    Settings, StartName, KERNELS, KERNEL_PARAM_MAX, KERNEL_PARAM_MIN, MAX_LIE, MAX_SEED,
-};
+pub use settings::{Settings, StartName, BACK_ENDS, MAX_LIE, MAX_SEED};
 
 use std::fmt::Write as _;
 
@@ -59,7 +57,7 @@ use crate::input::{in_range, CanvasSize};
 use super::{hit_test, render_smoother, SmootherView};
 use crate::format::{self, sigma as format_sigma};
 use run::Run;
-use settings::kernel_name;
+use settings::back_end_named;
 use text::{label, plain};
 use workspaces::Workspaces;
 
@@ -256,23 +254,17 @@ impl SmootherFigure {
         self.apply(settings)
     }
 
-    /// One of [`KERNELS`], on both loop closures.
+    /// One of [`BACK_ENDS`], on the robust factors.
     pub fn try_set_kernel(&mut self, name: &str) -> Result<(), SmootherError> {
         let settings = Settings {
-            kernel: kernel_name(name)?,
+            kernel: back_end_named(name)?,
             ..self.settings.clone()
         };
         self.apply(settings)
     }
 
     pub fn try_set_kernel_param(&mut self, value: f64) -> Result<(), SmootherError> {
-        let kernel_param = in_range(
-            "kernel parameter",
-            value,
-            KERNEL_PARAM_MIN,
-            KERNEL_PARAM_MAX,
-            "σ",
-        )?;
+        let kernel_param = self.settings.kernel.check(value)?;
         let settings = Settings {
             kernel_param,
             ..self.settings.clone()

@@ -5,12 +5,13 @@
 //! non-convexity (`gnc-gm`) is a sequence of LM solves, one per μ of its
 //! schedule, and a step is one of those *stages*: the least-squares start,
 //! then each surrogate from nearly convex down to Geman–McClure itself.
+//! Either is a [`Stepper`]; this file does not ask which.
 
 use springs_scenes::outliers::{inject_false_closure, FalseClosure};
 use springs_scenes::scene::{FactorKind, Scene};
 use springs_solver::optimizer::{
-    BackEnd, GncConfig, GncTermination, GraduatedNonConvexity, LevenbergMarquardt, LmConfig,
-    Termination, Trial, Workspace,
+    BackEnd, Bound, GncConfig, GncTermination, GraduatedNonConvexity, LevenbergMarquardt, LmConfig,
+    Progress, Stepper, Termination, Trial,
 };
 use springs_solver::{FactorGraph, Values};
 
@@ -19,42 +20,35 @@ use super::settings::Settings;
 use super::workspaces::Workspaces;
 use super::Readouts;
 
-/// The optimizer behind a run.
-enum Solve {
-    Lm {
-        workspace: Box<Workspace>,
-        lm: Box<LevenbergMarquardt>,
-    },
-    Gnc(Box<GraduatedNonConvexity>),
-}
-
-impl Solve {
-    fn new(
-        graph: &FactorGraph,
-        start: &Values,
-        back_end: BackEnd,
-        workspaces: &mut Workspaces,
-    ) -> Result<Solve, SmootherError> {
-        if back_end.is_gnc() {
-            let gnc = GraduatedNonConvexity::new(graph, start.clone(), GncConfig::default())?;
-            return Ok(Solve::Gnc(Box::new(gnc)));
-        }
-        let config = LmConfig::default();
-        let mut workspace = workspaces.take(graph, start, &config.ordering)?;
-        let lm = LevenbergMarquardt::new(graph, &mut workspace, start.clone(), config)?;
-        Ok(Solve::Lm {
-            workspace,
-            lm: Box::new(lm),
-        })
+/// The back end's stepper: the chapter's LM (in a kept workspace when one
+/// matches the graph's topology), or GNC.
+fn stepper(
+    graph: &FactorGraph,
+    start: &Values,
+    back_end: BackEnd,
+    workspaces: &mut Workspaces,
+) -> Result<Box<dyn Stepper>, SmootherError> {
+    if back_end.is_gnc() {
+        let gnc = GraduatedNonConvexity::new(graph, start.clone(), GncConfig::default())?;
+        return Ok(Box::new(gnc));
     }
+    let config = LmConfig::default();
+    let workspace = workspaces.take(graph, start, &config.ordering)?;
+    let lm = Bound::<LevenbergMarquardt>::with_workspace(
+        graph.clone(),
+        workspace,
+        start.clone(),
+        config,
+    )?;
+    Ok(Box::new(lm))
 }
 
 pub(crate) struct Run {
     pub(crate) scene: Scene,
     pub(crate) false_factor: Option<usize>,
     start: Values,
-    back_end: BackEnd,
-    solve: Solve,
+    gnc: bool,
+    solve: Box<dyn Stepper>,
 }
 
 impl Run {
@@ -83,49 +77,29 @@ impl Run {
             &[FactorKind::LoopClosure, FactorKind::FalseLoopClosure],
             back_end.kernel(),
         );
-        let solve = Solve::new(scene.graph(), start, back_end, workspaces)?;
+        let solve = stepper(scene.graph(), start, back_end, workspaces)?;
         Ok(Run {
             scene,
             false_factor,
             start: start.clone(),
-            back_end,
+            gnc: back_end.is_gnc(),
             solve,
         })
     }
 
     /// Back to the start, before the first step.
     pub(crate) fn reset(&mut self) -> Result<(), SmootherError> {
-        match &mut self.solve {
-            Solve::Lm { workspace, lm } => {
-                **lm = LevenbergMarquardt::new(
-                    self.scene.graph(),
-                    workspace,
-                    self.start.clone(),
-                    LmConfig::default(),
-                )?;
-            }
-            Solve::Gnc(_) => {
-                let mut none = Workspaces::default();
-                self.solve = Solve::new(self.scene.graph(), &self.start, self.back_end, &mut none)?;
-            }
-        }
-        Ok(())
+        Ok(self.solve.restart(self.start.clone())?)
     }
 
-    /// The run's LM workspace, for the next run to reuse.
-    pub(crate) fn into_workspace(self) -> Option<Box<Workspace>> {
-        match self.solve {
-            Solve::Lm { workspace, .. } => Some(workspace),
-            Solve::Gnc(_) => None,
-        }
+    /// The run's workspace, for the next run to reuse.
+    pub(crate) fn into_workspace(self) -> Option<Box<springs_solver::optimizer::Workspace>> {
+        self.solve.into_workspace()
     }
 
     /// One LM trial, or one GNC stage; false once the solve has stopped.
     pub(crate) fn step(&mut self) -> Result<bool, SmootherError> {
-        Ok(match &mut self.solve {
-            Solve::Lm { workspace, lm } => lm.step(self.scene.graph(), workspace)?.is_some(),
-            Solve::Gnc(gnc) => gnc.step()?.is_some(),
-        })
+        Ok(self.solve.step()?)
     }
 
     pub(crate) fn run_to_end(&mut self) -> Result<(), SmootherError> {
@@ -134,68 +108,32 @@ impl Run {
     }
 
     pub(crate) fn is_gnc(&self) -> bool {
-        matches!(self.solve, Solve::Gnc(_))
+        self.gnc
     }
 
     pub(crate) fn done(&self) -> bool {
-        match &self.solve {
-            Solve::Lm { lm, .. } => lm.is_done(),
-            Solve::Gnc(gnc) => gnc.is_done(),
-        }
+        self.solve.is_done()
     }
 
     pub(crate) fn values(&self) -> &Values {
-        match &self.solve {
-            Solve::Lm { lm, .. } => lm.values(),
-            Solve::Gnc(gnc) => gnc.values(),
-        }
+        self.solve.values()
     }
 
     /// The graph with the kernels of the current step: the scene's, or for
     /// GNC the surrogates of the stage last solved. Weights come from here.
     pub(crate) fn graph(&self) -> &FactorGraph {
-        match &self.solve {
-            Solve::Lm { .. } => self.scene.graph(),
-            Solve::Gnc(gnc) => gnc.graph(),
-        }
+        self.solve.graph()
     }
 
     /// J = Σ ρ(eₖ) under [`graph`](Self::graph)'s kernels.
     pub(crate) fn cost(&self) -> f64 {
-        match &self.solve {
-            Solve::Lm { lm, .. } => lm.cost(),
-            Solve::Gnc(gnc) => gnc
-                .report()
-                .iterations
-                .last()
-                .map_or_else(|| gnc.graph().cost(gnc.values()), |it| it.cost),
-        }
-    }
-
-    /// LM trials so far (for GNC, over every stage).
-    pub(crate) fn trials_count(&self) -> usize {
-        match &self.solve {
-            Solve::Lm { lm, .. } => lm.report().iterations(),
-            Solve::Gnc(gnc) => gnc.report().lm_trials(),
-        }
+        self.solve.cost()
     }
 
     /// J before the first trial, and every LM trial so far, in order (for
     /// GNC each stage's trials follow the last, under its own surrogate).
     pub(crate) fn trials(&self) -> (f64, Vec<&Trial>) {
-        match &self.solve {
-            Solve::Lm { lm, .. } => (
-                lm.report().initial_cost,
-                lm.report().trials.iter().collect(),
-            ),
-            Solve::Gnc(gnc) => {
-                let its = &gnc.report().iterations;
-                let initial = its
-                    .first()
-                    .map_or_else(|| gnc.graph().cost(gnc.values()), |it| it.lm.initial_cost);
-                (initial, its.iter().flat_map(|it| &it.lm.trials).collect())
-            }
-        }
+        self.solve.trials()
     }
 
     pub(crate) fn readouts(&self) -> Result<Readouts, SmootherError> {
@@ -206,7 +144,7 @@ impl Run {
             landmark_rmse: scene.landmark_rmse(values)?,
             drift: scene.final_drift(values)?,
             cost: self.cost(),
-            iterations: self.trials_count(),
+            iterations: self.trials().1.len(),
             false_weight: false_factor.map(|f| f.kernel.weight(f.error(values))),
             false_sigma: false_factor.map(|f| f.error(values)),
         })
@@ -219,42 +157,55 @@ impl Run {
 
     /// Where the solve stands, in words.
     pub(crate) fn status(&self) -> String {
-        let n = self.trials_count();
-        let trials = if n == 1 { "trial" } else { "trials" };
-        match &self.solve {
-            Solve::Lm { lm, .. } => match lm.report().termination {
-                Termination::Running if n == 0 => "at the start, before any LM trial".to_string(),
-                Termination::Running => format!("after {n} LM {trials}"),
-                t => format!("{}, after {n} LM {trials}", t.describe()),
-            },
-            Solve::Gnc(gnc) => {
-                let report = gnc.report();
-                let stages = report.iterations.len();
-                let s = if stages == 1 { "stage" } else { "stages" };
-                match (report.termination, gnc.mu()) {
-                    (GncTermination::Running, _) if stages == 0 => {
-                        "at the start, before GNC's least-squares stage".to_string()
-                    }
-                    (GncTermination::Running, Some(mu)) => format!(
-                        "GNC: {stages} {s} solved (last μ = {}), next μ = {}, after {n} LM {trials}",
-                        last_mu(report.iterations.last().and_then(|i| i.mu)),
-                        mu_text(mu)
-                    ),
-                    (GncTermination::Running, None) => {
-                        format!("GNC: {stages} {s}, after {n} LM {trials}")
-                    }
-                    (t, _) => format!(
-                        "GNC {}, after {stages} {s} and {n} LM {trials}",
-                        t.describe()
-                    ),
-                }
-            }
-        }
+        status(self.solve.progress())
     }
 }
 
-fn last_mu(mu: Option<f64>) -> String {
-    mu.map_or_else(|| "∞, least squares".to_string(), mu_text)
+/// A solve's progress in words.
+fn status(progress: Progress) -> String {
+    let trials = |n: usize| if n == 1 { "trial" } else { "trials" };
+    match progress {
+        Progress::Trials {
+            trials: 0,
+            termination: Termination::Running,
+        } => "at the start, before any LM trial".to_string(),
+        Progress::Trials {
+            trials: n,
+            termination: Termination::Running,
+        } => format!("after {n} LM {}", trials(n)),
+        Progress::Trials {
+            trials: n,
+            termination: t,
+        } => format!("{}, after {n} LM {}", t.describe(), trials(n)),
+        Progress::Stages {
+            stages,
+            last_mu,
+            next_mu,
+            trials: n,
+            termination,
+        } => {
+            let s = if stages == 1 { "stage" } else { "stages" };
+            match (termination, next_mu) {
+                (GncTermination::Running, _) if stages == 0 => {
+                    "at the start, before GNC's least-squares stage".to_string()
+                }
+                (GncTermination::Running, Some(mu)) => format!(
+                    "GNC: {stages} {s} solved (last μ = {}), next μ = {}, after {n} LM {}",
+                    last_mu.map_or_else(|| "∞, least squares".to_string(), mu_text),
+                    mu_text(mu),
+                    trials(n)
+                ),
+                (GncTermination::Running, None) => {
+                    format!("GNC: {stages} {s}, after {n} LM {}", trials(n))
+                }
+                (t, _) => format!(
+                    "GNC {}, after {stages} {s} and {n} LM {}",
+                    t.describe(),
+                    trials(n)
+                ),
+            }
+        }
+    }
 }
 
 fn mu_text(mu: f64) -> String {

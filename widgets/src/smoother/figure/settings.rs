@@ -3,20 +3,25 @@
 
 use springs_scenes::apartment::{Start, BAD_START_TURN_BIAS};
 use springs_scenes::outliers::DEFAULT_LIE;
-use springs_solver::optimizer::BackEnd;
+use springs_solver::optimizer::{BackEnd, BackEndKind};
 
 use super::error::SmootherError;
 
 /// The false closure's lie is dialled between 0 and this, in metres.
 pub const MAX_LIE: f64 = 5.0;
-/// The kernel parameter (Huber's k, the others' c) range, in σ.
-pub const KERNEL_PARAM_MIN: f64 = 0.1;
-pub const KERNEL_PARAM_MAX: f64 = 10.0;
 /// The largest seed a JavaScript number holds exactly.
 pub const MAX_SEED: f64 = 9_007_199_254_740_991.0;
 
-/// The back ends w15.1 offers on its loop closures, in menu order.
-pub const KERNELS: [&str; 6] = ["l2", "huber", "cauchy", "gm", "dcs", "gnc-gm"];
+/// The back ends w15.1 offers on its robust factors, in menu order (their
+/// names, labels, parameters and ranges are the solver's [`BackEndKind`]).
+pub const BACK_ENDS: [BackEndKind; 6] = [
+    BackEndKind::L2,
+    BackEndKind::Huber,
+    BackEndKind::Cauchy,
+    BackEndKind::GemanMcClure,
+    BackEndKind::Dcs,
+    BackEndKind::GncGm,
+];
 
 /// Where the optimizer starts.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -61,9 +66,9 @@ pub struct Settings {
     pub inject: bool,
     /// The false closure's error, m.
     pub lie: f64,
-    /// One of [`KERNELS`].
-    pub kernel: &'static str,
-    /// Huber's k, the others' c (σ), DCS's Φ (σ²).
+    /// One of [`BACK_ENDS`].
+    pub kernel: BackEndKind,
+    /// Huber's k, the others' c (σ), DCS's Φ (σ²), in the kind's range.
     pub kernel_param: f64,
     pub start: StartName,
 }
@@ -73,7 +78,7 @@ impl Default for Settings {
         Settings {
             inject: false,
             lie: DEFAULT_LIE,
-            kernel: "l2",
+            kernel: BackEndKind::L2,
             kernel_param: 1.0,
             start: StartName::Odometry,
         }
@@ -83,16 +88,15 @@ impl Default for Settings {
 impl Settings {
     /// The back end the settings name.
     pub fn back_end(&self) -> Result<BackEnd, SmootherError> {
-        Ok(BackEnd::from_name(self.kernel, self.kernel_param)?)
+        Ok(self.kernel.with(self.kernel_param)?)
     }
 }
 
-/// The menu's own spelling of `name`, or the refusal naming the menu.
-pub(crate) fn kernel_name(name: &str) -> Result<&'static str, SmootherError> {
-    KERNELS
-        .iter()
-        .find(|k| **k == name)
-        .copied()
+/// The menu entry named `name`, or the refusal naming the menu.
+pub(crate) fn back_end_named(name: &str) -> Result<BackEndKind, SmootherError> {
+    BACK_ENDS
+        .into_iter()
+        .find(|k| k.name() == name)
         .ok_or_else(|| SmootherError::UnknownKernel {
             name: name.to_string(),
         })
