@@ -15,6 +15,6 @@ render() { # FIGURE FILE WIDTH HEIGHT [OPTIONS…]: the still each element opens
   echo "[build-figures] springs render $1 → $out/$2"
 }
 render smoother w15-1.png 880 420
-render sparsity w15-2.png 880 440
+render sparsity w15-2.png 880 440 --scene loop
 render orderings w15-3.png 880 440 --scene apartment
 render kernels w15-4.png 880 440

@@ -1,6 +1,8 @@
 //! `springs chapter`: every number the chapter cites, beside ours.
 
+use springs_scenes::apartment::DEFAULT_SEED;
 use springs_scenes::chapter::chapter_numbers;
+use springs_scenes::robustness::exercise_5;
 use springs_widgets::format;
 
 use crate::args::{Args, Spec};
@@ -19,7 +21,10 @@ Every number chapter 15 cites, beside the value Springs computes on the
 default scenes (the Apartment loop, seed 42; the hub preset; the worked
 example), with the ratio. Exact numbers must match to 1e-9; the Apartment's
 come from a generator the book did not publish, so ours is calibrated to land
-close (within 25%). A note says why a number cannot match, when it cannot.";
+close (within 25%). A note says why a number cannot match, when it cannot.
+The last line answers exercise 5 on w15.1 (the figure does not give it away):
+the first lie on its slider at which Huber(1)'s RMSE has doubled, and the first
+at which Geman–McClure(1)'s from the bad start has (twice its clean RMSE).";
 
 pub fn run(args: &Args) -> Result<String, Failure> {
     let numbers = chapter_numbers().map_err(|e| Failure::Input(format!("chapter: {e}")))?;
@@ -72,6 +77,9 @@ pub fn run(args: &Args) -> Result<String, Failure> {
             n.note.map_or(String::new(), |w| format!(" ({w})"))
         );
     }
+    let answers =
+        exercise_5(DEFAULT_SEED).map_err(|e| Failure::Input(format!("exercise 5: {e}")))?;
+    outln!(out, "exercise 5: {answers}");
     Ok(out)
 }
 

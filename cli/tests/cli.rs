@@ -176,6 +176,13 @@ fn chapter_prints_every_number_beside_ours() {
     assert_eq!(code, 0, "{stderr}");
     assert!(stdout.contains("worked example: final J"), "{stdout}");
     assert!(!stdout.contains("EXACT — MISMATCH"), "{stdout}");
+    let last = stdout.lines().last().unwrap_or_default();
+    assert!(
+        last.starts_with("exercise 5: Huber doubles at ")
+            && last.contains(" m; GM fails from the bad start at ")
+            && last.ends_with(" m"),
+        "{last}"
+    );
     let (code, stdout, _) = springs(&["chapter", "--json"]);
     assert_eq!(code, 0);
     assert!(stdout.starts_with('[') && stdout.contains("\"ratio\""));

@@ -8,7 +8,9 @@
 //! reflector (nnz(L), fill, flops) are *calibrated*: the Apartment generator
 //! was tuned so that seed 42 lands near them. One of the chapter's numbers
 //! cannot be reached at all — Geman–McClure's weight (inconsistent with its
-//! own residual); it carries a `note` saying why.
+//! own residual); the robust kernels' residuals and weights on the false
+//! factor depend on which factors are guarded (see robustness below). Each
+//! carries a `note` saying why.
 //!
 //! The ordering table's minimum-degree row prints as "2 563 | 14.3% | 9134 k":
 //! the fill column is 91 and the flops column 34 k (the prose says "34
@@ -26,10 +28,14 @@
 //!   one (home): for dead reckoning, "finished 1.66 m from where he started";
 //! * nnz, fill and flops are the symbolic elimination's
 //!   ([`springs_solver::symbolic`]), lower triangle with the diagonal;
-//! * robustness: the [default false closure](FalseClosure::default) with
-//!   the kernel on the **loop closures only** (the true one and the false
-//!   one), as in the chapter's factrs listing; odometry and sightings stay
-//!   L2. The weight is `w = ρ′(e)/e` at the optimum.
+//! * robustness: w15.1's setup ([`crate::robustness`]): the [default false
+//!   closure](FalseClosure::default) with the kernel on **every factor**,
+//!   solved from dead reckoning. The chapter's factrs listing guards only
+//!   the loop closures, under which Geman–McClure cannot be trapped by any
+//!   start ([`crate::outliers`] has the measurements); guarding every
+//!   factor leaves the RMSEs within the calibration but moves the false
+//!   factor's residual and weight, which carry a note saying so. The weight
+//!   is `w = ρ′(e)/e` at the optimum.
 //!
 //! ```no_run
 //! for n in springs_scenes::chapter::chapter_numbers().unwrap() {
@@ -213,6 +219,10 @@ pub fn ordering_table(structure: &GraphStructure) -> Result<Vec<Elimination>, Or
         .collect()
 }
 
+const SETUP_RESIDUAL: &str = "w15.1 guards every factor, the chapter's factrs listing only the \
+     loop closures: with every factor robust the map's x1→x28 errs about 0.4 m against the lie, \
+     so the false factor reads near 24σ, not 34σ, and weighs more";
+
 const GM_WEIGHT: &str = "inconsistent with its own residual: Geman–McClure(1) at 34.7σ weighs \
      1/(1 + 34.7²)² ≈ 7e-7, not 2e-5";
 
@@ -393,16 +403,18 @@ fn robustness_numbers(
         ));
         let w_name = format!("robustness {name}: weight on false factor");
         let w = bad.weight(k, &s.values)?;
+        let e_name = format!("robustness {name}: false factor residual (σ)");
+        // L2's residual and weight do not depend on the scope.
+        let setup = |n: &str, chapter: f64, ours: f64| match (i, scope) {
+            (0, _) | (_, KernelScope::LoopClosures) => ChapterNumber::calibrated(n, chapter, ours),
+            _ => ChapterNumber::unreachable(n, chapter, ours, SETUP_RESIDUAL),
+        };
         out.push(if i == 3 {
             ChapterNumber::unreachable(&w_name, weight[i], w, GM_WEIGHT)
         } else {
-            ChapterNumber::calibrated(&w_name, weight[i], w)
+            setup(&w_name, weight[i], w)
         });
-        out.push(ChapterNumber::calibrated(
-            &format!("robustness {name}: false factor residual (σ)"),
-            residual[i],
-            e,
-        ));
+        out.push(setup(&e_name, residual[i], e));
     }
     Ok(out)
 }

@@ -13,5 +13,6 @@ pub mod ill_conditioned;
 pub mod outliers;
 pub mod presets;
 pub mod rng;
+pub mod robustness;
 pub mod scene;
 pub mod synthetic;

@@ -5,10 +5,10 @@
 //! (x28) mistaken for the corridor by the front door (x1), fifty-odd poses
 //! of evidence apart. The lie is built from
 //! the truth: the true relative pose `xᵢ⁻¹ xⱼ`, with its translation pushed
-//! `error` metres along pose i's heading,
+//! `error` metres back along pose i's heading,
 //!
 //! ```text
-//! xᵢ⁻¹ xⱼ = (tᵢⱼ, θᵢⱼ)   ⇒   δ_false = (tᵢⱼ + (error, 0), θᵢⱼ)      in i's frame
+//! xᵢ⁻¹ xⱼ = (tᵢⱼ, θᵢⱼ)   ⇒   δ_false = (tᵢⱼ − (error, 0), θᵢⱼ)      in i's frame
 //! ```
 //!
 //! and added as a between factor with the loop-closure σ. Its residual at
@@ -17,19 +17,36 @@
 //! measurement, never the keys, so a solver's symbolic factorization (its
 //! [`Workspace`](springs_solver::optimizer::Workspace)) stays valid.
 //!
-//! ## Which factors get the kernel
+//! ## Which factors get the kernel, and where the bad start is
 //!
-//! The chapter's robustness table is reproduced with the kernel on the
-//! loop closures only ([`KernelScope::LoopClosures`], the factrs listing's
-//! choice); odometry and sightings stay L2. Huber's pull then saturates at
-//! kσ but never stops, so the lie still bends the map about half as much
-//! as under L2, while Cauchy and Geman–McClure switch it off. With the
-//! kernel on every factor ([`KernelScope::All`]) the redescending kernels
-//! also discount the odometry's biased corners, and Cauchy comes out
-//! *better* than the clean L2 map — not what the table shows. `All` is the
-//! scope of the bad start ([`apartment_bad_start`](crate::apartment::apartment_bad_start)):
-//! from there Geman–McClure's non-convex objective settles into a wrong map,
-//! while L2, Huber and Cauchy land where they land from dead reckoning.
+//! w15.1 and the chapter's numbers put the kernel on **every factor**
+//! ([`KernelScope::All`], the default), and its bad start is the front end
+//! that believed the lie ([`Start::Relocalized`](crate::apartment::Start)).
+//! That is the setup in which the chapter's claims can be seen; measured
+//! on the Apartment (seed 42, RMSE in m, `scenes/examples/robustness.rs`):
+//!
+//! * With the kernel on the loop closures only (the factrs listing's
+//!   choice) or on the closures and the sightings, odometry under L2,
+//!   Geman–McClure(1) lands on the map it finds from dead reckoning from
+//!   every start tried — turns over-reported by a further 25 or 75 %, the
+//!   relocalized start — at every lie from 0.5 to 5 m. A self-consistent
+//!   wrong map has to *tear* somewhere (a 1.6 m lie cannot be spread over
+//!   the chain without straining every step), and 54 L2 odometry springs
+//!   pull any tear shut: a redescending factor's pull is capped (GM(1)'s
+//!   never exceeds 0.33, an L2 spring's at 1σ), an L2 spring's grows with
+//!   the stretch. Wheels slip too, so the odometry is guarded.
+//! * With the kernel on every factor, from the relocalized start, Huber
+//!   (convex) lands where it lands from dead reckoning; Geman–McClure
+//!   keeps the tear open and the lie in, and fails from about 1.5 m of lie;
+//!   graduated non-convexity, whose first stage is least squares, does not
+//!   care where it starts.
+//! * The bill: GM(1) on every factor also discounts honest 1–3σ residuals,
+//!   so its clean map (0.240) is not the L2 one (0.188). "Clean" for a back
+//!   end is that back end on the graph without the false closure.
+//!
+//! The lie points back along x1's heading: pushed forward instead, the
+//! relocalized start stops trapping Geman–McClure only above 1.7 m, past
+//! the chapter's 1.6.
 //!
 //! ```
 //! use springs_scenes::apartment::apartment;
@@ -124,7 +141,7 @@ impl fmt::Display for OutlierError {
 impl std::error::Error for OutlierError {}
 
 /// The lie: the true `xᵢ⁻¹ xⱼ` with its translation moved `error` metres
-/// along x in i's frame.
+/// back along x in i's frame.
 fn lie(scene: &Scene, from: usize, to: usize, error: f64) -> Result<[f64; 3], OutlierError> {
     if !error.is_finite() {
         return Err(OutlierError::BadNumber {
@@ -146,7 +163,7 @@ fn lie(scene: &Scene, from: usize, to: usize, error: f64) -> Result<[f64; 3], Ou
         return Err(OutlierError::SamePose { pose: from });
     }
     let d: Se2 = truth.poses[from].inverse().compose(&truth.poses[to]);
-    Ok([d.x() + error, d.y(), d.theta()])
+    Ok([d.x() - error, d.y(), d.theta()])
 }
 
 /// Adds the false closure to `scene` and returns its factor index.
@@ -185,13 +202,14 @@ pub fn set_false_closure_error(scene: &mut Scene, metres: f64) -> Result<(), Out
     Ok(())
 }
 
-/// Which factors a robust kernel goes on.
+/// Which factors a robust kernel goes on (see the module doc for why the
+/// default is every factor).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum KernelScope {
     /// The loop closures, true and false (the factrs listing's choice).
-    #[default]
     LoopClosures,
-    /// Every factor.
+    /// Every factor: w15.1's and the chapter numbers' choice.
+    #[default]
     All,
 }
 

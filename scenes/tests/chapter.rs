@@ -38,7 +38,9 @@ fn calibrated_numbers_are_within_a_quarter() {
 fn the_unreachable_numbers_say_why_and_are_few() {
     let all = numbers();
     let noted: Vec<_> = all.iter().filter(|n| n.note.is_some()).collect();
-    assert_eq!(noted.len(), 1, "{noted:?}");
+    // GM's weight, and the robust kernels' residual and weight on the false
+    // factor under w15.1's scope (Huber, Cauchy, GM's residual).
+    assert_eq!(noted.len(), 6, "{noted:?}");
     for n in noted {
         assert!(!n.exact);
         assert!(n.note.is_some_and(|w| w.len() > 40), "{}", n.name);

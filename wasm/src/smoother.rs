@@ -225,6 +225,12 @@ impl Smoother {
         self.readouts().iterations as u32
     }
 
+    /// Factors the kernel has switched off (weight below 0.01).
+    #[wasm_bindgen(getter)]
+    pub fn switched_off(&self) -> u32 {
+        self.readouts().switched_off as u32
+    }
+
     /// `undefined` when no false closure is injected.
     #[wasm_bindgen(getter)]
     pub fn false_weight(&self) -> Option<f64> {
@@ -260,6 +266,11 @@ impl Smoother {
     #[wasm_bindgen(getter)]
     pub fn bad_iterations(&self) -> Option<u32> {
         self.bad_row().map(|r| r.iterations as u32)
+    }
+
+    #[wasm_bindgen(getter)]
+    pub fn bad_switched_off(&self) -> Option<u32> {
+        self.bad_row().map(|r| r.switched_off as u32)
     }
 
     #[wasm_bindgen(getter)]

@@ -28,11 +28,12 @@ const READOUTS = [
   ['drift', 'Final drift', 'm', 'drift', (v) => v.toFixed(2)],
   ['cost', 'J', '', 'cost', (v) => (v >= 1000 ? v.toFixed(0) : v.toFixed(1))],
   ['iterations', 'LM trials', '', 'iterations', (v) => String(v)],
+  ['switched-off', 'Springs switched off', '', 'switched_off', (v) => String(v)],
   ['false-weight', 'False closure weight', '', 'false_weight', (v) => (v >= 0.01 || v === 0 ? v.toFixed(3) : scientific(v))],
   ['false-sigma', 'False closure e', 'σ', 'false_sigma', (v) => (v >= 9.95 ? v.toFixed(0) : v.toFixed(1))],
 ];
 
-/** The back ends on the loop closures, in the facade's menu order (the facade does not export its menu yet). */
+/** The back ends (on every factor), in the facade's menu order (the facade does not export its menu yet). */
 const KERNEL_NAMES = {
   l2: 'L2 (least squares)',
   huber: 'Huber',
@@ -136,7 +137,7 @@ export class SpringsSmoother extends SpringsFigure {
     });
     ui.paramOut = h('output', { for: 'kernel-param' });
     ui.paramName = h('label', { for: 'kernel-param', text: 'Kernel scale' });
-    ui.init = select('init', [['odometry', 'dead reckoning'], ['bad', 'bad start (+25 % turns)']]);
+    ui.init = select('init', [['odometry', 'dead reckoning'], ['bad', 'bad start (believed the lie)']]);
     ui.ellipses = button('ellipses', 'Ellipses', { 'aria-pressed': 'false' });
     ui.step = button('step', 'Step');
     ui.run = button('run', 'Run', { class: 'primary' });
@@ -146,7 +147,7 @@ export class SpringsSmoother extends SpringsFigure {
     ui.controls = h('fieldset', { class: 'controls', disabled: true, 'aria-label': 'Controls' },
       group(caption('Inject'), ui.inject),
       group(h('label', { for: 'lie', text: 'Its error' }), row(ui.lie, ui.lieOut)),
-      group('Kernel on loop closures', ui.kernel),
+      group('Kernel on every factor', ui.kernel),
       group(ui.paramName, row(ui.param, ui.paramOut)),
       group('Start from', ui.init),
       group(caption('Levenberg–Marquardt'), row(ui.step, ui.run, ui.reset)),

@@ -58,7 +58,7 @@ export class SpringsSparsity extends SpringsFigure {
 
   /** Always from a good preset, so a bad attribute is a message, not a dead figure. */
   create() {
-    return new springs.Sparsity('hub');
+    return new springs.Sparsity('loop');
   }
 
   apply(name, value) {

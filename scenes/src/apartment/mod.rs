@@ -184,9 +184,11 @@ pub fn apartment(seed: u64) -> Scene {
         .expect("the default Apartment configuration is valid for every seed")
 }
 
-/// The bad initialization: the same measurements chained with every turn
-/// over-reported by a further [`BAD_START_TURN_BIAS`] (trajectory RMSE
-/// about 6 m, against 0.7 m for dead reckoning).
+/// A start that is bad whatever the lie: the same measurements chained
+/// with every turn over-reported by a further [`BAD_START_TURN_BIAS`]
+/// (trajectory RMSE about 6 m, against 0.7 m for dead reckoning). w15.1's
+/// bad start is another one, [`Start::Relocalized`], which is bad only by
+/// as much as the lie is.
 ///
 /// With the false closure present and a kernel on every factor
 /// ([`KernelScope::All`](crate::outliers::KernelScope::All)), L2, Huber and

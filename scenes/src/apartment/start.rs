@@ -5,10 +5,18 @@
 //! `x̂ₜ₊₁ = x̂ₜ · δₜ`; each landmark is placed by its first sighting through
 //! the pose that made it, `m̂ = x̂ₜ · r(cos β, sin β)`.
 //!
+//! [`Start::Relocalized`] is w15.1's bad start, the one its stat tiles
+//! solve from: the start a front end hands over when it *believed* its own
+//! false loop closure `xᵢ⁻¹ xⱼ ≈ δ_false` (i < j). The odometry is chained as
+//! reported until the robot reaches xⱼ; there it relocalizes,
+//! `x̂ⱼ = x̂ᵢ · δ_false`, and chains on from the lie. The estimate is
+//! self-consistent with the lie everywhere but at the odometry step into
+//! xⱼ, where it tears, and at the true loop closure. With no false closure
+//! in the scene it is dead reckoning.
+//!
 //! [`Start::BadOdometry`] chains the same measurements as if the wheels
-//! over-reported every turn by a further fraction — the bad initialization
-//! of the chapter's stat tiles, from which a convex kernel still finds the
-//! right map and a redescending one may not.
+//! over-reported every turn by a further fraction: a start that is bad
+//! whatever the lie (the solver tests use it).
 
 use nalgebra::Vector2;
 use springs_solver::factors::RangeBearing;
@@ -24,6 +32,9 @@ pub enum Start {
     DeadReckoning,
     /// Chain it with every turn scaled by `1 + extra_turn_bias`.
     BadOdometry { extra_turn_bias: f64 },
+    /// Chain it as reported, relocalizing through the scene's (first) false
+    /// loop closure when the later of its two poses is reached.
+    Relocalized,
 }
 
 /// Why an initial estimate could not be built from a scene.
@@ -66,7 +77,7 @@ impl std::error::Error for StartError {}
 /// number of poses and landmarks).
 pub fn initial_estimate(scene: &Scene, start: Start) -> Result<Values, StartError> {
     let scale = match start {
-        Start::DeadReckoning => 1.0,
+        Start::DeadReckoning | Start::Relocalized => 1.0,
         Start::BadOdometry { extra_turn_bias } if extra_turn_bias.is_finite() => {
             1.0 + extra_turn_bias
         }
@@ -87,6 +98,10 @@ pub fn initial_estimate(scene: &Scene, start: Start) -> Result<Values, StartErro
             _ => None,
         })
         .ok_or(StartError::NoPrior)?;
+    let relocalize = match start {
+        Start::Relocalized => false_closure(scene),
+        _ => None,
+    };
     let mut poses = vec![origin; num_poses];
     let mut placed = vec![false; num_poses];
     placed[0] = true;
@@ -102,6 +117,11 @@ pub fn initial_estimate(scene: &Scene, start: Start) -> Result<Values, StartErro
         let step = Se2::new(d.x(), d.y(), scale * d.theta());
         poses[j] = poses[i].compose(&step);
         placed[j] = true;
+        if let Some((earlier, later, delta)) = relocalize {
+            if j == later && placed[earlier] {
+                poses[j] = poses[earlier].compose(&delta);
+            }
+        }
     }
     if let Some(pose) = placed.iter().position(|p| !p) {
         return Err(StartError::UnreachedPose { pose });
@@ -126,6 +146,23 @@ pub fn initial_estimate(scene: &Scene, start: Start) -> Result<Values, StartErro
         landmarks,
         scalars: Vec::new(),
     })
+}
+
+/// The false closure as (earlier pose, later pose, δ from the earlier to
+/// the later), when the scene has one.
+fn false_closure(scene: &Scene) -> Option<(usize, usize, Se2)> {
+    let k = *scene.indices_of(FactorKind::FalseLoopClosure).first()?;
+    match scene.graph().factor(k).map(|f| &f.model) {
+        Some(FactorModel::Between(b)) => {
+            let (i, j) = b.poses();
+            Some(if i < j {
+                (i, j, b.delta)
+            } else {
+                (j, i, b.delta.inverse())
+            })
+        }
+        _ => None,
+    }
 }
 
 /// `x · r(cos β, sin β)`: where a sighting says the landmark is.

@@ -2,16 +2,41 @@
 //! its replay, the readouts, and the [`SmootherView`] they draw as.
 //!
 //! Every setter validates its input, rebuilds the graph (the false closure
-//! in or out, the back end's kernel on both loop closures as in the
-//! chapter's factrs listing, the chosen start) and solves to the end, so a
-//! change is one call and the next render shows its result. `reset` goes
-//! back to the start and `step` replays the solve one step at a time (an LM
-//! trial, or for graduated non-convexity one stage of its μ schedule). The
-//! second row of stat tiles (`bad_row`) is the same graph solved from the
-//! bad start, always to the end. A page that wants its first frame sooner
-//! builds with [`SmootherFigure::try_new_deferred`]: that row (about three
-//! quarters of the construction's solving: 18 LM trials against 6) waits
-//! for [`SmootherFigure::try_solve_bad_row`] or the first setting change.
+//! in or out, the back end's kernel, the chosen start) and solves to the
+//! end, so a change is one call and the next render shows its result.
+//! `reset` goes back to the start and `step` replays the solve one step at
+//! a time (an LM trial, or for graduated non-convexity one stage of its μ
+//! schedule). The second row of stat tiles (`bad_row`) is the same graph
+//! solved from the bad start, always to the end. A page that wants its
+//! first frame sooner builds with [`SmootherFigure::try_new_deferred`]: that
+//! row waits for [`SmootherFigure::try_solve_bad_row`] or the first setting
+//! change.
+//!
+//! ## The robustness setup
+//!
+//! The chapter's claim is that Huber's answer does not depend on the start
+//! and Geman–McClure's does, completely. Two choices make that visible
+//! (measured, and argued, in `springs_scenes::outliers`):
+//!
+//! * **The kernel guards every factor.** With odometry (or odometry and
+//!   sightings) under L2, no start traps Geman–McClure: a map that agrees
+//!   with the lie must tear somewhere, and L2 springs — whose pull grows
+//!   without bound, where a redescending kernel's is capped — pull every
+//!   tear shut. Guarding the odometry too lets the kernel switch a torn
+//!   spring off, as it would a slipping wheel's.
+//! * **The bad start is the front end that believed the lie**: dead
+//!   reckoning, relocalized through the false closure when the robot
+//!   reaches x28. It is self-consistent with the lie everywhere but at the
+//!   tear into x28 and the true closure home, and it is dead reckoning when
+//!   no lie is injected. A start that is merely bad (turns over-reported by
+//!   a further 75 %) traps Geman–McClure whatever the lie, even at 0 m;
+//!   this one traps it only once the lie is big enough, which is what
+//!   exercise 5 asks the reader to find.
+//!
+//! A back end's clean map is that back end without the false closure: GM(1)
+//! on every factor also discounts honest 2σ residuals (weight 0.04), so its
+//! clean RMSE is 0.240 m, not least squares' 0.188. The tiles' "switched
+//! off" counts the factors whose weight is below 0.01.
 //!
 //! ```
 //! use springs_widgets::smoother::SmootherFigure;
@@ -19,8 +44,14 @@
 //! let clean = fig.readouts().rmse;
 //! fig.try_set_inject(true)?; // the 1.6 m lie on a loop closure
 //! assert!(fig.readouts().rmse > 3.0 * clean);
+//! fig.try_set_kernel("huber")?; // convex: one minimum, whatever the start
+//! let bad = fig.bad_row().unwrap().rmse;
+//! assert!((bad - fig.readouts().rmse).abs() < 0.01 * bad);
 //! fig.try_set_kernel("gm")?;
-//! assert!((fig.readouts().rmse - clean).abs() < 0.1 * clean);
+//! let bad = fig.bad_row().unwrap();
+//! assert!(bad.rmse > 2.0 * fig.readouts().rmse && bad.switched_off > 50);
+//! fig.try_set_kernel("gnc-gm")?; // least squares first: the start is forgotten
+//! assert!(fig.bad_row().unwrap().rmse < 1.1 * fig.readouts().rmse);
 //! assert_eq!(
 //!     fig.try_set_lie(12.0).unwrap_err().to_string(),
 //!     "lie must be between 0 and 5 m, got 12"
@@ -49,9 +80,9 @@ pub use settings::{
 
 use std::fmt::Write as _;
 
-use springs_scenes::apartment::{initial_estimate, ApartmentConfig, FloorPlan, DEFAULT_SEED};
+use springs_scenes::apartment::{ApartmentConfig, FloorPlan, DEFAULT_SEED};
 use springs_scenes::scene::Scene;
-use springs_solver::{Kernel, Values};
+use springs_solver::Kernel;
 use tiny_skia::Pixmap;
 
 use crate::input::{in_range, CanvasSize};
@@ -79,11 +110,13 @@ pub struct Readouts {
     pub false_weight: Option<f64>,
     /// Its whitened residual, σ.
     pub false_sigma: Option<f64>,
+    /// Factors whose weight is below 0.01: switched off by the kernel.
+    pub switched_off: usize,
 }
 
 impl Readouts {
     /// Tile `id` (the DOM's test id: `rmse`, `landmark-rmse`, `drift`,
-    /// `cost`, `iterations`, `false-weight`, `false-sigma`) written as the
+    /// `cost`, `iterations`, `switched-off`, `false-weight`, `false-sigma`) written as the
     /// figure writes it, the weight and the σ as the canvas does; `None`
     /// for an unknown id or a closure that is not in the graph.
     pub fn text(&self, id: &str) -> Option<String> {
@@ -94,6 +127,7 @@ impl Readouts {
             "cost" if self.cost >= 1000.0 => format!("{:.0}", self.cost),
             "cost" => format!("{:.1}", self.cost),
             "iterations" => self.iterations.to_string(),
+            "switched-off" => self.switched_off.to_string(),
             "false-weight" => format::weight(self.false_weight?),
             "false-sigma" => format::sigma_number(self.false_sigma?),
             _ => return None,
@@ -106,8 +140,6 @@ impl Readouts {
 pub struct SmootherFigure {
     base: Scene,
     plan: FloorPlan,
-    /// Dead reckoning and the bad start, for the base scene.
-    starts: [Values; 2],
     settings: Settings,
     run: Run,
     readouts: Readouts,
@@ -148,19 +180,14 @@ impl SmootherFigure {
         let config = ApartmentConfig::default();
         let base = config.build(seed as u64)?;
         let plan = FloorPlan::new(&config.layout);
-        let starts = [
-            initial_estimate(&base, StartName::Odometry.start())?,
-            initial_estimate(&base, StartName::Bad.start())?,
-        ];
         let settings = Settings::default();
         let mut workspaces = Workspaces::default();
-        let mut run = Run::new(&base, &settings, &starts[0], &mut workspaces)?;
+        let mut run = Run::new(&base, &settings, settings.start, &mut workspaces)?;
         run.run_to_end()?;
         let readouts = run.readouts()?;
         Ok(SmootherFigure {
             base,
             plan,
-            starts,
             settings,
             run,
             readouts,
@@ -208,11 +235,7 @@ impl SmootherFigure {
     /// Applies new settings: rebuilds, solves to the end; keeps the old
     /// settings if anything fails.
     fn apply(&mut self, settings: Settings) -> Result<(), SmootherError> {
-        let start = match settings.start {
-            StartName::Odometry => &self.starts[0],
-            StartName::Bad => &self.starts[1],
-        };
-        let mut run = Run::new(&self.base, &settings, start, &mut self.workspaces)?;
+        let mut run = Run::new(&self.base, &settings, settings.start, &mut self.workspaces)?;
         run.run_to_end()?;
         let readouts = run.readouts()?;
         let bad_row = self.solve_bad_row(&settings)?;
@@ -229,7 +252,7 @@ impl SmootherFigure {
     }
 
     fn solve_bad_row(&mut self, settings: &Settings) -> Result<Readouts, SmootherError> {
-        let mut bad = Run::new(&self.base, settings, &self.starts[1], &mut self.workspaces)?;
+        let mut bad = Run::new(&self.base, settings, StartName::Bad, &mut self.workspaces)?;
         bad.run_to_end()?;
         let readouts = bad.readouts();
         if let Some(ws) = bad.into_workspace() {
@@ -256,7 +279,7 @@ impl SmootherFigure {
         self.apply(settings)
     }
 
-    /// One of [`KERNELS`], on both loop closures.
+    /// One of [`KERNELS`], on every factor.
     pub fn try_set_kernel(&mut self, name: &str) -> Result<(), SmootherError> {
         let settings = Settings {
             kernel: kernel_name(name)?,

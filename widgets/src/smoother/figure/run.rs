@@ -6,8 +6,9 @@
 //! schedule, and a step is one of those *stages*: the least-squares start,
 //! then each surrogate from nearly convex down to Geman–McClure itself.
 
+use springs_scenes::apartment::initial_estimate;
 use springs_scenes::outliers::{inject_false_closure, FalseClosure};
-use springs_scenes::scene::{FactorKind, Scene};
+use springs_scenes::scene::Scene;
 use springs_solver::optimizer::{
     BackEnd, GncConfig, GncTermination, GraduatedNonConvexity, LevenbergMarquardt, LmConfig,
     Termination, Trial, Workspace,
@@ -15,9 +16,14 @@ use springs_solver::optimizer::{
 use springs_solver::{FactorGraph, Values};
 
 use super::error::SmootherError;
-use super::settings::Settings;
+use super::settings::{Settings, StartName};
 use super::workspaces::Workspaces;
 use super::Readouts;
+
+/// A factor whose IRLS weight is below this pulls with less than a
+/// hundredth of its least-squares pull: the tiles count it as switched off
+/// (Geman–McClure(1) beyond 3σ, Cauchy(1) beyond 10σ, Huber(1) beyond 100σ).
+pub(crate) const SWITCHED_OFF: f64 = 0.01;
 
 /// The optimizer behind a run.
 enum Solve {
@@ -58,12 +64,13 @@ pub(crate) struct Run {
 }
 
 impl Run {
-    /// Builds the run's graph and its solver, taking a kept workspace when
-    /// one matches the graph's topology.
+    /// Builds the run's graph, its start (`start`, built from the graph: the
+    /// bad start relocalizes through its false closure) and its solver,
+    /// taking a kept workspace when one matches the graph's topology.
     pub(crate) fn new(
         base: &Scene,
         settings: &Settings,
-        start: &Values,
+        start: StartName,
         workspaces: &mut Workspaces,
     ) -> Result<Run, SmootherError> {
         let mut scene = base.clone();
@@ -76,18 +83,16 @@ impl Run {
         } else {
             None
         };
-        // The kernel on both loop closures, as in the chapter's factrs
-        // listing; for GNC, the kernel it anneals towards.
+        // The kernel on every factor (springs_scenes::outliers says why);
+        // for GNC, the kernel it anneals towards.
         let back_end = settings.back_end()?;
-        scene.set_kernel_on(
-            &[FactorKind::LoopClosure, FactorKind::FalseLoopClosure],
-            back_end.kernel(),
-        );
-        let solve = Solve::new(scene.graph(), start, back_end, workspaces)?;
+        scene.set_kernel(back_end.kernel());
+        let start = initial_estimate(&scene, start.start())?;
+        let solve = Solve::new(scene.graph(), &start, back_end, workspaces)?;
         Ok(Run {
             scene,
             false_factor,
-            start: start.clone(),
+            start,
             back_end,
             solve,
         })
@@ -209,6 +214,12 @@ impl Run {
             iterations: self.trials_count(),
             false_weight: false_factor.map(|f| f.kernel.weight(f.error(values))),
             false_sigma: false_factor.map(|f| f.error(values)),
+            switched_off: self
+                .graph()
+                .factors()
+                .iter()
+                .filter(|f| f.kernel.weight(f.error(values)) < SWITCHED_OFF)
+                .count(),
         })
     }
 

@@ -1,7 +1,7 @@
 //! The figure's controls as validated values: the false closure in or out
-//! and its lie, the robust back end on the loop closures, and the start.
+//! and its lie, the robust back end on every factor, and the start.
 
-use springs_scenes::apartment::{Start, BAD_START_TURN_BIAS};
+use springs_scenes::apartment::Start;
 use springs_scenes::outliers::DEFAULT_LIE;
 use springs_solver::optimizer::BackEnd;
 
@@ -15,7 +15,7 @@ pub const KERNEL_PARAM_MAX: f64 = 10.0;
 /// The largest seed a JavaScript number holds exactly.
 pub const MAX_SEED: f64 = 9_007_199_254_740_991.0;
 
-/// The back ends w15.1 offers on its loop closures, in menu order.
+/// The back ends w15.1 offers, in menu order.
 pub const KERNELS: [&str; 6] = ["l2", "huber", "cauchy", "gm", "dcs", "gnc-gm"];
 
 /// Where the optimizer starts.
@@ -23,7 +23,9 @@ pub const KERNELS: [&str; 6] = ["l2", "huber", "cauchy", "gm", "dcs", "gnc-gm"];
 pub enum StartName {
     /// Dead reckoning: the odometry chained as reported.
     Odometry,
-    /// The chapter's bad start: every turn over-reported by a further 25 %.
+    /// The bad start: the front end that believed the false closure
+    /// relocalized through it ([`Start::Relocalized`]); dead reckoning
+    /// while no false closure is injected.
     Bad,
 }
 
@@ -48,9 +50,7 @@ impl StartName {
     pub(crate) fn start(self) -> Start {
         match self {
             StartName::Odometry => Start::DeadReckoning,
-            StartName::Bad => Start::BadOdometry {
-                extra_turn_bias: BAD_START_TURN_BIAS,
-            },
+            StartName::Bad => Start::Relocalized,
         }
     }
 }

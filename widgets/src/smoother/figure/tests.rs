@@ -34,7 +34,28 @@ fn inject_hurts_and_a_robust_kernel_heals() {
     assert!(s.readouts().false_weight.unwrap() < 1e-2);
     s.try_set_inject(false).unwrap();
     assert_eq!(s.readouts().false_sigma, None);
-    assert!((s.readouts().rmse - clean).abs() < 0.05);
+    // GM's own clean map: the lie moved it by less than 10 %.
+    let gm_clean = s.readouts().rmse;
+    assert!((gm - gm_clean).abs() < 0.1 * gm_clean, "{gm} vs {gm_clean}");
+}
+
+/// The chapter's claim at its 1.6 m lie (kernel on every factor, bad start
+/// relocalized through the lie): convex Huber lands on one map from both
+/// starts; Geman–McClure keeps the lie from the bad start, with many
+/// springs switched off.
+#[test]
+fn huber_ignores_the_start_and_geman_mcclure_does_not() {
+    let mut s = figure();
+    s.try_set_kernel("gm").unwrap();
+    let gm_clean = s.readouts().rmse;
+    s.try_set_inject(true).unwrap();
+    let bad = *s.bad_row().unwrap();
+    assert!(bad.rmse >= 2.0 * gm_clean, "{} vs {gm_clean}", bad.rmse);
+    assert!(bad.switched_off > s.readouts().switched_off + 20, "{bad:?}");
+    assert_eq!(bad.text("switched-off"), Some(bad.switched_off.to_string()));
+    s.try_set_kernel("huber").unwrap();
+    let (a, b) = (s.readouts().rmse, s.bad_row().unwrap().rmse);
+    assert!((a - b).abs() < 0.01 * a, "{a} vs {b}");
 }
 
 #[test]
@@ -93,16 +114,20 @@ fn render_and_hover_name_a_spring() {
     assert!(s.worst().contains("false loop closure"));
 }
 
-/// Measured (seed 42, 1.6 m lie, parameter 1): clean 0.1875 m, L2 0.7307,
-/// GM 0.1910, DCS 0.1878, GNC-GM 0.1913 (15 stages, 42 LM trials).
+/// Measured (seed 42, 1.6 m lie, parameter 1, RMSE in m, clean / odometry
+/// start / bad start): L2 0.188 / 0.702 / 0.702, DCS 0.179 / 0.179 / 0.179,
+/// GNC-GM 0.245 / 0.245 / 0.245.
 #[test]
 fn dcs_and_gnc_gm_heal_the_false_closure_from_either_start() {
     let mut s = figure();
-    let clean = s.readouts().rmse;
+    let l2_clean = s.readouts().rmse;
     s.try_set_inject(true).unwrap();
-    assert!(s.readouts().rmse > 3.0 * clean);
+    assert!(s.readouts().rmse > 3.0 * l2_clean);
     for kernel in ["dcs", "gnc-gm"] {
+        s.try_set_inject(false).unwrap();
         s.try_set_kernel(kernel).unwrap();
+        let clean = s.readouts().rmse;
+        s.try_set_inject(true).unwrap();
         let bad = *s.bad_row().expect("a setting change solves both rows");
         for (row, r) in [("odometry", *s.readouts()), ("bad", bad)] {
             assert!(

@@ -1,0 +1,72 @@
+//! w15.1's robustness setup keeps the chapter's claims visible at its 1.6 m
+//! lie (kernel on every factor, bad start relocalized through the lie), and
+//! exercise 5 has answers inside the slider's range.
+
+use springs_scenes::apartment::{apartment, initial_estimate, Start, DEFAULT_SEED};
+use springs_scenes::outliers::{inject_false_closure, FalseClosure, DEFAULT_LIE};
+use springs_scenes::robustness::{exercise_5, first_doubling, rmse, SolveFrom, MAX_LIE};
+use springs_solver::Kernel;
+
+fn huber() -> Kernel {
+    Kernel::huber(1.0).unwrap()
+}
+
+fn gm() -> Kernel {
+    Kernel::geman_mcclure(1.0).unwrap()
+}
+
+#[test]
+fn huber_does_not_care_where_it_starts() {
+    let scene = apartment(DEFAULT_SEED);
+    let a = rmse(&scene, huber(), Some(DEFAULT_LIE), SolveFrom::DeadReckoning).unwrap();
+    let b = rmse(&scene, huber(), Some(DEFAULT_LIE), SolveFrom::BadStart).unwrap();
+    assert!((a - b).abs() < 0.01 * a, "{a} vs {b}");
+}
+
+#[test]
+fn geman_mcclure_rejects_the_lie_from_dead_reckoning_but_not_from_the_bad_start() {
+    let scene = apartment(DEFAULT_SEED);
+    let clean = rmse(&scene, gm(), None, SolveFrom::DeadReckoning).unwrap();
+    let a = rmse(&scene, gm(), Some(DEFAULT_LIE), SolveFrom::DeadReckoning).unwrap();
+    let b = rmse(&scene, gm(), Some(DEFAULT_LIE), SolveFrom::BadStart).unwrap();
+    assert!((a - clean).abs() < 0.1 * clean, "{a} vs clean {clean}");
+    assert!(b >= 2.0 * clean, "{b} vs clean {clean}");
+}
+
+#[test]
+fn the_bad_start_believes_the_lie_and_is_dead_reckoning_without_one() {
+    let mut scene = apartment(DEFAULT_SEED);
+    let dr = initial_estimate(&scene, Start::DeadReckoning).unwrap();
+    assert_eq!(initial_estimate(&scene, Start::Relocalized).unwrap(), dr);
+    let k = inject_false_closure(&mut scene, &FalseClosure::default()).unwrap();
+    let bad = initial_estimate(&scene, Start::Relocalized).unwrap();
+    // The false closure holds exactly; everything before x28 is dead reckoning.
+    assert!(scene.graph().factors()[k].error(&bad) < 1e-9);
+    assert_eq!(bad.poses[..28], dr.poses[..28]);
+    assert!(scene.graph().factors()[k].error(&dr) > 10.0);
+}
+
+#[test]
+fn exercise_5_has_answers_inside_the_slider() {
+    let e = exercise_5(DEFAULT_SEED).unwrap();
+    let (h, g) = (e.huber.unwrap(), e.gm.unwrap());
+    for d in [h, g] {
+        assert!(d.lie > 0.0 && d.lie <= MAX_LIE, "{d:?}");
+        assert!(d.rmse >= 2.0 * d.clean);
+    }
+    // GM fails from the bad start by the chapter's lie; Huber doubles before.
+    assert!(g.lie <= DEFAULT_LIE + 1e-9 && h.lie < g.lie, "{e}");
+    assert_eq!(
+        e.to_string(),
+        format!(
+            "Huber doubles at {:.1} m; GM fails from the bad start at {:.1} m",
+            h.lie, g.lie
+        )
+    );
+    // From dead reckoning GM never fails.
+    let scene = apartment(DEFAULT_SEED);
+    assert_eq!(
+        first_doubling(&scene, gm(), SolveFrom::DeadReckoning).unwrap(),
+        None
+    );
+}
