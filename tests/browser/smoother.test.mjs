@@ -37,6 +37,22 @@ async function changed(id, before) {
   return readout(id);
 }
 
+/** The RMSE with the false closure out, read by toggling inject off and on again. */
+async function cleanOf(inject) {
+  const injected = (want) => page.waitForFunction(
+    (want) => (document.querySelector('springs-smoother').shadowRoot
+      .querySelector('[data-testid="false-weight"]').dataset.value !== '') === want,
+    want,
+    { timeout: 10_000 },
+  );
+  await inject.click();
+  await injected(false);
+  const clean = await readout('rmse');
+  await inject.click();
+  await injected(true);
+  return clean;
+}
+
 test('w15.1: rmse near 0.2, inject raises it threefold, Geman–McClure brings it back', async () => {
   const fig = smoother();
   for (const id of ['rmse', 'landmark-rmse', 'drift', 'cost', 'iterations', 'false-weight', 'false-sigma']) {
@@ -63,10 +79,13 @@ test('w15.1: rmse near 0.2, inject raises it threefold, Geman–McClure brings i
   );
   await fig.getByTestId('kernel').selectOption('gm');
   const gm = await changed('rmse', injected);
-  assert.ok(Math.abs(gm - clean) <= 0.1 * clean, `Geman–McClure RMSE ${gm} vs clean ${clean}`);
+  assert.ok(gm < injected / 2, `Geman–McClure RMSE ${gm} vs least squares' ${injected}`);
   assert.ok((await readout('false-weight')) < 0.01);
   assert.ok((await readout('false-sigma')) > 10);
   await fig.screenshot({ path: join(ARTIFACTS, 'w15-1-geman-mcclure.png') });
+  // Back near its own clean map (GM on every factor: not least squares' map).
+  const gmClean = await cleanOf(inject);
+  assert.ok(Math.abs(gm - gmClean) <= 0.1 * gmClean, `Geman–McClure RMSE ${gm} vs its clean ${gmClean}`);
   assert.deepEqual(problems, []);
 });
 
@@ -75,13 +94,15 @@ test('w15.1: the robustness ladder — dcs and gnc-gm each bring rmse back near 
   const inject = fig.getByTestId('inject');
   await fig.getByTestId('kernel').selectOption('l2');
   if ((await inject.getAttribute('aria-pressed')) === 'true') await inject.click();
-  const clean = await readout('rmse');
+  const l2Clean = await readout('rmse');
   await inject.click();
-  let previous = await changed('rmse', clean);
-  // Measured in Chromium: clean 0.1875 m, L2 0.731, DCS 0.1878, GNC-GM 0.1913.
+  let previous = await changed('rmse', l2Clean);
+  // Measured in Chromium (RMSE m, clean / with the lie): L2 0.188 / 0.702,
+  // DCS 0.179 / 0.179, GNC-GM 0.245 / 0.245; each against its own clean map.
   for (const kernel of ['dcs', 'gnc-gm']) {
     await fig.getByTestId('kernel').selectOption(kernel);
     const rmse = await changed('rmse', previous);
+    const clean = await cleanOf(inject);
     assert.ok(Math.abs(rmse - clean) <= 0.1 * clean, `${kernel}: RMSE ${rmse} vs clean ${clean}`);
     assert.ok(Math.abs((await readout('bad-rmse')) - clean) <= 0.1 * clean, `${kernel} from the bad start`);
     assert.ok((await readout('false-weight')) < 1e-4, `${kernel}: the false closure still pulls`);

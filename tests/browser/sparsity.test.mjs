@@ -200,7 +200,10 @@ test('w15.2 an embedded element with a bad preset shows the error, not a dead fi
   await page.waitForSelector('#embedded[data-ready]', { timeout: 30_000 });
   const el = page.locator('#embedded');
   assert.match(await el.locator('.status').textContent(), /unknown preset "office"/);
+  // It falls back to the loop graph, where the page's figure opens (exercise 4 starts there).
+  assert.equal(await el.getByTestId('preset').inputValue(), 'loop');
   await el.getByTestId('ordering').selectOption('landmarks-first');
+  await el.getByTestId('preset').selectOption('hub');
   assert.equal(Number(await el.getByTestId('nnz-l').getAttribute('data-value')), 351);
   await page.evaluate(() => document.getElementById('embedded').remove());
 });

@@ -159,6 +159,7 @@ test('w15.1 draws its first frame before solving the bad-start row, which then l
     const out = {
       shown: ids.map((id) => Number(root.querySelector(`[data-testid="bad-${id}"]`).dataset.value)),
       full: [full.bad_rmse, full.bad_landmark_rmse, full.bad_drift, full.bad_cost, full.bad_iterations],
+      mainTrials: full.iterations,
       row: root.querySelector('[data-testid="bad-rmse"]').closest('.tilerow').dataset.state,
       busy: root.querySelector('[data-testid="bad-rmse"]').closest('.tilerow').getAttribute('aria-busy'),
       name: root.querySelector('.tilerow.alt .rowname').textContent,
@@ -167,7 +168,9 @@ test('w15.1 draws its first frame before solving the bad-start row, which then l
     return out;
   });
   assert.deepEqual(shown.shown, shown.full);
-  assert.ok(shown.full[4] > 6, `the bad start takes more trials: ${shown.full[4]}`);
+  // No lie is injected yet, so the bad start (the front end that believed the
+  // lie) is dead reckoning: the row is solved all the same, to the same trials.
+  assert.ok(shown.full[4] > 0 && shown.full[4] === shown.mainTrials, `the bad start's trials: ${shown.full[4]} vs ${shown.mainTrials}`);
   assert.deepEqual([shown.row, shown.busy, shown.name], ['solved', 'false', 'from the bad start']);
   assert.deepEqual(problems, []);
 });

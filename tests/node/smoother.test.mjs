@@ -95,13 +95,16 @@ test('renders straight RGBA into wasm memory, and names springs', () => {
 
 test('the robustness ladder: dcs and gnc-gm bring the false closure back, gnc-gm replays stage by stage', () => {
   const s = new Smoother('apartment', 42);
-  const clean = s.rmse;
   s.set_inject(true);
   const l2 = s.rmse;
   for (const kernel of ['dcs', 'gnc-gm']) {
     s.set_kernel(kernel);
     assert.equal(s.kernel, kernel);
-    // Measured: clean 0.1875 m, L2 0.731, DCS 0.1878, GNC-GM 0.1913.
+    // Each against its own clean map (the kernel is on every factor).
+    // Measured (m, clean / with the lie): DCS 0.179 / 0.179, GNC-GM 0.245 / 0.245.
+    s.set_inject(false);
+    const clean = s.rmse;
+    s.set_inject(true);
     assert.ok(Math.abs(s.rmse - clean) <= 0.1 * clean, `${kernel}: rmse ${s.rmse} vs clean ${clean}`);
     assert.ok(Math.abs(s.bad_rmse - clean) <= 0.1 * clean, `${kernel} from the bad start: ${s.bad_rmse}`);
     assert.ok(s.false_weight < 1e-4, `${kernel}: weight ${s.false_weight}`);
