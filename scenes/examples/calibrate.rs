@@ -11,9 +11,10 @@
 
 use std::time::{Duration, Instant};
 
-use springs_scenes::apartment::{apartment, apartment_bad_start, DEFAULT_SEED};
+use springs_scenes::apartment::{apartment, initial_estimate, Start, DEFAULT_SEED};
 use springs_scenes::chapter::{chapter_numbers, smooth, table_kernels};
 use springs_scenes::outliers::{with_false_closure, FalseClosure, KernelScope};
+use springs_solver::Kernel;
 
 fn main() {
     let numbers = match chapter_numbers() {
@@ -55,13 +56,21 @@ fn main() {
 }
 
 /// The stat tiles' bad-init row: RMSE with the false closure present and
-/// the kernel on every factor, from dead reckoning and from the bad start.
+/// the kernel on every factor, from dead reckoning and from the bad start
+/// (relocalized through the false closure; `examples/robustness.rs` has the
+/// lie-by-lie table).
 fn bad_start() -> Result<(), Box<dyn std::error::Error>> {
     let clean = apartment(DEFAULT_SEED);
-    let bad_start = apartment_bad_start(DEFAULT_SEED);
+    let (lied, _) = with_false_closure(
+        &clean,
+        &FalseClosure::default(),
+        Kernel::L2,
+        KernelScope::All,
+    )?;
+    let bad_start = initial_estimate(&lied, Start::Relocalized)?;
     println!();
     println!(
-        "bad start (false closure present, kernel on every factor): initial RMSE {:.3} m (dead reckoning {:.3} m)",
+        "bad start (relocalized through the false closure, kernel on every factor): initial RMSE {:.3} m (dead reckoning {:.3} m)",
         clean.trajectory_rmse(&bad_start)?,
         clean.trajectory_rmse(&clean.initial)?
     );

@@ -94,7 +94,7 @@ impl Smoother {
     }
 
     /// `l2`, `huber`, `cauchy`, `gm`, `dcs` or `gnc-gm` (graduated
-    /// non-convexity towards Geman–McClure), on both loop closures.
+    /// non-convexity towards Geman–McClure), on every factor.
     pub fn set_kernel(&mut self, name: Text) -> Result<(), JsError> {
         let name = text("kernel", &name)?;
         self.figure.try_set_kernel(&name).map_err(js)
