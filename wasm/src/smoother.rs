@@ -95,7 +95,7 @@ impl Smoother {
     }
 
     /// `l2`, `huber`, `cauchy`, `gm`, `dcs` or `gnc-gm` (graduated
-    /// non-convexity towards Geman–McClure), on both loop closures.
+    /// non-convexity towards Geman–McClure), on every factor.
     pub fn set_kernel(&mut self, name: Text) -> Result<(), JsError> {
         let name = text("kernel", &name)?;
         self.figure.try_set_kernel(&name).map_err(js)
@@ -232,6 +232,12 @@ impl Smoother {
         self.readouts().iterations as u32
     }
 
+    /// Factors the kernel has switched off (weight below 0.01).
+    #[wasm_bindgen(getter)]
+    pub fn switched_off(&self) -> u32 {
+        self.readouts().switched_off as u32
+    }
+
     /// `undefined` when no false closure is injected.
     #[wasm_bindgen(getter)]
     pub fn false_weight(&self) -> Option<f64> {
@@ -267,6 +273,11 @@ impl Smoother {
     #[wasm_bindgen(getter)]
     pub fn bad_iterations(&self) -> Option<u32> {
         self.bad_row().map(|r| r.iterations as u32)
+    }
+
+    #[wasm_bindgen(getter)]
+    pub fn bad_switched_off(&self) -> Option<u32> {
+        self.bad_row().map(|r| r.switched_off as u32)
     }
 
     #[wasm_bindgen(getter)]

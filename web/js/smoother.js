@@ -28,6 +28,7 @@ const READOUTS = [
   ['drift', 'Final drift', 'm', 'drift', (v) => v.toFixed(2)],
   ['cost', 'J', '', 'cost', (v) => (v >= 1000 ? v.toFixed(0) : v.toFixed(1))],
   ['iterations', 'LM trials', '', 'iterations', (v) => String(v)],
+  ['switched-off', 'Springs switched off', '', 'switched_off', (v) => String(v)],
   ['false-weight', 'False closure weight', '', 'false_weight', (v) => (v >= 0.01 || v === 0 ? v.toFixed(3) : scientific(v))],
   ['false-sigma', 'False closure e', 'σ', 'false_sigma', (v) => (v >= 9.95 ? v.toFixed(0) : v.toFixed(1))],
 ];
@@ -101,9 +102,10 @@ export class SpringsSmoother extends SpringsFigure {
 
   /**
    * The bad-start row, solved once the first frame is on screen: nothing
-   * drawn depends on it (it is the second row of tiles), and its solve is
-   * about three quarters of the construction's (18 LM trials against 6), so
-   * the reader gets the figure first. Until then its tiles read "solving…";
+   * drawn depends on it (it is the second row of tiles), and it is about
+   * half of the construction's solving (6 LM trials of 12 at first; with the
+   * lie, Geman–McClure takes 58 and 52, GNC 130 and 131), so the reader gets
+   * the figure first. Until then its tiles read "solving…";
    * a setting change meanwhile solves both rows itself. Resolves once done:
    * the next figure's turn waits for it.
    */
@@ -133,7 +135,7 @@ export class SpringsSmoother extends SpringsFigure {
     });
     ui.paramOut = h('output', { for: 'kernel-param' });
     ui.paramName = h('label', { for: 'kernel-param', text: 'Kernel scale' });
-    ui.init = select('init', [['odometry', 'dead reckoning'], ['bad', 'bad start (+25 % turns)']]);
+    ui.init = select('init', [['odometry', 'dead reckoning'], ['bad', 'bad start (believed the lie)']]);
     ui.ellipses = button('ellipses', 'Ellipses', { 'aria-pressed': 'false' });
     ui.step = button('step', 'Step');
     ui.run = button('run', 'Run', { class: 'primary' });
@@ -143,7 +145,7 @@ export class SpringsSmoother extends SpringsFigure {
     ui.controls = h('fieldset', { class: 'controls', disabled: true, 'aria-label': 'Controls' },
       group(caption('Inject'), ui.inject),
       group(h('label', { for: 'lie', text: 'Its error' }), row(ui.lie, ui.lieOut)),
-      group('Kernel on loop closures', ui.kernel),
+      group('Kernel on every factor', ui.kernel),
       group(ui.paramName, row(ui.param, ui.paramOut)),
       group('Start from', ui.init),
       group(caption('Levenberg–Marquardt'), row(ui.step, ui.run, ui.reset)),

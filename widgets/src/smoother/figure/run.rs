@@ -7,8 +7,9 @@
 //! then each surrogate from nearly convex down to Geman–McClure itself.
 //! Either is a [`Stepper`]; this file does not ask which.
 
+use springs_scenes::apartment::initial_estimate;
 use springs_scenes::outliers::{inject_false_closure, FalseClosure};
-use springs_scenes::scene::{FactorKind, Scene};
+use springs_scenes::scene::Scene;
 use springs_solver::optimizer::{
     BackEnd, Bound, GncConfig, GncTermination, GraduatedNonConvexity, LevenbergMarquardt, LmConfig,
     Progress, Stepper, Termination, Trial,
@@ -16,9 +17,14 @@ use springs_solver::optimizer::{
 use springs_solver::{FactorGraph, Values};
 
 use super::error::SmootherError;
-use super::settings::Settings;
+use super::settings::{Settings, StartName};
 use super::workspaces::Workspaces;
 use super::Readouts;
+
+/// A factor whose IRLS weight is below this pulls with less than a
+/// hundredth of its least-squares pull: the tiles count it as switched off
+/// (Geman–McClure(1) beyond 3σ, Cauchy(1) beyond 10σ, Huber(1) beyond 100σ).
+pub(crate) const SWITCHED_OFF: f64 = 0.01;
 
 /// The back end's stepper: the chapter's LM (in a kept workspace when one
 /// matches the graph's topology), or GNC.
@@ -52,12 +58,13 @@ pub(crate) struct Run {
 }
 
 impl Run {
-    /// Builds the run's graph and its solver, taking a kept workspace when
-    /// one matches the graph's topology.
+    /// Builds the run's graph, its start (`start`, built from the graph: the
+    /// bad start relocalizes through its false closure) and its solver,
+    /// taking a kept workspace when one matches the graph's topology.
     pub(crate) fn new(
         base: &Scene,
         settings: &Settings,
-        start: &Values,
+        start: StartName,
         workspaces: &mut Workspaces,
     ) -> Result<Run, SmootherError> {
         let mut scene = base.clone();
@@ -70,18 +77,16 @@ impl Run {
         } else {
             None
         };
-        // The kernel on both loop closures, as in the chapter's factrs
-        // listing; for GNC, the kernel it anneals towards.
+        // The kernel on every factor (springs_scenes::outliers says why);
+        // for GNC, the kernel it anneals towards.
         let back_end = settings.back_end()?;
-        scene.set_kernel_on(
-            &[FactorKind::LoopClosure, FactorKind::FalseLoopClosure],
-            back_end.kernel(),
-        );
-        let solve = stepper(scene.graph(), start, back_end, workspaces)?;
+        scene.set_kernel(back_end.kernel());
+        let start = initial_estimate(&scene, start.start())?;
+        let solve = stepper(scene.graph(), &start, back_end, workspaces)?;
         Ok(Run {
             scene,
             false_factor,
-            start: start.clone(),
+            start,
             gnc: back_end.is_gnc(),
             solve,
         })
@@ -147,6 +152,12 @@ impl Run {
             iterations: self.trials().1.len(),
             false_weight: false_factor.map(|f| f.kernel.weight(f.error(values))),
             false_sigma: false_factor.map(|f| f.error(values)),
+            switched_off: self
+                .graph()
+                .factors()
+                .iter()
+                .filter(|f| f.kernel.weight(f.error(values)) < SWITCHED_OFF)
+                .count(),
         })
     }
 
