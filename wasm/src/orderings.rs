@@ -138,7 +138,7 @@ impl Orderings {
         self.figure.focus_row(delta)
     }
 
-    /// Readout `metric` (`nnz-l`, `fill`, `flops`, `ms`, `max-diff`) of
+    /// Readout `metric` (`nnz-l`, `fill`, `flops`, `ms`, `exponent`, `max-diff`) of
     /// ordering `k`, as the figure writes it.
     pub fn readout_text(&self, metric: Text, k: f64) -> Option<String> {
         let metric = text("metric", &metric).ok()?;

@@ -203,7 +203,7 @@ export class SpringsOrderings extends SpringsFigure {
       const p = o.exponent(k);
       const el = ui.cells[`exponent-${name}`];
       el.dataset.value = p === undefined ? '' : String(p);
-      setText(el, p === undefined ? '…' : p.toFixed(2)); // still JS's formatting: format.js
+      setText(el, o.readout_text('exponent', k) ?? '…');
     });
     const d = o.max_diff;
     ui.maxDiff.dataset.value = d === undefined ? '' : String(d);

@@ -12,7 +12,6 @@ import { SpringsFigure, springs } from './figure.js';
 import { walkKeys, namePointed, onKeys } from './input.js';
 import { afterPaint } from './startup.js';
 import { h, setText, readout, showNumber, select, group, caption, row, setHint } from './dom.js';
-import { scientific } from './format.js';
 import { GraphFileView, FILE_STYLE } from './graph-file.js';
 
 const APARTMENT_LABEL = 'The Apartment loop as springs: the estimate, dead reckoning, ground truth, landmarks and every factor coloured by its residual. Focus and use the arrow keys to name springs, tensest first.';
@@ -21,16 +20,16 @@ const IDLE_HINT = 'Hover a spring, or focus the figure and use the arrow keys, t
 /** Milliseconds per LM trial while "run" animates: slow enough to read. */
 const RUN_PACE_MS = 450;
 
-/** The w15.1 readouts: test id, tile name, unit, getter, formatter (JS still formats these: format.js). */
+/** The w15.1 readouts: test id, tile name, unit, getter (Rust writes the numbers: readout_text). */
 const READOUTS = [
-  ['rmse', 'Trajectory RMSE', 'm', 'rmse', (v) => v.toFixed(3)],
-  ['landmark-rmse', 'Landmark RMSE', 'm', 'landmark_rmse', (v) => v.toFixed(3)],
-  ['drift', 'Final drift', 'm', 'drift', (v) => v.toFixed(2)],
-  ['cost', 'J', '', 'cost', (v) => (v >= 1000 ? v.toFixed(0) : v.toFixed(1))],
-  ['iterations', 'LM trials', '', 'iterations', (v) => String(v)],
-  ['switched-off', 'Springs switched off', '', 'switched_off', (v) => String(v)],
-  ['false-weight', 'False closure weight', '', 'false_weight', (v) => (v >= 0.01 || v === 0 ? v.toFixed(3) : scientific(v))],
-  ['false-sigma', 'False closure e', 'σ', 'false_sigma', (v) => (v >= 9.95 ? v.toFixed(0) : v.toFixed(1))],
+  ['rmse', 'Trajectory RMSE', 'm', 'rmse'],
+  ['landmark-rmse', 'Landmark RMSE', 'm', 'landmark_rmse'],
+  ['drift', 'Final drift', 'm', 'drift'],
+  ['cost', 'J', '', 'cost'],
+  ['iterations', 'LM trials', '', 'iterations'],
+  ['switched-off', 'Springs switched off', '', 'switched_off'],
+  ['false-weight', 'False closure weight', '', 'false_weight'],
+  ['false-sigma', 'False closure e', 'σ', 'false_sigma'],
 ];
 
 /** The back-end menu, from Rust (names, labels, parameter symbols, units, ranges); read once the wasm is in. */
@@ -293,13 +292,13 @@ export class SpringsSmoother extends SpringsFigure {
 
     // A deferred bad-start row (started()) shows that it is on its way.
     const pending = sm.bad_pending;
-    for (const [id, , unit, getter, format] of READOUTS) {
-      showNumber(ui.values[id], sm[getter], format, unit);
+    for (const [id, , unit, getter] of READOUTS) {
+      showNumber(ui.values[id], sm[getter], () => sm.readout_text(id), unit);
       if (pending) {
         ui.bad[id].dataset.value = '';
         ui.bad[id].textContent = '…';
       } else {
-        showNumber(ui.bad[id], sm[`bad_${getter}`], format, unit);
+        showNumber(ui.bad[id], sm[`bad_${getter}`], () => sm.bad_readout_text(id), unit);
       }
     }
     if (pending !== (ui.badRow.dataset.state === 'solving')) {

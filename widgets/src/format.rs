@@ -251,6 +251,12 @@ pub fn sigma_number(e: f64) -> String {
     }
 }
 
+/// A fitted exponent p of nnz(L) ∝ nᵖ: two decimals (w15.3's legend,
+/// hover and table).
+pub fn exponent(p: f64) -> String {
+    format!("{p:.2}")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -36,7 +36,7 @@ use super::{
     hit_test_orderings, render_orderings, Factorization, OrderingRow, OrderingsError,
     OrderingsHover, OrderingsView, Problem, COMPARED, MAX_POSES, MIN_POSES,
 };
-use crate::format::{count, flops, millis, scientific_in_text};
+use crate::format::{count, exponent, flops, millis, scientific_in_text};
 use crate::input::{in_range, CanvasSize, OutOfRange};
 
 /// One timed batch should cost about this many flops (a few ms of wasm),
@@ -303,12 +303,15 @@ impl OrderingsFigure {
         self.hovered = None;
     }
 
-    /// Readout `metric` (`nnz-l`, `fill`, `flops`, `ms`) of ordering `k`, or
+    /// Readout `metric` (`nnz-l`, `fill`, `flops`, `ms`, `exponent`) of ordering `k`, or
     /// `max-diff` (any `k`), written as the figure writes it; `None` when
     /// unknown or not measured yet.
     pub fn readout_text(&self, metric: &str, k: usize) -> Option<String> {
         if metric == "max-diff" {
             return self.view.max_diff().map(|d| scientific_in_text(d, 2));
+        }
+        if metric == "exponent" {
+            return self.view.series().exponent(k).map(exponent);
         }
         let row = self.row(k)?;
         Some(match metric {

@@ -74,7 +74,13 @@ impl OrderingsView {
                     .orderings()
                     .iter()
                     .enumerate()
-                    .filter_map(|(k, o)| Some(format!("{} {:.2}", o.name(), s.exponent(k)?)))
+                    .filter_map(|(k, o)| {
+                        Some(format!(
+                            "{} {}",
+                            o.name(),
+                            crate::format::exponent(s.exponent(k)?)
+                        ))
+                    })
                     .collect();
                 Some(if fitted.is_empty() {
                     "nnz(L) against poses on the synthetic loop: the sweep is still running"

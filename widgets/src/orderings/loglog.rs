@@ -184,7 +184,7 @@ pub(crate) fn draw_loglog(canvas: &mut Canvas, state: &OrderingsView, lay: &Orde
                 let right = s.map_or(ex + 14.0, |(x, _, w, _)| x + w);
                 draw_text(
                     canvas,
-                    &format!("{p:.2}"),
+                    &crate::format::exponent(p),
                     (right + 1.0, y - 4.0),
                     &TextStyle::new(8.0).baseline(Baseline::Middle).halo(2.0),
                 );
