@@ -1,6 +1,7 @@
 //! `springs render FIGURE`: the page's figures as PNG files, drawn by the
 //! same Rust renderer that draws into the page's canvases.
 
+use springs_widgets::canvas::{Theme, ThemeError};
 use springs_widgets::kernels::{render_kernels, KernelsView};
 use springs_widgets::orderings::{render_orderings, OrderingsView, Problem};
 use springs_widgets::smoother::SmootherFigure;
@@ -10,7 +11,9 @@ use crate::args::{Args, Spec, UsageError};
 use crate::Failure;
 
 pub const SPEC: Spec = Spec {
-    options: &["scene", "seed", "width", "height", "dpr", "ordering", "out"],
+    options: &[
+        "scene", "seed", "width", "height", "dpr", "ordering", "theme", "out",
+    ],
     switches: &["help"],
     max_positionals: 1,
 };
@@ -27,7 +30,8 @@ Options:
                    landmarks-first, amd
   --width W        CSS pixels (default 760)
   --height H       CSS pixels (default 480)
-  --dpr D          device pixels per CSS pixel (default 2); the PNG is W·D × H·D";
+  --dpr D          device pixels per CSS pixel (default 2); the PNG is W·D × H·D
+  --theme T        light (default) or dark: the page's palettes";
 
 pub fn run(args: &Args) -> Result<String, Failure> {
     let usage = |m: String| Failure::Usage(UsageError(m));
@@ -55,12 +59,18 @@ pub fn run(args: &Args) -> Result<String, Failure> {
         (width as f32 * dpr).round() as u32,
         (height as f32 * dpr).round() as u32,
     );
+    let theme: Theme = args
+        .option("theme")
+        .unwrap_or("light")
+        .parse()
+        .map_err(|e: ThemeError| usage(e.to_string()))?;
     let input = |e: &dyn std::fmt::Display| Failure::Input(format!("render {figure}: {e}"));
     let pixmap = match figure.as_str() {
         "smoother" => {
             let scene = args.option("scene").unwrap_or("apartment");
-            let smoother =
+            let mut smoother =
                 SmootherFigure::try_new(scene, seed as f64).map_err(|e| usage(e.to_string()))?;
+            smoother.set_theme(theme);
             smoother
                 .render_pixmap(w, h, f64::from(dpr))
                 .map_err(|e| input(&e))?
@@ -71,6 +81,7 @@ pub fn run(args: &Args) -> Result<String, Failure> {
                     |e: springs_widgets::sparsity::ParsePresetError| usage(e.to_string()),
                 )?;
             let mut state = SparsityView::new(preset).map_err(|e| input(&e))?;
+            state.theme = theme;
             if let Some(o) = args.option("ordering") {
                 state.set_ordering(o).map_err(|e| usage(e.to_string()))?;
             }
@@ -79,6 +90,7 @@ pub fn run(args: &Args) -> Result<String, Failure> {
         "orderings" => {
             let mut state =
                 OrderingsView::new(Problem::Preset(Preset::Hub)).map_err(|e| input(&e))?;
+            state.set_theme(theme);
             state
                 .set_problem(args.option("scene").unwrap_or("hub"))
                 .map_err(|e| usage(e.to_string()))?;
@@ -103,7 +115,11 @@ pub fn run(args: &Args) -> Result<String, Failure> {
             state.complete_series().map_err(|e| input(&e))?;
             render_orderings(&state, w, h, dpr)
         }
-        "kernels" => render_kernels(&KernelsView::new(), w, h, dpr),
+        "kernels" => {
+            let mut state = KernelsView::new();
+            state.set_theme(theme);
+            render_kernels(&state, w, h, dpr)
+        }
         other => {
             return Err(usage(format!(
                 "unknown figure '{other}': expected smoother, sparsity, orderings or kernels"

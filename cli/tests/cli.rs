@@ -217,6 +217,35 @@ fn render_writes_a_png_of_every_figure() {
     );
 }
 
+/// `--theme dark` draws the dark palette: the corner pixel is its
+/// background (the PNG is read back through the widgets' own tiny-skia).
+#[test]
+fn render_theme_dark_paints_the_dark_background() {
+    use springs_widgets::canvas::{DARK, LIGHT};
+    for (theme, ground) in [("dark", DARK.background), ("light", LIGHT.background)] {
+        for figure in ["smoother", "kernels"] {
+            let out = temp_file(&format!("{figure}-{theme}.png"), "");
+            let (code, _, stderr) = springs(&[
+                "render", figure, "--out", &out, "--width", "400", "--height", "300", "--dpr", "1",
+                "--theme", theme,
+            ]);
+            assert_eq!(code, 0, "{figure} {theme}: {stderr}");
+            let png = tiny_skia::Pixmap::load_png(&out).expect("a PNG");
+            let corner = png.pixel(png.width() - 1, png.height() - 1).unwrap();
+            let got = (corner.red(), corner.green(), corner.blue());
+            assert_eq!(
+                got,
+                (ground.red(), ground.green(), ground.blue()),
+                "{figure} {theme}"
+            );
+        }
+    }
+    let out = temp_file("sepia.png", "");
+    let (code, _, stderr) = springs(&["render", "kernels", "--out", &out, "--theme", "sepia"]);
+    assert_eq!(code, 2);
+    assert!(stderr.contains("theme must be light or dark"), "{stderr}");
+}
+
 #[test]
 fn scene_writes_a_g2o_file_that_solve_reads() {
     let out = temp_file("apartment.g2o", "");

@@ -26,9 +26,10 @@ impl Frame {
     }
 }
 
-/// The exported `render`, `pixels_ptr` and `pixels_len` of a figure struct
-/// with a `frame: Frame` field and a `figure` whose
-/// `render(u32, u32, f64) -> Result<Pixmap, impl Display>` checks the size.
+/// The exported `render`, `set_theme`, `pixels_ptr` and `pixels_len` of a
+/// figure struct with a `frame: Frame` field and a `figure` whose
+/// `render(u32, u32, f64) -> Result<Pixmap, impl Display>` checks the size
+/// and whose `set_theme(Theme)` picks the palette.
 macro_rules! canvas_api {
     ($figure:ident) => {
         #[wasm_bindgen::prelude::wasm_bindgen]
@@ -48,6 +49,15 @@ macro_rules! canvas_api {
                     .render(width, height, dpr)
                     .map_err($crate::error::js)?;
                 self.frame.store(pixmap);
+                Ok(())
+            }
+
+            /// The palette the next renders use: `"light"` or `"dark"`
+            /// (the page's colour scheme; anything else throws).
+            pub fn set_theme(&mut self, name: &str) -> Result<(), wasm_bindgen::JsError> {
+                let theme: springs_widgets::canvas::Theme =
+                    name.parse().map_err($crate::error::js)?;
+                self.figure.set_theme(theme);
                 Ok(())
             }
 

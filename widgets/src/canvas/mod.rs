@@ -13,7 +13,8 @@ mod view;
 
 pub use ellipse::{body_to_world, ellipse_path, Covariance2};
 pub use palette::{
-    mix, okabe_ito, residual_color, residual_width, with_opacity, Palette, PALETTE, RESIDUAL_STOPS,
+    contrast_ratio, mix, okabe_ito, relative_luminance, residual_width, with_opacity, Hues,
+    Palette, Theme, ThemeError, DARK, LIGHT, PALETTE,
 };
 pub use shapes::{arrow_head, cross, diamond, draw_arrow, draw_outlined, pose_glyph, square};
 pub use surface::{

@@ -11,7 +11,7 @@ use tiny_skia::{
     StrokeDash, Transform,
 };
 
-use super::Area;
+use super::{Area, Palette, Theme};
 
 /// The largest pixmap side a figure renders, in device pixels. Larger requests
 /// are clamped, so a bad size from the page cannot exhaust wasm memory.
@@ -80,10 +80,12 @@ impl Pen {
     }
 }
 
-/// A pixmap plus the scale from CSS to device pixels.
+/// A pixmap plus the scale from CSS to device pixels, and the palette of
+/// the theme it is drawn in (figures take every colour from it).
 pub struct Canvas {
     pixmap: Pixmap,
     dpr: Dpr,
+    palette: &'static Palette,
 }
 
 impl Canvas {
@@ -97,7 +99,26 @@ impl Canvas {
             // Unreachable: both sides are in 1..=4096, far from overflow.
             None => Pixmap::new(1, 1).expect("a 1×1 pixmap always fits"),
         };
-        Canvas { pixmap, dpr }
+        Canvas {
+            pixmap,
+            dpr,
+            palette: Theme::Light.palette(),
+        }
+    }
+
+    /// A figure's canvas: filled with the background of `theme`, whose
+    /// palette [`Canvas::palette`] then hands to every drawing call.
+    pub fn themed(width_px: u32, height_px: u32, dpr: Dpr, theme: Theme) -> Canvas {
+        let palette = theme.palette();
+        Canvas {
+            palette,
+            ..Canvas::filled(width_px, height_px, dpr, palette.background)
+        }
+    }
+
+    /// The palette this canvas is drawn in (light unless made [`Canvas::themed`]).
+    pub fn palette(&self) -> &'static Palette {
+        self.palette
     }
 
     /// [`Canvas::new`] then [`Canvas::clear`] with `color`, the same pixels
@@ -114,7 +135,11 @@ impl Canvas {
                 .to_color_u8();
         let data = [c.red(), c.green(), c.blue(), c.alpha()].repeat(w as usize * h as usize);
         match IntSize::from_wh(w, h).and_then(|size| Pixmap::from_vec(data, size)) {
-            Some(pixmap) => Canvas { pixmap, dpr },
+            Some(pixmap) => Canvas {
+                pixmap,
+                dpr,
+                palette: Theme::Light.palette(),
+            },
             // Unreachable: both sides are in 1..=4096 and the buffer fits them.
             None => {
                 let mut canvas = Canvas::new(w, h, dpr);

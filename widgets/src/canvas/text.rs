@@ -31,7 +31,7 @@ use std::sync::OnceLock;
 use tiny_skia::{ColorU8, Path, PathBuilder};
 use ttf_parser::{Face, GlyphId, OutlineBuilder};
 
-use super::{Canvas, Pen, PALETTE};
+use super::{Canvas, Pen};
 
 const FONT_BYTES: &[u8] = include_bytes!("../../assets/DejaVuSans-Springs.ttf");
 
@@ -232,7 +232,8 @@ pub enum Baseline {
 pub struct TextStyle {
     /// Font size in CSS pixels.
     pub size: f32,
-    pub color: ColorU8,
+    /// `None`: the canvas palette's text colour.
+    pub color: Option<ColorU8>,
     pub align: Align,
     pub baseline: Baseline,
     /// Width of a background-coloured ring around the glyphs, so a label
@@ -241,11 +242,11 @@ pub struct TextStyle {
 }
 
 impl TextStyle {
-    /// Body-text colour, left-aligned on the baseline, no halo.
+    /// The palette's text colour, left-aligned on the baseline, no halo.
     pub fn new(size: f32) -> TextStyle {
         TextStyle {
             size,
-            color: PALETTE.text,
+            color: None,
             align: Align::Left,
             baseline: Baseline::Alphabetic,
             halo: 0.0,
@@ -253,7 +254,10 @@ impl TextStyle {
     }
 
     pub fn color(self, color: ColorU8) -> TextStyle {
-        TextStyle { color, ..self }
+        TextStyle {
+            color: Some(color),
+            ..self
+        }
     }
 
     pub fn align(self, align: Align) -> TextStyle {
@@ -302,9 +306,11 @@ pub fn draw_text(
     let y = (y * d).round() / d;
     let path = font.path(text, style.size, (x, y))?;
     if style.halo > 0.0 {
-        canvas.stroke(&path, &Pen::new(PALETTE.halo, 2.0 * style.halo));
+        let halo = canvas.palette().halo;
+        canvas.stroke(&path, &Pen::new(halo, 2.0 * style.halo));
     }
-    canvas.fill(&path, style.color);
+    let color = style.color.unwrap_or(canvas.palette().text);
+    canvas.fill(&path, color);
     let descent = font.descent(style.size);
     Some((x, y - cap, width, cap + descent))
 }

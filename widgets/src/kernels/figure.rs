@@ -34,6 +34,7 @@ use super::{
     drag_value, hit_test, render_kernels, Axis, Hit, KernelsView, PlotKernel, Readout, Target,
     E_MAX, OUTLIER_RANGE, PARAM_RANGE, X_RANGE,
 };
+use crate::canvas::Theme;
 use crate::format;
 use crate::input::{in_range, CanvasError, CanvasSize, OutOfRange};
 
@@ -313,6 +314,11 @@ impl KernelsFigure {
             focus.label(),
             at.join(" and ")
         )
+    }
+
+    /// The palette the figure is drawn in (a reader's colour scheme).
+    pub fn set_theme(&mut self, theme: Theme) {
+        self.view.set_theme(theme);
     }
 
     /// The figure, `width × height` device pixels at `dpr`, remembered for

@@ -3,7 +3,7 @@
 //! A hidden kernel's entry stays, greyed, so a click can bring it back.
 
 use crate::canvas::{
-    draw_text, line_path, rect_path, text_width, Area, Baseline, Canvas, Pen, TextStyle, PALETTE,
+    draw_text, line_path, rect_path, text_width, Area, Baseline, Canvas, Pen, TextStyle,
 };
 
 use super::layout::KernelsLayout;
@@ -15,6 +15,7 @@ const NAME: f32 = 11.0;
 const VALUES: f32 = 9.5;
 
 pub(crate) fn draw_legend(canvas: &mut Canvas, state: &KernelsView, lay: &KernelsLayout) {
+    let pal = canvas.palette();
     let two_lines = lay.legend.first().is_some_and(|(_, f)| f.h >= 26.0);
     for &(k, area) in &lay.legend {
         let on = state.is_shown(k);
@@ -27,19 +28,19 @@ pub(crate) fn draw_legend(canvas: &mut Canvas, state: &KernelsView, lay: &Kernel
         let (sx, sw) = (area.x, 22.0);
         if on {
             if let Some(l) = line_path((sx, mid), (sx + sw, mid)) {
-                canvas.stroke(&l, &style::pen(k, 1.0));
+                canvas.stroke(&l, &style::pen(pal, k, 1.0));
             }
         } else if let Some(r) = rect_path(Area::new(sx + 5.0, mid - 5.0, 10.0, 10.0)) {
-            canvas.stroke(&r, &Pen::new(PALETTE.rule, 1.0));
+            canvas.stroke(&r, &Pen::new(pal.rule, 1.0));
         }
-        let ink = if on { PALETTE.text } else { PALETTE.text_muted };
+        let ink = if on { pal.text } else { pal.text_muted };
         let name_style = TextStyle::new(NAME).color(ink).baseline(Baseline::Middle);
         let mut x = sx + sw + 6.0;
         if let Some((_, _, w, _)) = draw_text(canvas, k.label(), (x, mid), &name_style) {
             x += w + 5.0;
         }
         if let Some(p) = style::parameter(k, state.param()) {
-            let s = name_style.color(PALETTE.text_muted);
+            let s = name_style.color(pal.text_muted);
             draw_text(canvas, &p, (x, mid), &s);
         }
         if on && two_lines {
@@ -60,7 +61,7 @@ pub(crate) fn draw_legend(canvas: &mut Canvas, state: &KernelsView, lay: &Kernel
             .find(|t| text_width(t, VALUES) <= room)
             .unwrap_or_else(|| format!("$w$ {weight}"));
             let s = TextStyle::new(VALUES)
-                .color(PALETTE.text_muted)
+                .color(pal.text_muted)
                 .baseline(Baseline::Middle);
             draw_text(canvas, &text, (sx + sw + 6.0, area.y + 23.0), &s);
         }

@@ -5,12 +5,9 @@
 //! Each curve is scaled to its own range over the window (the costs differ
 //! by orders of magnitude; what matters is where their minima are).
 
-use tiny_skia::ColorU8;
-
 use crate::canvas::{
-    circle_path, diamond, draw_outlined, draw_text, line_path, mix, okabe_ito, polygon_path,
-    polyline_path, text_width, with_opacity, Align, Area, Baseline, Canvas, Pen, TextStyle,
-    PALETTE,
+    circle_path, diamond, draw_outlined, draw_text, line_path, mix, polygon_path, polyline_path,
+    text_width, with_opacity, Align, Area, Baseline, Canvas, Pen, TextStyle,
 };
 
 use super::axes::AxisMap;
@@ -19,11 +16,8 @@ use super::panels::{clip_y, draw_axes, TICK, TITLE};
 use crate::format;
 use springs_solver::kernels::{GncStage, Kernel, Location};
 
-use super::style::{self, GNC_INK};
+use super::style;
 use super::view::{KernelsView, PlotKernel};
-
-/// Inlier dots.
-const INLIER: ColorU8 = ColorU8::from_rgba(0x44, 0x44, 0x44, 0xFF);
 
 /// A cost curve scaled to `[0, 1]` over the window and mapped into the plot.
 struct Scaled {
@@ -63,6 +57,7 @@ impl Scaled {
 }
 
 pub(crate) fn draw_location(canvas: &mut Canvas, state: &KernelsView, lay: &KernelsLayout) {
+    let pal = canvas.palette();
     let area = lay.location;
     let plot = lay.location_plot;
     let estimate = format!("estimate $x̂$ = {}", format::value(state.estimate()));
@@ -101,7 +96,7 @@ pub(crate) fn draw_location(canvas: &mut Canvas, state: &KernelsView, lay: &Kern
         let note =
             "each curve scaled to its own range; dots: IRLS from the start, ringed where it stops";
         let s = TextStyle::new(TICK)
-            .color(PALETTE.text_muted)
+            .color(pal.text_muted)
             .baseline(Baseline::Top);
         if text_width(note, TICK) <= area.w {
             draw_text(canvas, note, (area.x, area.y + 20.0), &s);
@@ -127,7 +122,7 @@ pub(crate) fn draw_location(canvas: &mut Canvas, state: &KernelsView, lay: &Kern
             .collect();
         for piece in clip_y(&pts, plot.y, plot.bottom()) {
             if let Some(p) = polyline_path(piece) {
-                canvas.stroke(&p, &style::pen(k, fade));
+                canvas.stroke(&p, &style::pen(pal, k, fade));
             }
         }
         if gnc.is_none() {
@@ -154,18 +149,19 @@ fn draw_irls(
     scaled: &Scaled,
     lx: &AxisMap,
 ) {
+    let pal = canvas.palette();
     let kernel = state.kernel(k);
     let path = state.irls_path(k);
-    let color = style::color(k);
+    let color = style::color(pal, k);
     let at = |x: f64| (lx.px(x), scaled.y(problem.cost(&kernel, x)));
     for &x in path.iter().take(path.len().saturating_sub(1)) {
         if let Some(c) = circle_path(at(x), 2.4) {
-            draw_outlined(canvas, &c, color, PALETTE.halo, 0.9);
+            draw_outlined(canvas, &c, color, pal.halo, 0.9);
         }
     }
     if let Some(&x) = path.last() {
         if let Some(c) = circle_path(at(x), 5.0) {
-            canvas.stroke(&c, &Pen::new(PALETTE.halo, 3.6));
+            canvas.stroke(&c, &Pen::new(pal.halo, 3.6));
             canvas.stroke(&c, &Pen::new(color, 1.8));
         }
     }
@@ -173,18 +169,19 @@ fn draw_irls(
 
 /// The start: a dotted rule up through the curves and a handle on the axis.
 fn draw_start(canvas: &mut Canvas, state: &KernelsView, lx: &AxisMap, plot: Area) {
+    let pal = canvas.palette();
     let x = lx.px(state.start());
     if !x.is_finite() {
         return;
     }
     let y0 = plot.bottom().round() + 0.5;
-    let ink = PALETTE.text;
+    let ink = pal.text;
     if let Some(l) = line_path((x, plot.y + 14.0), (x, y0)) {
         canvas.stroke(&l, &Pen::new(with_opacity(ink, 0.55), 1.0).dashed(1.5, 2.5));
     }
     // A downward wedge resting on the axis, clear of the tick labels.
     if let Some(tri) = polygon_path(&[(x, y0 - 0.5), (x - 5.0, y0 - 9.5), (x + 5.0, y0 - 9.5)]) {
-        draw_outlined(canvas, &tri, ink, PALETTE.halo, 1.0);
+        draw_outlined(canvas, &tri, ink, pal.halo, 1.0);
     }
     let s = TextStyle::new(TICK + 0.5)
         .color(ink)
@@ -203,6 +200,7 @@ fn draw_observations(
     lx: &AxisMap,
     plot: Area,
 ) {
+    let pal = canvas.palette();
     let y0 = plot.bottom().round() + 0.5;
     let points = problem.points();
     let last = points.len().saturating_sub(1);
@@ -213,23 +211,23 @@ fn draw_observations(
             .map_or(1.0, |w| w.clamp(0.0, 1.0)) as f32;
         let at = (lx.px(z), y0);
         if i == last {
-            let c = mix(PALETTE.background, okabe_ito::VERMILLION, 0.25 + 0.75 * w);
+            let c = mix(pal.background, pal.hue.vermillion, 0.25 + 0.75 * w);
             if let Some(d) = diamond(at, 6.0) {
-                draw_outlined(canvas, &d, c, PALETTE.halo, 1.2);
+                draw_outlined(canvas, &d, c, pal.halo, 1.2);
                 if w < 0.5 {
-                    canvas.stroke(&d, &Pen::new(okabe_ito::VERMILLION, 1.0));
+                    canvas.stroke(&d, &Pen::new(pal.hue.vermillion, 1.0));
                 }
             }
             let s = TextStyle::new(TICK + 0.5)
-                .color(PALETTE.spring_bad)
+                .color(pal.spring_bad)
                 .align(Align::Center)
                 .baseline(Baseline::Alphabetic)
                 .halo(2.5);
             draw_text(canvas, "outlier", (at.0, y0 - 10.0), &s);
         } else {
-            let c = mix(PALETTE.background, INLIER, 0.3 + 0.7 * w);
+            let c = mix(pal.background, pal.sample, 0.3 + 0.7 * w);
             if let Some(d) = circle_path(at, 3.2) {
-                draw_outlined(canvas, &d, c, PALETTE.halo, 1.0);
+                draw_outlined(canvas, &d, c, pal.halo, 1.0);
             }
         }
     }
@@ -248,6 +246,7 @@ fn draw_gnc(
     lx: &AxisMap,
     plot: Area,
 ) {
+    let pal = canvas.palette();
     let scaled = Scaled::new(problem, &stage.kernel, xs, plot);
     let pts: Vec<(f32, f32)> = xs
         .iter()
@@ -255,8 +254,8 @@ fn draw_gnc(
         .collect();
     for piece in clip_y(&pts, plot.y, plot.bottom()) {
         if let Some(p) = polyline_path(piece) {
-            canvas.stroke(&p, &Pen::new(PALETTE.halo, 5.5));
-            canvas.stroke(&p, &Pen::new(GNC_INK, 2.6));
+            canvas.stroke(&p, &Pen::new(pal.halo, 5.5));
+            canvas.stroke(&p, &style::surrogate_pen(pal, 2.6));
         }
     }
     draw_observations(canvas, problem, Some(&stage.weights), lx, plot);
@@ -264,7 +263,7 @@ fn draw_gnc(
     let y_trail = plot.bottom() - 9.0;
     for f in stages.iter().take(index) {
         if let Some(c) = circle_path((lx.px(f.estimate), y_trail), 1.8) {
-            canvas.fill(&c, with_opacity(GNC_INK, 0.55));
+            canvas.fill(&c, with_opacity(pal.surrogate, 0.55));
         }
     }
     let x = stage.estimate;
@@ -272,16 +271,17 @@ fn draw_gnc(
     if let Some(l) = line_path(at, (at.0, plot.bottom())) {
         canvas.stroke(
             &l,
-            &Pen::new(with_opacity(GNC_INK, 0.6), 1.0).dashed(3.0, 2.5),
+            &Pen::new(with_opacity(pal.surrogate, 0.6), 1.0).dashed(3.0, 2.5),
         );
     }
     if let Some(c) = circle_path(at, 4.6) {
-        draw_outlined(canvas, &c, GNC_INK, PALETTE.halo, 1.5);
+        draw_outlined(canvas, &c, pal.surrogate, pal.halo, 1.5);
     }
 }
 
 /// GNC's state on the panel's second title line.
 fn draw_gnc_status(canvas: &mut Canvas, index: usize, stage: &GncStage, count: usize, panel: Area) {
+    let pal = canvas.palette();
     let what = match stage.mu {
         None if index == 0 => "GNC: the start, under least squares".to_string(),
         None => "GNC: least squares (μ = ∞) — wherever it started".to_string(),
@@ -289,18 +289,18 @@ fn draw_gnc_status(canvas: &mut Canvas, index: usize, stage: &GncStage, count: u
         Some(mu) => format!("GNC: Geman–McClure surrogate at μ = {}", format::value(mu)),
     };
     let s = TextStyle::new(TICK + 0.5)
-        .color(GNC_INK)
+        .color(pal.surrogate)
         .baseline(Baseline::Top);
     // A swatch of the surrogate's line, as drawn in every panel.
     let mid = panel.y
         + 20.0
         + 0.5 * crate::canvas::Font::embedded().map_or(7.0, |f| f.cap_height(TICK + 0.5));
     if let Some(l) = line_path((panel.x, mid), (panel.x + 18.0, mid)) {
-        canvas.stroke(&l, &Pen::new(GNC_INK, 2.4));
+        canvas.stroke(&l, &style::surrogate_pen(pal, 2.4));
     }
     let at = (panel.x + 24.0, panel.y + 20.0);
     if let Some((x0, _, w, _)) = draw_text(canvas, &what, at, &s) {
         let step = format!("   frame {} of {}", index + 1, count);
-        draw_text(canvas, &step, (x0 + w, at.1), &s.color(PALETTE.text_muted));
+        draw_text(canvas, &step, (x0 + w, at.1), &s.color(pal.text_muted));
     }
 }

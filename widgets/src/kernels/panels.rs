@@ -6,7 +6,7 @@ use tiny_skia::LineCap;
 
 use crate::canvas::{
     circle_path, draw_outlined, draw_text, line_path, polyline_path, Align, Area, Baseline, Canvas,
-    Pen, TextStyle, PALETTE,
+    Pen, TextStyle,
 };
 
 use super::axes::{nice_step, AxisMap};
@@ -125,6 +125,7 @@ fn title(q: Quantity) -> &'static str {
 }
 
 fn draw_panel(canvas: &mut Canvas, state: &KernelsView, panel: &Panel) {
+    let pal = canvas.palette();
     let plot = panel.plot;
     draw_text(
         canvas,
@@ -152,7 +153,7 @@ fn draw_panel(canvas: &mut Canvas, state: &KernelsView, panel: &Panel) {
             .collect();
         for piece in clip_y(&pts, plot.y, plot.bottom()) {
             if let Some(path) = polyline_path(piece) {
-                canvas.stroke(&path, &style::pen(k, 1.0));
+                canvas.stroke(&path, &style::pen(pal, k, 1.0));
             }
         }
     }
@@ -171,8 +172,8 @@ fn draw_panel(canvas: &mut Canvas, state: &KernelsView, panel: &Panel) {
             .collect();
         for piece in clip_y(&pts, plot.y, plot.bottom()) {
             if let Some(path) = polyline_path(piece) {
-                canvas.stroke(&path, &Pen::new(PALETTE.halo, 4.0));
-                canvas.stroke(&path, &Pen::new(style::GNC_INK, 1.8));
+                canvas.stroke(&path, &Pen::new(pal.halo, 4.0));
+                canvas.stroke(&path, &style::surrogate_pen(pal, 1.8));
             }
         }
     }
@@ -188,6 +189,7 @@ fn gnc_surrogate(state: &KernelsView) -> Option<springs_solver::Kernel> {
 
 /// The e-marker: a dashed rule, its label, and a dot on every shown curve.
 fn draw_marker(canvas: &mut Canvas, state: &KernelsView, panel: &Panel, y: &AxisMap) {
+    let pal = canvas.palette();
     let plot = panel.plot;
     let e = if panel.x.is_log() {
         state.e().max(E_MIN_LOG)
@@ -198,7 +200,7 @@ fn draw_marker(canvas: &mut Canvas, state: &KernelsView, panel: &Panel, y: &Axis
     if !x.is_finite() {
         return;
     }
-    let rule = Pen::new(PALETTE.text_muted, 1.0).dashed(3.0, 3.0);
+    let rule = Pen::new(pal.text_muted, 1.0).dashed(3.0, 3.0);
     if let Some(l) = line_path((x, plot.y), (x, plot.bottom())) {
         canvas.stroke(&l, &rule);
     }
@@ -206,7 +208,7 @@ fn draw_marker(canvas: &mut Canvas, state: &KernelsView, panel: &Panel, y: &Axis
     let label = format!("$e$ = {}$σ$", crate::format::value(state.e()));
     let right_side = x < plot.x + 0.7 * plot.w;
     let style = TextStyle::new(TICK + 0.5)
-        .color(PALETTE.text)
+        .color(pal.text)
         .align(if right_side {
             Align::Left
         } else {
@@ -222,7 +224,7 @@ fn draw_marker(canvas: &mut Canvas, state: &KernelsView, panel: &Panel, y: &Axis
             continue;
         }
         if let Some(c) = circle_path((x, py), 3.3) {
-            draw_outlined(canvas, &c, style::color(k), PALETTE.halo, 1.2);
+            draw_outlined(canvas, &c, style::color(pal, k), pal.halo, 1.2);
         }
     }
 }
@@ -237,9 +239,10 @@ pub(crate) fn draw_axes(
     y: Option<&AxisMap>,
     x_name: &str,
 ) {
-    let rule = Pen::new(PALETTE.rule, 1.0).with_cap(LineCap::Butt);
-    let grid = Pen::new(PALETTE.wash, 1.0).with_cap(LineCap::Butt);
-    let muted = TextStyle::new(TICK).color(PALETTE.text_muted);
+    let pal = canvas.palette();
+    let rule = Pen::new(pal.rule, 1.0).with_cap(LineCap::Butt);
+    let grid = Pen::new(pal.wash, 1.0).with_cap(LineCap::Butt);
+    let muted = TextStyle::new(TICK).color(pal.text_muted);
     let (x0, y0) = (plot.x.round() - 0.5, plot.bottom().round() + 0.5);
     if let Some(y) = y {
         for t in y.ticks() {

@@ -2,7 +2,7 @@
 
 use tiny_skia::Pixmap;
 
-use crate::canvas::{Canvas, Dpr, PALETTE};
+use crate::canvas::{Canvas, Dpr};
 
 use super::layout::layout;
 use super::legend::draw_legend;
@@ -18,8 +18,7 @@ use super::KernelsView;
 /// values.
 pub fn render_kernels(state: &KernelsView, width_px: u32, height_px: u32, dpr: f32) -> Pixmap {
     let lay = layout(state, width_px, height_px, dpr);
-    let mut canvas = Canvas::new(width_px, height_px, Dpr::clamped(dpr));
-    canvas.clear(PALETTE.background);
+    let mut canvas = Canvas::themed(width_px, height_px, Dpr::clamped(dpr), state.theme());
     draw_panels(&mut canvas, state, &lay);
     draw_legend(&mut canvas, state, &lay);
     draw_location(&mut canvas, state, &lay);

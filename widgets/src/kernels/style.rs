@@ -3,29 +3,35 @@
 
 use tiny_skia::ColorU8;
 
-use crate::canvas::{okabe_ito, with_opacity, Pen};
+use crate::canvas::{with_opacity, Palette, Pen};
 
 use super::view::PlotKernel;
 
-/// Least squares is the reference: a neutral dark grey.
-const L2_GREY: ColorU8 = ColorU8::from_rgba(0x55, 0x55, 0x55, 0xFF);
-/// GNC's surrogate: black, the strongest line in the location panel.
-pub(crate) const GNC_INK: ColorU8 = ColorU8::from_rgba(0x11, 0x11, 0x11, 0xFF);
-
-pub(crate) fn color(k: PlotKernel) -> ColorU8 {
+/// Least squares is the reference, in the palette's neutral grey; the
+/// others take an Okabe–Ito hue each. GNC's surrogate has a hue of its own
+/// ([`surrogate_pen`]).
+pub(crate) fn color(pal: &Palette, k: PlotKernel) -> ColorU8 {
+    let h = pal.hue;
     match k {
-        PlotKernel::L2 => L2_GREY,
-        PlotKernel::Huber => okabe_ito::BLUE,
-        PlotKernel::Cauchy => okabe_ito::BLUISH_GREEN,
-        PlotKernel::GemanMcClure => okabe_ito::VERMILLION,
-        PlotKernel::Dcs => okabe_ito::REDDISH_PURPLE,
-        PlotKernel::Tls => okabe_ito::ORANGE,
+        PlotKernel::L2 => pal.reference,
+        PlotKernel::Huber => h.blue,
+        PlotKernel::Cauchy => h.bluish_green,
+        PlotKernel::GemanMcClure => h.vermillion,
+        PlotKernel::Dcs => h.reddish_purple,
+        PlotKernel::Tls => h.orange,
     }
 }
 
+/// GNC's surrogate at the frame's μ: its own hue (olive on white, yellow on
+/// the dark ground) and a dash–dot no kernel uses, so it stays apart from
+/// L2 and from Geman–McClure, which it anneals between.
+pub(crate) fn surrogate_pen(pal: &Palette, width: f32) -> Pen {
+    Pen::new(pal.surrogate, width).dashed(10.0, 2.5)
+}
+
 /// The curve pen; `opacity` fades it (GNC running, a hidden kernel's swatch).
-pub(crate) fn pen(k: PlotKernel, opacity: f32) -> Pen {
-    let c = with_opacity(color(k), opacity);
+pub(crate) fn pen(pal: &Palette, k: PlotKernel, opacity: f32) -> Pen {
+    let c = with_opacity(color(pal, k), opacity);
     match k {
         PlotKernel::L2 => Pen::new(c, 1.6),
         PlotKernel::Huber => Pen::new(c, 2.0),

@@ -9,6 +9,8 @@ use springs_solver::kernels::{
     GncFamily, GncStage, IrlsConfig, Kernel, KernelError, Location, Scale,
 };
 
+use crate::canvas::Theme;
+
 /// A kernel the figure can draw. DCS's parameter is Φ = p² for the
 /// figure's parameter p, so every kernel's kink sits at p σ.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -158,6 +160,7 @@ pub struct KernelsView {
     outlier: f64,
     start: f64,
     gnc: Option<usize>,
+    theme: Theme,
 }
 
 impl Default for KernelsView {
@@ -188,7 +191,17 @@ impl KernelsView {
             outlier: 12.0,
             start: 9.0,
             gnc: None,
+            theme: Theme::Light,
         }
+    }
+
+    /// The palette it is drawn in.
+    pub fn theme(&self) -> Theme {
+        self.theme
+    }
+
+    pub fn set_theme(&mut self, theme: Theme) {
+        self.theme = theme;
     }
 
     /// `kernel-<name>`: shows or hides one kernel.

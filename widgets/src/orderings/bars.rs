@@ -3,7 +3,7 @@
 //! largest value, its number at its end.
 
 use crate::canvas::{
-    circle_path, draw_text, line_path, text_width, Area, Baseline, Canvas, Pen, TextStyle, PALETTE,
+    circle_path, draw_text, line_path, text_width, Area, Baseline, Canvas, Pen, TextStyle,
 };
 use crate::format::{count, flops, millis, percent, scientific_in_text};
 
@@ -92,6 +92,7 @@ impl Metric {
 }
 
 pub(crate) fn draw_bars(canvas: &mut Canvas, state: &OrderingsView, lay: &OrderingsLayout) {
+    let pal = canvas.palette();
     let t = lay.table;
     let rows = state.rows();
     let Some(Grid { col_w, row_h, .. }) = grid(state, lay) else {
@@ -99,12 +100,12 @@ pub(crate) fn draw_bars(canvas: &mut Canvas, state: &OrderingsView, lay: &Orderi
     };
     let bar_h = (0.34 * row_h).clamp(6.0, 15.0);
     let head = TextStyle::new(LABEL + 0.5)
-        .color(PALETTE.text)
+        .color(pal.text)
         .baseline(Baseline::Alphabetic);
     let name_style = TextStyle::new(LABEL).baseline(Baseline::Middle);
     let number = TextStyle::new(LABEL).baseline(Baseline::Middle);
     let note = TextStyle::new(9.0)
-        .color(PALETTE.text_muted)
+        .color(pal.text_muted)
         .baseline(Baseline::Top);
 
     for (c, metric) in METRICS.iter().enumerate() {
@@ -112,12 +113,12 @@ pub(crate) fn draw_bars(canvas: &mut Canvas, state: &OrderingsView, lay: &Orderi
         draw_text(canvas, metric.title(), (x, t.y + HEADER - 9.0), &head);
     }
     if let Some(rule) = line_path((t.x, t.y + HEADER - 2.0), (t.right(), t.y + HEADER - 2.0)) {
-        canvas.stroke(&rule, &Pen::new(PALETTE.rule, 0.8));
+        canvas.stroke(&rule, &Pen::new(pal.rule, 0.8));
     }
 
     for (r, row) in rows.iter().enumerate() {
         let y_mid = t.y + HEADER + (r as f32 + 0.42) * row_h;
-        let color = ordering_color(r);
+        let color = ordering_color(pal, r);
         if let Some(dot) = circle_path((t.x + 5.0, y_mid), 4.5) {
             canvas.fill(&dot, color);
         }
@@ -162,7 +163,7 @@ pub(crate) fn draw_bars(canvas: &mut Canvas, state: &OrderingsView, lay: &Orderi
     let y = t.y + HEADER + rows.len() as f32 * row_h + 12.0;
     if let Some(text) = summary(state) {
         let style = TextStyle::new(LABEL)
-            .color(PALETTE.text)
+            .color(pal.text)
             .baseline(Baseline::Top);
         crate::sparsity::fit_text(canvas, &text, (t.x, y), t.w, &style);
     }
@@ -170,7 +171,7 @@ pub(crate) fn draw_bars(canvas: &mut Canvas, state: &OrderingsView, lay: &Orderi
     let fits = |s: &String| text_width(s, LABEL) <= t.w;
     if let Some(text) = texts.iter().find(|s| fits(s)).or(texts.last()) {
         let style = TextStyle::new(LABEL)
-            .color(PALETTE.text_muted)
+            .color(pal.text_muted)
             .baseline(Baseline::Top);
         crate::sparsity::fit_text(canvas, text, (t.x, y + 17.0), t.w, &style);
     }

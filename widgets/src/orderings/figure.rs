@@ -36,6 +36,7 @@ use super::{
     hit_test_orderings, render_orderings, Factorization, OrderingRow, OrderingsError,
     OrderingsHover, OrderingsView, Problem, COMPARED, MAX_POSES, MIN_POSES,
 };
+use crate::canvas::Theme;
 use crate::format::{count, flops, millis, scientific_in_text};
 use crate::input::{in_range, CanvasSize, OutOfRange};
 
@@ -254,6 +255,11 @@ impl OrderingsFigure {
     /// Computes the next size of the sweep; false once complete.
     pub fn advance_series(&mut self) -> Result<bool, OrderingsError> {
         self.view.advance_series()
+    }
+
+    /// The palette the figure is drawn in (a reader's colour scheme).
+    pub fn set_theme(&mut self, theme: Theme) {
+        self.view.set_theme(theme);
     }
 
     /// The figure, `width × height` device pixels at `dpr`, remembered for

@@ -6,7 +6,7 @@ use tiny_skia::LineCap;
 
 use crate::canvas::{
     circle_path, draw_text, line_path, polyline_path, text_width, with_opacity, Align, Baseline,
-    Canvas, Pen, TextStyle, PALETTE,
+    Canvas, Pen, TextStyle,
 };
 
 use super::layout::{OrderingsLayout, LABEL};
@@ -20,6 +20,7 @@ fn t(v: f64, lo: f64, hi: f64) -> f32 {
 }
 
 pub(crate) fn draw_loglog(canvas: &mut Canvas, state: &OrderingsView, lay: &OrderingsLayout) {
+    let pal = canvas.palette();
     let f = lay.plot;
     if f.w < 30.0 || f.h < 30.0 {
         return;
@@ -60,17 +61,17 @@ pub(crate) fn draw_loglog(canvas: &mut Canvas, state: &OrderingsView, lay: &Orde
         )
     };
 
-    let title = TextStyle::new(LABEL + 0.5).color(PALETTE.text);
+    let title = TextStyle::new(LABEL + 0.5).color(pal.text);
     draw_text(
         canvas,
         "nnz($L$) against size, log–log (exercise 7)",
         (f.x - 36.0, f.y - 8.0),
         &title,
     );
-    canvas.fill_rect(f, PALETTE.background);
+    canvas.fill_rect(f, pal.background);
     // Grid and ticks.
-    let grid = Pen::new(PALETTE.wash, 1.0).with_cap(LineCap::Butt);
-    let tick_style = TextStyle::new(9.0).color(PALETTE.text_muted);
+    let grid = Pen::new(pal.wash, 1.0).with_cap(LineCap::Butt);
+    let tick_style = TextStyle::new(9.0).color(pal.text_muted);
     for e in e_lo..=e_hi {
         let y = f.bottom() - f.h * t(libm::pow(10.0, f64::from(e)), y_lo, y_hi);
         if let Some(l) = line_path((f.x, y), (f.right(), y)) {
@@ -107,17 +108,17 @@ pub(crate) fn draw_loglog(canvas: &mut Canvas, state: &OrderingsView, lay: &Orde
         &tick_style.align(Align::Center).baseline(Baseline::Top),
     );
     if let Some(r) = crate::canvas::rect_path(f) {
-        canvas.stroke(&r, &Pen::new(PALETTE.rule, 0.8));
+        canvas.stroke(&r, &Pen::new(pal.rule, 0.8));
     }
 
     // The size control's value.
     let n = state.size() as f64;
     let x = f.x + f.w * t(n, x_lo, x_hi).clamp(0.0, 1.0);
     if let Some(l) = line_path((x, f.y), (x, f.bottom())) {
-        canvas.stroke(&l, &Pen::new(PALETTE.text_muted, 1.0).dashed(3.0, 3.0));
+        canvas.stroke(&l, &Pen::new(pal.text_muted, 1.0).dashed(3.0, 3.0));
     }
     let marker = TextStyle::new(9.0)
-        .color(PALETTE.text_muted)
+        .color(pal.text_muted)
         .align(if x > f.x + 0.8 * f.w {
             Align::Right
         } else {
@@ -145,7 +146,7 @@ pub(crate) fn draw_loglog(canvas: &mut Canvas, state: &OrderingsView, lay: &Orde
             .filter(|(c, _)| c.nnz_l > 0)
             .map(|(c, p)| to_px(p.poses as f64, c.nnz_l as f64))
             .collect();
-        let color = ordering_color(k);
+        let color = ordering_color(pal, k);
         let pen = if k == 2 {
             Pen::new(color, 1.8).dashed(5.0, 4.0)
         } else {
@@ -165,7 +166,7 @@ pub(crate) fn draw_loglog(canvas: &mut Canvas, state: &OrderingsView, lay: &Orde
     let style = TextStyle::new(9.5).baseline(Baseline::Middle).halo(2.0);
     let mut y = f.y + 11.0;
     for k in 0..orderings {
-        let color = ordering_color(k);
+        let color = ordering_color(pal, k);
         let x0 = f.x + 8.0;
         if let Some(l) = line_path((x0, y), (x0 + 14.0, y)) {
             let pen = if k == 2 {
@@ -190,7 +191,7 @@ pub(crate) fn draw_loglog(canvas: &mut Canvas, state: &OrderingsView, lay: &Orde
                 );
             }
             None => {
-                draw_text(canvas, "…", (ex, y), &style.color(PALETTE.text_muted));
+                draw_text(canvas, "…", (ex, y), &style.color(pal.text_muted));
             }
         }
         y += 13.0;
@@ -202,7 +203,7 @@ pub(crate) fn draw_loglog(canvas: &mut Canvas, state: &OrderingsView, lay: &Orde
             &format!("computing… {done} of {} sizes", series.sizes().len()),
             (f.right() - 6.0, f.bottom() - 8.0),
             &TextStyle::new(9.0)
-                .color(with_opacity(PALETTE.text_muted, 1.0))
+                .color(with_opacity(pal.text_muted, 1.0))
                 .align(Align::Right)
                 .halo(2.0),
         );

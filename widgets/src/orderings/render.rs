@@ -2,7 +2,7 @@
 
 use tiny_skia::{ColorU8, Pixmap};
 
-use crate::canvas::{okabe_ito, Canvas, Dpr, TextStyle, PALETTE};
+use crate::canvas::{Canvas, Dpr, Palette, TextStyle};
 use crate::format::count;
 
 use super::bars::draw_bars;
@@ -12,14 +12,16 @@ use super::OrderingsView;
 
 /// The colour of ordering `k` in [`COMPARED`](super::COMPARED) order:
 /// min-degree blue, chronological orange, poses-first reddish purple,
-/// landmarks-first bluish green (Okabe–Ito; grey past the fourth).
-pub fn ordering_color(k: usize) -> ColorU8 {
+/// landmarks-first bluish green (Okabe–Ito, as `pal` draws them; the
+/// neutral past the fourth).
+pub fn ordering_color(pal: &Palette, k: usize) -> ColorU8 {
+    let h = pal.hue;
     match k {
-        0 => okabe_ito::BLUE,
-        1 => okabe_ito::ORANGE,
-        2 => okabe_ito::REDDISH_PURPLE,
-        3 => okabe_ito::BLUISH_GREEN,
-        _ => PALETTE.nonzero,
+        0 => h.blue,
+        1 => h.orange,
+        2 => h.reddish_purple,
+        3 => h.bluish_green,
+        _ => pal.nonzero,
     }
 }
 
@@ -31,8 +33,7 @@ pub fn ordering_color(k: usize) -> ColorU8 {
 /// `dpr` to `[0.25, 8]` (non-finite → 1).
 pub fn render_orderings(state: &OrderingsView, width_px: u32, height_px: u32, dpr: f32) -> Pixmap {
     let lay = layout(state, width_px, height_px, dpr);
-    let mut canvas = Canvas::new(width_px, height_px, Dpr::clamped(dpr));
-    canvas.clear(PALETTE.background);
+    let mut canvas = Canvas::themed(width_px, height_px, Dpr::clamped(dpr), state.theme());
     draw_title(&mut canvas, state, &lay);
     draw_bars(&mut canvas, state, &lay);
     draw_loglog(&mut canvas, state, &lay);

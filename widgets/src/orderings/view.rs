@@ -17,6 +17,7 @@ use super::figure::MAX_REPEATS;
 use super::problem::{ParseProblemError, Problem, MAX_POSES, MIN_POSES};
 use super::series::{ScalingSeries, SERIES_SIZES};
 use super::{count_elimination, Counts};
+use crate::canvas::Theme;
 use crate::input::{CanvasError, OutOfRange};
 
 /// The four orderings compared, in the chapter's table order.
@@ -156,6 +157,7 @@ pub struct OrderingsView {
     /// (`None`: not solved yet, or over the budget).
     solving: Vec<Option<(Values, usize)>>,
     series: ScalingSeries,
+    theme: Theme,
 }
 
 impl OrderingsView {
@@ -179,7 +181,17 @@ impl OrderingsView {
             agreement: None,
             solving: Vec::new(),
             series: ScalingSeries::new(&COMPARED, &SERIES_SIZES),
+            theme: Theme::Light,
         })
+    }
+
+    /// The palette it is drawn in.
+    pub fn theme(&self) -> Theme {
+        self.theme
+    }
+
+    pub fn set_theme(&mut self, theme: Theme) {
+        self.theme = theme;
     }
 
     pub fn problem(&self) -> Problem {

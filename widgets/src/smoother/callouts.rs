@@ -4,8 +4,8 @@
 
 use tiny_skia::ColorU8;
 
-use crate::canvas::{draw_text, residual_color, text_width, Align, Area, Baseline, Canvas};
-use crate::canvas::{with_opacity, TextStyle, PALETTE};
+use crate::canvas::{draw_text, text_width, Align, Area, Baseline, Canvas};
+use crate::canvas::{with_opacity, Palette, TextStyle};
 
 use super::layout::SmootherLayout;
 use super::map::PRIOR_RING;
@@ -23,6 +23,7 @@ struct Line {
 }
 
 pub(crate) fn draw_callouts(canvas: &mut Canvas, state: &SmootherView, lay: &SmootherLayout) {
+    let pal = canvas.palette();
     let hovered = state
         .hovered
         .filter(|&i| state.springs.get(i).is_some_and(drawable));
@@ -30,24 +31,24 @@ pub(crate) fn draw_callouts(canvas: &mut Canvas, state: &SmootherView, lay: &Smo
     let mut plan: Vec<(usize, Vec<Line>)> = Vec::new();
     if let Some(i) = hovered {
         let s = &state.springs[i];
-        let mut lines = vec![sigma_line(s), note(&s.label, PALETTE.text)];
-        lines.extend(weight_line(s));
+        let mut lines = vec![sigma_line(pal, s), note(&s.label, pal.text)];
+        lines.extend(weight_line(pal, s));
         plan.push((i, lines));
     }
     if let Some(i) = worst.filter(|&w| Some(w) != hovered) {
         let s = &state.springs[i];
-        let mut lines = vec![sigma_line(s)];
+        let mut lines = vec![sigma_line(pal, s)];
         if s.kind == SpringKind::FalseClosure {
-            lines.push(note(&false_note(s), PALETTE.text_muted));
+            lines.push(note(&false_note(s), pal.text_muted));
         } else {
-            lines.extend(weight_line(s));
+            lines.extend(weight_line(pal, s));
         }
         plan.push((i, lines));
     }
     for (i, s) in state.springs.iter().enumerate() {
         let shown = Some(i) == hovered || Some(i) == worst;
         if s.kind == SpringKind::FalseClosure && !shown && drawable(s) {
-            plan.push((i, vec![note(&false_note(s), PALETTE.text_muted)]));
+            plan.push((i, vec![note(&false_note(s), pal.text_muted)]));
         }
     }
 
@@ -61,11 +62,11 @@ pub(crate) fn draw_callouts(canvas: &mut Canvas, state: &SmootherView, lay: &Smo
     }
 }
 
-fn sigma_line(s: &Spring) -> Line {
+fn sigma_line(pal: &Palette, s: &Spring) -> Line {
     Line {
         text: sigma_markup(s.e),
         size: MAIN,
-        color: ramp_text(s.e),
+        color: ramp_text(pal, s.e),
     }
 }
 
@@ -78,8 +79,8 @@ fn false_note(s: &Spring) -> String {
     }
 }
 
-fn weight_line(s: &Spring) -> Option<Line> {
-    weight_text(s.weight).map(|w| note(&w, PALETTE.text_muted))
+fn weight_line(pal: &Palette, s: &Spring) -> Option<Line> {
+    weight_text(s.weight).map(|w| note(&w, pal.text_muted))
 }
 
 /// `"$w$ = 0.052"`, `"$w$ = 2×10⁻⁵"`; `None` at full weight (or nonsense).
@@ -100,11 +101,11 @@ fn note(text: &str, color: ColorU8) -> Line {
 
 /// Label colour: the spring's own colour once it is tense, body text while
 /// calm (the calm blue-grey is too light to read as text).
-fn ramp_text(e: f64) -> ColorU8 {
+fn ramp_text(pal: &Palette, e: f64) -> ColorU8 {
     if e.is_finite() && e.abs() < 2.0 {
-        PALETTE.text
+        pal.text
     } else {
-        residual_color(e)
+        pal.residual(e)
     }
 }
 
@@ -214,10 +215,11 @@ fn unit(d: (f32, f32)) -> Option<(f32, f32)> {
 }
 
 fn draw_block(canvas: &mut Canvas, lines: &[Line], block: Area) {
+    let pal = canvas.palette();
     // A translucent knockout: lines under the label fade instead of
     // threading between the glyphs.
     let knockout = Area::new(block.x - 3.0, block.y - 1.0, block.w + 6.0, block.h + 2.0);
-    canvas.fill_rect(knockout, with_opacity(PALETTE.background, 0.85));
+    canvas.fill_rect(knockout, with_opacity(pal.background, 0.85));
     let mut y = block.y;
     for l in lines {
         let lh = line_height(l.size);

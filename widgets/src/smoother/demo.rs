@@ -244,6 +244,7 @@ pub fn small_loop() -> SmootherView {
         },
         hovered: None,
         world: None,
+        theme: crate::canvas::Theme::Light,
     }
 }
 

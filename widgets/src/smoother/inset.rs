@@ -4,8 +4,8 @@
 //! it was tried from.
 
 use crate::canvas::{
-    circle_path, cross, draw_outlined, draw_text, line_path, okabe_ito, polyline_path, Align, Area,
-    Baseline, Canvas, Pen, TextStyle, PALETTE,
+    circle_path, cross, draw_outlined, draw_text, line_path, polyline_path, Align, Area, Baseline,
+    Canvas, Pen, TextStyle,
 };
 
 use super::{SmootherView, Trial};
@@ -14,6 +14,7 @@ const TITLE: f32 = 11.5;
 const TICK: f32 = 9.5;
 
 pub(crate) fn draw_inset(canvas: &mut Canvas, state: &SmootherView, area: Area) {
+    let pal = canvas.palette();
     draw_text(
         canvas,
         "$J$ per LM trial",
@@ -35,7 +36,7 @@ pub(crate) fn draw_inset(canvas: &mut Canvas, state: &SmootherView, area: Area) 
         .filter(|c| c.is_finite() && *c > 0.0)
         .collect();
     if valid.is_empty() || plot.w < 20.0 || plot.h < 20.0 {
-        let muted = TextStyle::new(TICK).color(PALETTE.text_muted);
+        let muted = TextStyle::new(TICK).color(pal.text_muted);
         draw_text(canvas, "no trials yet", (area.x, area.y + 34.0), &muted);
         return;
     }
@@ -62,9 +63,9 @@ pub(crate) fn draw_inset(canvas: &mut Canvas, state: &SmootherView, area: Area) 
         .map(|p| (x_of(p.0), y_of(p.1)))
         .collect();
     if let Some(path) = polyline_path(held.iter().copied()) {
-        canvas.stroke(&path, &Pen::new(PALETTE.estimate, 1.3));
+        canvas.stroke(&path, &Pen::new(pal.estimate, 1.3));
     }
-    let reject = okabe_ito::VERMILLION;
+    let reject = pal.hue.vermillion;
     let mut from: Option<(f32, f32)> = None;
     for &(n, cost, accepted) in &points {
         if !(cost.is_finite() && cost > 0.0) {
@@ -86,17 +87,17 @@ pub(crate) fn draw_inset(canvas: &mut Canvas, state: &SmootherView, area: Area) 
         let at = (x_of(n), y_of(cost));
         if accepted {
             if let Some(c) = circle_path(at, 2.6) {
-                draw_outlined(canvas, &c, PALETTE.estimate, PALETTE.halo, 1.0);
+                draw_outlined(canvas, &c, pal.estimate, pal.halo, 1.0);
             }
         } else if let Some(x) = cross(at, 2.8) {
-            canvas.stroke(&x, &Pen::new(PALETTE.halo, 3.4));
+            canvas.stroke(&x, &Pen::new(pal.halo, 3.4));
             canvas.stroke(&x, &Pen::new(reject, 1.5));
         }
     }
     // The cost it ended on, in the title row.
     if let Some(&(_, cost, _)) = points.iter().rev().find(|p| p.2 && p.1.is_finite()) {
         let style = TextStyle::new(TICK + 0.5)
-            .color(PALETTE.text_muted)
+            .color(pal.text_muted)
             .align(Align::Right)
             .baseline(Baseline::Top);
         let text = match state.initial_cost.filter(|j| j.is_finite()) {
@@ -117,12 +118,13 @@ fn draw_axes(
     last_x: usize,
     x_of: &dyn Fn(usize) -> f32,
 ) {
-    let rule = Pen::new(PALETTE.rule, 1.0).with_cap(tiny_skia::LineCap::Butt);
-    let grid = Pen::new(PALETTE.wash, 1.0).with_cap(tiny_skia::LineCap::Butt);
+    let pal = canvas.palette();
+    let rule = Pen::new(pal.rule, 1.0).with_cap(tiny_skia::LineCap::Butt);
+    let grid = Pen::new(pal.wash, 1.0).with_cap(tiny_skia::LineCap::Butt);
     let decades = (hi - lo) as i32;
     let every = if decades > 5 { 2 } else { 1 };
     let tick_style = TextStyle::new(TICK)
-        .color(PALETTE.text_muted)
+        .color(pal.text_muted)
         .align(Align::Right)
         .baseline(Baseline::Middle);
     for k in 0..=decades {
@@ -162,7 +164,7 @@ fn draw_axes(
         _ => (last_x / 50).max(1) * 10,
     };
     let x_style = TextStyle::new(TICK)
-        .color(PALETTE.text_muted)
+        .color(pal.text_muted)
         .align(Align::Center)
         .baseline(Baseline::Top);
     for n in (0..=last_x).step_by(step) {
@@ -175,23 +177,24 @@ fn draw_axes(
 }
 
 fn draw_key(canvas: &mut Canvas, area: Area, plot: Area) {
+    let pal = canvas.palette();
     let y = plot.bottom() + 30.0;
     if y > area.bottom() + 2.0 {
         return;
     }
     let style = TextStyle::new(TICK)
-        .color(PALETTE.text_muted)
+        .color(pal.text_muted)
         .baseline(Baseline::Middle);
     let mut x = plot.x;
     if let Some(c) = circle_path((x + 3.0, y), 2.6) {
-        canvas.fill(&c, PALETTE.estimate);
+        canvas.fill(&c, pal.estimate);
     }
     x += 9.0;
     if let Some((_, _, w, _)) = draw_text(canvas, "accepted", (x, y), &style) {
         x += w + 12.0;
     }
     if let Some(c) = cross((x + 3.0, y), 2.8) {
-        canvas.stroke(&c, &Pen::new(okabe_ito::VERMILLION, 1.5));
+        canvas.stroke(&c, &Pen::new(pal.hue.vermillion, 1.5));
     }
     draw_text(canvas, "rejected", (x + 10.0, y), &style);
 }

@@ -2,8 +2,8 @@
 //! that do not fit are left out), and the spring-tension ramp at the bottom.
 
 use crate::canvas::{
-    circle_path, diamond, draw_outlined, draw_text, line_path, pose_glyph, residual_color,
-    with_opacity, Area, Baseline, Canvas, Pen, TextStyle, PALETTE, RESIDUAL_STOPS,
+    circle_path, diamond, draw_outlined, draw_text, line_path, pose_glyph, with_opacity, Area,
+    Baseline, Canvas, Pen, TextStyle,
 };
 
 use super::map::{dead_reckoning_pen, truth_pen, PRIOR_RING};
@@ -27,6 +27,7 @@ enum Item {
 }
 
 pub(crate) fn draw_legend(canvas: &mut Canvas, state: &SmootherView, area: Area) {
+    let pal = canvas.palette();
     let mut items = vec![Item::Estimate];
     if state.layers.dead_reckoning && !state.dead_reckoning.is_empty() {
         items.push(Item::DeadReckoning);
@@ -55,7 +56,7 @@ pub(crate) fn draw_legend(canvas: &mut Canvas, state: &SmootherView, area: Area)
     }
 
     let style = TextStyle::new(LABEL)
-        .color(PALETTE.text)
+        .color(pal.text)
         .baseline(Baseline::Middle);
     let (count, ramp) = arrange(items.len(), area);
     let col_w = column_width(area);
@@ -120,64 +121,62 @@ fn arrange(n: usize, area: Area) -> (usize, Option<(f32, f32)>) {
 
 /// Draws the sample for `item` and returns its label.
 fn sample(canvas: &mut Canvas, item: Item, state: &SmootherView, at: (f32, f32, f32)) -> String {
+    let pal = canvas.palette();
     let (x, cx, y) = at;
     let segment = line_path((x + 1.0, y), (x + SAMPLE - 1.0, y));
     match item {
         Item::Estimate => {
             if let Some(g) = pose_glyph((cx, y), (1.0, 0.0), 9.0) {
-                draw_outlined(canvas, &g, PALETTE.estimate, PALETTE.halo, 1.0);
+                draw_outlined(canvas, &g, pal.estimate, pal.halo, 1.0);
             }
             "estimate".to_string()
         }
         Item::DeadReckoning => {
             if let Some(p) = segment {
-                canvas.stroke(&p, &dead_reckoning_pen());
+                canvas.stroke(&p, &dead_reckoning_pen(pal));
             }
             "dead reckoning".to_string()
         }
         Item::Truth => {
             if let Some(p) = segment {
-                canvas.stroke(&p, &truth_pen());
+                canvas.stroke(&p, &truth_pen(pal));
             }
             "ground truth".to_string()
         }
         Item::FalseClosure => {
             if let Some(p) = segment {
-                let c = PALETTE.spring_bad;
-                canvas.stroke(
-                    &p,
-                    &Pen::new(with_opacity(PALETTE.false_closure, 0.16), 8.0),
-                );
+                let c = pal.spring_bad;
+                canvas.stroke(&p, &Pen::new(with_opacity(pal.false_closure, 0.16), 8.0));
                 canvas.stroke(&p, &Pen::new(c, 2.0).dashed(7.0, 4.0));
             }
             "false loop closure".to_string()
         }
         Item::Landmark => {
             if let Some(d) = diamond((cx, y), 4.6) {
-                draw_outlined(canvas, &d, PALETTE.landmark, PALETTE.halo, 1.0);
+                draw_outlined(canvas, &d, pal.landmark, pal.halo, 1.0);
             }
             "landmark estimate".to_string()
         }
         Item::TrueLandmark => {
             if let Some(d) = diamond((cx, y), 4.6) {
-                canvas.stroke(&d, &Pen::new(PALETTE.landmark_truth, 1.0));
+                canvas.stroke(&d, &Pen::new(pal.landmark_truth, 1.0));
             }
             "true landmark".to_string()
         }
         Item::Ellipse => {
             let oval = tiny_skia::Rect::from_xywh(x + 2.0, y - 5.0, SAMPLE - 4.0, 10.0);
             if let Some(p) = oval.and_then(tiny_skia::PathBuilder::from_oval) {
-                canvas.fill(&p, with_opacity(PALETTE.estimate, 0.07));
-                canvas.stroke(&p, &Pen::new(with_opacity(PALETTE.estimate, 0.55), 0.8));
+                canvas.fill(&p, with_opacity(pal.estimate, 0.07));
+                canvas.stroke(&p, &Pen::new(with_opacity(pal.estimate, 0.55), 0.8));
             }
             format!("{}$σ$ covariance", trim_k(state.ellipse_sigma))
         }
         Item::Prior => {
             if let Some(g) = pose_glyph((cx, y), (1.0, 0.0), 9.0) {
-                draw_outlined(canvas, &g, PALETTE.estimate, PALETTE.halo, 1.0);
+                draw_outlined(canvas, &g, pal.estimate, pal.halo, 1.0);
             }
             if let Some(ring) = circle_path((cx, y), PRIOR_RING) {
-                canvas.stroke(&ring, &Pen::new(PALETTE.spring_calm, 1.25));
+                canvas.stroke(&ring, &Pen::new(pal.spring_calm, 1.25));
             }
             "prior".to_string()
         }
@@ -196,8 +195,9 @@ fn trim_k(k: f64) -> String {
 
 /// "spring tension e" over a bar of the ramp, ticked at its stops.
 fn draw_ramp(canvas: &mut Canvas, area: Area) {
+    let pal = canvas.palette();
     let title = TextStyle::new(LABEL)
-        .color(PALETTE.text)
+        .color(pal.text)
         .baseline(Baseline::Top);
     draw_text(
         canvas,
@@ -212,13 +212,13 @@ fn draw_ramp(canvas: &mut Canvas, area: Area) {
         let t = (i as f64 + 0.5) / steps as f64;
         let e = e_lo + (e_hi - e_lo) * t;
         let cell = Area::new(bar.x + i as f32, bar.y, 1.0, bar.h);
-        canvas.fill_rect(cell, residual_color(e));
+        canvas.fill_rect(cell, pal.residual(e));
     }
     let tick = TextStyle::new(9.5)
-        .color(PALETTE.text_muted)
+        .color(pal.text_muted)
         .align(crate::canvas::Align::Center)
         .baseline(Baseline::Top);
-    for (e, _) in RESIDUAL_STOPS {
+    for (e, _) in pal.residual_stops() {
         let x = bar.x + bar.w * ((e - e_lo) / (e_hi - e_lo)) as f32;
         let label = if e >= 5.0 {
             format!("≥{e}$σ$")
@@ -228,7 +228,7 @@ fn draw_ramp(canvas: &mut Canvas, area: Area) {
         if let Some(t) = line_path((x, bar.bottom()), (x, bar.bottom() + 2.5)) {
             canvas.stroke(
                 &t,
-                &Pen::new(PALETTE.text_muted, 1.0).with_cap(tiny_skia::LineCap::Butt),
+                &Pen::new(pal.text_muted, 1.0).with_cap(tiny_skia::LineCap::Butt),
             );
         }
         draw_text(canvas, &label, (x, bar.bottom() + 4.0), &tick);

@@ -5,8 +5,8 @@ use tiny_skia::ColorU8;
 
 use crate::canvas::{
     circle_path, diamond, draw_outlined, draw_text, ellipse_path, line_path, polyline_path,
-    pose_glyph, residual_color, residual_width, with_opacity, Align, Baseline, Canvas, Covariance2,
-    Pen, TextStyle, ViewTransform, PALETTE,
+    pose_glyph, residual_width, with_opacity, Align, Baseline, Canvas, Covariance2, Palette, Pen,
+    TextStyle, ViewTransform,
 };
 
 use super::layout::SmootherLayout;
@@ -19,6 +19,7 @@ const GLYPH: f32 = 9.0;
 pub(crate) const PRIOR_RING: f32 = 7.0;
 
 pub(crate) fn draw_map(canvas: &mut Canvas, state: &SmootherView, lay: &SmootherLayout) {
+    let pal = canvas.palette();
     let view = &lay.view;
     if state.layers.walls {
         draw_walls(canvas, state, view);
@@ -27,9 +28,9 @@ pub(crate) fn draw_map(canvas: &mut Canvas, state: &SmootherView, lay: &Smoother
         draw_truth(canvas, state, view);
     }
     if state.layers.dead_reckoning {
-        draw_trajectory_line(canvas, &state.dead_reckoning, view, dead_reckoning_pen());
+        draw_trajectory_line(canvas, &state.dead_reckoning, view, dead_reckoning_pen(pal));
         for p in &state.dead_reckoning {
-            dot(canvas, view.to_css(p.position), 1.6, PALETTE.dead_reckoning);
+            dot(canvas, view.to_css(p.position), 1.6, pal.dead_reckoning);
         }
     }
     if state.layers.ellipses {
@@ -54,25 +55,26 @@ pub(crate) fn draw_map(canvas: &mut Canvas, state: &SmootherView, lay: &Smoother
     }
     for &m in &state.landmarks {
         if let Some(d) = diamond(view.to_css(m), 4.6) {
-            draw_outlined(canvas, &d, PALETTE.landmark, PALETTE.halo, 1.0);
+            draw_outlined(canvas, &d, pal.landmark, pal.halo, 1.0);
         }
     }
     draw_scale_bar(canvas, lay);
 }
 
-pub(crate) fn dead_reckoning_pen() -> Pen {
-    Pen::new(PALETTE.dead_reckoning, 1.3).dashed(4.0, 3.0)
+pub(crate) fn dead_reckoning_pen(pal: &Palette) -> Pen {
+    Pen::new(pal.dead_reckoning, 1.3).dashed(4.0, 3.0)
 }
 
-pub(crate) fn truth_pen() -> Pen {
-    Pen::new(PALETTE.truth, 1.1)
+pub(crate) fn truth_pen(pal: &Palette) -> Pen {
+    Pen::new(pal.truth, 1.1)
 }
 
-pub(crate) fn wall_pen() -> Pen {
-    Pen::new(PALETTE.wall, 3.0).with_cap(tiny_skia::LineCap::Square)
+pub(crate) fn wall_pen(pal: &Palette) -> Pen {
+    Pen::new(pal.wall, 3.0).with_cap(tiny_skia::LineCap::Square)
 }
 
 fn draw_walls(canvas: &mut Canvas, state: &SmootherView, view: &ViewTransform) {
+    let pal = canvas.palette();
     let mut pb = tiny_skia::PathBuilder::new();
     for [a, b] in &state.walls {
         let (a, b) = (view.to_css(*a), view.to_css(*b));
@@ -82,18 +84,19 @@ fn draw_walls(canvas: &mut Canvas, state: &SmootherView, view: &ViewTransform) {
         }
     }
     if let Some(p) = pb.finish() {
-        canvas.stroke(&p, &wall_pen());
+        canvas.stroke(&p, &wall_pen(pal));
     }
 }
 
 fn draw_truth(canvas: &mut Canvas, state: &SmootherView, view: &ViewTransform) {
-    draw_trajectory_line(canvas, &state.truth, view, truth_pen());
+    let pal = canvas.palette();
+    draw_trajectory_line(canvas, &state.truth, view, truth_pen(pal));
     for p in &state.truth {
-        dot(canvas, view.to_css(p.position), 1.5, PALETTE.truth);
+        dot(canvas, view.to_css(p.position), 1.5, pal.truth);
     }
     for &m in &state.landmarks_truth {
         if let Some(d) = diamond(view.to_css(m), 4.6) {
-            canvas.stroke(&d, &Pen::new(PALETTE.landmark_truth, 1.0));
+            canvas.stroke(&d, &Pen::new(pal.landmark_truth, 1.0));
         }
     }
 }
@@ -111,20 +114,21 @@ fn dot(canvas: &mut Canvas, at: (f32, f32), r: f32, color: ColorU8) {
 }
 
 fn draw_ellipses(canvas: &mut Canvas, state: &SmootherView, view: &ViewTransform) {
+    let pal = canvas.palette();
     let k = state.ellipse_sigma;
     let pairs = state
         .estimate
         .iter()
         .map(|p| p.position)
         .zip(&state.pose_covariances)
-        .map(|(p, c)| (p, c, PALETTE.estimate))
+        .map(|(p, c)| (p, c, pal.estimate))
         .chain(
             state
                 .landmarks
                 .iter()
                 .copied()
                 .zip(&state.landmark_covariances)
-                .map(|(p, c)| (p, c, PALETTE.landmark)),
+                .map(|(p, c)| (p, c, pal.landmark)),
         );
     for (center, cov, color) in pairs {
         let Some(cov) = cov.and_then(Covariance2::new) else {
@@ -203,8 +207,9 @@ pub(crate) fn spring_width(s: &Spring) -> f32 {
 }
 
 fn draw_spring(canvas: &mut Canvas, s: &Spring, view: &ViewTransform, quiet: f32, hovered: bool) {
+    let pal = canvas.palette();
     let color = with_opacity(
-        residual_color(s.e),
+        pal.residual(s.e),
         if hovered {
             1.0
         } else {
@@ -216,10 +221,7 @@ fn draw_spring(canvas: &mut Canvas, s: &Spring, view: &ViewTransform, quiet: f32
     if s.kind == SpringKind::Prior {
         if let Some(ring) = circle_path(a, PRIOR_RING) {
             if hovered {
-                canvas.stroke(
-                    &ring,
-                    &Pen::new(with_opacity(PALETTE.text, 0.14), width + 6.0),
-                );
+                canvas.stroke(&ring, &Pen::new(with_opacity(pal.text, 0.14), width + 6.0));
             }
             canvas.stroke(&ring, &Pen::new(color, width.min(1.6)));
         }
@@ -229,13 +231,10 @@ fn draw_spring(canvas: &mut Canvas, s: &Spring, view: &ViewTransform, quiet: f32
         return;
     };
     if hovered {
-        canvas.stroke(
-            &path,
-            &Pen::new(with_opacity(PALETTE.text, 0.14), width + 7.0),
-        );
+        canvas.stroke(&path, &Pen::new(with_opacity(pal.text, 0.14), width + 7.0));
     }
     if s.kind == SpringKind::FalseClosure {
-        let halo = with_opacity(PALETTE.false_closure, 0.16 * spring_opacity(s, quiet));
+        let halo = with_opacity(pal.false_closure, 0.16 * spring_opacity(s, quiet));
         canvas.stroke(&path, &Pen::new(halo, width + 7.0));
         canvas.stroke(&path, &Pen::new(color, width).dashed(7.0, 4.0));
         for end in [a, b] {
@@ -247,15 +246,17 @@ fn draw_spring(canvas: &mut Canvas, s: &Spring, view: &ViewTransform, quiet: f32
 }
 
 fn draw_pose(canvas: &mut Canvas, p: &Pose, view: &ViewTransform) {
+    let pal = canvas.palette();
     let at = view.to_css(p.position);
     let dir = view.heading_to_css(p.heading);
     if let Some(g) = pose_glyph(at, dir, GLYPH) {
-        draw_outlined(canvas, &g, PALETTE.estimate, PALETTE.halo, 1.0);
+        draw_outlined(canvas, &g, pal.estimate, pal.halo, 1.0);
     }
 }
 
 /// A "1 m"-style bar, 1, 2 or 5 × 10ⁿ metres long, about 70 CSS px.
 fn draw_scale_bar(canvas: &mut Canvas, lay: &SmootherLayout) {
+    let pal = canvas.palette();
     let scale = lay.view.scale();
     let target = 70.0 / scale;
     if !(target.is_finite() && target > 0.0) {
@@ -271,7 +272,7 @@ fn draw_scale_bar(canvas: &mut Canvas, lay: &SmootherLayout) {
     // Under the content's lower-left corner, inside the map.
     let x = lay.content.x.max(lay.map.x + 12.0);
     let y = (lay.content.bottom() + 22.0).min(lay.map.bottom() - 10.0);
-    let pen = Pen::new(PALETTE.text_muted, 1.2).with_cap(tiny_skia::LineCap::Butt);
+    let pen = Pen::new(pal.text_muted, 1.2).with_cap(tiny_skia::LineCap::Butt);
     let mut pb = tiny_skia::PathBuilder::new();
     pb.move_to(x, y - 3.5);
     pb.line_to(x, y);
@@ -286,7 +287,7 @@ fn draw_scale_bar(canvas: &mut Canvas, lay: &SmootherLayout) {
         format!("{} cm", (metres * 100.0).round() as i64)
     };
     let style = TextStyle::new(10.5)
-        .color(PALETTE.text_muted)
+        .color(pal.text_muted)
         .align(Align::Center)
         .baseline(Baseline::Alphabetic);
     draw_text(canvas, &label, (x + 0.5 * len, y - 5.0), &style);

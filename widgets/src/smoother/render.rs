@@ -2,7 +2,7 @@
 
 use tiny_skia::Pixmap;
 
-use crate::canvas::{Area, Canvas, Dpr, PALETTE};
+use crate::canvas::{Area, Canvas, Dpr};
 
 use super::callouts::draw_callouts;
 use super::inset::draw_inset;
@@ -19,13 +19,14 @@ use super::SmootherView;
 /// left out of the drawing.
 pub fn render_smoother(state: &SmootherView, width_px: u32, height_px: u32, dpr: f32) -> Pixmap {
     let lay = layout(state, width_px, height_px, dpr);
-    let mut canvas = Canvas::filled(width_px, height_px, Dpr::clamped(dpr), PALETTE.background);
+    let mut canvas = Canvas::themed(width_px, height_px, Dpr::clamped(dpr), state.theme);
+    let pal = canvas.palette();
     draw_map(&mut canvas, state, &lay);
     draw_callouts(&mut canvas, state, &lay);
     // The side panel is painted over anything of the map that spilled into it.
     let panel = panel_area(&lay);
     if let Some(p) = panel {
-        canvas.fill_rect(p, PALETTE.background);
+        canvas.fill_rect(p, pal.background);
     }
     if let Some(f) = lay.inset {
         draw_inset(&mut canvas, state, f);

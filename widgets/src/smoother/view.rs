@@ -2,6 +2,8 @@
 //! (`SmootherFigure`, `FileSolve`) from a solved scene or file. Nothing here knows about factor graphs; a
 //! spring is two endpoints, a kind, a whitened residual and a name.
 
+use crate::canvas::Theme;
+
 /// A planar pose: position in metres, heading in radians counter-clockwise
 /// from +x.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -151,6 +153,8 @@ pub struct SmootherView {
     /// bounds) so the view does not move while the estimate does; `None`
     /// fits everything drawn.
     pub world: Option<[[f64; 2]; 2]>,
+    /// The palette it is drawn in.
+    pub theme: Theme,
 }
 
 impl Default for SmootherView {
@@ -171,6 +175,7 @@ impl Default for SmootherView {
             layers: Layers::default(),
             hovered: None,
             world: None,
+            theme: Theme::Light,
         }
     }
 }

@@ -24,6 +24,7 @@
 use tiny_skia::Pixmap;
 
 use super::{hit_test_sparsity, render_sparsity, Hover, Preset, SparsityError, SparsityView};
+use crate::canvas::Theme;
 use crate::format::{count, flops, percent};
 use crate::input::{in_range, CanvasSize};
 
@@ -134,6 +135,11 @@ impl SparsityFigure {
         }
         self.view.set_step(k as usize);
         Ok(())
+    }
+
+    /// The palette the figure is drawn in (a reader's colour scheme).
+    pub fn set_theme(&mut self, theme: Theme) {
+        self.view.theme = theme;
     }
 
     /// The figure, `width × height` device pixels at `dpr`, remembered for

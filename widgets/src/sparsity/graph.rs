@@ -6,12 +6,12 @@
 
 use crate::canvas::{
     circle_path, diamond, draw_outlined, draw_text, line_path, square, with_opacity, Align,
-    Baseline, Canvas, Pen, TextStyle, PALETTE,
+    Baseline, Canvas, Palette, Pen, TextStyle,
 };
 use springs_solver::VarKind;
 
 use super::layout::SparsityLayout;
-use super::style::{block_color, CURRENT};
+use super::style::block_color;
 use super::{BlockKind, Hover, Matrix, SparsityView};
 
 /// Radius of a pose's disc, half-diagonal of a landmark's diamond (small
@@ -24,6 +24,7 @@ const SMALL: usize = 40;
 const GONE: f32 = 0.13;
 
 pub(crate) fn draw_graph(canvas: &mut Canvas, state: &SparsityView, lay: &SparsityLayout) {
+    let pal = canvas.palette();
     let model = state.model();
     let view = &lay.view;
     let n = model.num_variables();
@@ -36,7 +37,7 @@ pub(crate) fn draw_graph(canvas: &mut Canvas, state: &SparsityView, lay: &Sparsi
     for (a, b) in model.edges() {
         let kind = model.block_kind(a, b).unwrap_or(BlockKind::Other);
         let live = state.drawn_live(a) && state.drawn_live(b);
-        let mut pen = spring_pen(kind);
+        let mut pen = spring_pen(pal, kind);
         pen.width *= thin;
         if live {
             live_edges.push((a, b, pen));
@@ -59,7 +60,7 @@ pub(crate) fn draw_graph(canvas: &mut Canvas, state: &SparsityView, lay: &Sparsi
         if state.drawn_live(f.a) && state.drawn_live(f.b) {
             live_fill.push(*f);
         } else if let Some(p) = line_path(at(f.a), at(f.b)) {
-            let pen = Pen::new(with_opacity(PALETTE.fill_in, 0.22), 1.3 * thin);
+            let pen = Pen::new(with_opacity(pal.fill_in, 0.22), 1.3 * thin);
             canvas.stroke(&p, &pen);
         }
     }
@@ -70,7 +71,7 @@ pub(crate) fn draw_graph(canvas: &mut Canvas, state: &SparsityView, lay: &Sparsi
     }
     for f in &live_fill {
         if let Some(p) = line_path(at(f.a), at(f.b)) {
-            let pen = Pen::new(with_opacity(PALETTE.fill_in, 0.85), 1.3 * thin);
+            let pen = Pen::new(with_opacity(pal.fill_in, 0.85), 1.3 * thin);
             canvas.stroke(&p, &pen);
         }
     }
@@ -84,14 +85,14 @@ pub(crate) fn draw_graph(canvas: &mut Canvas, state: &SparsityView, lay: &Sparsi
             if let Some(p) = line_path(from, at(u)) {
                 canvas.stroke(
                     &p,
-                    &Pen::new(with_opacity(CURRENT, 0.7), 1.1).dashed(3.0, 2.5),
+                    &Pen::new(with_opacity(pal.cursor, 0.7), 1.1).dashed(3.0, 2.5),
                 );
             }
         }
         for f in &c.fill {
             if let Some(p) = line_path(at(f.a), at(f.b)) {
-                canvas.stroke(&p, &Pen::new(PALETTE.halo, 4.6));
-                canvas.stroke(&p, &Pen::new(PALETTE.fill_in, 2.6));
+                canvas.stroke(&p, &Pen::new(pal.halo, 4.6));
+                canvas.stroke(&p, &Pen::new(pal.fill_in, 2.6));
             }
         }
     }
@@ -108,10 +109,10 @@ pub(crate) fn draw_graph(canvas: &mut Canvas, state: &SparsityView, lay: &Sparsi
             c.variable,
             at(c.variable),
             4.5,
-            Pen::new(CURRENT, 1.8),
+            Pen::new(pal.cursor, 1.8),
         );
         for &u in &c.clique {
-            ring(canvas, state, u, at(u), 2.6, Pen::new(CURRENT, 1.1));
+            ring(canvas, state, u, at(u), 2.6, Pen::new(pal.cursor, 1.1));
         }
     }
     if let Some(v) = state.selected.filter(|&v| v < n) {
@@ -121,11 +122,11 @@ pub(crate) fn draw_graph(canvas: &mut Canvas, state: &SparsityView, lay: &Sparsi
             v,
             at(v),
             4.0,
-            Pen::new(PALETTE.text, 1.2).dashed(2.5, 2.0),
+            Pen::new(pal.text, 1.2).dashed(2.5, 2.0),
         );
     }
     for &v in &hovered {
-        ring(canvas, state, v, at(v), 3.0, Pen::new(PALETTE.fill_in, 2.0));
+        ring(canvas, state, v, at(v), 3.0, Pen::new(pal.fill_in, 2.0));
     }
 
     // Names: all of them on small graphs, else only the ones in play.
@@ -149,11 +150,11 @@ pub(crate) fn draw_graph(canvas: &mut Canvas, state: &SparsityView, lay: &Sparsi
             || hovered.contains(&v)
             || state.selected == Some(v);
         let color = if in_play {
-            PALETTE.text
+            pal.text
         } else if state.drawn_live(v) {
-            PALETTE.text_muted
+            pal.text_muted
         } else {
-            with_opacity(PALETTE.text_muted, 0.5)
+            with_opacity(pal.text_muted, 0.5)
         };
         let label = format!("${}$", model.variables[v].name);
         draw_text(canvas, &label, spot, &style.color(color));
@@ -234,20 +235,21 @@ fn segment_distance(p: (f32, f32), a: (f32, f32), b: (f32, f32)) -> f32 {
     dist(p, (a.0 + t * dx, a.1 + t * dy))
 }
 
-pub(crate) fn spring_pen(kind: BlockKind) -> Pen {
+pub(crate) fn spring_pen(pal: &Palette, kind: BlockKind) -> Pen {
     let width = match kind {
         BlockKind::Border => 0.9,
         BlockKind::LoopClosure => 1.8,
         _ => 1.5,
     };
     let color = match kind {
-        BlockKind::Border => with_opacity(block_color(kind), 0.75),
-        _ => block_color(kind),
+        BlockKind::Border => with_opacity(block_color(pal, kind), 0.75),
+        _ => block_color(pal, kind),
     };
     Pen::new(color, width)
 }
 
 fn draw_factor_squares(canvas: &mut Canvas, state: &SparsityView, lay: &SparsityLayout) {
+    let pal = canvas.palette();
     let model = state.model();
     let at = |v: usize| lay.view.to_css(model.variables[v].position);
     let centroid = centroid(state, lay);
@@ -262,18 +264,21 @@ fn draw_factor_squares(canvas: &mut Canvas, state: &SparsityView, lay: &Sparsity
                 let q = (p.0 - dx * 13.0, p.1 - dy * 13.0);
                 if let Some(stub) = line_path(p, q) {
                     let c = if live {
-                        PALETTE.text_muted
+                        pal.text_muted
                     } else {
-                        with_opacity(PALETTE.text_muted, 0.3)
+                        with_opacity(pal.text_muted, 0.3)
                     };
                     canvas.stroke(&stub, &Pen::new(c, 1.0));
                 }
-                (q, PALETTE.text_muted)
+                (q, pal.text_muted)
             }
             [a, b] => {
                 let (p, q) = (at(*a), at(*b));
                 let kind = model.block_kind(*a, *b).unwrap_or(BlockKind::Other);
-                ((0.5 * (p.0 + q.0), 0.5 * (p.1 + q.1)), block_color(kind))
+                (
+                    (0.5 * (p.0 + q.0), 0.5 * (p.1 + q.1)),
+                    block_color(pal, kind),
+                )
             }
             _ => continue,
         };
@@ -283,13 +288,7 @@ fn draw_factor_squares(canvas: &mut Canvas, state: &SparsityView, lay: &Sparsity
             with_opacity(color, 0.25)
         };
         if let Some(sq) = square(center, 2.1) {
-            draw_outlined(
-                canvas,
-                &sq,
-                color,
-                PALETTE.halo,
-                if live { 0.8 } else { 0.0 },
-            );
+            draw_outlined(canvas, &sq, color, pal.halo, if live { 0.8 } else { 0.0 });
         }
     }
 }
@@ -304,18 +303,25 @@ fn glyph_scale(state: &SparsityView) -> f32 {
 }
 
 fn draw_variable(canvas: &mut Canvas, state: &SparsityView, v: usize, p: (f32, f32)) {
+    let pal = canvas.palette();
     let var = &state.model().variables[v];
     let live = state.drawn_live(v);
     let g = glyph_scale(state);
     let (path, color) = match var.kind() {
-        VarKind::Landmark => (diamond(p, LANDMARK_R * g), block_color(BlockKind::Border)),
-        _ => (circle_path(p, POSE_R * g), block_color(BlockKind::Band)),
+        VarKind::Landmark => (
+            diamond(p, LANDMARK_R * g),
+            block_color(pal, BlockKind::Border),
+        ),
+        _ => (
+            circle_path(p, POSE_R * g),
+            block_color(pal, BlockKind::Band),
+        ),
     };
     let Some(path) = path else { return };
     if live {
-        draw_outlined(canvas, &path, color, PALETTE.halo, 1.2 * g);
+        draw_outlined(canvas, &path, color, pal.halo, 1.2 * g);
     } else {
-        canvas.fill(&path, PALETTE.background);
+        canvas.fill(&path, pal.background);
         canvas.stroke(&path, &Pen::new(with_opacity(color, 0.45), 1.0));
     }
 }

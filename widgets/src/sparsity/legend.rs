@@ -3,10 +3,10 @@
 
 use springs_solver::VarKind;
 
-use crate::canvas::{draw_text, text_width, Area, Baseline, Canvas, TextStyle, PALETTE};
+use crate::canvas::{draw_text, text_width, Area, Baseline, Canvas, TextStyle};
 
 use super::layout::{SparsityLayout, AXIS, LEGEND_ROW, TITLE};
-use super::style::{block_color, EMPTY_HATCH, EMPTY_TINT, PENDING_OPACITY, PENDING_TINT};
+use super::style::{block_color, PENDING_OPACITY};
 use super::{BlockKind, SparsityView};
 use crate::format::count;
 
@@ -14,8 +14,9 @@ const TITLE_SIZE: f32 = 12.0;
 const LABEL: f32 = 10.5;
 
 pub(crate) fn draw_titles(canvas: &mut Canvas, state: &SparsityView, lay: &SparsityLayout) {
+    let pal = canvas.palette();
     let style = TextStyle::new(TITLE_SIZE)
-        .color(PALETTE.text)
+        .color(pal.text)
         .baseline(Baseline::Alphabetic);
     let r = state.readouts();
     let graph_title = &state.model().title;
@@ -67,6 +68,7 @@ enum Swatch {
 }
 
 pub(crate) fn draw_legend(canvas: &mut Canvas, state: &SparsityView, area: Area) {
+    let pal = canvas.palette();
     let model = state.model();
     let kinds: Vec<BlockKind> = model
         .edges()
@@ -93,7 +95,7 @@ pub(crate) fn draw_legend(canvas: &mut Canvas, state: &SparsityView, area: Area)
         items.push((Swatch::Pending, "still to factor"));
     }
     let style = TextStyle::new(LABEL)
-        .color(PALETTE.text)
+        .color(pal.text)
         .baseline(Baseline::Middle);
     let rows = ((area.h / LEGEND_ROW).floor() as usize).max(1);
     let mut row = 0;
@@ -112,17 +114,17 @@ pub(crate) fn draw_legend(canvas: &mut Canvas, state: &SparsityView, area: Area)
         }
         let sq = Area::new(x, y - 5.0, 10.0, 10.0);
         match swatch {
-            Swatch::Kind(k) => canvas.fill_rect(sq, block_color(k)),
+            Swatch::Kind(k) => canvas.fill_rect(sq, block_color(pal, k)),
             Swatch::Empty => {
-                canvas.fill_rect(sq, EMPTY_TINT);
+                canvas.fill_rect(sq, pal.empty_tint);
                 hatch_swatch(canvas, sq);
             }
             Swatch::Pending => {
-                canvas.fill_rect(sq, PENDING_TINT);
+                canvas.fill_rect(sq, pal.pending_tint);
                 let inner = sq.inset(2.0);
                 canvas.fill_rect(
                     inner,
-                    crate::canvas::with_opacity(block_color(BlockKind::Band), PENDING_OPACITY),
+                    crate::canvas::with_opacity(block_color(pal, BlockKind::Band), PENDING_OPACITY),
                 );
             }
         }
@@ -132,7 +134,8 @@ pub(crate) fn draw_legend(canvas: &mut Canvas, state: &SparsityView, area: Area)
 }
 
 fn hatch_swatch(canvas: &mut Canvas, sq: Area) {
-    let pen = crate::canvas::Pen::new(EMPTY_HATCH, 0.8).with_cap(tiny_skia::LineCap::Butt);
+    let pal = canvas.palette();
+    let pen = crate::canvas::Pen::new(pal.empty_hatch, 0.8).with_cap(tiny_skia::LineCap::Butt);
     for c in [-5.0f32, 0.0, 5.0] {
         let y0 = (-c).max(0.0);
         let y1 = (sq.w - c).min(sq.h);
@@ -145,12 +148,13 @@ fn hatch_swatch(canvas: &mut Canvas, sq: Area) {
 }
 
 pub(crate) fn draw_status(canvas: &mut Canvas, state: &SparsityView, area: Area) {
+    let pal = canvas.palette();
     let text = state
         .hover
         .and_then(|h| state.describe(&h))
         .unwrap_or_else(|| state.status());
     let style = TextStyle::new(LABEL)
-        .color(PALETTE.text_muted)
+        .color(pal.text_muted)
         .baseline(Baseline::Middle);
     fit_text(
         canvas,

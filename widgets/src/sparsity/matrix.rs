@@ -8,13 +8,13 @@ use springs_solver::VarKind;
 use tiny_skia::{ColorU8, LineCap};
 
 use crate::canvas::{
-    draw_text, line_path, rect_path, with_opacity, Align, Area, Baseline, Canvas, Pen, TextStyle,
-    PALETTE,
+    draw_text, line_path, rect_path, with_opacity, Align, Area, Baseline, Canvas, Palette, Pen,
+    TextStyle,
 };
 
 use super::graph::hovered_variables;
 use super::layout::{MatrixArea, SparsityLayout, AXIS};
-use super::style::{block_color, CURRENT, EMPTY_HATCH, EMPTY_TINT, PENDING_OPACITY, PENDING_TINT};
+use super::style::{block_color, PENDING_OPACITY};
 use super::{BlockKind, Hover, Matrix, SparsityView};
 use crate::format::{count, flops, percent};
 
@@ -22,9 +22,10 @@ use crate::format::{count, flops, percent};
 const GAP_FROM: f32 = 5.0;
 
 pub(crate) fn draw_omega(canvas: &mut Canvas, state: &SparsityView, lay: &SparsityLayout) {
+    let pal = canvas.palette();
     let m = &lay.omega;
     let model = state.model();
-    canvas.fill_rect(m.area, PALETTE.background);
+    canvas.fill_rect(m.area, pal.background);
     // The landmark–landmark block: landmarks sit together in natural order.
     let landmarks: Vec<usize> = (0..model.num_variables())
         .filter(|&v| model.variables[v].kind() == VarKind::Landmark)
@@ -36,21 +37,21 @@ pub(crate) fn draw_omega(canvas: &mut Canvas, state: &SparsityView, lay: &Sparsi
             let x1 = m.area.x + m.edges[last + 1];
             let y0 = m.area.y + m.edges[first];
             let region = Area::new(x0, y0, x1 - x0, x1 - x0);
-            canvas.fill_rect(region, EMPTY_TINT);
-            hatch(canvas, region, 5.0, EMPTY_HATCH);
+            canvas.fill_rect(region, pal.empty_tint);
+            hatch(canvas, region, 5.0, pal.empty_hatch);
         }
     }
     for &v in &hovered_variables(state) {
-        band(canvas, m, v, with_opacity(PALETTE.fill_in, 0.16));
+        band(canvas, m, v, with_opacity(pal.fill_in, 0.16));
     }
     let gap = gap(m);
     for v in 0..model.num_variables() {
         if let Some(kind) = model.block_kind(v, v) {
-            fill_block(canvas, m, v, v, block_color(kind), gap);
+            fill_block(canvas, m, v, v, block_color(pal, kind), gap);
         }
     }
     for (a, b) in model.edges() {
-        let color = block_color(model.block_kind(a, b).unwrap_or(BlockKind::Other));
+        let color = block_color(pal, model.block_kind(a, b).unwrap_or(BlockKind::Other));
         fill_block(canvas, m, a, b, color, gap);
         fill_block(canvas, m, b, a, color, gap);
     }
@@ -60,18 +61,19 @@ pub(crate) fn draw_omega(canvas: &mut Canvas, state: &SparsityView, lay: &Sparsi
 }
 
 pub(crate) fn draw_l(canvas: &mut Canvas, state: &SparsityView, lay: &SparsityLayout) {
+    let pal = canvas.palette();
     let m = &lay.l;
     let model = state.model();
     let n = model.num_variables();
     let k = state.step().min(n);
-    canvas.fill_rect(m.area, PALETTE.background);
+    canvas.fill_rect(m.area, pal.background);
     if k < n {
         let t = m.edges[k];
         let pending = Area::new(m.area.x + t, m.area.y + t, m.area.w - t, m.area.h - t);
-        canvas.fill_rect(pending, PENDING_TINT);
+        canvas.fill_rect(pending, pal.pending_tint);
     }
     for &v in &hovered_variables(state) {
-        band(canvas, m, v, with_opacity(PALETTE.fill_in, 0.16));
+        band(canvas, m, v, with_opacity(pal.fill_in, 0.16));
     }
     let e = state.elimination();
     let gap = gap(m);
@@ -85,7 +87,7 @@ pub(crate) fn draw_l(canvas: &mut Canvas, state: &SparsityView, lay: &SparsityLa
         let fresh = kind == BlockKind::Fill
             && !written
             && matches!(b.origin, springs_solver::symbolic::BlockOrigin::Fill { created_by } if Some(created_by) == current);
-        let color = block_color(kind);
+        let color = block_color(pal, kind);
         let color = if written || fresh {
             color
         } else {
@@ -101,8 +103,8 @@ pub(crate) fn draw_l(canvas: &mut Canvas, state: &SparsityView, lay: &SparsityLa
         let y0 = m.area.y + m.edges[p];
         let col = Area::new(x0, y0, x1 - x0, m.area.bottom() - y0);
         if let Some(r) = rect_path(col) {
-            canvas.stroke(&r, &Pen::new(PALETTE.halo, 3.4));
-            canvas.stroke(&r, &Pen::new(CURRENT, 1.4));
+            canvas.stroke(&r, &Pen::new(pal.halo, 3.4));
+            canvas.stroke(&r, &Pen::new(pal.cursor, 1.4));
         }
     }
     outline_hovered_cell(canvas, state, m, Matrix::L);
@@ -113,21 +115,22 @@ pub(crate) fn draw_l(canvas: &mut Canvas, state: &SparsityView, lay: &SparsityLa
 /// Names along the axes when they fit, else a strip coloured by kind, so
 /// the order (landmarks first? poses first?) reads at a glance.
 pub(crate) fn draw_axes(canvas: &mut Canvas, state: &SparsityView, m: &MatrixArea, labels: bool) {
+    let pal = canvas.palette();
     let model = state.model();
     let hovered = hovered_variables(state);
     let current = state.highlighted().map(|c| c.variable);
     if labels {
         let style = TextStyle::new(9.0)
-            .color(PALETTE.text_muted)
+            .color(pal.text_muted)
             .align(Align::Center)
             .baseline(Baseline::Middle);
         for (p, &v) in m.order.iter().enumerate() {
             let mid = 0.5 * (m.edges[p] + m.edges[p + 1]);
             let strong = hovered.contains(&v) || current == Some(v);
             let color = if strong {
-                PALETTE.text
+                pal.text
             } else {
-                kind_color(model.variables[v].kind())
+                kind_color(pal, model.variables[v].kind())
             };
             let label = format!("${}$", model.variables[v].name);
             let s = style.color(color);
@@ -142,9 +145,9 @@ pub(crate) fn draw_axes(canvas: &mut Canvas, state: &SparsityView, m: &MatrixAre
     } else {
         let t = 4.0;
         for (p, &v) in m.order.iter().enumerate() {
-            let c = kind_color(model.variables[v].kind());
+            let c = kind_color(pal, model.variables[v].kind());
             let c = if hovered.contains(&v) || current == Some(v) {
-                CURRENT
+                pal.cursor
             } else {
                 c
             };
@@ -155,11 +158,11 @@ pub(crate) fn draw_axes(canvas: &mut Canvas, state: &SparsityView, m: &MatrixAre
     }
 }
 
-fn kind_color(kind: VarKind) -> ColorU8 {
+fn kind_color(pal: &Palette, kind: VarKind) -> ColorU8 {
     match kind {
-        VarKind::Pose => block_color(BlockKind::Band),
-        VarKind::Landmark => block_color(BlockKind::Border),
-        VarKind::Scalar => PALETTE.nonzero,
+        VarKind::Pose => block_color(pal, BlockKind::Band),
+        VarKind::Landmark => block_color(pal, BlockKind::Border),
+        VarKind::Scalar => pal.nonzero,
     }
 }
 
@@ -203,6 +206,7 @@ fn band(canvas: &mut Canvas, m: &MatrixArea, v: usize, color: ColorU8) {
 }
 
 fn outline_hovered_cell(canvas: &mut Canvas, state: &SparsityView, m: &MatrixArea, which: Matrix) {
+    let pal = canvas.palette();
     let Some(Hover::Cell { matrix, row, col }) = state.hover else {
         return;
     };
@@ -213,17 +217,18 @@ fn outline_hovered_cell(canvas: &mut Canvas, state: &SparsityView, m: &MatrixAre
         return;
     };
     if let Some(path) = m.block(r, c).and_then(|f| rect_path(f.inset(-1.0))) {
-        canvas.stroke(&path, &Pen::new(PALETTE.halo, 3.0));
-        canvas.stroke(&path, &Pen::new(PALETTE.text, 1.3));
+        canvas.stroke(&path, &Pen::new(pal.halo, 3.0));
+        canvas.stroke(&path, &Pen::new(pal.text, 1.3));
     }
 }
 
 /// Thin rules between the poses and the landmarks in natural order: the
 /// "bordered" of bordered-block-diagonal.
 fn partition_rules(canvas: &mut Canvas, state: &SparsityView, m: &MatrixArea) {
+    let pal = canvas.palette();
     let model = state.model();
     let n = model.num_variables();
-    let pen = Pen::new(with_opacity(PALETTE.text_muted, 0.55), 0.75).with_cap(LineCap::Butt);
+    let pen = Pen::new(with_opacity(pal.text_muted, 0.55), 0.75).with_cap(LineCap::Butt);
     for p in 1..n {
         if model.variables[m.order[p]].kind() != model.variables[m.order[p - 1]].kind() {
             let t = m.edges[p];
@@ -239,8 +244,9 @@ fn partition_rules(canvas: &mut Canvas, state: &SparsityView, m: &MatrixArea) {
 }
 
 fn outline_area(canvas: &mut Canvas, f: Area) {
+    let pal = canvas.palette();
     if let Some(r) = rect_path(f) {
-        canvas.stroke(&r, &Pen::new(PALETTE.rule, 1.0));
+        canvas.stroke(&r, &Pen::new(pal.rule, 1.0));
     }
 }
 
@@ -269,6 +275,7 @@ fn hatch(canvas: &mut Canvas, f: Area, spacing: f32, color: ColorU8) {
 
 /// The readouts in L's empty upper triangle, right-aligned at the top.
 fn draw_l_readouts(canvas: &mut Canvas, state: &SparsityView, m: &MatrixArea) {
+    let pal = canvas.palette();
     if m.area.w < 150.0 {
         return;
     }
@@ -303,9 +310,9 @@ fn draw_l_readouts(canvas: &mut Canvas, state: &SparsityView, m: &MatrixArea) {
     let mut y = m.area.y + 8.0;
     for (i, line) in lines.iter().enumerate() {
         let (size, color) = if i == 0 {
-            (12.0, PALETTE.text)
+            (12.0, pal.text)
         } else {
-            (10.5, PALETTE.text_muted)
+            (10.5, pal.text_muted)
         };
         let style = TextStyle::new(size)
             .color(color)

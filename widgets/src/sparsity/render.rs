@@ -2,7 +2,7 @@
 
 use tiny_skia::Pixmap;
 
-use crate::canvas::{Canvas, Dpr, PALETTE};
+use crate::canvas::{Canvas, Dpr};
 
 use super::graph::draw_graph;
 use super::layout::layout;
@@ -19,13 +19,13 @@ use super::SparsityView;
 /// range are ignored.
 pub fn render_sparsity(state: &SparsityView, width_px: u32, height_px: u32, dpr: f32) -> Pixmap {
     let lay = layout(state, width_px, height_px, dpr);
-    let mut canvas = Canvas::new(width_px, height_px, Dpr::clamped(dpr));
-    canvas.clear(PALETTE.background);
+    let mut canvas = Canvas::themed(width_px, height_px, Dpr::clamped(dpr), state.theme);
+    let pal = canvas.palette();
     draw_graph(&mut canvas, state, &lay);
     // The matrices are painted over anything of the graph that spilled.
     canvas.fill_rect(
         crate::canvas::Area::new(lay.graph.right(), 0.0, lay.width, lay.height),
-        PALETTE.background,
+        pal.background,
     );
     draw_titles(&mut canvas, state, &lay);
     draw_omega(&mut canvas, state, &lay);

@@ -17,6 +17,7 @@ use springs_solver::symbolic::{try_eliminate, BlockOrigin, Elimination, Eliminat
 
 use super::model::{BlockKind, GraphModel};
 use super::{Hover, Preset, SparsityError};
+use crate::canvas::Theme;
 
 /// The numbers under the figure (`data-value`s of the readouts).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -56,6 +57,8 @@ pub struct SparsityView {
     pub hover: Option<Hover>,
     /// The variable picked for "move first / last" (keyboard or click).
     pub selected: Option<usize>,
+    /// The palette it is drawn in.
+    pub theme: Theme,
 }
 
 impl SparsityView {
@@ -77,6 +80,7 @@ impl SparsityView {
             step: 0,
             hover: None,
             selected: None,
+            theme: Theme::Light,
             model,
             ordering,
             elimination,

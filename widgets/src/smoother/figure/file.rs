@@ -35,6 +35,7 @@ use tiny_skia::Pixmap;
 
 use super::error::SmootherError;
 use super::to_view::{point, poses};
+use crate::canvas::Theme;
 use crate::format::key_markup;
 use crate::input::CanvasSize;
 use crate::smoother::{render_smoother, Layers, SmootherView, Spring, SpringKind, Trial};
@@ -51,6 +52,8 @@ pub struct FileSolve {
     /// The relative decrease of the first accepted step.
     first_decrease: Option<f64>,
     progress: f64,
+    /// The palette it is drawn in.
+    theme: Theme,
 }
 
 impl FileSolve {
@@ -74,6 +77,7 @@ impl FileSolve {
             config,
             first_decrease: None,
             progress: 0.0,
+            theme: Theme::Light,
         })
     }
 
@@ -216,8 +220,14 @@ impl FileSolve {
                 dead_reckoning: false,
                 ..Layers::default()
             },
+            theme: self.theme,
             ..SmootherView::default()
         }
+    }
+
+    /// The palette the graph is drawn in (a reader's colour scheme).
+    pub fn set_theme(&mut self, theme: Theme) {
+        self.theme = theme;
     }
 
     /// The view as a premultiplied pixmap, `width × height` device pixels.

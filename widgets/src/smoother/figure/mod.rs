@@ -54,6 +54,7 @@ use springs_scenes::scene::Scene;
 use springs_solver::{Kernel, Values};
 use tiny_skia::Pixmap;
 
+use crate::canvas::Theme;
 use crate::input::{in_range, CanvasSize};
 
 use super::{hit_test, render_smoother, SmootherView};
@@ -120,6 +121,8 @@ pub struct SmootherFigure {
     drawn: CanvasSize,
     /// Symbolic analyses of earlier solves, reused while the topology holds.
     workspaces: Workspaces,
+    /// The palette it is drawn in.
+    theme: Theme,
 }
 
 impl SmootherFigure {
@@ -169,6 +172,7 @@ impl SmootherFigure {
             selected: None,
             drawn: CanvasSize::UNDRAWN,
             workspaces,
+            theme: Theme::Light,
         })
     }
 
@@ -415,6 +419,15 @@ impl SmootherFigure {
 
     /// The figure's state: the scene and the current estimate as plain data.
     pub fn view(&self) -> Result<SmootherView, SmootherError> {
-        to_view::smoother_view(&self.run, &self.plan, self.selected, self.ellipses)
+        let view = to_view::smoother_view(&self.run, &self.plan, self.selected, self.ellipses)?;
+        Ok(SmootherView {
+            theme: self.theme,
+            ..view
+        })
+    }
+
+    /// The palette the figure is drawn in (a reader's colour scheme).
+    pub fn set_theme(&mut self, theme: Theme) {
+        self.theme = theme;
     }
 }

@@ -3,8 +3,8 @@
 
 use springs_widgets::canvas::{
     circle_path, cross, diamond, draw_arrow, draw_outlined, draw_text, ellipse_path, line_path,
-    okabe_ito, pose_glyph, residual_color, residual_width, Align, Area, Baseline, Bounds, Canvas,
-    Covariance2, Dpr, Pen, TextStyle, ViewTransform, PALETTE,
+    okabe_ito, pose_glyph, residual_width, Align, Area, Baseline, Bounds, Canvas, Covariance2, Dpr,
+    Pen, TextStyle, Theme, ViewTransform, PALETTE,
 };
 
 use tiny_skia::Pixmap;
@@ -14,10 +14,12 @@ use super::Case;
 pub const CASES: &[Case] = &[
     Case::new("canvas/text_dpr1", || specimen(1.0)),
     Case::new("canvas/text_dpr2", || specimen(2.0)),
-    Case::new(
-        "canvas/palette_glyphs_ellipses",
-        palette_glyphs_and_ellipses,
-    ),
+    Case::new("canvas/palette_glyphs_ellipses", || {
+        palette_glyphs_and_ellipses(Theme::Light)
+    }),
+    Case::new("canvas/palette_glyphs_ellipses_dark", || {
+        palette_glyphs_and_ellipses(Theme::Dark)
+    }),
 ];
 
 fn specimen(dpr: f32) -> Pixmap {
@@ -76,33 +78,33 @@ fn specimen(dpr: f32) -> Pixmap {
     c.into_pixmap()
 }
 
-/// The tension ramp (colour and width) from 0 to 6σ, the role colours, pose
+/// In `theme`: the tension ramp (colour and width) from 0 to 6σ, the role colours, pose
 /// glyphs at eight headings, an arrow and three k-sigma ellipses.
-fn palette_glyphs_and_ellipses() -> Pixmap {
-    let mut c = Canvas::new(420, 200, Dpr::ONE);
-    c.clear(PALETTE.background);
+fn palette_glyphs_and_ellipses(theme: Theme) -> Pixmap {
+    let mut c = Canvas::themed(420, 200, Dpr::ONE, theme);
+    let pal = c.palette();
     for i in 0..=12 {
         let e = f64::from(i) * 0.5;
         let x = 20.0 + 30.0 * i as f32;
         if let Some(l) = line_path((x, 20.0), (x + 22.0, 44.0)) {
-            c.stroke(&l, &Pen::new(residual_color(e), residual_width(e)));
+            c.stroke(&l, &Pen::new(pal.residual(e), residual_width(e)));
         }
         let label = format!("{e}");
         let style = TextStyle::new(9.0)
-            .color(PALETTE.text_muted)
+            .color(pal.text_muted)
             .align(Align::Center)
             .baseline(Baseline::Top);
         draw_text(&mut c, &label, (x + 11.0, 50.0), &style);
     }
     let roles = [
-        PALETTE.truth,
-        PALETTE.dead_reckoning,
-        PALETTE.estimate,
-        PALETTE.landmark,
-        PALETTE.false_closure,
-        PALETTE.fill_in,
-        PALETTE.nonzero,
-        PALETTE.text,
+        pal.truth,
+        pal.dead_reckoning,
+        pal.estimate,
+        pal.landmark,
+        pal.false_closure,
+        pal.fill_in,
+        pal.nonzero,
+        pal.text,
     ];
     for (i, color) in roles.into_iter().enumerate() {
         c.fill_rect(Area::new(20.0 + 26.0 * i as f32, 72.0, 20.0, 20.0), color);
@@ -112,21 +114,21 @@ fn palette_glyphs_and_ellipses() -> Pixmap {
         let dir = (libm::cos(theta) as f32, -libm::sin(theta) as f32);
         let at = (240.0 + 22.0 * k as f32, 82.0);
         if let Some(g) = pose_glyph(at, dir, 12.0) {
-            draw_outlined(&mut c, &g, PALETTE.estimate, PALETTE.halo, 1.0);
+            draw_outlined(&mut c, &g, pal.estimate, pal.halo, 1.0);
         }
     }
     draw_arrow(
         &mut c,
         (20.0, 150.0),
         (120.0, 120.0),
-        &Pen::new(PALETTE.text, 1.5),
+        &Pen::new(pal.text, 1.5),
         9.0,
     );
     if let Some(d) = diamond((140.0, 150.0), 6.0) {
-        draw_outlined(&mut c, &d, PALETTE.landmark, PALETTE.halo, 1.0);
+        draw_outlined(&mut c, &d, pal.landmark, pal.halo, 1.0);
     }
     if let Some(r) = circle_path((165.0, 150.0), 6.0) {
-        c.stroke(&r, &Pen::new(PALETTE.dead_reckoning, 1.25).dashed(3.0, 2.0));
+        c.stroke(&r, &Pen::new(pal.dead_reckoning, 1.25).dashed(3.0, 2.0));
     }
     let world = Bounds::new([0.0, 0.0], [4.0, 2.0]).expect("bounds");
     let view = ViewTransform::fit(world, Area::new(190.0, 100.0, 220.0, 100.0), 8.0);
@@ -135,9 +137,9 @@ fn palette_glyphs_and_ellipses() -> Pixmap {
         if let Some(p) = ellipse_path(&view, [x, 1.0], &cov, k, 1.0) {
             c.fill(
                 &p,
-                springs_widgets::canvas::with_opacity(PALETTE.estimate, 0.08),
+                springs_widgets::canvas::with_opacity(pal.estimate, 0.08),
             );
-            c.stroke(&p, &Pen::new(PALETTE.estimate, 1.0));
+            c.stroke(&p, &Pen::new(pal.estimate, 1.0));
         }
     }
     c.into_pixmap()

@@ -4,6 +4,7 @@
 //! depend on the CPU's FMA and SIMD paths in faer, the pixels must not
 //! (`tests/orderings.rs` checks the solve itself).
 
+use springs_widgets::canvas::Theme;
 use springs_widgets::orderings::{render_orderings, Agreement, OrderingsView, Problem};
 use springs_widgets::sparsity::Preset;
 use tiny_skia::Pixmap;
@@ -14,6 +15,11 @@ pub const CASES: &[Case] = &[
     Case::new("orderings/hub", hub),
     Case::new("orderings/loop_dpr2", loop_dpr2),
     Case::new("orderings/loop_narrow_in_progress", loop_narrow_in_progress),
+    Case::new("orderings/loop_dark", || {
+        let mut s = state(Preset::Loop, [0.0069, 0.0152, 0.0150, 0.0068], 1.8e-15);
+        s.set_theme(Theme::Dark);
+        render_orderings(&s, 960, 420, 1.0)
+    }),
 ];
 
 fn state(preset: Preset, times: [f64; 4], max_diff: f64) -> OrderingsView {

@@ -1,6 +1,7 @@
 //! w15.1: the loop-closure smoother, on the hand-built demo states.
 
-use springs_widgets::smoother::{demo, render_smoother};
+use springs_widgets::canvas::Theme;
+use springs_widgets::smoother::{demo, render_smoother, SmootherView};
 
 use super::Case;
 
@@ -23,4 +24,21 @@ pub const CASES: &[Case] = &[
     Case::new("smoother/robust_faded", || {
         render_smoother(&demo::robust_ending(), 720, 440, 1.0)
     }),
+    // The dark palette: the same demo, ellipses, false closure and inset.
+    Case::new("smoother/small_loop_dark", || {
+        render_smoother(&dark(demo::small_loop()), 720, 440, 1.0)
+    }),
+    Case::new("smoother/narrow_hover_dark_dpr2", || {
+        render_smoother(&dark(demo::narrow_hover()), 720, 840, 2.0)
+    }),
+    Case::new("smoother/robust_faded_dark", || {
+        render_smoother(&dark(demo::robust_ending()), 720, 440, 1.0)
+    }),
 ];
+
+fn dark(view: SmootherView) -> SmootherView {
+    SmootherView {
+        theme: Theme::Dark,
+        ..view
+    }
+}

@@ -1,6 +1,7 @@
 //! w15.2: the Sparsity Scope on the hub and the loop, at the moments the
 //! chapter talks about.
 
+use springs_widgets::canvas::Theme;
 use springs_widgets::sparsity::{render_sparsity, Hover, Matrix, Preset, SparsityView};
 use tiny_skia::Pixmap;
 
@@ -18,6 +19,12 @@ pub const CASES: &[Case] = &[
     ),
     Case::new("sparsity/loop_landmarks_first", loop_landmarks_first),
     Case::new("sparsity/loop_narrow_step7", loop_narrow_selected),
+    Case::new("sparsity/loop_chronological_step12_dark", || {
+        let mut s = state(Preset::Loop, "chronological", Some(12));
+        s.theme = Theme::Dark;
+        s.selected = Some(25);
+        render_sparsity(&s, 960, 420, 1.0)
+    }),
 ];
 
 fn state(preset: Preset, ordering: &str, step: Option<usize>) -> SparsityView {
