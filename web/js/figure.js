@@ -34,6 +34,11 @@
 //   and `seed`, the attributes it is made from), there is nothing to leave:
 //   the figure waits, controls disabled and readouts empty, its status
 //   saying what it waits for, and starts once a valid value arrives.
+// - The theme (theme.js: a `theme` attribute on the element or an
+//   ancestor, else prefers-color-scheme) is the figure's like any
+//   attribute: set before the first frame, and on every change, with a
+//   redraw; `data-theme` on the element picks the CSS colours (style.js)
+//   from the moment it connects, before the wasm is there.
 // - The first frame is drawn in the task that made the figure, at the size
 //   measured then (`#drawNow`); then `data-ready` is set, `springs-ready`
 //   fires, and the next figure gets its turn once `started()` has settled.
@@ -44,6 +49,7 @@ import { guarded, wasmFailure } from './guard.js';
 import { CanvasSize, paint } from './canvas.js';
 import { h, setText } from './dom.js';
 import { SHARED_STYLE } from './style.js';
+import { themeOf, watchTheme } from './theme.js';
 
 export { springs };
 
@@ -78,6 +84,9 @@ export class SpringsFigure extends HTMLElement {
   #refused = null;
   /** A paced animation: { step, pace, last, button, text }. */
   #run = null;
+  /** The theme name last handed to the wasm figure (accepted or not), and the stop of the theme watch. */
+  #theme = null;
+  #unwatchTheme = null;
 
   // ---- What an element declares (defaults for the optional ones) ----
 
@@ -111,6 +120,10 @@ export class SpringsFigure extends HTMLElement {
   teardown() {}
   /** The hint line names `text` (null: the how-to). */
   hint(_text) {}
+  /** Hands the theme's name to the wasm figure (throws a refusal); w15.1 also tells its file worker. */
+  applyTheme(name) {
+    this.figure.set_theme(name);
+  }
 
   // ---- The lifecycle ----
 
@@ -119,6 +132,8 @@ export class SpringsFigure extends HTMLElement {
       const root = this.attachShadow({ mode: 'open' });
       root.append(h('style', { text: SHARED_STYLE + this.constructor.style }), this.#shell());
     }
+    this.#unwatchTheme ??= watchTheme(() => this.#themeChanged());
+    this.#themeChanged();
     if (!this.figure) this.#start();
   }
 
@@ -128,6 +143,9 @@ export class SpringsFigure extends HTMLElement {
       if (this.isConnected) return;
       this.stop();
       this.teardown();
+      this.#unwatchTheme?.();
+      this.#unwatchTheme = null;
+      this.#theme = null;
       this.#size?.disconnect();
       this.#size = null;
       this.figure?.free();
@@ -239,12 +257,35 @@ export class SpringsFigure extends HTMLElement {
         refused.push(messageOf(e));
       }
     }
+    const theme = themeOf(this);
+    this.#theme = theme;
+    try {
+      this.applyTheme(theme);
+    } catch (e) {
+      refused.push(messageOf(e));
+    }
     this.error = refused.length ? refused.join(' · ') : null;
     this.ui.controls.disabled = false;
     this.refresh();
     if (this.#frame) cancelAnimationFrame(this.#frame);
     this.#draw(performance.now());
     return this.started();
+  }
+
+  /**
+   * A theme attribute or the colour scheme changed: the CSS follows at
+   * once (`data-theme`, only for a name it knows), the wasm figure on its
+   * next frame; a refused name is shown like any refused attribute.
+   */
+  #themeChanged() {
+    const theme = themeOf(this);
+    if (theme === 'light' || theme === 'dark') this.dataset.theme = theme;
+    if (!this.figure || theme === this.#theme) return;
+    this.#theme = theme; // accepted or refused: the next different name is tried again
+    this.guard(() => {
+      this.applyTheme(theme);
+      this.invalidate();
+    });
   }
 
   /** The wasm did not load, or making the figure trapped: the figure cannot start. */

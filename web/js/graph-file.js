@@ -22,7 +22,7 @@ export const FILE_STYLE = `
    the page (a shift can resize the other figures' device-pixel boxes and
    make them redraw on the main thread). */
 .filebar { display: flex; flex-wrap: nowrap; gap: 8px 14px; align-items: center; padding: 0 14px;
-  height: 50px; border-top: 1px solid var(--line); font-size: 13.5px; color: #555; contain: strict; }
+  height: 50px; border-top: 1px solid var(--line); font-size: 13.5px; color: var(--muted); contain: strict; }
 .filebar > * { flex: none; }
 .filebar input[type=file] { font-size: 13px; max-width: 15em; }
 .filebar progress { width: 10em; height: 0.9em; accent-color: var(--accent); }
@@ -34,12 +34,12 @@ export const FILE_STYLE = `
   .file-status { flex-basis: 100% !important; white-space: normal; }
 }
 .file-error { margin: 0; padding: 7px 14px; border-top: 1px solid var(--line); color: var(--warn);
-  font-weight: 600; font-size: 13.5px; background: #fbe9df; }
+  font-weight: 600; font-size: 13.5px; background: var(--warn-wash); }
 .file-error[hidden] { display: none; }
 /* Over the bottom of the map, not below it: a line appearing would shift
    the page (see .filebar). */
 .file-note { position: absolute; left: 0; right: 0; bottom: 0; margin: 0; padding: 6px 14px;
-  border-top: 1px solid var(--line); font-size: 13.5px; color: #333; background: rgb(246 245 241 / .94);
+  border-top: 1px solid var(--line); font-size: 13.5px; color: var(--ink-soft); background: color-mix(in srgb, var(--wash) 94%, transparent);
   white-space: pre-line; max-height: 50%; overflow: auto; }
 .file-note[hidden] { display: none; }
 .file-note .kept { color: var(--warn); font-weight: 600; }
@@ -56,6 +56,8 @@ export class GraphFileView {
   #label;
   /** The file being solved or shown: its worker, and once solved the frame it drew. */
   #file = null;
+  /** The palette the worker draws in (the figure's theme, already accepted by it). */
+  #theme = 'light';
 
   /**
    * `canvas` is the figure's (its aria-label names the shown file, then
@@ -118,6 +120,12 @@ export class GraphFileView {
     });
   }
 
+  /** The figure's theme changed: a shown file is drawn again in it (on the next draw). */
+  set theme(name) {
+    this.#theme = name;
+    if (this.shown) this.#onChange(false);
+  }
+
   /** Whether a solved file is shown in place of the Apartment. */
   get shown() {
     return Boolean(this.#file?.frame);
@@ -175,8 +183,8 @@ export class GraphFileView {
     ui.cancel.hidden = false;
     this.#state('reading', `Reading ${file.name}…`);
     const { w, h: hh, dpr } = this.#backing();
-    this.#file.requested = `${w}×${hh}@${dpr}`;
-    worker.postMessage({ type: 'solve', file, width: Math.max(w, 1), height: Math.max(hh, 1), dpr });
+    this.#file.requested = `${w}×${hh}@${dpr} ${this.#theme}`;
+    worker.postMessage({ type: 'solve', file, width: Math.max(w, 1), height: Math.max(hh, 1), dpr, theme: this.#theme });
   }
 
   #onWorker(worker, msg) {
@@ -210,6 +218,7 @@ export class GraphFileView {
       case 'frame':
         f.frame?.close?.();
         f.frame = msg.bitmap;
+        f.frameTheme = msg.theme;
         this.#canvas.setAttribute('aria-label', `${f.summary}, solved: the estimate with every factor as a spring coloured by its residual, and J per LM trial.`);
         ui.back.hidden = false;
         this.#setNotes(f.notes);
@@ -229,10 +238,11 @@ export class GraphFileView {
   draw({ w, h: hh, dpr }) {
     const file = this.#file?.frame ? this.#file : null;
     if (!file) return false;
-    const size = `${w}×${hh}@${dpr}`;
-    if (file.requested !== size && (file.frame.width !== w || file.frame.height !== hh)) {
+    const size = `${w}×${hh}@${dpr} ${this.#theme}`;
+    const stale = file.frame.width !== w || file.frame.height !== hh || file.frameTheme !== this.#theme;
+    if (file.requested !== size && stale) {
       file.requested = size;
-      file.worker.postMessage({ type: 'render', width: w, height: hh, dpr });
+      file.worker.postMessage({ type: 'render', width: w, height: hh, dpr, theme: this.#theme });
     }
     const c = this.#canvas;
     if (c.width !== file.frame.width || c.height !== file.frame.height) {

@@ -33,26 +33,26 @@ const STYLE = `
 /* The marker drags sideways; a vertical swipe still scrolls the page. */
 canvas { touch-action: pan-y; }
 @media (max-width: 640px) { .stage { aspect-ratio: 360 / 580; } }
-.hint .live { display: block; min-height: 1.45em; white-space: nowrap; overflow: hidden; text-overflow: ellipsis; color: #333; }
+.hint .live { display: block; min-height: 1.45em; white-space: nowrap; overflow: hidden; text-overflow: ellipsis; color: var(--ink-soft); }
 .hint .how { display: block; }
 .toggles { display: flex; flex-wrap: wrap; gap: 6px; }
 .readouts { border-top: 1px solid var(--line); overflow-x: auto; }
 @media (max-width: 400px) { .readouts th, .readouts td { padding-left: 4px; padding-right: 4px; } }
 table { border-collapse: collapse; width: 100%; font-variant-numeric: tabular-nums; font-size: 14px; }
-caption { text-align: left; padding: 8px 14px 2px; font-size: 13px; color: #555; }
+caption { text-align: left; padding: 8px 14px 2px; font-size: 13px; color: var(--muted); }
 /* Symbols (k, c, e, σ) must keep their case. */
 .group > span, .group > label { font-size: 12.5px; }
 th, td { padding: 5px 14px; text-align: right; border-bottom: 1px solid var(--line); white-space: nowrap; }
-th { font-weight: 500; color: #555; font-size: 13px; }
-th[scope=row], thead th:first-child { text-align: left; color: #222; }
-tr.off td, tr.off th { color: #6b6b6b; } /* 5.3:1 on white */
+th { font-weight: 500; color: var(--muted); font-size: 13px; }
+th[scope=row], thead th:first-child { text-align: left; color: var(--ink); }
+tr.off td, tr.off th { color: var(--faded); } /* 5.3:1 on white, 5.4:1 on the dark paper */
 @media (max-width: 640px) {
   th, td { padding: 5px 6px; font-size: 13px; }
   th[scope=row], thead th:first-child, caption { padding-left: 14px; }
 }
 .estimate { display: flex; gap: 10px; align-items: baseline; padding: 8px 14px; border-bottom: 1px solid var(--line); }
 .estimate [role=status] { font-size: 18px; font-weight: 650; font-variant-numeric: tabular-nums; }
-.estimate .unit { font-size: 12px; color: #595959; margin-left: 2px; }
+.estimate .unit { font-size: 12px; color: var(--muted); margin-left: 2px; }
 `;
 
 /** The facade's way of writing a number (σ units are added here). */

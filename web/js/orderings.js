@@ -25,8 +25,8 @@ const METRICS = [
   ['flops', 'Flops', 'flops'],
   ['ms', 'Factorization', 'ms'],
 ];
-/** The bars' colours (Okabe–Ito, as the canvas draws them). */
-const SWATCH = { 'min-degree': '#0072b2', chronological: '#e69f00', 'poses-first': '#cc79a7', 'landmarks-first': '#009e73' };
+/** The bars' colours (Okabe–Ito, as the canvas draws them: blue is lifted on the dark palette). */
+const SWATCH = { 'min-degree': 'light-dark(#0072b2, #3d9be0)', chronological: '#e69f00', 'poses-first': '#cc79a7', 'landmarks-first': '#009e73' };
 
 const IDLE_HINT = 'Hover a row of bars or the log–log plot, or focus the figure and use the arrow keys, to read it out.';
 
@@ -35,9 +35,9 @@ const STYLE = `
 table { width: 100%; border-collapse: collapse; border-top: 1px solid var(--line);
   font-variant-numeric: tabular-nums; font-size: 14px; }
 th, td { padding: 6px 10px; text-align: right; border-bottom: 1px solid var(--line); white-space: nowrap; }
-th { font-size: 12.5px; font-weight: 500; color: #595959; }
+th { font-size: 12.5px; font-weight: 500; color: var(--muted); }
 thead th:first-child { text-align: left; }
-th[scope=row] { text-align: left; font-size: 13.5px; color: #333; letter-spacing: 0; }
+th[scope=row] { text-align: left; font-size: 13.5px; color: var(--ink-soft); letter-spacing: 0; }
 .swatch { display: inline-block; width: .7em; height: .7em; border-radius: 50%; margin-right: 6px; }
 .agree { display: flex; flex-wrap: wrap; gap: 4px 14px; padding: 8px 14px; font-variant-numeric: tabular-nums; }
 .agree [role=status] { font-weight: 650; }
@@ -54,7 +54,7 @@ th[scope=row] { text-align: left; font-size: 13.5px; color: #333; letter-spacing
   tbody tr { display: grid; grid-template-columns: 1fr 1fr; border-bottom: 1px solid var(--line); padding: 4px 0; }
   th[scope=row] { grid-column: 1 / -1; border: 0; padding: 6px 10px 2px; }
   td { display: flex; justify-content: space-between; gap: 6px; border: 0; padding: 3px 10px; text-align: right; }
-  td::before { content: attr(data-label); color: #595959; font-size: 12.5px; text-align: left; }
+  td::before { content: attr(data-label); color: var(--muted); font-size: 12.5px; text-align: left; }
 }
 `;
 
@@ -137,7 +137,7 @@ export class SpringsOrderings extends SpringsFigure {
         ui.cells[`${id}-${name}`] = readout(`${id}-${name}`, `${label}, ${name}`);
         return h('td', { 'data-label': column }, ui.cells[`${id}-${name}`]);
       };
-      return h('tr', {}, h('th', { scope: 'row' }, h('span', { class: 'swatch', style: `background:${SWATCH[name] ?? '#999'}` }), name),
+      return h('tr', {}, h('th', { scope: 'row' }, h('span', { class: 'swatch', style: `background:${SWATCH[name] ?? 'var(--faded)'}` }), name),
         ...METRICS.map(([id, metric]) => cell(id, metric)), cell('exponent', 'fitted exponent', 'nnz(L) ∝ nᵖ'));
     }));
   }

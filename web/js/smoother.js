@@ -49,18 +49,18 @@ const KERNEL_PARAM = {
 /** w15.1's own rules: the stage's shape, the inject toggle, two rows of tiles; then the file bar's. */
 const STYLE = `
 .stage { aspect-ratio: 880 / 420; }
-button[data-testid="inject"][aria-pressed="true"] { background: #fbe9df; border-color: #d55e00; color: var(--warn); }
+button[data-testid="inject"][aria-pressed="true"] { background: var(--warn-wash); border-color: var(--warn-edge); color: var(--warn); }
 button[data-testid="inject"][aria-pressed="true"]::before { content: "✓ "; }
 .tiles { border-top: 1px solid var(--line); font-variant-numeric: tabular-nums; }
 .tilerow { display: grid; grid-template-columns: 8.5em repeat(7, minmax(0, 1fr)); align-items: end;
   border-bottom: 1px solid var(--line); }
 .tilerow > * { padding: 8px 10px; min-width: 0; }
 .alt .tile-name { position: absolute; width: 1px; height: 1px; overflow: hidden; clip-path: inset(50%); }
-.rowname { font-size: 13px; line-height: 1.3; color: #555; align-self: center; }
+.rowname { font-size: 13px; line-height: 1.3; color: var(--muted); align-self: center; }
 .tiles [role=status] { font-size: 18px; font-weight: 650; white-space: nowrap; overflow: hidden; text-overflow: ellipsis; }
 .alt { background: var(--wash); }
-.alt [role=status] { font-size: 14.5px; font-weight: 500; color: #444; }
-.tiles .unit { font-size: 12px; font-weight: 400; color: #595959; margin-left: 2px; }
+.alt [role=status] { font-size: 14.5px; font-weight: 500; color: var(--ink-soft); }
+.tiles .unit { font-size: 12px; font-weight: 400; color: var(--muted); margin-left: 2px; }
 @media (max-width: 640px) {
   .stage { aspect-ratio: 360 / 440; }
   .tilerow { grid-template-columns: repeat(4, minmax(0, 1fr)); }
@@ -182,6 +182,12 @@ export class SpringsSmoother extends SpringsFigure {
     });
     return [ui.hint, ui.controls, ...this.#file.parts,
       h('div', { class: 'tiles' }, tiles('main', ui.rowName, ui.values, '', ''), ui.badRow)];
+  }
+
+  /** The file worker draws the reader's graph in the same palette. */
+  applyTheme(name) {
+    super.applyTheme(name);
+    this.#file.theme = name;
   }
 
   wire() {

@@ -47,7 +47,7 @@ const STYLE = `
   border-top: 1px solid var(--line); font-variant-numeric: tabular-nums; }
 .readouts .tile { padding: 8px 10px; }
 .readouts [role=status] { font-size: 18px; font-weight: 650; white-space: nowrap; }
-.readouts .game [role=status] { font-size: 15px; font-weight: 500; color: #444; }
+.readouts .game [role=status] { font-size: 15px; font-weight: 500; color: var(--ink-soft); }
 @media (max-width: 640px) { .stage { aspect-ratio: 420 / 640; } }
 `;
 

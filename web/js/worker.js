@@ -3,10 +3,10 @@
 // wasm package the page uses (GraphFile), posts progress between trials,
 // then draws the solved graph and posts it as an ImageBitmap (transferred).
 //
-// In:  { type: 'solve', file, width, height, dpr } · { type: 'render', width, height, dpr }
+// In:  { type: 'solve', file, width, height, dpr, theme } · { type: 'render', width, height, dpr, theme }
 // Out: { type: 'phase', state, text } · { type: 'parsed', summary, notes }
 //      { type: 'progress', progress, iterations, cost, status }
-//      { type: 'solved', progress, iterations, cost, status } · { type: 'frame', width, height, bitmap }
+//      { type: 'solved', progress, iterations, cost, status } · { type: 'frame', width, height, theme, bitmap }
 //      { type: 'error', message }
 import init, { GraphFile, last_panic } from '../pkg/springs_wasm.js';
 
@@ -15,7 +15,7 @@ let graph = null;
 
 const post = (message, transfer = []) => self.postMessage(message, transfer);
 
-async function solve({ file, width, height, dpr }) {
+async function solve({ file, width, height, dpr, theme }) {
   post({ type: 'phase', state: 'reading', text: `Reading ${file.name}…` });
   wasm ??= await init();
   const text = await file.text();
@@ -34,17 +34,18 @@ async function solve({ file, width, height, dpr }) {
     post({ type: 'progress', progress: graph.progress, iterations: graph.iterations, cost: graph.cost, status: graph.status() });
   }
   post({ type: 'solved', progress: graph.progress, iterations: graph.iterations, cost: graph.cost, status: graph.status() });
-  await render({ width, height, dpr });
+  await render({ width, height, dpr, theme });
 }
 
-async function render({ width, height, dpr }) {
+async function render({ width, height, dpr, theme = 'light' }) {
+  graph.set_theme(theme);
   graph.render(width, height, dpr);
   // An ImageBitmap made here and transferred: the page only draws it, so
   // not even converting a 6 MB frame to the canvas's format happens on the
   // main thread. The view over wasm memory is read before any await.
   const pixels = new Uint8ClampedArray(wasm.memory.buffer, graph.pixels_ptr(), graph.pixels_len());
   const bitmap = await createImageBitmap(new ImageData(pixels.slice(), width, height));
-  post({ type: 'frame', width, height, bitmap }, [bitmap]);
+  post({ type: 'frame', width, height, theme, bitmap }, [bitmap]);
 }
 
 // A panic in the solver traps ("unreachable"); the panic hook recorded its
