@@ -6,6 +6,7 @@
 
 mod ellipse;
 mod palette;
+mod segment;
 mod shapes;
 mod surface;
 mod text;

@@ -116,6 +116,21 @@ impl Canvas {
         }
     }
 
+    /// A canvas over an existing pixmap (a cached layer to draw on), in
+    /// `theme`'s palette.
+    pub fn on(pixmap: Pixmap, dpr: Dpr, theme: Theme) -> Canvas {
+        Canvas {
+            pixmap,
+            dpr,
+            palette: theme.palette(),
+        }
+    }
+
+    /// The pixmap, for copying whole regions in (cached layers).
+    pub fn pixmap_mut(&mut self) -> &mut Pixmap {
+        &mut self.pixmap
+    }
+
     /// The palette this canvas is drawn in (light unless made [`Canvas::themed`]).
     pub fn palette(&self) -> &'static Palette {
         self.palette
@@ -204,6 +219,22 @@ impl Canvas {
         let paint = solid(pen.color);
         let ts = self.transform();
         self.pixmap.stroke_path(path, &paint, &stroke, ts, None);
+    }
+
+    /// A straight round-capped line from `a` to `b` (CSS pixels), `width`
+    /// CSS pixels wide: what `stroke` draws for a two-point path with a
+    /// solid round-capped pen, through a rasterizer of its own many times
+    /// faster for thin lines (see `segment.rs`); within a few percent of
+    /// tiny-skia's pixels.
+    pub fn segment(&mut self, a: (f32, f32), b: (f32, f32), width: f32, color: ColorU8) {
+        let d = self.dpr.get();
+        super::segment::fill_capsule(
+            &mut self.pixmap,
+            (a.0 * d, a.1 * d),
+            (b.0 * d, b.1 * d),
+            width * d,
+            color,
+        );
     }
 
     /// Fills a path given in CSS pixels (non-zero winding).

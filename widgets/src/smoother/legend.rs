@@ -14,8 +14,8 @@ const LABEL: f32 = 10.5;
 const SAMPLE: f32 = 22.0;
 const RAMP_HEIGHT: f32 = 42.0;
 
-#[derive(Clone, Copy)]
-enum Item {
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Item {
     Estimate,
     DeadReckoning,
     Truth,
@@ -28,6 +28,27 @@ enum Item {
 
 pub(crate) fn draw_legend(canvas: &mut Canvas, state: &SmootherView, area: Area) {
     let pal = canvas.palette();
+    let items = legend_items(state);
+    let style = TextStyle::new(LABEL)
+        .color(pal.text)
+        .baseline(Baseline::Middle);
+    let (count, ramp) = arrange(items.len(), area);
+    let col_w = column_width(area);
+    let per_col = rows_per_column(area);
+    for (j, item) in items.into_iter().take(count).enumerate() {
+        let x = area.x + col_w * (j / per_col) as f32;
+        let y = area.y + ROW * ((j % per_col) as f32 + 0.5);
+        let label = sample(canvas, item, state.ellipse_sigma, (x, x + 0.5 * SAMPLE, y));
+        draw_text(canvas, &label, (x + SAMPLE + 8.0, y), &style);
+    }
+    if let Some((x, y)) = ramp {
+        draw_ramp(canvas, Area::new(x, y, col_w.min(area.w), RAMP_HEIGHT));
+    }
+}
+
+/// The legend's rows, most important first: with `ellipse_sigma` (its
+/// one number) all the legend reads of the state.
+pub(crate) fn legend_items(state: &SmootherView) -> Vec<Item> {
     let mut items = vec![Item::Estimate];
     if state.layers.dead_reckoning && !state.dead_reckoning.is_empty() {
         items.push(Item::DeadReckoning);
@@ -54,22 +75,7 @@ pub(crate) fn draw_legend(canvas: &mut Canvas, state: &SmootherView, area: Area)
     if state.springs.iter().any(|s| s.kind == SpringKind::Prior) {
         items.push(Item::Prior);
     }
-
-    let style = TextStyle::new(LABEL)
-        .color(pal.text)
-        .baseline(Baseline::Middle);
-    let (count, ramp) = arrange(items.len(), area);
-    let col_w = column_width(area);
-    let per_col = rows_per_column(area);
-    for (j, item) in items.into_iter().take(count).enumerate() {
-        let x = area.x + col_w * (j / per_col) as f32;
-        let y = area.y + ROW * ((j % per_col) as f32 + 0.5);
-        let label = sample(canvas, item, state, (x, x + 0.5 * SAMPLE, y));
-        draw_text(canvas, &label, (x + SAMPLE + 8.0, y), &style);
-    }
-    if let Some((x, y)) = ramp {
-        draw_ramp(canvas, Area::new(x, y, col_w.min(area.w), RAMP_HEIGHT));
-    }
+    items
 }
 
 const COLUMN: f32 = 150.0;
@@ -120,7 +126,7 @@ fn arrange(n: usize, area: Area) -> (usize, Option<(f32, f32)>) {
 }
 
 /// Draws the sample for `item` and returns its label.
-fn sample(canvas: &mut Canvas, item: Item, state: &SmootherView, at: (f32, f32, f32)) -> String {
+fn sample(canvas: &mut Canvas, item: Item, ellipse_sigma: f64, at: (f32, f32, f32)) -> String {
     let pal = canvas.palette();
     let (x, cx, y) = at;
     let segment = line_path((x + 1.0, y), (x + SAMPLE - 1.0, y));
@@ -169,7 +175,7 @@ fn sample(canvas: &mut Canvas, item: Item, state: &SmootherView, at: (f32, f32, 
                 canvas.fill(&p, with_opacity(pal.estimate, 0.07));
                 canvas.stroke(&p, &Pen::new(with_opacity(pal.estimate, 0.55), 0.8));
             }
-            format!("{}$σ$ covariance", trim_k(state.ellipse_sigma))
+            format!("{}$σ$ covariance", trim_k(ellipse_sigma))
         }
         Item::Prior => {
             if let Some(g) = pose_glyph((cx, y), (1.0, 0.0), 9.0) {

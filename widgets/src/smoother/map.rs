@@ -18,7 +18,10 @@ const GLYPH: f32 = 9.0;
 /// Radius of the ring that draws a prior.
 pub(crate) const PRIOR_RING: f32 = 7.0;
 
-pub(crate) fn draw_map(canvas: &mut Canvas, state: &SmootherView, lay: &SmootherLayout) {
+/// What does not move while the estimate does: the floor plan, ground
+/// truth and dead reckoning, drawn first (and cached between frames, see
+/// `layers.rs`). Reads only [`BackdropKey`]'s fields of the state.
+pub(crate) fn draw_backdrop(canvas: &mut Canvas, state: &SmootherView, lay: &SmootherLayout) {
     let pal = canvas.palette();
     let view = &lay.view;
     if state.layers.walls {
@@ -33,6 +36,33 @@ pub(crate) fn draw_map(canvas: &mut Canvas, state: &SmootherView, lay: &Smoother
             dot(canvas, view.to_css(p.position), 1.6, pal.dead_reckoning);
         }
     }
+}
+
+/// The backdrop's inputs: equal keys draw equal backdrops.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct BackdropKey {
+    walls: Option<Vec<[[f64; 2]; 2]>>,
+    truth: Option<(Vec<Pose>, Vec<[f64; 2]>)>,
+    dead_reckoning: Option<Vec<Pose>>,
+}
+
+impl BackdropKey {
+    pub(crate) fn of(state: &SmootherView) -> BackdropKey {
+        let l = state.layers;
+        BackdropKey {
+            walls: l.walls.then(|| state.walls.clone()),
+            truth: l
+                .truth
+                .then(|| (state.truth.clone(), state.landmarks_truth.clone())),
+            dead_reckoning: l.dead_reckoning.then(|| state.dead_reckoning.clone()),
+        }
+    }
+}
+
+/// Everything on the map that moves with the estimate, over the backdrop.
+pub(crate) fn draw_map(canvas: &mut Canvas, state: &SmootherView, lay: &SmootherLayout) {
+    let pal = canvas.palette();
+    let view = &lay.view;
     if state.layers.ellipses {
         draw_ellipses(canvas, state, view);
     }
@@ -227,13 +257,18 @@ fn draw_spring(canvas: &mut Canvas, s: &Spring, view: &ViewTransform, quiet: f32
         }
         return;
     }
-    let Some(path) = line_path(a, b) else {
+    if ![a.0, a.1, b.0, b.1].iter().all(|v| v.is_finite()) {
         return;
-    };
+    }
+    // Solid springs are capsules (Canvas::segment: a few hundred a frame,
+    // many times faster than tiny-skia's stroke); the dashed one is stroked.
     if hovered {
-        canvas.stroke(&path, &Pen::new(with_opacity(pal.text, 0.14), width + 7.0));
+        canvas.segment(a, b, width + 7.0, with_opacity(pal.text, 0.14));
     }
     if s.kind == SpringKind::FalseClosure {
+        let Some(path) = line_path(a, b) else {
+            return;
+        };
         let halo = with_opacity(pal.false_closure, 0.16 * spring_opacity(s, quiet));
         canvas.stroke(&path, &Pen::new(halo, width + 7.0));
         canvas.stroke(&path, &Pen::new(color, width).dashed(7.0, 4.0));
@@ -241,7 +276,7 @@ fn draw_spring(canvas: &mut Canvas, s: &Spring, view: &ViewTransform, quiet: f32
             dot(canvas, end, 0.5 * width + 1.2, color);
         }
     } else {
-        canvas.stroke(&path, &Pen::new(color, width));
+        canvas.segment(a, b, width, color);
     }
 }
 

@@ -29,6 +29,7 @@ pub mod demo;
 mod figure;
 mod hit;
 mod inset;
+mod layers;
 mod layout;
 mod legend;
 mod map;
@@ -40,6 +41,7 @@ pub use figure::{
     KERNEL_PARAM_MAX, KERNEL_PARAM_MIN, MAX_LIE, MAX_SEED,
 };
 pub use hit::{hit_test, HIT_SLOP};
+pub use layers::SmootherFrames;
 pub use layout::{layout, SmootherLayout, MAP_MARGIN};
 pub use render::render_smoother;
 pub use view::{Layers, Pose, SmootherView, Spring, SpringKind, Trial};

@@ -58,3 +58,47 @@ fn every_golden_png_is_a_case() {
     pngs.sort_unstable();
     assert_eq!(pngs, names, "tests/images/ and the cases differ");
 }
+
+/// w15.1's cached frames are its full renders, pixel for pixel, over a
+/// drag of the lie slider with the false closure in, a hover, the
+/// ellipses, a theme switch and resizes — every change that keeps or
+/// redraws the cached layer.
+#[test]
+fn cached_frames_equal_full_renders() {
+    use springs_widgets::canvas::Theme;
+    use springs_widgets::smoother::{
+        render_smoother, SmootherFigure, SmootherFrames, SmootherView,
+    };
+    let mut figure = SmootherFigure::try_new("apartment", 42.0).expect("the Apartment");
+    figure.try_set_inject(true).expect("inject");
+    let mut frames = SmootherFrames::default();
+    let mut checked = 0;
+    let mut frame = |view: SmootherView, w: u32, h: u32, dpr: f32, what: &str| {
+        let cached = frames.render(&view, w, h, dpr);
+        let full = render_smoother(&view, w, h, dpr);
+        assert!(
+            cached == full,
+            "{what}: the cached frame differs from the full render"
+        );
+        checked += 1;
+    };
+    let view = |f: &SmootherFigure| f.view().expect("a view");
+    for lie in [0.0, 0.8, 1.6, 2.9, 5.0] {
+        figure.try_set_lie(lie).expect("lie");
+        frame(view(&figure), 958, 457, 1.0, &format!("lie {lie}"));
+    }
+    let hovered = SmootherView {
+        hovered: Some(7),
+        ..view(&figure)
+    };
+    frame(hovered, 958, 457, 1.0, "hovered");
+    figure.set_ellipses(true);
+    frame(view(&figure), 958, 457, 1.0, "ellipses");
+    figure.set_theme(Theme::Dark);
+    frame(view(&figure), 958, 457, 1.0, "dark");
+    frame(view(&figure), 1916, 914, 2.0, "dpr 2");
+    frame(view(&figure), 390, 600, 1.5, "narrow");
+    figure.try_set_lie(0.4).expect("lie");
+    frame(view(&figure), 390, 600, 1.5, "narrow, lie 0.4");
+    assert_eq!(checked, 11);
+}

@@ -57,7 +57,7 @@ use tiny_skia::Pixmap;
 use crate::canvas::Theme;
 use crate::input::{in_range, CanvasSize};
 
-use super::{hit_test, render_smoother, SmootherView};
+use super::{hit_test, render_smoother, SmootherFrames, SmootherView};
 use crate::format::{self, sigma as format_sigma};
 use run::Run;
 use settings::kernel_name;
@@ -123,6 +123,8 @@ pub struct SmootherFigure {
     workspaces: Workspaces,
     /// The palette it is drawn in.
     theme: Theme,
+    /// The layer kept between frames (what a drag does not move).
+    frames: SmootherFrames,
 }
 
 impl SmootherFigure {
@@ -173,6 +175,7 @@ impl SmootherFigure {
             drawn: CanvasSize::UNDRAWN,
             workspaces,
             theme: Theme::Light,
+            frames: SmootherFrames::default(),
         })
     }
 
@@ -338,10 +341,12 @@ impl SmootherFigure {
     }
 
     /// [`render_pixmap`](Self::render_pixmap), remembering the frame for
-    /// [`hover`](Self::hover).
+    /// [`hover`](Self::hover) and keeping what the next frame can reuse
+    /// (the same pixels, fewer drawn: [`SmootherFrames`]).
     pub fn render(&mut self, width: u32, height: u32, dpr: f64) -> Result<Pixmap, SmootherError> {
         let size = CanvasSize::new(width, height, dpr)?;
-        let pixmap = render_smoother(&self.view()?, width, height, size.dpr);
+        let view = self.view()?;
+        let pixmap = self.frames.render(&view, width, height, size.dpr);
         self.drawn = size;
         Ok(pixmap)
     }

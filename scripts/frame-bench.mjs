@@ -1,0 +1,113 @@
+// Measures w15.1's frame while the reader drags the lie slider: the page in
+// headless Chromium at 1280×900 CSS px and devicePixelRatio 2 (the canvas's
+// backing store is then ≈ 1916×914), the false loop closure injected, and
+// for each of FRAMES lie values the figure's own work for one frame — the
+// wasm render into its pixel buffer, then putImageData — timed with
+// performance.now() in the page. Prints p50 / p95 / max of the render and
+// of the whole frame, and the p95 against the 16 ms budget of 60 frames a
+// second. Not a test (timings are noisy); run after scripts/build-wasm.sh:
+//
+//   node scripts/frame-bench.mjs [frames]
+//   WEB=/old/web,/new/web node scripts/frame-bench.mjs 120   (builds compared
+//       in one run, alternating, with the new p95 as a ratio of the old)
+import { existsSync } from 'node:fs';
+import { mkdtemp, rm } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { launchChromium } from './chromium.mjs';
+import { serve } from './serve.mjs';
+
+const ROOT = fileURLToPath(new URL('../', import.meta.url));
+const WEBS = (process.env.WEB ?? join(ROOT, 'web')).split(',').filter(Boolean);
+const FRAMES = Number(process.argv[2] ?? 90);
+const BUDGET_MS = 16;
+
+if (!Number.isInteger(FRAMES) || FRAMES < 10 || FRAMES > 2000) {
+  console.error(`frames must be a whole number from 10 to 2000, got ${process.argv[2]}`);
+  process.exit(2);
+}
+for (const web of WEBS) {
+  if (!existsSync(join(web, 'pkg/springs_wasm_bg.wasm'))) {
+    console.error(`no ${join(web, 'pkg/springs_wasm_bg.wasm')}: run scripts/build-wasm.sh first`);
+    process.exit(1);
+  }
+}
+
+/**
+ * In the page: `frames` lie values swept 0 → 5 m and back, each applied as
+ * the slider's input event does (set_lie, which re-solves), then one frame
+ * timed: render (wasm) and render + putImageData (the canvas). The solve is
+ * not part of the frame: a drag's readouts follow it separately.
+ */
+const DRAG = async (frames) => {
+  const el = document.querySelector('springs-smoother');
+  const canvas = el.shadowRoot.querySelector('canvas');
+  const memory = el.__benchMemory;
+  const { w, h, dpr } = el.backing();
+  const fig = el.figure;
+  if (!fig.inject) fig.set_inject(true);
+  const render = [];
+  const frame = [];
+  const ctx = canvas.getContext('2d');
+  for (let i = 0; i < frames; i++) {
+    const t = i / (frames - 1);
+    fig.set_lie(5 * (t < 0.5 ? 2 * t : 2 - 2 * t));
+    const t0 = performance.now();
+    fig.render(w, h, dpr);
+    const t1 = performance.now();
+    const px = new Uint8ClampedArray(memory.buffer, fig.pixels_ptr(), fig.pixels_len());
+    ctx.putImageData(new ImageData(px, w, h), 0, 0);
+    const t2 = performance.now();
+    render.push(t1 - t0);
+    frame.push(t2 - t0);
+    await new Promise((ok) => requestAnimationFrame(ok));
+  }
+  return { w, h, dpr, render, frame };
+};
+
+async function measure(web) {
+  const server = await serve({ root: web, port: 0 });
+  const url = `http://127.0.0.1:${server.address().port}/`;
+  const profile = await mkdtemp(join(tmpdir(), 'springs-frame-bench-'));
+  const context = await launchChromium(profile, { viewport: { width: 1280, height: 900 }, deviceScaleFactor: 2 });
+  try {
+    const page = context.pages()[0] ?? (await context.newPage());
+    await page.goto(url, { waitUntil: 'load' });
+    await page.waitForSelector('springs-smoother[data-ready]', { timeout: 60_000 });
+    // The wasm memory, as the element's module holds it (wasm.js).
+    await page.evaluate(async () => {
+      const { loadWasm } = await import('./js/wasm.js');
+      document.querySelector('springs-smoother').__benchMemory = (await loadWasm()).memory;
+    });
+    await page.evaluate(DRAG, 10); // warm-up: the engine's optimizing tiers
+    return await page.evaluate(DRAG, FRAMES);
+  } finally {
+    await context.close();
+    await new Promise((ok) => server.close(ok));
+    await rm(profile, { recursive: true, force: true });
+  }
+}
+
+const pct = (list, p) => {
+  const s = [...list].sort((a, b) => a - b);
+  return s[Math.min(s.length - 1, Math.ceil(p * s.length) - 1)];
+};
+const ms = (x) => `${x.toFixed(1)} ms`;
+
+const results = [];
+for (const web of WEBS) results.push({ web, ...(await measure(web)) });
+for (const r of results) {
+  if (results.length > 1) console.log(`== ${r.web}`);
+  console.log(`w15.1 frame at ${r.w} × ${r.h} device px (dpr ${r.dpr}), ${FRAMES} frames of a lie drag:`);
+  console.log(`  render (wasm):          p50 ${ms(pct(r.render, 0.5))}, p95 ${ms(pct(r.render, 0.95))}, max ${ms(Math.max(...r.render))}`);
+  console.log(`  render + putImageData:  p50 ${ms(pct(r.frame, 0.5))}, p95 ${ms(pct(r.frame, 0.95))}, max ${ms(Math.max(...r.frame))}`);
+  const p95 = pct(r.frame, 0.95);
+  console.log(`  p95 ${ms(p95)}; target ≤ ${BUDGET_MS} ms (60 frames a second): ${p95 <= BUDGET_MS ? 'met' : 'NOT met'}`);
+}
+if (results.length > 1) {
+  const [first] = results;
+  for (const r of results.slice(1)) {
+    console.log(`${r.web} against ${first.web}: frame p95 × ${(pct(r.frame, 0.95) / pct(first.frame, 0.95)).toFixed(2)}`);
+  }
+}

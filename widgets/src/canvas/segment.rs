@@ -1,0 +1,232 @@
+//! Round-capped straight lines ("capsules"), rasterized here rather than
+//! by tiny-skia: w15.1 draws a few hundred thin springs a frame, and
+//! tiny-skia's general pipeline spends most of a frame on them (three or
+//! four coverage runs per scanline of a thin line, each a pipeline call;
+//! 60 % of a 1916 × 914 frame in Chromium, profiled). A capsule's coverage
+//! has a closed form instead. For a pixel centre `p`, the distance to the
+//! segment `ab` is
+//!
+//! ```text
+//! t = clamp((p − a)·u, 0, L),   d = ‖p − (a + t·u)‖     (u = (b − a)/L)
+//! ```
+//!
+//! and the coverage of a line of half-width `r` is the box filter's
+//! `clamp(r + ½ − d, 0, min(1, 2r))` (so a line thinner than a pixel is
+//! drawn fainter, not wider). Each row is visited only over the span where
+//! `d ≤ r + ½` — the capsule is convex, so that span is the hull of its two
+//! end discs and its middle band on the row — and blended source-over in
+//! premultiplied bytes with integer rounding, so native and wasm32 agree
+//! bit for bit (only `+ − × ÷ √`, each correctly rounded in IEEE f32).
+//!
+//! ```
+//! use springs_widgets::canvas::{Canvas, Dpr, LIGHT};
+//! let mut c = Canvas::new(40, 20, Dpr::ONE);
+//! c.clear(LIGHT.background);
+//! c.segment((5.0, 10.0), (35.0, 10.0), 2.0, LIGHT.text);
+//! let px = |x: u32, y: u32| c.pixmap().pixel(x, y).unwrap().red();
+//! assert_eq!(px(20, 9), LIGHT.text.red()); // on the line: full ink
+//! assert_eq!(px(20, 2), 255); // far off it: untouched
+//! ```
+
+use tiny_skia::{ColorU8, Pixmap};
+
+/// Blends a round-capped segment from `a` to `b` (device pixels) of width
+/// `width` (device pixels) in `color` into `pixmap`. Non-finite input or a
+/// non-positive width draws nothing.
+pub(crate) fn fill_capsule(
+    pixmap: &mut Pixmap,
+    a: (f32, f32),
+    b: (f32, f32),
+    width: f32,
+    color: ColorU8,
+) {
+    let finite = [a.0, a.1, b.0, b.1, width].iter().all(|v| v.is_finite());
+    if !finite || width <= 0.0 || color.alpha() == 0 {
+        return;
+    }
+    let r = 0.5 * width;
+    let reach = r + 0.5;
+    let peak = width.min(1.0);
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let len = (dx * dx + dy * dy).sqrt();
+    let (ux, uy) = if len > 1e-6 {
+        (dx / len, dy / len)
+    } else {
+        (1.0, 0.0)
+    };
+    let (w, h) = (pixmap.width() as i64, pixmap.height() as i64);
+    let y0 = ((a.1.min(b.1) - reach).floor() as i64).max(0);
+    let y1 = ((a.1.max(b.1) + reach).ceil() as i64).min(h - 1);
+    let stride = w as usize * 4;
+    let src = [
+        u32::from(color.red()),
+        u32::from(color.green()),
+        u32::from(color.blue()),
+        u32::from(color.alpha()),
+    ];
+    let data = pixmap.data_mut();
+    for y in y0..=y1 {
+        let cy = y as f32 + 0.5;
+        let Some((xl, xr)) = row_span(a, b, (ux, uy), len, reach, cy) else {
+            continue;
+        };
+        let x0 = ((xl - 0.5).floor() as i64).max(0);
+        let x1 = ((xr - 0.5).ceil() as i64).min(w - 1);
+        let row = y as usize * stride;
+        for x in x0..=x1 {
+            let (px, py) = (x as f32 + 0.5 - a.0, cy - a.1);
+            let t = (px * ux + py * uy).clamp(0.0, len);
+            let (ex, ey) = (px - t * ux, py - t * uy);
+            let d = (ex * ex + ey * ey).sqrt();
+            let cov = (reach - d).clamp(0.0, peak);
+            if cov <= 0.0 {
+                continue;
+            }
+            let cov8 = (cov * 255.0 + 0.5) as u32;
+            let i = row + x as usize * 4;
+            blend(&mut data[i..i + 4], src, cov8);
+        }
+    }
+}
+
+/// Premultiplied source-over of the straight colour `src` at coverage
+/// `cov8` (0–255): `dst = src·α + dst·(1 − α)`, α = alpha·coverage.
+fn blend(dst: &mut [u8], src: [u32; 4], cov8: u32) {
+    let alpha = div255(src[3] * cov8);
+    let keep = 255 - alpha;
+    for (k, d) in dst.iter_mut().enumerate() {
+        let s = if k == 3 {
+            alpha
+        } else {
+            div255(src[k] * alpha)
+        };
+        *d = (s + div255(u32::from(*d) * keep)) as u8;
+    }
+}
+
+/// `round(v / 255)` for `v ≤ 255²`.
+fn div255(v: u32) -> u32 {
+    (v + 128 + ((v + 128) >> 8)) >> 8
+}
+
+/// The x-interval of pixel centres on the row `cy` within `reach` of the
+/// segment: the hull of the two end discs' chords and the middle band's.
+fn row_span(
+    a: (f32, f32),
+    b: (f32, f32),
+    (ux, uy): (f32, f32),
+    len: f32,
+    reach: f32,
+    cy: f32,
+) -> Option<(f32, f32)> {
+    let mut lo = f32::INFINITY;
+    let mut hi = f32::NEG_INFINITY;
+    for c in [a, b] {
+        let h = cy - c.1;
+        if h.abs() <= reach {
+            let half = (reach * reach - h * h).sqrt();
+            lo = lo.min(c.0 - half);
+            hi = hi.max(c.0 + half);
+        }
+    }
+    // The band: 0 ≤ (p − a)·u ≤ len and |(p − a)×u| ≤ reach, both linear in x.
+    let h = cy - a.1;
+    let mut band = (f32::NEG_INFINITY, f32::INFINITY);
+    for (k, c, lo_v, hi_v) in [(ux, uy * h, 0.0, len), (-uy, ux * h, -reach, reach)] {
+        // lo_v ≤ k·(x − a.x) + c ≤ hi_v
+        if k.abs() < 1e-6 {
+            if c < lo_v || c > hi_v {
+                band = (1.0, 0.0);
+                break;
+            }
+        } else {
+            let (p, q) = ((lo_v - c) / k, (hi_v - c) / k);
+            band = (band.0.max(p.min(q) + a.0), band.1.min(p.max(q) + a.0));
+        }
+    }
+    if band.0 <= band.1 {
+        lo = lo.min(band.0);
+        hi = hi.max(band.1);
+    }
+    (lo <= hi).then_some((lo, hi))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::canvas::{line_path, Canvas, Dpr, Pen, LIGHT};
+
+    fn ink(p: &Pixmap) -> u64 {
+        p.data()
+            .chunks_exact(4)
+            .map(|px| u64::from(255 - px[0]))
+            .sum()
+    }
+
+    /// The ink laid down is the capsule's area, `w·L + π(w/2)²`, within 3 %
+    /// (tiny-skia's own stroke, for comparison, is printed: it draws lines
+    /// under a pixel wide as hairlines, fainter), and no pixel differs from
+    /// tiny-skia's stroke of the same segment by more than a third of full
+    /// ink, at several widths and angles.
+    #[test]
+    fn lays_down_the_capsules_area_and_matches_tiny_skia_closely() {
+        let segments = [
+            ((4.3, 5.1), (57.8, 41.6)),
+            ((10.0, 30.0), (60.0, 30.0)),
+            ((30.5, 3.0), (31.0, 60.0)),
+        ];
+        for (a, b) in segments {
+            for width in [0.6_f32, 1.5, 3.0, 6.0] {
+                let mut ours = Canvas::new(64, 64, Dpr::ONE);
+                ours.clear(LIGHT.background);
+                ours.segment(a, b, width, crate::canvas::okabe_ito::BLACK);
+                let mut theirs = Canvas::new(64, 64, Dpr::ONE);
+                theirs.clear(LIGHT.background);
+                let pen = Pen::new(crate::canvas::okabe_ito::BLACK, width);
+                theirs.stroke(&line_path(a, b).unwrap(), &pen);
+                let len = ((b.0 - a.0).powi(2) + (b.1 - a.1).powi(2)).sqrt();
+                let r = 0.5 * width;
+                let area = f64::from(width * len + std::f32::consts::PI * r * r) * 255.0;
+                let (i, j) = (ink(ours.pixmap()) as f64, ink(theirs.pixmap()) as f64);
+                println!("{a:?}–{b:?} w {width}: ink {i} (area {area:.0}, tiny-skia {j})");
+                assert!(
+                    (i - area).abs() <= 0.03 * area,
+                    "{a:?}–{b:?} w {width}: ink {i}, area {area:.0}"
+                );
+                if width >= 1.0 {
+                    let worst = ours
+                        .pixmap()
+                        .data()
+                        .iter()
+                        .zip(theirs.pixmap().data())
+                        .map(|(p, q)| p.abs_diff(*q))
+                        .max()
+                        .unwrap();
+                    assert!(worst <= 85, "{a:?}–{b:?} w {width}: a pixel off by {worst}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn degenerate_and_outside_segments_do_not_panic() {
+        let mut c = Canvas::new(8, 8, Dpr::ONE);
+        c.clear(LIGHT.background);
+        c.segment((3.0, 3.0), (3.0, 3.0), 2.0, LIGHT.text); // a dot
+        c.segment((-50.0, -50.0), (-40.0, 90.0), 4.0, LIGHT.text);
+        c.segment((f32::NAN, 0.0), (4.0, 4.0), 1.0, LIGHT.text);
+        c.segment((0.0, 0.0), (4.0, 4.0), -1.0, LIGHT.text);
+        c.segment((1e30, 0.0), (-1e30, 4.0), 1.0, LIGHT.text);
+        assert!(c.pixmap().pixel(3, 3).unwrap().red() < 128);
+    }
+
+    #[test]
+    fn translucent_ink_blends_over_what_is_there() {
+        let mut c = Canvas::new(20, 5, Dpr::ONE);
+        c.clear(LIGHT.background);
+        let half = crate::canvas::with_opacity(ColorU8::from_rgba(0, 0, 0, 255), 0.5);
+        c.segment((0.0, 2.5), (20.0, 2.5), 5.0, half);
+        let p = c.pixmap().pixel(10, 2).unwrap();
+        assert_eq!((p.red(), p.alpha()), (127, 255));
+    }
+}
