@@ -8,8 +8,9 @@
 // second. Not a test (timings are noisy); run after scripts/build-wasm.sh:
 //
 //   node scripts/frame-bench.mjs [frames]
-//   WEB=/old/web,/new/web node scripts/frame-bench.mjs 120   (builds compared
-//       in one run, alternating, with the new p95 as a ratio of the old)
+//   WEB=/old/web,/new/web node scripts/frame-bench.mjs 120   (builds compared:
+//       every build's page open at once, frames alternating between them,
+//       the p95s printed as ratios of the first's)
 import { existsSync } from 'node:fs';
 import { mkdtemp, rm } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
@@ -34,59 +35,68 @@ for (const web of WEBS) {
   }
 }
 
-/**
- * In the page: `frames` lie values swept 0 → 5 m and back, each applied as
- * the slider's input event does (set_lie, which re-solves), then one frame
- * timed: render (wasm) and render + putImageData (the canvas). The solve is
- * not part of the frame: a drag's readouts follow it separately.
- */
-const DRAG = async (frames) => {
+/** In the page, once: the figure with the false closure in, and what a frame needs. */
+const SETUP = async () => {
+  const { loadWasm } = await import('./js/wasm.js');
   const el = document.querySelector('springs-smoother');
-  const canvas = el.shadowRoot.querySelector('canvas');
-  const memory = el.__benchMemory;
-  const { w, h, dpr } = el.backing();
   const fig = el.figure;
   if (!fig.inject) fig.set_inject(true);
-  const render = [];
-  const frame = [];
-  const ctx = canvas.getContext('2d');
-  for (let i = 0; i < frames; i++) {
-    const t = i / (frames - 1);
-    fig.set_lie(5 * (t < 0.5 ? 2 * t : 2 - 2 * t));
-    const t0 = performance.now();
-    fig.render(w, h, dpr);
-    const t1 = performance.now();
-    const px = new Uint8ClampedArray(memory.buffer, fig.pixels_ptr(), fig.pixels_len());
-    ctx.putImageData(new ImageData(px, w, h), 0, 0);
-    const t2 = performance.now();
-    render.push(t1 - t0);
-    frame.push(t2 - t0);
-    await new Promise((ok) => requestAnimationFrame(ok));
-  }
-  return { w, h, dpr, render, frame };
+  window.__bench = { el, fig, memory: (await loadWasm()).memory, ctx: el.shadowRoot.querySelector('canvas').getContext('2d') };
+  return el.backing();
 };
 
-async function measure(web) {
+/**
+ * In the page: one frame of the drag at lie `lie`, applied as the slider's
+ * input event does (set_lie, which re-solves; not timed: a drag's readouts
+ * follow it separately), then timed: render (wasm) and render +
+ * putImageData (the canvas).
+ */
+const FRAME = (lie) => {
+  const { el, fig, memory, ctx } = window.__bench;
+  const { w, h, dpr } = el.backing();
+  fig.set_lie(lie);
+  const t0 = performance.now();
+  fig.render(w, h, dpr);
+  const t1 = performance.now();
+  const px = new Uint8ClampedArray(memory.buffer, fig.pixels_ptr(), fig.pixels_len());
+  ctx.putImageData(new ImageData(px, w, h), 0, 0);
+  return [t1 - t0, performance.now() - t0];
+};
+
+/** The page of `web` in its own browser, w15.1 ready and set up. */
+async function open(web) {
   const server = await serve({ root: web, port: 0 });
   const url = `http://127.0.0.1:${server.address().port}/`;
   const profile = await mkdtemp(join(tmpdir(), 'springs-frame-bench-'));
   const context = await launchChromium(profile, { viewport: { width: 1280, height: 900 }, deviceScaleFactor: 2 });
-  try {
-    const page = context.pages()[0] ?? (await context.newPage());
-    await page.goto(url, { waitUntil: 'load' });
-    await page.waitForSelector('springs-smoother[data-ready]', { timeout: 60_000 });
-    // The wasm memory, as the element's module holds it (wasm.js).
-    await page.evaluate(async () => {
-      const { loadWasm } = await import('./js/wasm.js');
-      document.querySelector('springs-smoother').__benchMemory = (await loadWasm()).memory;
-    });
-    await page.evaluate(DRAG, 10); // warm-up: the engine's optimizing tiers
-    return await page.evaluate(DRAG, FRAMES);
-  } finally {
+  const page = context.pages()[0] ?? (await context.newPage());
+  await page.goto(url, { waitUntil: 'load' });
+  await page.waitForSelector('springs-smoother[data-ready]', { timeout: 60_000 });
+  const size = await page.evaluate(SETUP);
+  const close = async () => {
     await context.close();
     await new Promise((ok) => server.close(ok));
     await rm(profile, { recursive: true, force: true });
+  };
+  return { web, page, close, ...size, render: [], frame: [] };
+}
+
+// Every build's page is open at once and the frames alternate between them
+// (frame i of each, in turn), so a busy spell of the machine falls on all.
+const lieAt = (i, n) => { const t = i / (n - 1); return 5 * (t < 0.5 ? 2 * t : 2 - 2 * t); };
+const results = [];
+try {
+  for (const web of WEBS) results.push(await open(web));
+  for (const r of results) for (let i = 0; i < 10; i++) await r.page.evaluate(FRAME, lieAt(i, 10)); // warm-up
+  for (let i = 0; i < FRAMES; i++) {
+    for (const r of i % 2 ? [...results].reverse() : results) {
+      const [render, frame] = await r.page.evaluate(FRAME, lieAt(i, FRAMES));
+      r.render.push(render);
+      r.frame.push(frame);
+    }
   }
+} finally {
+  for (const r of results) await r.close();
 }
 
 const pct = (list, p) => {
@@ -95,8 +105,6 @@ const pct = (list, p) => {
 };
 const ms = (x) => `${x.toFixed(1)} ms`;
 
-const results = [];
-for (const web of WEBS) results.push({ web, ...(await measure(web)) });
 for (const r of results) {
   if (results.length > 1) console.log(`== ${r.web}`);
   console.log(`w15.1 frame at ${r.w} × ${r.h} device px (dpr ${r.dpr}), ${FRAMES} frames of a lie drag:`);

@@ -73,14 +73,25 @@ pub(crate) fn fill_capsule(
         let x0 = ((xl - 0.5).floor() as i64).max(0);
         let x1 = ((xr - 0.5).ceil() as i64).min(w - 1);
         let row = y as usize * stride;
+        // Plain comparisons rather than clamp(): the figures' wasm is built
+        // at opt-level "z", where clamp stays a call in this inner loop.
+        let py = cy - a.1;
         for x in x0..=x1 {
-            let (px, py) = (x as f32 + 0.5 - a.0, cy - a.1);
-            let t = (px * ux + py * uy).clamp(0.0, len);
+            let px = x as f32 + 0.5 - a.0;
+            let mut t = px * ux + py * uy;
+            if t < 0.0 {
+                t = 0.0;
+            } else if t > len {
+                t = len;
+            }
             let (ex, ey) = (px - t * ux, py - t * uy);
             let d = (ex * ex + ey * ey).sqrt();
-            let cov = (reach - d).clamp(0.0, peak);
+            let mut cov = reach - d;
             if cov <= 0.0 {
                 continue;
+            }
+            if cov > peak {
+                cov = peak;
             }
             let cov8 = (cov * 255.0 + 0.5) as u32;
             let i = row + x as usize * 4;
@@ -91,20 +102,20 @@ pub(crate) fn fill_capsule(
 
 /// Premultiplied source-over of the straight colour `src` at coverage
 /// `cov8` (0–255): `dst = src·α + dst·(1 − α)`, α = alpha·coverage.
+#[inline(always)]
 fn blend(dst: &mut [u8], src: [u32; 4], cov8: u32) {
     let alpha = div255(src[3] * cov8);
     let keep = 255 - alpha;
-    for (k, d) in dst.iter_mut().enumerate() {
-        let s = if k == 3 {
-            alpha
-        } else {
-            div255(src[k] * alpha)
-        };
-        *d = (s + div255(u32::from(*d) * keep)) as u8;
+    if let [r, g, b, a] = dst {
+        *r = (div255(src[0] * alpha) + div255(u32::from(*r) * keep)) as u8;
+        *g = (div255(src[1] * alpha) + div255(u32::from(*g) * keep)) as u8;
+        *b = (div255(src[2] * alpha) + div255(u32::from(*b) * keep)) as u8;
+        *a = (alpha + div255(u32::from(*a) * keep)) as u8;
     }
 }
 
 /// `round(v / 255)` for `v ≤ 255²`.
+#[inline(always)]
 fn div255(v: u32) -> u32 {
     (v + 128 + ((v + 128) >> 8)) >> 8
 }

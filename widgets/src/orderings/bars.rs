@@ -160,25 +160,12 @@ pub(crate) fn draw_bars(canvas: &mut Canvas, state: &OrderingsView, lay: &Orderi
             }
         }
     }
-    let y = t.y + HEADER + rows.len() as f32 * row_h + 12.0;
-    if let Some(text) = summary(state) {
-        let style = TextStyle::new(LABEL)
-            .color(pal.text)
-            .baseline(Baseline::Top);
-        crate::sparsity::fit_text(canvas, &text, (t.x, y), t.w, &style);
-    }
-    let texts = agreement_texts(state);
-    let fits = |s: &String| text_width(s, LABEL) <= t.w;
-    if let Some(text) = texts.iter().find(|s| fits(s)).or(texts.last()) {
-        let style = TextStyle::new(LABEL)
-            .color(pal.text_muted)
-            .baseline(Baseline::Top);
-        crate::sparsity::fit_text(canvas, text, (t.x, y + 17.0), t.w, &style);
-    }
+    // The summary and agreement sentences are not drawn here: they are the
+    // status line under the figure (`OrderingsFigure::status`), their one
+    // place, whole at any width.
 }
 
-/// The agreement sentence, longest first: the renderer takes the first
-/// that fits.
+/// The agreement sentence, longest first (the status line takes the first).
 pub(crate) fn agreement_texts(state: &OrderingsView) -> Vec<String> {
     let Some(a) = state.agreement() else {
         return vec!["Largest difference between the solutions: not computed yet.".to_string()];
@@ -213,7 +200,8 @@ pub(crate) fn agreement_texts(state: &OrderingsView) -> Vec<String> {
 }
 
 /// "min-degree against landmarks-first: 4.0× less storage, 19.9× fewer
-/// flops" — the best and worst by flops; `None` when they tie.
+/// flops" — the best and worst by flops, for the status line; `None` when
+/// they tie.
 pub(crate) fn summary(state: &OrderingsView) -> Option<String> {
     let rows = state.rows();
     // Ties go to the first in table order.

@@ -147,12 +147,14 @@ fn hatch_swatch(canvas: &mut Canvas, sq: Area) {
     }
 }
 
+/// What the pointer is over, named on the canvas's last line; nothing
+/// otherwise: the game's status sentence is the status line under the
+/// figure, its one place.
 pub(crate) fn draw_status(canvas: &mut Canvas, state: &SparsityView, area: Area) {
     let pal = canvas.palette();
-    let text = state
-        .hover
-        .and_then(|h| state.describe(&h))
-        .unwrap_or_else(|| state.status());
+    let Some(text) = state.hover.and_then(|h| state.describe(&h)) else {
+        return;
+    };
     let style = TextStyle::new(LABEL)
         .color(pal.text_muted)
         .baseline(Baseline::Middle);
