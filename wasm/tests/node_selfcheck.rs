@@ -215,6 +215,15 @@ fn the_skin_throws_the_figures_messages() {
     assert!(m.contains("lie must be between 0 and 5 m, got 12"), "{m}");
     s.render(64.0, 40.0, 1.0).unwrap();
     assert_eq!(s.pixels_len(), 64 * 40 * 4);
+    // The theme: a name the palettes know is taken, any other refused with
+    // its reason (the page shows it).
+    let m = message(s.set_theme("sepia").unwrap_err());
+    assert!(
+        m.contains("theme must be light or dark, got \"sepia\""),
+        "{m}"
+    );
+    s.set_theme("dark").unwrap();
+    s.render(64.0, 40.0, 1.0).unwrap();
     let mut k = Kernels::new();
     let m = message(k.set_param(50.0).unwrap_err());
     assert!(
@@ -252,23 +261,31 @@ macro_rules! golden {
 
 const GOLDENS: &[(&str, &[u8])] = &[
     golden!("canvas/palette_glyphs_ellipses"),
+    golden!("canvas/palette_glyphs_ellipses_dark"),
     golden!("canvas/text_dpr1"),
     golden!("canvas/text_dpr2"),
+    golden!("kernels/default_dark"),
     golden!("kernels/default_dpr1"),
     golden!("kernels/default_dpr2"),
     golden!("kernels/gnc_end"),
     golden!("kernels/gnc_mid"),
+    golden!("kernels/gnc_mid_dark_dpr2"),
     golden!("kernels/log_all"),
     golden!("kernels/narrow"),
     golden!("orderings/hub"),
+    golden!("orderings/loop_dark"),
     golden!("orderings/loop_dpr2"),
     golden!("orderings/loop_narrow_in_progress"),
     golden!("smoother/narrow_hover"),
+    golden!("smoother/narrow_hover_dark_dpr2"),
     golden!("smoother/robust_faded"),
+    golden!("smoother/robust_faded_dark"),
+    golden!("smoother/small_loop_dark"),
     golden!("smoother/small_loop_dpr1"),
     golden!("smoother/small_loop_dpr2"),
     golden!("sparsity/hub_landmarks_first_step1"),
     golden!("sparsity/hub_poses_first_dpr2"),
+    golden!("sparsity/loop_chronological_step12_dark"),
     golden!("sparsity/loop_chronological_step12_hover"),
     golden!("sparsity/loop_landmarks_first"),
     golden!("sparsity/loop_narrow_step7"),
