@@ -5,8 +5,8 @@ use tiny_skia::ColorU8;
 
 use crate::canvas::{
     circle_path, diamond, draw_outlined, draw_text, ellipse_path, line_path, polyline_path,
-    pose_glyph, residual_color, residual_width, with_opacity, Align, Baseline, Canvas, Covariance2,
-    Pen, TextStyle, ViewTransform, PALETTE,
+    pose_glyph, residual_width, with_opacity, Align, Baseline, Canvas, Covariance2, Palette, Pen,
+    TextStyle, ViewTransform,
 };
 
 use super::layout::SmootherLayout;
@@ -18,7 +18,11 @@ const GLYPH: f32 = 9.0;
 /// Radius of the ring that draws a prior.
 pub(crate) const PRIOR_RING: f32 = 7.0;
 
-pub(crate) fn draw_map(canvas: &mut Canvas, state: &SmootherView, lay: &SmootherLayout) {
+/// What does not move while the estimate does: the floor plan, ground
+/// truth and dead reckoning, drawn first (and cached between frames, see
+/// `layers.rs`). Reads only [`BackdropKey`]'s fields of the state.
+pub(crate) fn draw_backdrop(canvas: &mut Canvas, state: &SmootherView, lay: &SmootherLayout) {
+    let pal = canvas.palette();
     let view = &lay.view;
     if state.layers.walls {
         draw_walls(canvas, state, view);
@@ -27,11 +31,38 @@ pub(crate) fn draw_map(canvas: &mut Canvas, state: &SmootherView, lay: &Smoother
         draw_truth(canvas, state, view);
     }
     if state.layers.dead_reckoning {
-        draw_trajectory_line(canvas, &state.dead_reckoning, view, dead_reckoning_pen());
+        draw_trajectory_line(canvas, &state.dead_reckoning, view, dead_reckoning_pen(pal));
         for p in &state.dead_reckoning {
-            dot(canvas, view.to_css(p.position), 1.6, PALETTE.dead_reckoning);
+            dot(canvas, view.to_css(p.position), 1.6, pal.dead_reckoning);
         }
     }
+}
+
+/// The backdrop's inputs: equal keys draw equal backdrops.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct BackdropKey {
+    walls: Option<Vec<[[f64; 2]; 2]>>,
+    truth: Option<(Vec<Pose>, Vec<[f64; 2]>)>,
+    dead_reckoning: Option<Vec<Pose>>,
+}
+
+impl BackdropKey {
+    pub(crate) fn of(state: &SmootherView) -> BackdropKey {
+        let l = state.layers;
+        BackdropKey {
+            walls: l.walls.then(|| state.walls.clone()),
+            truth: l
+                .truth
+                .then(|| (state.truth.clone(), state.landmarks_truth.clone())),
+            dead_reckoning: l.dead_reckoning.then(|| state.dead_reckoning.clone()),
+        }
+    }
+}
+
+/// Everything on the map that moves with the estimate, over the backdrop.
+pub(crate) fn draw_map(canvas: &mut Canvas, state: &SmootherView, lay: &SmootherLayout) {
+    let pal = canvas.palette();
+    let view = &lay.view;
     if state.layers.ellipses {
         draw_ellipses(canvas, state, view);
     }
@@ -54,25 +85,26 @@ pub(crate) fn draw_map(canvas: &mut Canvas, state: &SmootherView, lay: &Smoother
     }
     for &m in &state.landmarks {
         if let Some(d) = diamond(view.to_css(m), 4.6) {
-            draw_outlined(canvas, &d, PALETTE.landmark, PALETTE.halo, 1.0);
+            draw_outlined(canvas, &d, pal.landmark, pal.halo, 1.0);
         }
     }
     draw_scale_bar(canvas, lay);
 }
 
-pub(crate) fn dead_reckoning_pen() -> Pen {
-    Pen::new(PALETTE.dead_reckoning, 1.3).dashed(4.0, 3.0)
+pub(crate) fn dead_reckoning_pen(pal: &Palette) -> Pen {
+    Pen::new(pal.dead_reckoning, 1.3).dashed(4.0, 3.0)
 }
 
-pub(crate) fn truth_pen() -> Pen {
-    Pen::new(PALETTE.truth, 1.1)
+pub(crate) fn truth_pen(pal: &Palette) -> Pen {
+    Pen::new(pal.truth, 1.1)
 }
 
-pub(crate) fn wall_pen() -> Pen {
-    Pen::new(PALETTE.wall, 3.0).with_cap(tiny_skia::LineCap::Square)
+pub(crate) fn wall_pen(pal: &Palette) -> Pen {
+    Pen::new(pal.wall, 3.0).with_cap(tiny_skia::LineCap::Square)
 }
 
 fn draw_walls(canvas: &mut Canvas, state: &SmootherView, view: &ViewTransform) {
+    let pal = canvas.palette();
     let mut pb = tiny_skia::PathBuilder::new();
     for [a, b] in &state.walls {
         let (a, b) = (view.to_css(*a), view.to_css(*b));
@@ -82,18 +114,19 @@ fn draw_walls(canvas: &mut Canvas, state: &SmootherView, view: &ViewTransform) {
         }
     }
     if let Some(p) = pb.finish() {
-        canvas.stroke(&p, &wall_pen());
+        canvas.stroke(&p, &wall_pen(pal));
     }
 }
 
 fn draw_truth(canvas: &mut Canvas, state: &SmootherView, view: &ViewTransform) {
-    draw_trajectory_line(canvas, &state.truth, view, truth_pen());
+    let pal = canvas.palette();
+    draw_trajectory_line(canvas, &state.truth, view, truth_pen(pal));
     for p in &state.truth {
-        dot(canvas, view.to_css(p.position), 1.5, PALETTE.truth);
+        dot(canvas, view.to_css(p.position), 1.5, pal.truth);
     }
     for &m in &state.landmarks_truth {
         if let Some(d) = diamond(view.to_css(m), 4.6) {
-            canvas.stroke(&d, &Pen::new(PALETTE.landmark_truth, 1.0));
+            canvas.stroke(&d, &Pen::new(pal.landmark_truth, 1.0));
         }
     }
 }
@@ -111,20 +144,21 @@ fn dot(canvas: &mut Canvas, at: (f32, f32), r: f32, color: ColorU8) {
 }
 
 fn draw_ellipses(canvas: &mut Canvas, state: &SmootherView, view: &ViewTransform) {
+    let pal = canvas.palette();
     let k = state.ellipse_sigma;
     let pairs = state
         .estimate
         .iter()
         .map(|p| p.position)
         .zip(&state.pose_covariances)
-        .map(|(p, c)| (p, c, PALETTE.estimate))
+        .map(|(p, c)| (p, c, pal.estimate))
         .chain(
             state
                 .landmarks
                 .iter()
                 .copied()
                 .zip(&state.landmark_covariances)
-                .map(|(p, c)| (p, c, PALETTE.landmark)),
+                .map(|(p, c)| (p, c, pal.landmark)),
         );
     for (center, cov, color) in pairs {
         let Some(cov) = cov.and_then(Covariance2::new) else {
@@ -203,8 +237,9 @@ pub(crate) fn spring_width(s: &Spring) -> f32 {
 }
 
 fn draw_spring(canvas: &mut Canvas, s: &Spring, view: &ViewTransform, quiet: f32, hovered: bool) {
+    let pal = canvas.palette();
     let color = with_opacity(
-        residual_color(s.e),
+        pal.residual(s.e),
         if hovered {
             1.0
         } else {
@@ -216,46 +251,47 @@ fn draw_spring(canvas: &mut Canvas, s: &Spring, view: &ViewTransform, quiet: f32
     if s.kind == SpringKind::Prior {
         if let Some(ring) = circle_path(a, PRIOR_RING) {
             if hovered {
-                canvas.stroke(
-                    &ring,
-                    &Pen::new(with_opacity(PALETTE.text, 0.14), width + 6.0),
-                );
+                canvas.stroke(&ring, &Pen::new(with_opacity(pal.text, 0.14), width + 6.0));
             }
             canvas.stroke(&ring, &Pen::new(color, width.min(1.6)));
         }
         return;
     }
-    let Some(path) = line_path(a, b) else {
+    if ![a.0, a.1, b.0, b.1].iter().all(|v| v.is_finite()) {
         return;
-    };
+    }
+    // Solid springs are capsules (Canvas::segment: a few hundred a frame,
+    // many times faster than tiny-skia's stroke); the dashed one is stroked.
     if hovered {
-        canvas.stroke(
-            &path,
-            &Pen::new(with_opacity(PALETTE.text, 0.14), width + 7.0),
-        );
+        canvas.segment(a, b, width + 7.0, with_opacity(pal.text, 0.14));
     }
     if s.kind == SpringKind::FalseClosure {
-        let halo = with_opacity(PALETTE.false_closure, 0.16 * spring_opacity(s, quiet));
+        let Some(path) = line_path(a, b) else {
+            return;
+        };
+        let halo = with_opacity(pal.false_closure, 0.16 * spring_opacity(s, quiet));
         canvas.stroke(&path, &Pen::new(halo, width + 7.0));
         canvas.stroke(&path, &Pen::new(color, width).dashed(7.0, 4.0));
         for end in [a, b] {
             dot(canvas, end, 0.5 * width + 1.2, color);
         }
     } else {
-        canvas.stroke(&path, &Pen::new(color, width));
+        canvas.segment(a, b, width, color);
     }
 }
 
 fn draw_pose(canvas: &mut Canvas, p: &Pose, view: &ViewTransform) {
+    let pal = canvas.palette();
     let at = view.to_css(p.position);
     let dir = view.heading_to_css(p.heading);
     if let Some(g) = pose_glyph(at, dir, GLYPH) {
-        draw_outlined(canvas, &g, PALETTE.estimate, PALETTE.halo, 1.0);
+        draw_outlined(canvas, &g, pal.estimate, pal.halo, 1.0);
     }
 }
 
 /// A "1 m"-style bar, 1, 2 or 5 × 10ⁿ metres long, about 70 CSS px.
 fn draw_scale_bar(canvas: &mut Canvas, lay: &SmootherLayout) {
+    let pal = canvas.palette();
     let scale = lay.view.scale();
     let target = 70.0 / scale;
     if !(target.is_finite() && target > 0.0) {
@@ -271,7 +307,7 @@ fn draw_scale_bar(canvas: &mut Canvas, lay: &SmootherLayout) {
     // Under the content's lower-left corner, inside the map.
     let x = lay.content.x.max(lay.map.x + 12.0);
     let y = (lay.content.bottom() + 22.0).min(lay.map.bottom() - 10.0);
-    let pen = Pen::new(PALETTE.text_muted, 1.2).with_cap(tiny_skia::LineCap::Butt);
+    let pen = Pen::new(pal.text_muted, 1.2).with_cap(tiny_skia::LineCap::Butt);
     let mut pb = tiny_skia::PathBuilder::new();
     pb.move_to(x, y - 3.5);
     pb.line_to(x, y);
@@ -286,7 +322,7 @@ fn draw_scale_bar(canvas: &mut Canvas, lay: &SmootherLayout) {
         format!("{} cm", (metres * 100.0).round() as i64)
     };
     let style = TextStyle::new(10.5)
-        .color(PALETTE.text_muted)
+        .color(pal.text_muted)
         .align(Align::Center)
         .baseline(Baseline::Alphabetic);
     draw_text(canvas, &label, (x + 0.5 * len, y - 5.0), &style);

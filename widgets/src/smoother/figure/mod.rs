@@ -83,9 +83,10 @@ use springs_scenes::scene::Scene;
 use springs_solver::Kernel;
 use tiny_skia::Pixmap;
 
+use crate::canvas::Theme;
 use crate::input::{in_range, CanvasSize};
 
-use super::{hit_test, render_smoother, SmootherView};
+use super::{hit_test, render_smoother, SmootherFrames, SmootherView};
 use crate::format::{self, sigma as format_sigma};
 use run::Run;
 use settings::back_end_named;
@@ -150,6 +151,10 @@ pub struct SmootherFigure {
     drawn: CanvasSize,
     /// Symbolic analyses of earlier solves, reused while the topology holds.
     workspaces: Workspaces,
+    /// The palette it is drawn in.
+    theme: Theme,
+    /// The layer kept between frames (what a drag does not move).
+    frames: SmootherFrames,
 }
 
 impl SmootherFigure {
@@ -194,6 +199,8 @@ impl SmootherFigure {
             selected: None,
             drawn: CanvasSize::UNDRAWN,
             workspaces,
+            theme: Theme::Light,
+            frames: SmootherFrames::default(),
         })
     }
 
@@ -349,10 +356,12 @@ impl SmootherFigure {
     }
 
     /// [`render_pixmap`](Self::render_pixmap), remembering the frame for
-    /// [`hover`](Self::hover).
+    /// [`hover`](Self::hover) and keeping what the next frame can reuse
+    /// (the same pixels, fewer drawn: [`SmootherFrames`]).
     pub fn render(&mut self, width: u32, height: u32, dpr: f64) -> Result<Pixmap, SmootherError> {
         let size = CanvasSize::new(width, height, dpr)?;
-        let pixmap = render_smoother(&self.view()?, width, height, size.dpr);
+        let view = self.view()?;
+        let pixmap = self.frames.render(&view, width, height, size.dpr);
         self.drawn = size;
         Ok(pixmap)
     }
@@ -430,6 +439,15 @@ impl SmootherFigure {
 
     /// The figure's state: the scene and the current estimate as plain data.
     pub fn view(&self) -> Result<SmootherView, SmootherError> {
-        to_view::smoother_view(&self.run, &self.plan, self.selected, self.ellipses)
+        let view = to_view::smoother_view(&self.run, &self.plan, self.selected, self.ellipses)?;
+        Ok(SmootherView {
+            theme: self.theme,
+            ..view
+        })
+    }
+
+    /// The palette the figure is drawn in (a reader's colour scheme).
+    pub fn set_theme(&mut self, theme: Theme) {
+        self.theme = theme;
     }
 }

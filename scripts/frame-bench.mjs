@@ -1,0 +1,121 @@
+// Measures w15.1's frame while the reader drags the lie slider: the page in
+// headless Chromium at 1280×900 CSS px and devicePixelRatio 2 (the canvas's
+// backing store is then ≈ 1916×914), the false loop closure injected, and
+// for each of FRAMES lie values the figure's own work for one frame — the
+// wasm render into its pixel buffer, then putImageData — timed with
+// performance.now() in the page. Prints p50 / p95 / max of the render and
+// of the whole frame, and the p95 against the 16 ms budget of 60 frames a
+// second. Not a test (timings are noisy); run after scripts/build-wasm.sh:
+//
+//   node scripts/frame-bench.mjs [frames]
+//   WEB=/old/web,/new/web node scripts/frame-bench.mjs 120   (builds compared:
+//       every build's page open at once, frames alternating between them,
+//       the p95s printed as ratios of the first's)
+import { existsSync } from 'node:fs';
+import { mkdtemp, rm } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { launchChromium } from './chromium.mjs';
+import { serve } from './serve.mjs';
+
+const ROOT = fileURLToPath(new URL('../', import.meta.url));
+const WEBS = (process.env.WEB ?? join(ROOT, 'web')).split(',').filter(Boolean);
+const FRAMES = Number(process.argv[2] ?? 90);
+const BUDGET_MS = 16;
+
+if (!Number.isInteger(FRAMES) || FRAMES < 10 || FRAMES > 2000) {
+  console.error(`frames must be a whole number from 10 to 2000, got ${process.argv[2]}`);
+  process.exit(2);
+}
+for (const web of WEBS) {
+  if (!existsSync(join(web, 'pkg/springs_wasm_bg.wasm'))) {
+    console.error(`no ${join(web, 'pkg/springs_wasm_bg.wasm')}: run scripts/build-wasm.sh first`);
+    process.exit(1);
+  }
+}
+
+/** In the page, once: the figure with the false closure in, and what a frame needs. */
+const SETUP = async () => {
+  const { loadWasm } = await import('./js/wasm.js');
+  const el = document.querySelector('springs-smoother');
+  const fig = el.figure;
+  if (!fig.inject) fig.set_inject(true);
+  window.__bench = { el, fig, memory: (await loadWasm()).memory, ctx: el.shadowRoot.querySelector('canvas').getContext('2d') };
+  return el.backing();
+};
+
+/**
+ * In the page: one frame of the drag at lie `lie`, applied as the slider's
+ * input event does (set_lie, which re-solves; not timed: a drag's readouts
+ * follow it separately), then timed: render (wasm) and render +
+ * putImageData (the canvas).
+ */
+const FRAME = (lie) => {
+  const { el, fig, memory, ctx } = window.__bench;
+  const { w, h, dpr } = el.backing();
+  fig.set_lie(lie);
+  const t0 = performance.now();
+  fig.render(w, h, dpr);
+  const t1 = performance.now();
+  const px = new Uint8ClampedArray(memory.buffer, fig.pixels_ptr(), fig.pixels_len());
+  ctx.putImageData(new ImageData(px, w, h), 0, 0);
+  return [t1 - t0, performance.now() - t0];
+};
+
+/** The page of `web` in its own browser, w15.1 ready and set up. */
+async function open(web) {
+  const server = await serve({ root: web, port: 0 });
+  const url = `http://127.0.0.1:${server.address().port}/`;
+  const profile = await mkdtemp(join(tmpdir(), 'springs-frame-bench-'));
+  const context = await launchChromium(profile, { viewport: { width: 1280, height: 900 }, deviceScaleFactor: 2 });
+  const page = context.pages()[0] ?? (await context.newPage());
+  await page.goto(url, { waitUntil: 'load' });
+  await page.waitForSelector('springs-smoother[data-ready]', { timeout: 60_000 });
+  const size = await page.evaluate(SETUP);
+  const close = async () => {
+    await context.close();
+    await new Promise((ok) => server.close(ok));
+    await rm(profile, { recursive: true, force: true });
+  };
+  return { web, page, close, ...size, render: [], frame: [] };
+}
+
+// Every build's page is open at once and the frames alternate between them
+// (frame i of each, in turn), so a busy spell of the machine falls on all.
+const lieAt = (i, n) => { const t = i / (n - 1); return 5 * (t < 0.5 ? 2 * t : 2 - 2 * t); };
+const results = [];
+try {
+  for (const web of WEBS) results.push(await open(web));
+  for (const r of results) for (let i = 0; i < 10; i++) await r.page.evaluate(FRAME, lieAt(i, 10)); // warm-up
+  for (let i = 0; i < FRAMES; i++) {
+    for (const r of i % 2 ? [...results].reverse() : results) {
+      const [render, frame] = await r.page.evaluate(FRAME, lieAt(i, FRAMES));
+      r.render.push(render);
+      r.frame.push(frame);
+    }
+  }
+} finally {
+  for (const r of results) await r.close();
+}
+
+const pct = (list, p) => {
+  const s = [...list].sort((a, b) => a - b);
+  return s[Math.min(s.length - 1, Math.ceil(p * s.length) - 1)];
+};
+const ms = (x) => `${x.toFixed(1)} ms`;
+
+for (const r of results) {
+  if (results.length > 1) console.log(`== ${r.web}`);
+  console.log(`w15.1 frame at ${r.w} × ${r.h} device px (dpr ${r.dpr}), ${FRAMES} frames of a lie drag:`);
+  console.log(`  render (wasm):          p50 ${ms(pct(r.render, 0.5))}, p95 ${ms(pct(r.render, 0.95))}, max ${ms(Math.max(...r.render))}`);
+  console.log(`  render + putImageData:  p50 ${ms(pct(r.frame, 0.5))}, p95 ${ms(pct(r.frame, 0.95))}, max ${ms(Math.max(...r.frame))}`);
+  const p95 = pct(r.frame, 0.95);
+  console.log(`  p95 ${ms(p95)}; target ≤ ${BUDGET_MS} ms (60 frames a second): ${p95 <= BUDGET_MS ? 'met' : 'NOT met'}`);
+}
+if (results.length > 1) {
+  const [first] = results;
+  for (const r of results.slice(1)) {
+    console.log(`${r.web} against ${first.web}: frame p95 × ${(pct(r.frame, 0.95) / pct(first.frame, 0.95)).toFixed(2)}`);
+  }
+}
