@@ -49,14 +49,13 @@ import { guarded, wasmFailure } from './guard.js';
 import { CanvasSize, paint } from './canvas.js';
 import { h, setText } from './dom.js';
 import { SHARED_STYLE } from './style.js';
-import { themeOf, watchTheme } from './theme.js';
+import { ThemeFollower } from './theme.js';
+import { announceSoon } from './announce.js';
 
 export { springs };
 
 const messageOf = (e) => e?.message ?? String(e);
 
-/** A change is announced once nothing has changed for this long (a drag, a run). */
-const ANNOUNCE_AFTER_MS = 700;
 
 export class SpringsFigure extends HTMLElement {
   /** The attributes the wasm figure is made from: a change makes a new one (w15.1: scene, seed). */
@@ -85,8 +84,10 @@ export class SpringsFigure extends HTMLElement {
   /** A paced animation: { step, pace, last, button, text }. */
   #run = null;
   /** The theme name last handed to the wasm figure (accepted or not), and the stop of the theme watch. */
-  #theme = null;
-  #unwatchTheme = null;
+  #theme = new ThemeFollower(this, () => Boolean(this.figure), (name) => this.guard(() => {
+    this.applyTheme(name);
+    this.invalidate();
+  }));
 
   // ---- What an element declares (defaults for the optional ones) ----
 
@@ -132,8 +133,7 @@ export class SpringsFigure extends HTMLElement {
       const root = this.attachShadow({ mode: 'open' });
       root.append(h('style', { text: SHARED_STYLE + this.constructor.style }), this.#shell());
     }
-    this.#unwatchTheme ??= watchTheme(() => this.#themeChanged());
-    this.#themeChanged();
+    this.#theme.connect();
     if (!this.figure) this.#start();
   }
 
@@ -143,9 +143,7 @@ export class SpringsFigure extends HTMLElement {
       if (this.isConnected) return;
       this.stop();
       this.teardown();
-      this.#unwatchTheme?.();
-      this.#unwatchTheme = null;
-      this.#theme = null;
+      this.#theme.disconnect();
       this.#size?.disconnect();
       this.#size = null;
       this.figure?.free();
@@ -257,10 +255,8 @@ export class SpringsFigure extends HTMLElement {
         refused.push(messageOf(e));
       }
     }
-    const theme = themeOf(this);
-    this.#theme = theme;
     try {
-      this.applyTheme(theme);
+      this.applyTheme(this.#theme.take());
     } catch (e) {
       refused.push(messageOf(e));
     }
@@ -270,22 +266,6 @@ export class SpringsFigure extends HTMLElement {
     if (this.#frame) cancelAnimationFrame(this.#frame);
     this.#draw(performance.now());
     return this.started();
-  }
-
-  /**
-   * A theme attribute or the colour scheme changed: the CSS follows at
-   * once (`data-theme`, only for a name it knows), the wasm figure on its
-   * next frame; a refused name is shown like any refused attribute.
-   */
-  #themeChanged() {
-    const theme = themeOf(this);
-    if (theme === 'light' || theme === 'dark') this.dataset.theme = theme;
-    if (!this.figure || theme === this.#theme) return;
-    this.#theme = theme; // accepted or refused: the next different name is tried again
-    this.guard(() => {
-      this.applyTheme(theme);
-      this.invalidate();
-    });
   }
 
   /** The wasm did not load, or making the figure trapped: the figure cannot start. */
@@ -337,32 +317,11 @@ export class SpringsFigure extends HTMLElement {
     const status = this.ui.status;
     if (this.error) status.replaceChildren(h('span', { class: 'error', text: this.error }), ` · ${text}`);
     else setText(status, text);
-    clearTimeout(this.#announcing);
-    this.#announcing = setTimeout(() => this.#announce(), ANNOUNCE_AFTER_MS);
+    announceSoon(this, () => this.figure && this.constructor.announced);
   }
 
-  /** The test ids of the readouts a settled change announces (the figure's first three by default). */
+  /** The test ids of the readouts a settled change announces (the figure's first three by default: announce.js). */
   static announced = [];
-
-  #announcing = 0;
-
-  /**
-   * One polite announcement per settled change: the announced readouts'
-   * names and shown text, then the status line, e.g. "Trajectory RMSE
-   * 0.190 m, J 3.2. converged … after 6 LM trials". Only a change of summary is announced.
-   */
-  #announce() {
-    if (!this.figure) return;
-    const readouts = [...this.shadowRoot.querySelectorAll('[role=status][data-value]')];
-    const ids = this.constructor.announced;
-    const chosen = ids.length
-      ? ids.map((id) => readouts.find((el) => el.dataset.testid === id)).filter(Boolean)
-      : readouts.slice(0, 3);
-    const parts = chosen.filter((el) => el.dataset.value !== '')
-      .map((el) => `${el.getAttribute('aria-label')} ${[...el.childNodes].map((n) => n.textContent).join(' ')}`);
-    const text = [parts.join(', '), this.ui.status.textContent].filter(Boolean).join('. ');
-    setText(this.ui.announce, text);
-  }
 
   /** A frame is drawn on the next animation frame (one, however many ask). */
   invalidate() {

@@ -41,3 +41,43 @@ export function watchTheme(onChange) {
     scheme = null;
   };
 }
+
+/**
+ * Keeps an element on its theme: the CSS follows at once (`data-theme`,
+ * only for a name it knows), the wasm figure through `apply(name)` while
+ * `ready()`, once per different name (accepted or refused: the next
+ * different name is tried again; a refusal shows like any refused
+ * attribute). `take()` is the name handed over before the first frame.
+ */
+export class ThemeFollower {
+  #name = null;
+  #unwatch = null;
+
+  constructor(el, ready, apply) {
+    Object.assign(this, { el, ready, apply });
+  }
+
+  connect() {
+    this.#unwatch ??= watchTheme(() => this.#changed());
+    this.#changed();
+  }
+
+  disconnect() {
+    this.#unwatch?.();
+    this.#unwatch = null;
+    this.#name = null;
+  }
+
+  take() {
+    this.#name = themeOf(this.el);
+    return this.#name;
+  }
+
+  #changed() {
+    const theme = themeOf(this.el);
+    if (theme === 'light' || theme === 'dark') this.el.dataset.theme = theme;
+    if (!this.ready() || theme === this.#name) return;
+    this.#name = theme;
+    this.apply(theme);
+  }
+}
