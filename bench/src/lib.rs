@@ -5,6 +5,7 @@
 
 use std::time::Instant;
 
+pub mod incremental;
 pub mod peers;
 pub mod problems;
 pub mod report;

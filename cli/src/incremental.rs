@@ -3,9 +3,8 @@
 
 use std::time::Instant;
 
-use springs_solver::factors::FactorModel;
-use springs_solver::incremental::{IncrementalParams, IncrementalSmoother, Value};
-use springs_solver::{Factor, Key, LieGroup, Se2, Values};
+use springs_solver::incremental::{self, IncrementalParams};
+use springs_solver::{Factor, Values};
 
 use crate::args::{Args, Spec, UsageError};
 use crate::{json, source, Failure};
@@ -41,7 +40,7 @@ after that final step (final_cost).
 Exit status: 0 driven, 1 bad input, 2 bad arguments.";
 
 /// What the drive measured.
-struct Drive {
+struct Measured {
     step_ms: Vec<f64>,
     reeliminated: Vec<usize>,
     relinearized: usize,
@@ -138,65 +137,14 @@ pub fn run(args: &Args) -> Result<String, Failure> {
     Ok(out)
 }
 
-/// The step at which each factor enters: its newest pose's index. A factor
-/// on landmarks only (a landmark prior) enters with its landmark's first
-/// sighting.
-fn entry_steps(factors: &[Factor]) -> Vec<usize> {
-    let newest_pose = |f: &Factor| {
-        f.keys()
-            .iter()
-            .filter_map(|k| match k {
-                Key::Pose(i) => Some(*i),
-                _ => None,
-            })
-            .max()
-    };
-    let mut first_sighting: std::collections::HashMap<Key, usize> = Default::default();
-    for f in factors {
-        if let Some(k) = newest_pose(f) {
-            for &key in f.keys() {
-                let at = first_sighting.entry(key).or_insert(k);
-                *at = (*at).min(k);
-            }
-        }
-    }
-    factors
-        .iter()
-        .map(|f| {
-            newest_pose(f).unwrap_or_else(|| {
-                f.keys()
-                    .iter()
-                    .filter_map(|k| first_sighting.get(k).copied())
-                    .max()
-                    .unwrap_or(0)
-            })
-        })
-        .collect()
-}
-
-/// The odometry edge into pose `k` among its step's factors, as the
-/// relative motion from pose k−1.
-fn odometry_into(k: usize, factors: &[&Factor]) -> Option<Se2> {
-    factors.iter().find_map(|f| match &f.model {
-        FactorModel::Between(b) if b.poses() == (k - 1, k) => Some(b.delta),
-        FactorModel::Between(b) if b.poses() == (k, k - 1) => Some(b.delta.inverse()),
-        _ => None,
-    })
-}
-
 fn drive(
     factors: &[Factor],
     initial: &Values,
     params: IncrementalParams,
-) -> Result<Drive, springs_solver::incremental::IncrementalError> {
-    let steps = initial.poses.len();
-    let entry = entry_steps(factors);
-    let mut by_step: Vec<Vec<&Factor>> = vec![Vec::new(); steps.max(1)];
-    for (f, &k) in factors.iter().zip(&entry) {
-        by_step[k.min(steps.saturating_sub(1))].push(f);
-    }
-    let mut isam = IncrementalSmoother::new(params)?;
-    let mut d = Drive {
+) -> Result<Measured, springs_solver::incremental::IncrementalError> {
+    let mut drive = incremental::Drive::new(factors.to_vec(), initial.clone(), params)?;
+    let steps = drive.schedule().len();
+    let mut d = Measured {
         step_ms: Vec::with_capacity(steps),
         reeliminated: Vec::with_capacity(steps),
         relinearized: 0,
@@ -204,68 +152,18 @@ fn drive(
         final_cost: f64::NAN,
         final_ms: f64::NAN,
     };
-    let mut previous: Option<Se2> = None;
-    for (k, step_factors) in by_step.iter().enumerate().take(steps) {
+    loop {
         let start = Instant::now();
-        let odometry = if k > 0 {
-            odometry_into(k, step_factors)
-        } else {
-            None
-        };
-        let x = match (previous, odometry) {
-            (Some(prev), Some(delta)) => prev.compose(&delta),
-            _ => initial.poses[k],
-        };
-        let mut values = vec![(Key::Pose(k), Value::Pose(x))];
-        for f in step_factors {
-            for &key in f.keys() {
-                if let Key::Landmark(l) = key {
-                    if !isam.contains(key) && !values.iter().any(|(v, _)| *v == key) {
-                        values.push((key, Value::Landmark(initial.landmarks[l])));
-                    }
-                }
-            }
-        }
-        let new: Vec<Factor> = step_factors.iter().map(|&f| f.clone()).collect();
-        let report = isam.update(&new, &values)?;
-        let Value::Pose(now) = isam.estimate_of(Key::Pose(k))? else {
-            unreachable!("a pose key holds a pose")
-        };
-        let _sigma = isam.marginal_covariance(Key::Pose(k))?;
+        let Some(step) = drive.step()? else { break };
         d.step_ms.push(start.elapsed().as_secs_f64() * 1e3);
-        d.reeliminated.push(report.reeliminated);
-        d.relinearized += report.relinearized;
-        previous = Some(now);
+        d.reeliminated.push(step.update.reeliminated);
+        d.relinearized += step.update.relinearized;
     }
-    let cost = |isam: &IncrementalSmoother| {
-        let estimate = isam.estimate();
-        factors.iter().map(|f| f.cost(&estimate)).sum::<f64>()
-    };
-    d.drive_cost = cost(&isam);
+    d.drive_cost = drive.cost();
     let start = Instant::now();
-    isam.relinearize_all()?;
+    drive.smoother_mut().relinearize_all()?;
     d.final_ms = start.elapsed().as_secs_f64() * 1e3;
-    d.final_cost = cost(&isam);
+    d.final_cost = drive.cost();
     Ok(d)
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use springs_solver::factors::{Between, PosePrior};
-    use springs_solver::Noise;
-
-    #[test]
-    fn factors_enter_with_their_newest_pose() {
-        let n = Noise::isotropic(0.1).unwrap();
-        let f: Vec<Factor> = vec![
-            PosePrior::new(0, [0.0; 3], n).unwrap().into(),
-            Between::new(0, 1, [1.0, 0.0, 0.0], n).unwrap().into(),
-            Between::new(3, 1, [1.0, 0.0, 0.0], n).unwrap().into(),
-        ];
-        assert_eq!(entry_steps(&f), vec![0, 1, 3]);
-        let refs: Vec<&Factor> = f.iter().collect();
-        assert!(odometry_into(1, &refs).is_some());
-        assert!(odometry_into(2, &refs).is_none());
-    }
-}

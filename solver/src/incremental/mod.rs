@@ -63,6 +63,7 @@
 //! ```
 
 mod clique;
+mod drive;
 mod error;
 mod params;
 mod smoother;
@@ -72,6 +73,7 @@ mod tree;
 mod variables;
 
 pub use clique::Clique;
+pub use drive::{Drive, DriveStep, Schedule, Step};
 pub use error::IncrementalError;
 pub use params::IncrementalParams;
 pub use smoother::{IncrementalSmoother, UpdateReport};

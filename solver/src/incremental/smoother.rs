@@ -127,10 +127,15 @@ impl IncrementalSmoother {
     /// The whole estimate θ ⊞ δ, laid out like
     /// [`linearization_point`](Self::linearization_point).
     pub fn estimate(&self) -> Values {
+        self.estimate_with(&self.slots.delta)
+    }
+
+    /// θ ⊞ δ for a δ laid out by slot offset.
+    pub(crate) fn estimate_with(&self, delta: &[f64]) -> Values {
         let mut out = self.slots.theta.clone();
         for slot in 0..self.slots.len() {
             let i = self.slots.keys[slot].index();
-            match self.slots.estimate(slot) {
+            match self.slots.estimate_with(slot, delta) {
                 Value::Pose(x) => out.poses[i] = x,
                 Value::Landmark(m) => out.landmarks[i] = m,
                 Value::Scalar(s) => out.scalars[i] = s,

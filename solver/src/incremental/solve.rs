@@ -5,12 +5,13 @@ use nalgebra::DMatrix;
 
 use super::clique::{back_substitute, forward_substitute};
 use super::{IncrementalError, IncrementalSmoother, UpdateReport};
-use crate::variables::Key;
+use crate::variables::{Key, Values};
 
 impl IncrementalSmoother {
     /// δ from the root down: a clique is solved when it was just eliminated
-    /// or a variable of its separator moved beyond the wildfire threshold;
-    /// below a clique that is not solved nothing changes, so the walk stops.
+    /// or a variable of its separator moved beyond the wildfire threshold
+    /// since the cliques below last saw it; below a clique that is not
+    /// solved nothing changes, so the walk stops.
     pub(super) fn back_substitute(&mut self, report: &mut UpdateReport) {
         let threshold = self.params().wildfire_threshold;
         let stamp = self.updates_done();
@@ -40,13 +41,17 @@ impl IncrementalSmoother {
                 let off = self.slots().offsets[v];
                 let d = self.slots().dim(v);
                 let new = &x[o..o + d];
-                let old = &mut self.slots_mut().delta[off..off + d];
-                let change = old
+                let slots = self.slots_mut();
+                slots.delta[off..off + d].copy_from_slice(new);
+                // Against what the cliques below were solved with, so that
+                // steps below the threshold add up until they exceed it.
+                let sent = &mut slots.sent[off..off + d];
+                let change = sent
                     .iter()
                     .zip(new)
                     .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
-                old.copy_from_slice(new);
                 if change > threshold || !change.is_finite() {
+                    sent.copy_from_slice(new);
                     self.moved[v] = true;
                     moved_list.push(v);
                 }
@@ -57,6 +62,25 @@ impl IncrementalSmoother {
         for v in moved_list {
             self.moved[v] = false;
         }
+    }
+
+    /// θ ⊞ δ with δ back-substituted through every clique, ignoring the
+    /// wildfire threshold (GTSAM's `calculateBestEstimate`): what the
+    /// current linearization says, without the changes below the threshold
+    /// that [`estimate`](Self::estimate) leaves out. One pass over the
+    /// tree's conditionals, nothing stored.
+    pub fn best_estimate(&self) -> Values {
+        let mut delta = vec![0.0; self.slots().total_dim()];
+        let mut stack: Vec<usize> = self.tree().roots.clone();
+        let mut x = Vec::new();
+        while let Some(c) = stack.pop() {
+            let clique = self.tree().clique(c);
+            self.gather(c, &delta, &mut x);
+            clique.solve_conditional(&mut x);
+            self.scatter(c, &x, &mut delta);
+            stack.extend(&clique.children);
+        }
+        self.estimate_with(&delta)
     }
 
     /// The marginal covariance of `key` under the tree's linearization:

@@ -46,6 +46,10 @@ pub(crate) struct Slots {
     pub theta: Values,
     /// δ, by slot offset.
     pub delta: Vec<f64>,
+    /// δ as the cliques below last saw it, by slot offset: back-substitution
+    /// measures a variable's change against this, not against its previous
+    /// δ, so changes below the wildfire threshold cannot pile up unseen.
+    pub sent: Vec<f64>,
 }
 
 impl Slots {
@@ -76,6 +80,7 @@ impl Slots {
         self.keys.push(key);
         self.offsets.push(self.delta.len());
         self.delta.extend(std::iter::repeat_n(0.0, key.dim()));
+        self.sent.extend(std::iter::repeat_n(0.0, key.dim()));
         self.slot_of.insert(key, slot);
         let i = key.index();
         match value {
@@ -88,7 +93,14 @@ impl Slots {
 
     /// `θ ⊞ δ` of one variable.
     pub fn estimate(&self, slot: usize) -> Value {
-        let d = self.delta(slot);
+        self.estimate_with(slot, &self.delta)
+    }
+
+    /// `θ ⊞ δ` of one variable with δ taken from `delta` (laid out like
+    /// [`Slots::delta`]).
+    pub fn estimate_with(&self, slot: usize, delta: &[f64]) -> Value {
+        let o = self.offsets[slot];
+        let d = &delta[o..o + self.dim(slot)];
         match self.keys[slot] {
             Key::Pose(i) => {
                 Value::Pose(self.theta.poses[i].retract(&Vector3::new(d[0], d[1], d[2])))
@@ -109,6 +121,8 @@ impl Slots {
         let o = self.offsets[slot];
         let d = self.dim(slot);
         self.delta[o..o + d].fill(0.0);
+        // Every clique that saw the old δ is eliminated again.
+        self.sent[o..o + d].fill(0.0);
     }
 }
 
