@@ -18,3 +18,4 @@ render smoother w15-1.png 880 420
 render sparsity w15-2.png 880 440
 render orderings w15-3.png 880 440 --scene apartment
 render kernels w15-4.png 880 440
+render incremental beyond-incremental.png 880 440

@@ -58,6 +58,7 @@ for (const [tag, path, name] of [
   ['springs-sparsity', './js/sparsity.js', 'SpringsSparsity'],
   ['springs-orderings', './js/orderings.js', 'SpringsOrderings'],
   ['springs-kernels', './js/kernels.js', 'SpringsKernels'],
+  ['springs-incremental', './js/incremental.js', 'SpringsIncremental'],
 ]) {
   Promise.all([import(path), shared]).then(([module]) => {
     if (!customElements.get(tag)) customElements.define(tag, module[name]);

@@ -166,4 +166,3 @@ fn drive(
     d.final_cost = drive.cost();
     Ok(d)
 }
-

@@ -1,6 +1,7 @@
 //! `springs render FIGURE`: the page's figures as PNG files, drawn by the
 //! same Rust renderer that draws into the page's canvases.
 
+use springs_widgets::incremental::IncrementalFigure;
 use springs_widgets::kernels::{render_kernels, KernelsView};
 use springs_widgets::orderings::{render_orderings, OrderingsView, Problem};
 use springs_widgets::smoother::SmootherFigure;
@@ -16,7 +17,7 @@ pub const SPEC: Spec = Spec {
 };
 
 pub const HELP: &str = "\
-springs render smoother|sparsity|orderings|kernels --out FILE.png [options]
+springs render smoother|sparsity|orderings|kernels|incremental --out FILE.png [options]
 
 Options:
   --scene S        smoother: apartment (default)
@@ -33,7 +34,7 @@ pub fn run(args: &Args) -> Result<String, Failure> {
     let usage = |m: String| Failure::Usage(UsageError(m));
     let [figure] = args.positionals.as_slice() else {
         return Err(usage(
-            "render needs a FIGURE: smoother, sparsity, orderings or kernels".into(),
+            "render needs a FIGURE: smoother, sparsity, orderings, kernels or incremental".into(),
         ));
     };
     let out = args
@@ -104,9 +105,25 @@ pub fn run(args: &Args) -> Result<String, Failure> {
             render_orderings(&state, w, h, dpr)
         }
         "kernels" => render_kernels(&KernelsView::new(), w, h, dpr),
+        "incremental" => {
+            // The whole drive, each update and its batch re-solve timed here.
+            let mut fig = IncrementalFigure::apartment().map_err(|e| input(&e))?;
+            loop {
+                let started = std::time::Instant::now();
+                if !fig.step().map_err(|e| input(&e))? {
+                    break;
+                }
+                let stepped = started.elapsed().as_secs_f64() * 1e3;
+                let started = std::time::Instant::now();
+                fig.solve_batch().map_err(|e| input(&e))?;
+                let batch = started.elapsed().as_secs_f64() * 1e3;
+                fig.record_times(stepped, batch).map_err(|e| input(&e))?;
+            }
+            fig.render(w, h, f64::from(dpr)).map_err(|e| input(&e))?
+        }
         other => {
             return Err(usage(format!(
-                "unknown figure '{other}': expected smoother, sparsity, orderings or kernels"
+                "unknown figure '{other}': expected smoother, sparsity, orderings, kernels or incremental"
             )))
         }
     };

@@ -19,6 +19,7 @@
 //! | w15.2 the Sparsity Scope | [`Sparsity`] | `<springs-sparsity>` |
 //! | w15.3 the ordering comparer | [`Orderings`] | `<springs-orderings>` |
 //! | w15.4 the kernel influence plot | [`Kernels`] | `<springs-kernels>` |
+//! | beyond the chapter: incremental smoothing | [`Incremental`] | `<springs-incremental>` |
 //!
 //! The figures are tested natively in springs-widgets; this crate's tests
 //! run the figures inside wasm (Node, `tests/node_selfcheck.rs`), and
@@ -27,6 +28,7 @@
 mod error;
 mod frame;
 mod graph_file;
+mod incremental;
 mod kernels;
 mod orderings;
 mod panic_hook;
@@ -34,6 +36,7 @@ mod smoother;
 mod sparsity;
 
 pub use graph_file::GraphFile;
+pub use incremental::Incremental;
 pub use kernels::Kernels;
 pub use orderings::Orderings;
 pub use panic_hook::{describe as describe_panic, last_panic};

@@ -64,6 +64,7 @@
 
 pub mod canvas;
 pub mod format;
+pub mod incremental;
 pub mod input;
 pub mod kernels;
 pub mod orderings;

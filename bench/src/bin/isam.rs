@@ -29,13 +29,15 @@ use springs_solver::optimizer::{gauss_newton, GnConfig};
 const J_TOLERANCE: f64 = 1e-3;
 const TIME_RATIO: f64 = 0.2;
 /// Ours again with this relinearization threshold (GTSAM's is 0.1): what
-/// reaching the batch minimum without a final relinearization costs.
+/// reaching the batch minimum without a final relinearization costs
+/// (`--tight T` changes it).
 const TIGHT_THRESHOLD: f64 = 0.02;
 
 struct Options {
     python: String,
     only: Option<String>,
     runs: usize,
+    tight: f64,
 }
 
 fn parse(args: &[String]) -> Result<Options, String> {
@@ -43,6 +45,7 @@ fn parse(args: &[String]) -> Result<Options, String> {
         python: "python3".into(),
         only: None,
         runs: 1,
+        tight: TIGHT_THRESHOLD,
     };
     let mut it = args.iter();
     while let Some(a) = it.next() {
@@ -54,6 +57,14 @@ fn parse(args: &[String]) -> Result<Options, String> {
         match a.as_str() {
             "--python" => o.python = value("--python")?,
             "--only" => o.only = Some(value("--only")?),
+            "--tight" => {
+                let v = value("--tight")?;
+                o.tight = v
+                    .parse()
+                    .ok()
+                    .filter(|t: &f64| t.is_finite() && *t >= 0.0)
+                    .ok_or_else(|| format!("--tight must be a number ≥ 0, got {v:?}"))?;
+            }
             "--runs" => {
                 let v = value("--runs")?;
                 o.runs = v
@@ -137,7 +148,8 @@ fn gtsam(problem: &Problem, python: &str) -> Result<Run, String> {
     if !status.success() {
         return Err(format!("{python} {}: {status}", script.display()));
     }
-    let back = std::fs::read_to_string(&output).map_err(|e| format!("{}: {e}", output.display()))?;
+    let back =
+        std::fs::read_to_string(&output).map_err(|e| format!("{}: {e}", output.display()))?;
     let _ = std::fs::remove_dir_all(&dir);
     let g = read_gtsam(&back, &problem.initial).map_err(|e| e.to_string())?;
     Ok(Run {
@@ -182,26 +194,33 @@ fn main() -> ExitCode {
             continue;
         }
         let result = (|| -> Result<(), String> {
-            let problem =
-                g2o_problem(&datasets_dir().join(format!("{name}.g2o"))).map_err(|e| e.to_string())?;
-            eprintln!("[isam] {name}: batch minimum (Gauss–Newton)");
-            let batch = gauss_newton(&problem.graph, problem.initial.clone(), &GnConfig::default())
+            let problem = g2o_problem(&datasets_dir().join(format!("{name}.g2o")))
                 .map_err(|e| e.to_string())?;
+            eprintln!("[isam] {name}: batch minimum (Gauss–Newton)");
+            let batch = gauss_newton(
+                &problem.graph,
+                problem.initial.clone(),
+                &GnConfig::default(),
+            )
+            .map_err(|e| e.to_string())?;
             let j_star = problem.graph.cost(&batch.values);
             let defaults = IncrementalParams::default();
             let tight = IncrementalParams {
-                relinearize_threshold: TIGHT_THRESHOLD,
+                relinearize_threshold: o.tight,
                 ..defaults
             };
             eprintln!("[isam] {name}: ours, GTSAM's defaults ({} run(s))", o.runs);
             let us = median_run(o.runs, || ours(&problem, defaults))?;
-            eprintln!("[isam] {name}: ours, threshold {TIGHT_THRESHOLD} ({} run(s))", o.runs);
+            eprintln!(
+                "[isam] {name}: ours, threshold {} ({} run(s))",
+                o.tight, o.runs
+            );
             let us_tight = median_run(o.runs, || ours(&problem, tight))?;
             eprintln!("[isam] {name}: GTSAM ISAM2 ({} run(s))", o.runs);
             let them = median_run(o.runs, || gtsam(&problem, &o.python))?;
             let runs = [
                 ("springs", defaults.relinearize_threshold, &us),
-                ("springs", TIGHT_THRESHOLD, &us_tight),
+                ("springs", o.tight, &us_tight),
                 ("GTSAM 4.3 ISAM2", defaults.relinearize_threshold, &them),
             ];
             for (who, threshold, r) in runs {
@@ -235,7 +254,7 @@ fn main() -> ExitCode {
                 ));
             }
             let verdict = |ok: bool| if ok { "**met**" } else { "**missed**" };
-            for (threshold, r) in [(defaults.relinearize_threshold, &us), (TIGHT_THRESHOLD, &us_tight)] {
+            for (threshold, r) in [(defaults.relinearize_threshold, &us), (o.tight, &us_tight)] {
                 targets.push_str(&format!(
                     "| {name}, threshold {threshold}: J at the end of the drive (best estimate, no final relinearization) within {J_TOLERANCE:.0e} of the batch minimum {j_star:.7} | {:.7} (Δ {:.1e}; GTSAM's {:.1e}) | {} |\n",
                     r.best_cost,

@@ -58,3 +58,8 @@ fn every_golden_png_is_a_case() {
     pngs.sort_unstable();
     assert_eq!(pngs, names, "tests/images/ and the cases differ");
 }
+
+#[test]
+fn incremental() {
+    check(cases::incremental::CASES);
+}

@@ -8,6 +8,7 @@
 use tiny_skia::Pixmap;
 
 pub mod canvas;
+pub mod incremental;
 pub mod kernels;
 pub mod orderings;
 pub mod smoother;
@@ -34,6 +35,7 @@ pub fn all() -> impl Iterator<Item = &'static Case> {
         sparsity::CASES,
         orderings::CASES,
         kernels::CASES,
+        incremental::CASES,
     ]
     .into_iter()
     .flatten()
