@@ -35,8 +35,9 @@ Options:
 Each step's time covers the update, the estimate of the newest pose and its
 marginal covariance. After the last pose, one update relinearizes every
 variable and re-eliminates the whole tree (one Gauss-Newton step from the
-estimate), timed on its own. J = sum of rho(e), reported after the drive and
-after that final step (final_cost).
+estimate), timed on its own. J = sum of rho(e), reported after the drive
+(drive_cost; best_cost with delta back-substituted through every clique, as
+GTSAM's calculateBestEstimate) and after that final step (final_cost).
 Exit status: 0 driven, 1 bad input, 2 bad arguments.";
 
 /// What the drive measured.
@@ -44,8 +45,11 @@ struct Measured {
     step_ms: Vec<f64>,
     reeliminated: Vec<usize>,
     relinearized: usize,
-    /// J when the last pose is in, and after the final relinearization.
+    /// J when the last pose is in (at the estimate, and at the best
+    /// estimate: δ back-substituted through every clique), and after the
+    /// final relinearization.
     drive_cost: f64,
+    best_cost: f64,
     final_cost: f64,
     final_ms: f64,
 }
@@ -88,6 +92,7 @@ pub fn run(args: &Args) -> Result<String, Failure> {
             ("file", json::string(path)),
             ("steps", steps.to_string()),
             ("drive_cost", json::number(d.drive_cost)),
+            ("best_cost", json::number(d.best_cost)),
             ("final_cost", json::number(d.final_cost)),
             ("final_ms", json::number(d.final_ms)),
             ("total_ms", json::number(total)),
@@ -130,6 +135,11 @@ pub fn run(args: &Args) -> Result<String, Failure> {
     outln!(out, "  J after the drive {:.7}", d.drive_cost);
     outln!(
         out,
+        "  J, best estimate {:.7} (delta through every clique, no relinearization)",
+        d.best_cost
+    );
+    outln!(
+        out,
         "  final J         {:.7} (after relinearizing everything once, {:.1} ms)",
         d.final_cost,
         d.final_ms
@@ -149,6 +159,7 @@ fn drive(
         reeliminated: Vec::with_capacity(steps),
         relinearized: 0,
         drive_cost: f64::NAN,
+        best_cost: f64::NAN,
         final_cost: f64::NAN,
         final_ms: f64::NAN,
     };
@@ -160,6 +171,7 @@ fn drive(
         d.relinearized += step.update.relinearized;
     }
     d.drive_cost = drive.cost();
+    d.best_cost = drive.best_cost();
     let start = Instant::now();
     drive.smoother_mut().relinearize_all()?;
     d.final_ms = start.elapsed().as_secs_f64() * 1e3;

@@ -30,7 +30,15 @@
 //!    orphans back under the clique of their separator's first variable;
 //! 4. **back-substitute** from the root, `L_FFᵀ δ_F = y_F − L_SFᵀ δ_S`, into
 //!    every new clique and below any clique whose δ moved by more than
-//!    `wildfire_threshold`; elsewhere δ stays as it was.
+//!    `wildfire_threshold` since the cliques below last saw it (so changes
+//!    under the threshold cannot pile up unseen); elsewhere δ stays as it
+//!    was. [`IncrementalSmoother::best_estimate`] back-substitutes through
+//!    every clique instead (GTSAM's `calculateBestEstimate`).
+//!
+//! [`Drive`] feeds a graph to the smoother one pose at a time, as a robot
+//! produces it ([`Schedule`]: each factor enters with its newest pose); the
+//! CLI's `springs incremental`, the bench against GTSAM (`bench/`) and the
+//! figure beyond the chapter all drive through it.
 //!
 //! With thresholds 0 and relinearization on every update every variable is
 //! re-eliminated every time, and an update is one Gauss–Newton step of the
