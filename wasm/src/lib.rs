@@ -19,6 +19,7 @@
 //! | w15.2 the Sparsity Scope | [`Sparsity`] | `<springs-sparsity>` |
 //! | w15.3 the ordering comparer | [`Orderings`] | `<springs-orderings>` |
 //! | w15.4 the kernel influence plot | [`Kernels`] | `<springs-kernels>` |
+//! | beyond the chapter: incremental smoothing | [`Incremental`] | `<springs-incremental>` |
 //!
 //! The figures are tested natively in springs-widgets; this crate's tests
 //! run the figures inside wasm (Node, `tests/node_selfcheck.rs`), and
@@ -28,6 +29,7 @@ mod back_ends;
 mod error;
 mod frame;
 mod graph_file;
+mod incremental;
 mod kernels;
 mod orderings;
 mod panic_hook;
@@ -36,6 +38,7 @@ mod sparsity;
 
 pub use back_ends::BackEndEntry;
 pub use graph_file::GraphFile;
+pub use incremental::Incremental;
 pub use kernels::Kernels;
 pub use orderings::Orderings;
 pub use panic_hook::{describe as describe_panic, last_panic};

@@ -102,3 +102,8 @@ fn cached_frames_equal_full_renders() {
     frame(view(&figure), 390, 600, 1.5, "narrow, lie 0.4");
     assert_eq!(checked, 11);
 }
+
+#[test]
+fn incremental() {
+    check(cases::incremental::CASES);
+}
