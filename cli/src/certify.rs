@@ -10,7 +10,7 @@ use springs_solver::certify::{
 use springs_solver::optimizer::{solve, SolveConfig};
 
 use crate::args::{Args, Spec, UsageError};
-use crate::{json, Failure};
+use crate::{escape, Failure};
 
 pub const SPEC: Spec = Spec {
     options: &["weights", "init", "method"],
@@ -76,15 +76,12 @@ pub fn run(args: &Args) -> Result<String, Failure> {
         Ok(c) => c,
         Err(e) if not_certifiable(&e) => {
             return Ok(if args.switch("json") {
-                format!(
-                    "{}\n",
-                    json::object(&[
-                        ("file", json::string(path)),
-                        ("certifiable", "false".into()),
-                        ("reason", json::string(&e.to_string())),
-                        ("cost", json::number(j)),
-                    ])
-                )
+                escape::json(&NotCertifiable {
+                    file: path,
+                    certifiable: false,
+                    reason: e.to_string(),
+                    cost: j,
+                })
             } else {
                 format!("{path}: J = {j:.9}; {e}\n")
             });
@@ -101,52 +98,29 @@ pub fn run(args: &Args) -> Result<String, Failure> {
     };
     let c = &certificate;
     // The bound holds only for a certified estimate.
-    let when = |v: f64| {
-        if c.certified {
-            json::number(v)
-        } else {
-            "null".into()
-        }
-    };
+    let when = |v: f64| c.certified.then_some(v);
     if args.switch("json") {
         let eigenvalue = c.escape.as_ref().map(|(l, _)| *l);
-        return Ok(format!(
-            "{}\n",
-            json::object(&[
-                ("file", json::string(path)),
-                ("certifiable", "true".into()),
-                ("weights", json::string(weighting.name())),
-                ("poses", json::number(solution.values.poses.len() as f64)),
-                ("cost", json::number(j)),
-                ("certified", c.certified.to_string()),
-                ("objective", json::number(c.objective)),
-                ("dual_bound", when(c.lower_bound)),
-                ("trace_lambda", json::number(c.multipliers_trace)),
-                ("eta", json::number(c.eta)),
-                ("suboptimality", when(c.suboptimality())),
-                ("relative_suboptimality", when(c.relative_suboptimality())),
-                (
-                    "cost_gap",
-                    c.geodesic_gap().map(json::number).unwrap_or("null".into())
-                ),
-                (
-                    "min_eigenvalue",
-                    eigenvalue.map(json::number).unwrap_or("null".into())
-                ),
-                (
-                    "escape_objective",
-                    out.as_ref()
-                        .map(|e| json::number(e.lifted_cost))
-                        .unwrap_or("null".into())
-                ),
-                (
-                    "refine_iterations",
-                    json::number(c.refinement.iterations as f64)
-                ),
-                ("solve_ms", json::number(solve_ms)),
-                ("certify_ms", json::number(certify_ms)),
-            ])
-        ));
+        return Ok(escape::json(&Verdict {
+            file: path,
+            certifiable: true,
+            weights: weighting.name(),
+            poses: solution.values.poses.len(),
+            cost: j,
+            certified: c.certified,
+            objective: c.objective,
+            dual_bound: when(c.lower_bound),
+            trace_lambda: c.multipliers_trace,
+            eta: c.eta,
+            suboptimality: when(c.suboptimality()),
+            relative_suboptimality: when(c.relative_suboptimality()),
+            cost_gap: c.geodesic_gap(),
+            min_eigenvalue: eigenvalue,
+            escape_objective: out.as_ref().map(|e| e.lifted_cost),
+            refine_iterations: c.refinement.iterations,
+            solve_ms,
+            certify_ms,
+        }));
     }
     let escape_objective = out.as_ref().map(|e| e.lifted_cost);
     let poses = solution.values.poses.len();
@@ -256,4 +230,36 @@ pub fn verdict_line(
         Err(e) if not_certifiable(&e) => format!("not certifiable: {e}"),
         Err(e) => format!("no certificate: {e}"),
     }
+}
+
+/// `--json` for a graph the certificate does not apply to.
+#[derive(serde::Serialize)]
+struct NotCertifiable<'a> {
+    file: &'a str,
+    certifiable: bool,
+    reason: String,
+    cost: f64,
+}
+
+/// `--json` for a verdict; the bounds are null unless certified.
+#[derive(serde::Serialize)]
+struct Verdict<'a> {
+    file: &'a str,
+    certifiable: bool,
+    weights: &'a str,
+    poses: usize,
+    cost: f64,
+    certified: bool,
+    objective: f64,
+    dual_bound: Option<f64>,
+    trace_lambda: f64,
+    eta: f64,
+    suboptimality: Option<f64>,
+    relative_suboptimality: Option<f64>,
+    cost_gap: Option<f64>,
+    min_eigenvalue: Option<f64>,
+    escape_objective: Option<f64>,
+    refine_iterations: usize,
+    solve_ms: f64,
+    certify_ms: f64,
 }

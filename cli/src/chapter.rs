@@ -4,7 +4,10 @@ use springs_scenes::chapter::chapter_numbers;
 use springs_widgets::format;
 
 use crate::args::{Args, Spec};
-use crate::{json, Failure};
+use serde::Serialize;
+use springs_scenes::chapter::ChapterNumber;
+
+use crate::{escape, Failure};
 
 pub const SPEC: Spec = Spec {
     options: &[],
@@ -25,20 +28,15 @@ pub fn run(args: &Args) -> Result<String, Failure> {
     let numbers = chapter_numbers().map_err(|e| Failure::Input(format!("chapter: {e}")))?;
     let mut out = String::new();
     if args.switch("json") {
-        let items: Vec<String> = numbers
+        let items: Vec<Row> = numbers
             .iter()
-            .map(|n| {
-                json::object(&[
-                    ("name", json::string(&n.name)),
-                    ("chapter", json::number(n.chapter)),
-                    ("ours", json::number(n.ours)),
-                    ("ratio", n.ratio().map_or("null".into(), json::number)),
-                    ("exact", n.exact.to_string()),
-                    ("agrees", n.agrees().to_string()),
-                ])
+            .map(|n| Row {
+                number: n,
+                ratio: n.ratio(),
+                agrees: n.agrees(),
             })
             .collect();
-        outln!(out, "[{}]", items.join(","));
+        out.push_str(&escape::json(&items));
         return Ok(out);
     }
     let width = numbers
@@ -85,4 +83,14 @@ fn format_number(v: f64) -> String {
         // reads 2×10⁻⁵ here as on the canvas and in the tiles.
         format::scientific(v, 4)
     }
+}
+
+/// One row of `--json`: the number (name, chapter, ours, exact, note) with
+/// the ratio and whether it agrees.
+#[derive(Serialize)]
+struct Row<'a> {
+    #[serde(flatten)]
+    number: &'a ChapterNumber,
+    ratio: Option<f64>,
+    agrees: bool,
 }

@@ -8,7 +8,7 @@ use springs_solver::incremental::{IncrementalParams, IncrementalSmoother, Value}
 use springs_solver::{Factor, Key, LieGroup, Se2, Values};
 
 use crate::args::{Args, Spec, UsageError};
-use crate::{json, source, Failure};
+use crate::{escape, source, Failure};
 
 pub const SPEC: Spec = Spec {
     options: &["threshold", "skip", "wildfire"],
@@ -85,26 +85,24 @@ pub fn run(args: &Args) -> Result<String, Failure> {
     let re_max = d.reeliminated.iter().copied().max().unwrap_or(0);
 
     if args.switch("json") {
-        let mut text = json::object(&[
-            ("file", json::string(path)),
-            ("steps", steps.to_string()),
-            ("drive_cost", json::number(d.drive_cost)),
-            ("final_cost", json::number(d.final_cost)),
-            ("final_ms", json::number(d.final_ms)),
-            ("total_ms", json::number(total)),
-            ("mean_ms", json::number(mean)),
-            ("p50_ms", json::number(p50)),
-            ("p99_ms", json::number(p99)),
-            ("max_ms", json::number(max)),
-            ("reeliminated_mean", json::number(re_mean)),
-            ("reeliminated_max", re_max.to_string()),
-            ("relinearized", d.relinearized.to_string()),
-            ("threshold", json::number(params.relinearize_threshold)),
-            ("skip", params.relinearize_skip.to_string()),
-            ("wildfire", json::number(params.wildfire_threshold)),
-        ]);
-        text.push('\n');
-        return Ok(text);
+        return Ok(escape::json(&Report {
+            file: path,
+            steps,
+            drive_cost: d.drive_cost,
+            final_cost: d.final_cost,
+            final_ms: d.final_ms,
+            total_ms: total,
+            mean_ms: mean,
+            p50_ms: p50,
+            p99_ms: p99,
+            max_ms: max,
+            reeliminated_mean: re_mean,
+            reeliminated_max: re_max,
+            relinearized: d.relinearized,
+            threshold: params.relinearize_threshold,
+            skip: params.relinearize_skip,
+            wildfire: params.wildfire_threshold,
+        }));
     }
     let mut out = String::new();
     outln!(
@@ -268,4 +266,25 @@ mod tests {
         assert!(odometry_into(1, &refs).is_some());
         assert!(odometry_into(2, &refs).is_none());
     }
+}
+
+/// `--json`: the drive's timings and re-elimination counts.
+#[derive(serde::Serialize)]
+struct Report<'a> {
+    file: &'a str,
+    steps: usize,
+    drive_cost: f64,
+    final_cost: f64,
+    final_ms: f64,
+    total_ms: f64,
+    mean_ms: f64,
+    p50_ms: f64,
+    p99_ms: f64,
+    max_ms: f64,
+    reeliminated_mean: f64,
+    reeliminated_max: usize,
+    relinearized: usize,
+    threshold: f64,
+    skip: usize,
+    wildfire: f64,
 }

@@ -15,7 +15,6 @@ mod certify;
 mod chapter;
 mod escape;
 mod incremental;
-mod json;
 mod order;
 mod out_file;
 mod render;

@@ -1,9 +1,11 @@
 //! `springs order FILE|--preset P`: the chapter's ordering table for any graph.
 
+use serde::Serialize;
+use springs_solver::symbolic::EliminationCounts;
 use springs_solver::{eliminate, Ordering};
 
 use crate::args::{Args, Spec, UsageError};
-use crate::{json, source, Failure};
+use crate::{escape, source, Failure};
 
 pub const SPEC: Spec = Spec {
     options: &["preset", "seed"],
@@ -58,20 +60,21 @@ pub fn run(args: &Args) -> Result<String, Failure> {
         }
     }
     if args.switch("json") {
-        let items: Vec<String> = rows
+        let items: Vec<Row> = rows
             .iter()
-            .map(|(name, e)| {
-                json::object(&[
-                    ("ordering", json::string(name)),
-                    ("nnz_omega", json::number(e.nnz_omega as f64)),
-                    ("nnz_l", json::number(e.nnz_l as f64)),
-                    ("density", json::number(e.density())),
-                    ("fill_edges", json::number(e.fill_edges as f64)),
-                    ("flops", json::number(e.flops as f64)),
-                ])
+            .map(|(name, e)| Row {
+                ordering: name,
+                counts: EliminationCounts {
+                    nnz_omega: e.nnz_omega,
+                    nnz_l: e.nnz_l,
+                    fill_edges: e.fill_edges,
+                    flops: e.flops,
+                    total_dim: e.total_dim,
+                },
+                density: e.density(),
             })
             .collect();
-        outln!(out, "[{}]", items.join(","));
+        out.push_str(&escape::json(&items));
         return Ok(out);
     }
     outln!(
@@ -103,4 +106,14 @@ pub fn run(args: &Args) -> Result<String, Failure> {
         );
     }
     Ok(out)
+}
+
+/// One ordering's row of `--json`: its name, the counts (nnz_omega, nnz_l,
+/// fill_edges, flops, total_dim) and nnz(L) as a fraction of dense.
+#[derive(Serialize)]
+struct Row<'a> {
+    ordering: &'a str,
+    #[serde(flatten)]
+    counts: EliminationCounts,
+    density: f64,
 }

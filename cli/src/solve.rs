@@ -4,12 +4,12 @@ use std::time::Instant;
 
 use springs_scenes::g2o;
 use springs_solver::initialize::Init;
-use springs_solver::optimizer::{solve, LmConfig, Method, SolveConfig};
+use springs_solver::optimizer::{solve, LmConfig, Method, SolveConfig, Trial};
 use springs_solver::ordering::Ordering;
 use springs_solver::Kernel;
 
 use crate::args::{Args, Spec, UsageError};
-use crate::{json, Failure};
+use crate::{escape, Failure};
 
 pub const SPEC: Spec = Spec {
     options: &[
@@ -174,68 +174,32 @@ pub fn run(args: &Args) -> Result<String, Failure> {
         .then(|| crate::certify::verdict_line(graph, &solution.values));
 
     if args.switch("json") {
-        let trials: Vec<String> = report
-            .trials
-            .iter()
-            .map(|t| {
-                json::object(&[
-                    ("iteration", json::number(t.iteration as f64)),
-                    ("cost", json::number(t.cost)),
-                    ("accepted", t.accepted.to_string()),
-                    ("lambda", json::number(t.lambda)),
-                    ("step_norm", json::number(t.step_norm)),
-                    ("gain_ratio", json::number(t.gain_ratio)),
-                ])
-            })
-            .collect();
-        let notes: Vec<String> = converted
-            .conversion
-            .notes
-            .iter()
-            .map(|n| json::string(n))
-            .collect();
-        outln!(
-            out,
-            "{}",
-            json::object(&[
-                ("file", json::string(path)),
-                ("method", json::string(method.name())),
-                ("init", json::string(init.name())),
-                ("start_cost", json::number(solved.start_cost)),
-                ("kernel", json::string(kernel.name())),
-                ("ordering", json::string(ordering_name(args))),
-                ("poses", json::number(solution.values.poses.len() as f64)),
-                (
-                    "landmarks",
-                    json::number(solution.values.landmarks.len() as f64)
-                ),
-                ("factors", json::number(graph.len() as f64)),
-                ("initial_cost", json::number(report.initial_cost)),
-                ("final_cost", json::number(report.final_cost())),
-                ("iterations", json::number(report.iterations() as f64)),
-                ("termination", json::string(report.termination.describe())),
-                ("converged", solved.converged.to_string()),
-                ("reason", json::string(&solved.verdict())),
-                ("gradient_norm", json::number(solved.gradient_norm)),
-                (
-                    "predicted_decrease",
-                    json::number(solved.predicted_decrease)
-                ),
-                (
-                    "certificate",
-                    certificate
-                        .as_deref()
-                        .map(json::string)
-                        .unwrap_or("null".into())
-                ),
-                ("nnz_omega", json::number(report.nnz_omega as f64)),
-                ("nnz_l", json::number(report.nnz_l as f64)),
-                ("read_ms", json::number(read_ms)),
-                ("solve_ms", json::number(solve_ms)),
-                ("notes", format!("[{}]", notes.join(","))),
-                ("trials", format!("[{}]", trials.join(","))),
-            ])
-        );
+        out.push_str(&escape::json(&Summary {
+            file: path,
+            method: method.name(),
+            init: init.name(),
+            start_cost: solved.start_cost,
+            kernel: kernel.name(),
+            ordering: ordering_name(args),
+            poses: solution.values.poses.len(),
+            landmarks: solution.values.landmarks.len(),
+            factors: graph.len(),
+            initial_cost: report.initial_cost,
+            final_cost: report.final_cost(),
+            iterations: report.iterations(),
+            termination: report.termination.describe(),
+            converged: solved.converged,
+            reason: solved.verdict(),
+            gradient_norm: solved.gradient_norm,
+            predicted_decrease: solved.predicted_decrease,
+            certificate: certificate.as_deref(),
+            nnz_omega: report.nnz_omega,
+            nnz_l: report.nnz_l,
+            read_ms,
+            solve_ms,
+            notes: &converted.conversion.notes,
+            trials: &report.trials,
+        }));
     } else {
         for n in &converted.conversion.notes {
             outln!(out, "note: {n}");
@@ -305,4 +269,34 @@ pub fn run(args: &Args) -> Result<String, Failure> {
 
 fn ordering_name(args: &Args) -> &str {
     args.option("ordering").unwrap_or("amd")
+}
+
+/// `--json`: the run's settings, the costs, the verdict and every trial
+/// (the solver's [`Trial`], serialized as it is).
+#[derive(serde::Serialize)]
+struct Summary<'a> {
+    file: &'a str,
+    method: &'a str,
+    init: &'a str,
+    start_cost: f64,
+    kernel: &'a str,
+    ordering: &'a str,
+    poses: usize,
+    landmarks: usize,
+    factors: usize,
+    initial_cost: f64,
+    final_cost: f64,
+    iterations: usize,
+    termination: &'a str,
+    converged: bool,
+    reason: String,
+    gradient_norm: f64,
+    predicted_decrease: f64,
+    certificate: Option<&'a str>,
+    nnz_omega: usize,
+    nnz_l: usize,
+    read_ms: f64,
+    solve_ms: f64,
+    notes: &'a [String],
+    trials: &'a [Trial],
 }

@@ -161,7 +161,7 @@ fn a_byte_order_mark_loses_no_edge() {
     let (code, stdout, stderr) =
         springs_within(&["solve", p, "--json", "--out", out.to_str().unwrap()], 60);
     assert_eq!(code, 0, "{stderr}");
-    assert!(stdout.contains("\"factors\":3.0"), "{stdout}");
+    assert!(stdout.contains("\"factors\":3,"), "{stdout}");
     assert!(!stdout.contains("skipped"), "{stdout}");
     // The result keeps the mark, and its edge.
     let written = std::fs::read_to_string(&out).unwrap();

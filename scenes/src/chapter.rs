@@ -53,6 +53,8 @@ use crate::scene::{pose_shifts, FactorKind, Scene, SceneError};
 
 /// One number of the chapter, and ours.
 #[derive(Clone, Debug, PartialEq)]
+// Serialize only: `note` is a `&'static str` of ours, never read from text.
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct ChapterNumber {
     pub name: String,
     pub chapter: f64,

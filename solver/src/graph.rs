@@ -7,6 +7,7 @@ use crate::symbolic::GraphStructure;
 use crate::variables::Values;
 
 #[derive(Clone, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct FactorGraph {
     factors: Vec<Factor>,
 }

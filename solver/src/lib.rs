@@ -22,6 +22,8 @@ pub mod marginals;
 pub mod noise;
 pub mod optimizer;
 pub mod ordering;
+#[cfg(feature = "serde")]
+pub mod serialize;
 pub mod symbolic;
 pub mod variables;
 

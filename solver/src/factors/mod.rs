@@ -125,6 +125,14 @@ pub(crate) fn finite(field: &'static str, value: f64) -> Result<f64, FactorError
 
 /// The measurement models a factor graph can hold.
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(
+        try_from = "crate::serialize::ModelData",
+        into = "crate::serialize::ModelData"
+    )
+)]
 pub enum FactorModel {
     PosePrior(PosePrior),
     Between(Between),
@@ -138,6 +146,7 @@ pub enum FactorModel {
 /// A factor: a measurement model and the robust kernel applied to its
 /// whitened error.
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Factor {
     pub model: FactorModel,
     pub kernel: Kernel,

@@ -31,6 +31,14 @@ pub const SMALL_ANGLE: f64 = 1e-2;
 
 /// A planar pose: `x · p = R(θ) p + t`.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(
+        from = "crate::serialize::PoseData",
+        into = "crate::serialize::PoseData"
+    )
+)]
 pub struct Se2 {
     t: Vector2<f64>,
     r: So2,

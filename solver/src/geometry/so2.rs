@@ -8,6 +8,14 @@ use super::scalar::{atan2, sin_cos};
 /// A planar rotation `R(θ)`, kept as `(cos θ, sin θ)` so composition needs
 /// no trigonometry.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(
+        from = "crate::serialize::AngleData",
+        into = "crate::serialize::AngleData"
+    )
+)]
 pub struct So2 {
     c: f64,
     s: f64,

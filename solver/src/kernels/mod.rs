@@ -41,6 +41,7 @@ pub use scale::{KernelError, Scale};
 use crate::geometry::ln_1p;
 
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Kernel {
     #[default]
     L2,

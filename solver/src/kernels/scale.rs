@@ -7,6 +7,8 @@ use std::fmt;
 /// square that is a normal number (so `c²`, `Φ²` neither overflow nor
 /// vanish).
 #[derive(Clone, Copy, Debug, PartialEq, PartialOrd)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(try_from = "f64", into = "f64"))]
 pub struct Scale(pub(super) f64);
 
 impl Scale {

@@ -3,6 +3,7 @@
 /// One trial: a solve of the (damped) normal equations and the cost at
 /// the point it proposed.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Trial {
     /// 1-based count of linear solves so far.
     pub iteration: usize,
@@ -22,6 +23,7 @@ pub struct Trial {
 
 /// Why an optimizer stopped.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Termination {
     /// Still running (stepping one trial at a time).
     Running,
@@ -55,6 +57,7 @@ impl Termination {
 }
 
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Report {
     pub initial_cost: f64,
     pub trials: Vec<Trial>,

@@ -24,6 +24,7 @@ use crate::ordering::{validate_permutation, OrderingError};
 
 /// The cost of eliminating in one order.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct EliminationCounts {
     pub nnz_omega: usize,
     pub nnz_l: usize,

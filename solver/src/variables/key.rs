@@ -5,6 +5,7 @@ use std::fmt;
 /// The three kinds of unknown in the chapter: SE(2) poses, ℝ² landmarks and
 /// the scalars of the 1-D worked example.
 #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug, PartialOrd, Ord)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum VarKind {
     Pose,
     Landmark,
@@ -25,6 +26,7 @@ impl VarKind {
 
 /// A variable's name: its kind and its index among variables of that kind.
 #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug, PartialOrd, Ord)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Key {
     Pose(usize),
     Landmark(usize),

@@ -8,6 +8,14 @@ use crate::geometry::{LieGroup, Se2};
 /// Every unknown in the problem. Variable ids are dense: poses first, then
 /// landmarks, then scalars (`x₀…, m₀…, y₀…`).
 #[derive(Clone, Debug, Default, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(
+        from = "crate::serialize::ValuesData",
+        into = "crate::serialize::ValuesData"
+    )
+)]
 pub struct Values {
     pub poses: Vec<Se2>,
     pub landmarks: Vec<Vector2<f64>>,
