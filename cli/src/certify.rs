@@ -3,14 +3,13 @@
 
 use std::time::Instant;
 
-use springs_scenes::g2o;
 use springs_solver::certify::{
     certify, escape, Certificate, CertifyError, ChordalProblem, Weighting,
 };
 use springs_solver::optimizer::{solve, SolveConfig};
 
 use crate::args::{Args, Spec, UsageError};
-use crate::{escape, Failure};
+use crate::Failure;
 
 pub const SPEC: Spec = Spec {
     options: &["weights", "init", "method"],
@@ -53,9 +52,7 @@ pub fn run(args: &Args) -> Result<String, Failure> {
         )))
     })?;
     let (init, method) = crate::solve::parse_start(args).map_err(Failure::Usage)?;
-    let file = g2o::read_file(path).map_err(|e| Failure::Input(format!("{path}: {e}")))?;
-    let converted =
-        g2o::to_factor_graph(&file).map_err(|e| Failure::Input(format!("{path}: {e}")))?;
+    let (_, converted) = crate::source::read_graph(path)?;
     let graph = &converted.graph;
     let started = Instant::now();
     let config = SolveConfig {
@@ -76,7 +73,7 @@ pub fn run(args: &Args) -> Result<String, Failure> {
         Ok(c) => c,
         Err(e) if not_certifiable(&e) => {
             return Ok(if args.switch("json") {
-                escape::json(&NotCertifiable {
+                crate::escape::json(&NotCertifiable {
                     file: path,
                     certifiable: false,
                     reason: e.to_string(),
@@ -101,7 +98,7 @@ pub fn run(args: &Args) -> Result<String, Failure> {
     let when = |v: f64| c.certified.then_some(v);
     if args.switch("json") {
         let eigenvalue = c.escape.as_ref().map(|(l, _)| *l);
-        return Ok(escape::json(&Verdict {
+        return Ok(crate::escape::json(&Verdict {
             file: path,
             certifiable: true,
             weights: weighting.name(),

@@ -44,7 +44,7 @@ Usage:
   springs certify FILE.g2o [--weights sesync|bound] [--json]
   springs order FILE.g2o | --preset SCENE [--seed N] [--json]
   springs render smoother|sparsity|orderings|kernels --out FILE.png [--scene S] [--seed N] [--width W --height H] [--dpr D]
-  springs scene apartment|hub|loop|chain[:N]|synthetic:N [--seed N] --out FILE.g2o
+  springs scene apartment|hub|loop|chain[:N]|synthetic:N [--seed N] --out FILE.g2o|FILE.json
   springs chapter [--json]
   springs incremental FILE.g2o [--threshold T] [--skip N] [--json]
   springs help COMMAND

@@ -6,12 +6,17 @@
 //! target and renamed over it, so a crash mid-write leaves the old file or
 //! the new one, never half of one. Naming the input itself is refused
 //! unless `--force` says so: the original estimate would be gone.
+//!
+//! A `.json` target is written anew in the JSON graph format
+//! ([`json::write_json`]), and so is a g2o target from a JSON input
+//! ([`g2o::write_g2o`]): a JSON graph has no comments or spacing to keep.
 
 use std::fs::{self, File};
-use std::io::{BufReader, BufWriter};
+use std::io::{BufReader, BufWriter, Write};
 use std::path::{Path, PathBuf};
 
 use springs_scenes::g2o::{self, Conversion, PoseGraphFile};
+use springs_scenes::json;
 use springs_solver::Values;
 
 use crate::args::{Args, UsageError};
@@ -44,13 +49,26 @@ pub fn write_result(
 ) -> Result<(), Failure> {
     let fail = |e: &dyn std::fmt::Display| Failure::Input(format!("{out}: {e}"));
     let solved = g2o::write_back(file, conversion, values).map_err(|e| fail(&e))?;
-    let original = File::open(input).map_err(|e| Failure::Input(format!("{input}: {e}")))?;
+    let anew = json::is_json_path(out) || json::is_json_path(input);
+    let original = if anew {
+        None
+    } else {
+        Some(File::open(input).map_err(|e| Failure::Input(format!("{input}: {e}")))?)
+    };
     let temp = temporary_beside(Path::new(out));
     let written = (|| -> Result<(), Failure> {
         let target = File::create(&temp).map_err(|e| fail(&e))?;
         let mut writer = BufWriter::new(target);
-        g2o::rewrite_vertices(BufReader::new(original), &solved, &mut writer)
-            .map_err(|e| fail(&e))?;
+        match original {
+            Some(original) => g2o::rewrite_vertices(BufReader::new(original), &solved, &mut writer)
+                .map_err(|e| fail(&e))?,
+            None if json::is_json_path(out) => writer
+                .write_all(json::write_json(&solved).as_bytes())
+                .map_err(|e| fail(&e))?,
+            None => writer
+                .write_all(g2o::write_g2o(&solved).as_bytes())
+                .map_err(|e| fail(&e))?,
+        }
         let target = writer
             .into_inner()
             .map_err(|e| fail(&e.error().to_string()))?;

@@ -2,7 +2,6 @@
 
 use std::time::Instant;
 
-use springs_scenes::g2o;
 use springs_solver::initialize::Init;
 use springs_solver::optimizer::{solve, LmConfig, Method, SolveConfig, Trial};
 use springs_solver::ordering::Ordering;
@@ -31,7 +30,8 @@ pub const HELP: &str = "\
 springs solve FILE [options]
 
 Reads a g2o (VERTEX_SE2, VERTEX_XY, EDGE_SE2, EDGE_SE2_XY, EDGE_PRIOR_SE2, FIX)
-or TORO (VERTEX2, EDGE2) file, starts it and solves it.
+or TORO (VERTEX2, EDGE2) file, or a JSON graph (FILE.json; README's 'JSON
+graph format'), starts it and solves it.
 A file with no prior or FIX gets a prior of sigma = 1e-3 on its first pose.
 
 Options:
@@ -53,7 +53,8 @@ Options:
                               takes M3500 from 30 trials to 12)
   --out RESULT.g2o            write the solved estimate into a copy of FILE
                               (only vertex lines change; comments and unknown
-                              lines stay). Refuses FILE itself without --force
+                              lines stay); RESULT.json, or a JSON FILE, is
+                              written anew. Refuses FILE itself without --force
   --force                     let --out overwrite FILE
   --memory-limit SIZE         refuse a solve whose estimated memory is over
                               SIZE (4G, 512M, bytes); default: the least of
@@ -122,9 +123,7 @@ pub fn run(args: &Args) -> Result<String, Failure> {
     crate::out_file::check_target(args, path)?;
 
     let started = Instant::now();
-    let file = g2o::read_file(path).map_err(|e| Failure::Input(format!("{path}: {e}")))?;
-    let mut converted =
-        g2o::to_factor_graph(&file).map_err(|e| Failure::Input(format!("{path}: {e}")))?;
+    let (file, mut converted) = crate::source::read_graph(path)?;
     let read_ms = started.elapsed().as_secs_f64() * 1e3;
     converted.graph.set_kernel(kernel);
     let graph = &converted.graph;

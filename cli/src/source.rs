@@ -1,7 +1,9 @@
-//! Where a command's graph comes from: a g2o/TORO file or a named scene.
+//! Where a command's graph comes from: a g2o/TORO or JSON graph file (by
+//! extension: `.json` is the JSON graph format) or a named scene.
 
+use springs_scenes::g2o::{ConvertError, Converted, PoseGraphFile};
 use springs_scenes::scene::Scene;
-use springs_scenes::{apartment, g2o, presets, synthetic};
+use springs_scenes::{apartment, g2o, json, presets, synthetic};
 use springs_solver::{FactorGraph, Values};
 
 use crate::args::UsageError;
@@ -54,14 +56,37 @@ pub fn from_scene(s: Scene) -> Problem {
 }
 
 pub fn from_file(path: &str) -> Result<Problem, Failure> {
-    let file = g2o::read_file(path).map_err(|e| Failure::Input(format!("{path}: {e}")))?;
-    let c = g2o::to_factor_graph(&file).map_err(|e| Failure::Input(format!("{path}: {e}")))?;
+    let (_, c) = read_graph(path)?;
     Ok(Problem {
         name: path.to_string(),
         graph: c.graph,
         values: c.values,
         notes: c.conversion.notes,
     })
+}
+
+/// Reads a graph file — JSON when `path` ends in `.json`, else g2o or
+/// TORO — and converts it; a refusal names the file and where in it.
+pub fn read_graph(path: &str) -> Result<(PoseGraphFile, Converted), Failure> {
+    let input = |e: &dyn std::fmt::Display| Failure::Input(format!("{path}: {e}"));
+    if json::is_json_path(path) {
+        let file = json::read_file(path).map_err(|e| input(&e))?;
+        let c = g2o::to_factor_graph(&file).map_err(|e| input(&json_place(&e)))?;
+        Ok((file, c))
+    } else {
+        let file = g2o::read_file(path).map_err(|e| input(&e))?;
+        let c = g2o::to_factor_graph(&file).map_err(|e| input(&e))?;
+        Ok((file, c))
+    }
+}
+
+/// A converter refusal in a JSON graph's terms: the edge is `factors[k]`
+/// (there are no lines to name).
+fn json_place(e: &ConvertError) -> String {
+    match e.edge {
+        Some(k) => format!("factors[{k}]: {}", e.kind),
+        None => e.kind.to_string(),
+    }
 }
 
 fn usage(message: String) -> Failure {

@@ -320,3 +320,54 @@ fn solve_certify_says_whether_the_map_is_the_global_optimum() {
         "{out}"
     );
 }
+
+#[test]
+fn json_graphs_are_written_read_and_refused_like_g2o() {
+    let as_json = temp_file("apartment.json", "");
+    let as_g2o = temp_file("apartment.g2o", "");
+    for out in [&as_json, &as_g2o] {
+        let (code, stdout, stderr) = springs(&["scene", "apartment", "--out", out]);
+        assert_eq!(code, 0, "{stderr}");
+        assert!(stdout.contains("landmarks"), "{stdout}");
+    }
+    assert!(std::fs::read_to_string(&as_json)
+        .unwrap()
+        .starts_with("{\n  \"version\": 1,"));
+    // The same graph: the same J, bit for bit, at the start and the end.
+    let (j0, j1) = costs(&as_json);
+    assert_eq!((j0.to_bits(), j1.to_bits()), {
+        let (g0, g1) = costs(&as_g2o);
+        (g0.to_bits(), g1.to_bits())
+    });
+    let (code, stdout, _) = springs(&["order", &as_json, "--json"]);
+    assert_eq!(code, 0);
+    assert!(stdout.contains("\"nnz_l\""), "{stdout}");
+    // --out RESULT.json: the solved estimate, read back at the solve's J.
+    let result = temp_file("apartment-solved.json", "");
+    let (code, _, stderr) = springs(&["solve", &as_g2o, "--init", "file", "--out", &result]);
+    assert_eq!(code, 0, "{stderr}");
+    let (again, _) = costs(&result);
+    assert!((again - j1).abs() <= 1e-9 * j1, "{again} vs {j1}");
+    // Bad JSON: exit 1, the file and where in it.
+    let text = std::fs::read_to_string(&as_json).unwrap();
+    let cases = [
+        (text.replacen("]]}", "]]", 1), "line "),
+        (
+            text.replacen("\"information\":[[", "\"information\":[[-", 1),
+            ": factors[0].information: not positive definite",
+        ),
+        (
+            text.replacen("\"theta\"", "\"heading\"", 1),
+            "unknown field `heading`",
+        ),
+    ];
+    for (bad, expected) in cases {
+        assert_ne!(bad, text, "{expected}");
+        let path = temp_file("bad.json", &bad);
+        let (code, _, stderr) = springs(&["solve", &path]);
+        assert_eq!(code, 1, "{stderr}");
+        assert!(stderr.contains("bad.json: "), "{stderr}");
+        assert!(stderr.contains(expected), "{stderr}\nexpected {expected}");
+        assert!(!stderr.contains("panicked"), "{stderr}");
+    }
+}

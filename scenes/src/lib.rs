@@ -10,6 +10,8 @@ pub mod apartment;
 pub mod chapter;
 pub mod g2o;
 pub mod ill_conditioned;
+#[cfg(feature = "serde")]
+pub mod json;
 pub mod outliers;
 pub mod presets;
 pub mod rng;
