@@ -30,6 +30,7 @@ mod graph_file;
 mod kernels;
 mod orderings;
 mod panic_hook;
+mod seed;
 mod smoother;
 mod sparsity;
 
@@ -37,5 +38,6 @@ pub use graph_file::GraphFile;
 pub use kernels::Kernels;
 pub use orderings::Orderings;
 pub use panic_hook::{describe as describe_panic, last_panic};
+pub use seed::draw_seed;
 pub use smoother::Smoother;
 pub use sparsity::Sparsity;

@@ -3,7 +3,9 @@
 //   <springs-smoother scene="apartment" seed="42" kernel="huber" inject></springs-smoother>
 //
 // Attributes: scene and seed (the wasm figure is made from them: a change
-// makes a new one), inject, lie, kernel, kernel-param, init, ellipses. Rust
+// makes a new one; seed="random" draws one from getrandom, shows it in the
+// status line and writes it back into the attribute, so the world can be
+// made again), inject, lie, kernel, kernel-param, init, ellipses. Rust
 // owns the solves, the sentences and the pixels; this file owns the
 // controls, the two rows of tiles and the run loop's pace (figure.js the
 // rest). A reader's own file is graph-file.js's.
@@ -83,8 +85,30 @@ export class SpringsSmoother extends SpringsFigure {
   /** A reader's file, solved in a worker and shown in place of the Apartment. */
   #file = null;
 
+  /** The seed drawn for seed="random" (null when the page gave one). */
+  #drawn = null;
+  /** True while create() writes a drawn seed back: not a new seed to remake from. */
+  #reflecting = false;
+
+  attributeChangedCallback(name, old, value) {
+    if (!this.#reflecting) super.attributeChangedCallback(name, old, value);
+  }
+
   create() {
-    const seed = Number(this.getAttribute('seed') ?? 42);
+    let seed = Number(this.getAttribute('seed') ?? 42);
+    this.#drawn = null;
+    if (this.getAttribute('seed') === 'random') {
+      // The one draw from the platform's randomness; from here on the figure
+      // is a pure function of the seed, which the attribute now holds.
+      seed = springs.drawSeed();
+      this.#drawn = seed;
+      this.#reflecting = true;
+      try {
+        this.setAttribute('seed', String(seed));
+      } finally {
+        this.#reflecting = false;
+      }
+    }
     // The bad-start row is solved after the first frame (started()).
     return springs.Smoother.deferred(this.getAttribute('scene') ?? 'apartment', seed);
   }
@@ -263,7 +287,8 @@ export class SpringsSmoother extends SpringsFigure {
   }
 
   statusText() {
-    return `${this.figure.status()} · ${this.figure.worst()}`;
+    const drawn = this.#drawn === null ? '' : `seed ${this.#drawn} (drawn) · `;
+    return `${drawn}${this.figure.status()} · ${this.figure.worst()}`;
   }
 
   /** Controls show the facade's settings (attributes may have set them); the tiles its readouts. */
