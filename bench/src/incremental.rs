@@ -213,7 +213,12 @@ mod tests {
         let mut initial = Values::new();
         initial.poses = vec![Se2::new(0.0, 0.0, 0.0), Se2::new(1.0, 0.5, 0.0)];
         let text = write_drive(&f, &initial, &Schedule::new(&f, 2)).unwrap();
-        assert!(text.contains("STEP 1 1e0 5e-1 0e0\nODOM 1e0 0e0 1e-1\nBETWEEN 0 1"));
+        // θ = 0.1 comes back from the stored rotation as atan2(sin, cos),
+        // one ulp below: the exchange writes what the solver holds.
+        let theta = (0.1f64.sin()).atan2(0.1f64.cos());
+        assert!(text.contains(&format!(
+            "STEP 1 1e0 5e-1 0e0\nODOM 1e0 0e0 {theta:e}\nBETWEEN 0 1"
+        )));
         assert!(text.contains(" 1e2 0e0 0e0 2.5e1 0e0 4e2\n")); // 1/σ² on the diagonal
         let back = "T 0.5\nT 1.5\nPOSE 0 0 0 0\nPOSE 1 2 3 0.25\nBEST 0 0 0 0\nBEST 1 2 4 0.25\n";
         let g = read_gtsam(back, &initial).unwrap();

@@ -7,7 +7,7 @@ use springs_solver::incremental::{self, IncrementalParams};
 use springs_solver::{Factor, Values};
 
 use crate::args::{Args, Spec, UsageError};
-use crate::{json, source, Failure};
+use crate::{escape, source, Failure};
 
 pub const SPEC: Spec = Spec {
     options: &["threshold", "skip", "wildfire"],
@@ -88,27 +88,25 @@ pub fn run(args: &Args) -> Result<String, Failure> {
     let re_max = d.reeliminated.iter().copied().max().unwrap_or(0);
 
     if args.switch("json") {
-        let mut text = json::object(&[
-            ("file", json::string(path)),
-            ("steps", steps.to_string()),
-            ("drive_cost", json::number(d.drive_cost)),
-            ("best_cost", json::number(d.best_cost)),
-            ("final_cost", json::number(d.final_cost)),
-            ("final_ms", json::number(d.final_ms)),
-            ("total_ms", json::number(total)),
-            ("mean_ms", json::number(mean)),
-            ("p50_ms", json::number(p50)),
-            ("p99_ms", json::number(p99)),
-            ("max_ms", json::number(max)),
-            ("reeliminated_mean", json::number(re_mean)),
-            ("reeliminated_max", re_max.to_string()),
-            ("relinearized", d.relinearized.to_string()),
-            ("threshold", json::number(params.relinearize_threshold)),
-            ("skip", params.relinearize_skip.to_string()),
-            ("wildfire", json::number(params.wildfire_threshold)),
-        ]);
-        text.push('\n');
-        return Ok(text);
+        return Ok(escape::json(&Report {
+            file: path,
+            steps,
+            drive_cost: d.drive_cost,
+            best_cost: d.best_cost,
+            final_cost: d.final_cost,
+            final_ms: d.final_ms,
+            total_ms: total,
+            mean_ms: mean,
+            p50_ms: p50,
+            p99_ms: p99,
+            max_ms: max,
+            reeliminated_mean: re_mean,
+            reeliminated_max: re_max,
+            relinearized: d.relinearized,
+            threshold: params.relinearize_threshold,
+            skip: params.relinearize_skip,
+            wildfire: params.wildfire_threshold,
+        }));
     }
     let mut out = String::new();
     outln!(
@@ -177,4 +175,26 @@ fn drive(
     d.final_ms = start.elapsed().as_secs_f64() * 1e3;
     d.final_cost = drive.cost();
     Ok(d)
+}
+
+/// `--json`: the drive's timings and re-elimination counts.
+#[derive(serde::Serialize)]
+struct Report<'a> {
+    file: &'a str,
+    steps: usize,
+    drive_cost: f64,
+    best_cost: f64,
+    final_cost: f64,
+    final_ms: f64,
+    total_ms: f64,
+    mean_ms: f64,
+    p50_ms: f64,
+    p99_ms: f64,
+    max_ms: f64,
+    reeliminated_mean: f64,
+    reeliminated_max: usize,
+    relinearized: usize,
+    threshold: f64,
+    skip: usize,
+    wildfire: f64,
 }

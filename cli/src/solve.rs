@@ -2,14 +2,13 @@
 
 use std::time::Instant;
 
-use springs_scenes::g2o;
 use springs_solver::initialize::Init;
-use springs_solver::optimizer::{solve, LmConfig, Method, SolveConfig};
+use springs_solver::optimizer::{solve, LmConfig, Method, SolveConfig, Trial};
 use springs_solver::ordering::Ordering;
 use springs_solver::Kernel;
 
 use crate::args::{Args, Spec, UsageError};
-use crate::{json, Failure};
+use crate::{escape, Failure};
 
 pub const SPEC: Spec = Spec {
     options: &[
@@ -31,7 +30,8 @@ pub const HELP: &str = "\
 springs solve FILE [options]
 
 Reads a g2o (VERTEX_SE2, VERTEX_XY, EDGE_SE2, EDGE_SE2_XY, EDGE_PRIOR_SE2, FIX)
-or TORO (VERTEX2, EDGE2) file, starts it and solves it.
+or TORO (VERTEX2, EDGE2) file, or a JSON graph (FILE.json; README's 'JSON
+graph format'), starts it and solves it.
 A file with no prior or FIX gets a prior of sigma = 1e-3 on its first pose.
 
 Options:
@@ -53,7 +53,8 @@ Options:
                               takes M3500 from 30 trials to 12)
   --out RESULT.g2o            write the solved estimate into a copy of FILE
                               (only vertex lines change; comments and unknown
-                              lines stay). Refuses FILE itself without --force
+                              lines stay); RESULT.json, or a JSON FILE, is
+                              written anew. Refuses FILE itself without --force
   --force                     let --out overwrite FILE
   --memory-limit SIZE         refuse a solve whose estimated memory is over
                               SIZE (4G, 512M, bytes); default: the least of
@@ -122,9 +123,7 @@ pub fn run(args: &Args) -> Result<String, Failure> {
     crate::out_file::check_target(args, path)?;
 
     let started = Instant::now();
-    let file = g2o::read_file(path).map_err(|e| Failure::Input(format!("{path}: {e}")))?;
-    let mut converted =
-        g2o::to_factor_graph(&file).map_err(|e| Failure::Input(format!("{path}: {e}")))?;
+    let (file, mut converted) = crate::source::read_graph(path)?;
     let read_ms = started.elapsed().as_secs_f64() * 1e3;
     converted.graph.set_kernel(kernel);
     let graph = &converted.graph;
@@ -174,68 +173,32 @@ pub fn run(args: &Args) -> Result<String, Failure> {
         .then(|| crate::certify::verdict_line(graph, &solution.values));
 
     if args.switch("json") {
-        let trials: Vec<String> = report
-            .trials
-            .iter()
-            .map(|t| {
-                json::object(&[
-                    ("iteration", json::number(t.iteration as f64)),
-                    ("cost", json::number(t.cost)),
-                    ("accepted", t.accepted.to_string()),
-                    ("lambda", json::number(t.lambda)),
-                    ("step_norm", json::number(t.step_norm)),
-                    ("gain_ratio", json::number(t.gain_ratio)),
-                ])
-            })
-            .collect();
-        let notes: Vec<String> = converted
-            .conversion
-            .notes
-            .iter()
-            .map(|n| json::string(n))
-            .collect();
-        outln!(
-            out,
-            "{}",
-            json::object(&[
-                ("file", json::string(path)),
-                ("method", json::string(method.name())),
-                ("init", json::string(init.name())),
-                ("start_cost", json::number(solved.start_cost)),
-                ("kernel", json::string(kernel.name())),
-                ("ordering", json::string(ordering_name(args))),
-                ("poses", json::number(solution.values.poses.len() as f64)),
-                (
-                    "landmarks",
-                    json::number(solution.values.landmarks.len() as f64)
-                ),
-                ("factors", json::number(graph.len() as f64)),
-                ("initial_cost", json::number(report.initial_cost)),
-                ("final_cost", json::number(report.final_cost())),
-                ("iterations", json::number(report.iterations() as f64)),
-                ("termination", json::string(report.termination.describe())),
-                ("converged", solved.converged.to_string()),
-                ("reason", json::string(&solved.verdict())),
-                ("gradient_norm", json::number(solved.gradient_norm)),
-                (
-                    "predicted_decrease",
-                    json::number(solved.predicted_decrease)
-                ),
-                (
-                    "certificate",
-                    certificate
-                        .as_deref()
-                        .map(json::string)
-                        .unwrap_or("null".into())
-                ),
-                ("nnz_omega", json::number(report.nnz_omega as f64)),
-                ("nnz_l", json::number(report.nnz_l as f64)),
-                ("read_ms", json::number(read_ms)),
-                ("solve_ms", json::number(solve_ms)),
-                ("notes", format!("[{}]", notes.join(","))),
-                ("trials", format!("[{}]", trials.join(","))),
-            ])
-        );
+        out.push_str(&escape::json(&Summary {
+            file: path,
+            method: method.name(),
+            init: init.name(),
+            start_cost: solved.start_cost,
+            kernel: kernel.name(),
+            ordering: ordering_name(args),
+            poses: solution.values.poses.len(),
+            landmarks: solution.values.landmarks.len(),
+            factors: graph.len(),
+            initial_cost: report.initial_cost,
+            final_cost: report.final_cost(),
+            iterations: report.iterations(),
+            termination: report.termination.describe(),
+            converged: solved.converged,
+            reason: solved.verdict(),
+            gradient_norm: solved.gradient_norm,
+            predicted_decrease: solved.predicted_decrease,
+            certificate: certificate.as_deref(),
+            nnz_omega: report.nnz_omega,
+            nnz_l: report.nnz_l,
+            read_ms,
+            solve_ms,
+            notes: &converted.conversion.notes,
+            trials: &report.trials,
+        }));
     } else {
         for n in &converted.conversion.notes {
             outln!(out, "note: {n}");
@@ -305,4 +268,34 @@ pub fn run(args: &Args) -> Result<String, Failure> {
 
 fn ordering_name(args: &Args) -> &str {
     args.option("ordering").unwrap_or("amd")
+}
+
+/// `--json`: the run's settings, the costs, the verdict and every trial
+/// (the solver's [`Trial`], serialized as it is).
+#[derive(serde::Serialize)]
+struct Summary<'a> {
+    file: &'a str,
+    method: &'a str,
+    init: &'a str,
+    start_cost: f64,
+    kernel: &'a str,
+    ordering: &'a str,
+    poses: usize,
+    landmarks: usize,
+    factors: usize,
+    initial_cost: f64,
+    final_cost: f64,
+    iterations: usize,
+    termination: &'a str,
+    converged: bool,
+    reason: String,
+    gradient_norm: f64,
+    predicted_decrease: f64,
+    certificate: Option<&'a str>,
+    nnz_omega: usize,
+    nnz_l: usize,
+    read_ms: f64,
+    solve_ms: f64,
+    notes: &'a [String],
+    trials: &'a [Trial],
 }

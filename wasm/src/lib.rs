@@ -33,6 +33,7 @@ mod incremental;
 mod kernels;
 mod orderings;
 mod panic_hook;
+mod seed;
 mod smoother;
 mod sparsity;
 
@@ -42,5 +43,6 @@ pub use incremental::Incremental;
 pub use kernels::Kernels;
 pub use orderings::Orderings;
 pub use panic_hook::{describe as describe_panic, last_panic};
+pub use seed::draw_seed;
 pub use smoother::Smoother;
 pub use sparsity::Sparsity;
