@@ -254,15 +254,8 @@ impl Dogleg {
         graph: &FactorGraph,
         ws: &mut Workspace,
     ) -> Result<Option<Trial>, SolverError> {
-        if self.is_done() {
-            return Ok(None);
-        }
-        if self.at.report.trials.len() >= self.config.max_iterations {
-            self.at.report.termination = Termination::MaxIterations;
-            return Ok(None);
-        }
-        if self.at.cost <= self.config.absolute_tolerance {
-            self.at.report.termination = Termination::ZeroCost;
+        let (cap, zero) = (self.config.max_iterations, self.config.absolute_tolerance);
+        if !self.at.another_trial(cap, zero) {
             return Ok(None);
         }
         if self.linearization != Linearization::Ready {

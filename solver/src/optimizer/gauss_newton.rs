@@ -72,18 +72,11 @@ impl TrialMethod for GaussNewton {
         graph: &FactorGraph,
         ws: &mut Workspace,
     ) -> Result<Option<Trial>, SolverError> {
-        if self.is_done() {
+        let (cap, zero) = (self.config.max_iterations, self.config.absolute_tolerance);
+        if !self.at.another_trial(cap, zero) {
             return Ok(None);
         }
         let at = &mut self.at;
-        if at.report.trials.len() >= self.config.max_iterations {
-            at.report.termination = Termination::MaxIterations;
-            return Ok(None);
-        }
-        if at.cost <= self.config.absolute_tolerance {
-            at.report.termination = Termination::ZeroCost;
-            return Ok(None);
-        }
         ws.linearize(graph, &at.values)?;
         ws.solve(None)?;
         let predicted: f64 = -0.5

@@ -122,18 +122,11 @@ impl LevenbergMarquardt {
         graph: &FactorGraph,
         ws: &mut Workspace,
     ) -> Result<Option<Trial>, SolverError> {
-        if self.is_done() {
+        let (cap, zero) = (self.config.max_iterations, self.config.absolute_tolerance);
+        if !self.at.another_trial(cap, zero) {
             return Ok(None);
         }
         let at = &mut self.at;
-        if at.report.trials.len() >= self.config.max_iterations {
-            at.report.termination = Termination::MaxIterations;
-            return Ok(None);
-        }
-        if at.cost <= self.config.absolute_tolerance {
-            at.report.termination = Termination::ZeroCost;
-            return Ok(None);
-        }
         // A fresh linearization also evaluates the next trial by
         // linearizing it; a re-solve at a rejected point by its cost alone.
         let fuse = self.linearization != Linearization::Ready;

@@ -54,6 +54,24 @@ impl Iterate {
     }
 }
 
+impl Iterate {
+    /// Whether another trial may run: the method has not stopped, is under
+    /// its cap of trials and J is above `zero`. When not, says why in the
+    /// report.
+    pub(super) fn another_trial(&mut self, max_trials: usize, zero: f64) -> bool {
+        let report = &mut self.report;
+        if report.termination != Termination::Running {
+            return false;
+        }
+        if report.trials.len() >= max_trials {
+            report.termination = Termination::MaxIterations;
+        } else if self.cost <= zero {
+            report.termination = Termination::ZeroCost;
+        }
+        report.termination == Termination::Running
+    }
+}
+
 /// No trial log reserves more than this up front.
 const MAX_RESERVED_TRIALS: usize = 1000;
 
