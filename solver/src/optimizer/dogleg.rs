@@ -130,13 +130,8 @@ impl Dogleg {
     ) -> Result<Self, SolverError> {
         workspace.check(graph, &initial)?;
         let cost = workspace.linearize_unchecked(graph, &initial);
-        if !cost.is_finite() {
-            return Err(SolverError::NonFinite {
-                what: "the cost at the initial estimate",
-            });
-        }
         Ok(Dogleg {
-            at: Iterate::start(initial, cost, workspace, config.max_iterations),
+            at: Iterate::start(initial, cost, workspace, config.max_iterations)?,
             config,
             radius: None,
             linearization: Linearization::Adopted,

@@ -48,13 +48,8 @@ impl TrialMethod for GaussNewton {
     ) -> Result<Self, SolverError> {
         ws.check(graph, &initial)?;
         let cost = graph.cost(&initial);
-        if !cost.is_finite() {
-            return Err(SolverError::NonFinite {
-                what: "the cost at the initial estimate",
-            });
-        }
         Ok(GaussNewton {
-            at: Iterate::start(initial, cost, ws, config.max_iterations),
+            at: Iterate::start(initial, cost, ws, config.max_iterations)?,
             config,
         })
     }

@@ -97,14 +97,9 @@ impl LevenbergMarquardt {
     ) -> Result<Self, SolverError> {
         workspace.check(graph, &initial)?;
         let cost = workspace.linearize_unchecked(graph, &initial);
-        if !cost.is_finite() {
-            return Err(SolverError::NonFinite {
-                what: "the cost at the initial estimate",
-            });
-        }
         Ok(LevenbergMarquardt {
             lambda: config.lambda_initial,
-            at: Iterate::start(initial, cost, workspace, config.max_iterations),
+            at: Iterate::start(initial, cost, workspace, config.max_iterations)?,
             config,
             linearization: Linearization::Adopted,
             scaled_diagonal: Vec::new(),

@@ -42,15 +42,26 @@ pub struct Iterate {
 
 impl Iterate {
     /// Starts at `values` with cost `cost` over `ws`'s pattern, reserving
-    /// room for `trials` trials (the log never reallocates mid-solve).
-    pub(super) fn start(values: Values, cost: f64, ws: &Workspace, trials: usize) -> Iterate {
+    /// room for `trials` trials (the log never reallocates mid-solve); a
+    /// start whose cost is not finite is refused.
+    pub(super) fn start(
+        values: Values,
+        cost: f64,
+        ws: &Workspace,
+        trials: usize,
+    ) -> Result<Iterate, SolverError> {
+        if !cost.is_finite() {
+            return Err(SolverError::NonFinite {
+                what: "the cost at the initial estimate",
+            });
+        }
         let mut report = Report::new(cost, ws.pattern().nnz(), ws.cholesky().nnz_l());
         report.trials.reserve(trials.min(MAX_RESERVED_TRIALS));
-        Iterate {
+        Ok(Iterate {
             values,
             cost,
             report,
-        }
+        })
     }
 }
 
