@@ -4,7 +4,7 @@
 use std::time::Instant;
 
 use springs_solver::certify::{
-    certify, escape, Certificate, CertifyError, ChordalProblem, Weighting,
+    certify, escape, verdict, Certificate, ChordalProblem, Verdict, Weighting,
 };
 use springs_solver::optimizer::{solve, SolveConfig};
 
@@ -71,7 +71,7 @@ pub fn run(args: &Args) -> Result<String, Failure> {
     let certify_ms = started.elapsed().as_secs_f64() * 1e3;
     let certificate = match verdict {
         Ok(c) => c,
-        Err(e) if not_certifiable(&e) => {
+        Err(e) if e.about_the_graph() => {
             return Ok(if args.switch("json") {
                 crate::escape::json(&NotCertifiable {
                     file: path,
@@ -98,7 +98,7 @@ pub fn run(args: &Args) -> Result<String, Failure> {
     let when = |v: f64| c.certified.then_some(v);
     if args.switch("json") {
         let eigenvalue = c.escape.as_ref().map(|(l, _)| *l);
-        return Ok(crate::escape::json(&Verdict {
+        return Ok(crate::escape::json(&VerdictJson {
             file: path,
             certifiable: true,
             weights: weighting.name(),
@@ -132,17 +132,6 @@ pub fn run(args: &Args) -> Result<String, Failure> {
         solve_ms,
         certify_ms,
     ))
-}
-
-/// Verdicts about the kind of graph, not errors in the file.
-fn not_certifiable(e: &CertifyError) -> bool {
-    matches!(
-        e,
-        CertifyError::Landmarks { .. }
-            | CertifyError::Unsupported { .. }
-            | CertifyError::RobustKernel { .. }
-            | CertifyError::Priors { .. }
-    )
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -206,26 +195,15 @@ fn report(
 }
 
 /// The certificate of a solved estimate in one line, for `solve --certify`
-/// (the lower-bound weighting, so it speaks of J itself).
+/// (the lower-bound weighting, so it speaks of J itself; the way out of a
+/// refused one is `springs certify FILE`).
 pub fn verdict_line(
     graph: &springs_solver::FactorGraph,
     values: &springs_solver::Values,
 ) -> String {
-    match certify(graph, values, Weighting::Bound) {
-        Ok(c) if c.certified => match c.geodesic_gap() {
-            Some(gap) => format!(
-                "certified: this map is within {:.4} % of the best possible (J* >= {:.9})",
-                100.0 * gap,
-                c.lower_bound
-            ),
-            None => format!("certified (F* >= {:.9e})", c.lower_bound),
-        },
-        Ok(_) => {
-            "not certified: a lower minimum may exist (springs certify FILE shows the way out)"
-                .to_string()
-        }
-        Err(e) if not_certifiable(&e) => format!("not certifiable: {e}"),
-        Err(e) => format!("no certificate: {e}"),
+    match verdict(graph, values) {
+        v @ Verdict::NotCertified { .. } => format!("{v}; springs certify FILE shows the way out"),
+        v => v.to_string(),
     }
 }
 
@@ -240,7 +218,7 @@ struct NotCertifiable<'a> {
 
 /// `--json` for a verdict; the bounds are null unless certified.
 #[derive(serde::Serialize)]
-struct Verdict<'a> {
+struct VerdictJson<'a> {
     file: &'a str,
     certifiable: bool,
     weights: &'a str,

@@ -94,6 +94,9 @@ test('city10000.g2o solves in a worker with progress, the page never blocks over
   assert.ok(Math.abs(cost - 255.9937253) < 1e-5, `J = ${cost}, reference 255.9937253`);
   assert.equal(Number(await progress.getAttribute('data-value')), 1);
   assert.match(await status.textContent(), /city10000\.g2o: 10000 poses, \d+ factors · converged/);
+  // Certified in the worker: the map is the global optimum (issue 21).
+  assert.equal(await status.getAttribute('data-certificate'), 'certified');
+  assert.match(await status.textContent(), /· certified: this map is within 0\.0\d+ % of the best possible \(J\* ≥ 255\.9/);
   assert.equal(await fig().getByTestId('cancel').isVisible(), false);
   assert.notEqual(await canvasPrint(), apartment, 'the canvas still shows the Apartment');
   assert.match(await fig().locator('canvas').getAttribute('aria-label'), /^city10000\.g2o: 10000 poses/);
@@ -184,6 +187,7 @@ test('a TORO .graph dropped on the map is solved and drawn; a control keeps it s
   assert.equal(await fig().getByRole('alert').isVisible(), false, 'the old error is cleared');
   assert.match(await fig().getByTestId('file-status').textContent(), /^square\.graph: 4 poses, 5 factors · converged/);
   assert.ok(Number(await fig().getByTestId('file-status').getAttribute('data-cost')) < 1e-3);
+  assert.equal(await fig().getByTestId('file-status').getAttribute('data-certificate'), 'certified');
   assert.notEqual(await canvasPrint(), apartment);
   await fig().screenshot({ path: join(ARTIFACTS, 'w15-1-toro-square.png') });
   // The anchor prior the reader added is named on the note line.

@@ -63,6 +63,11 @@ test('w15.1: rmse near 0.2, inject raises it threefold, Geman–McClure brings i
   const clean = await readout('rmse');
   assert.ok(clean > 0.15 && clean < 0.25, `clean RMSE ${clean} is not near 0.2`);
   assert.equal(await fig.getByTestId('false-weight').getAttribute('data-value'), '');
+  // The certificate's verdict on the Apartment: its sightings are outside
+  // the pose-graph relaxation, and the figure says so (issue 21).
+  const certificate = fig.getByTestId('certificate');
+  assert.equal(await certificate.getAttribute('data-value'), 'not-certifiable');
+  assert.match(await certificate.textContent(), /^Certificate of global optimality: not certifiable: landmarks/);
 
   const inject = fig.getByTestId('inject');
   assert.equal(await inject.getAttribute('aria-pressed'), 'false');

@@ -24,6 +24,8 @@ use crate::frame::{canvas_api, Frame};
 pub struct GraphFile {
     figure: FileSolve,
     frame: Frame,
+    /// The last [`certify`](GraphFile::certify)'s verdict, in words.
+    certificate: String,
 }
 
 canvas_api!(GraphFile);
@@ -40,6 +42,7 @@ impl GraphFile {
         Ok(GraphFile {
             figure: FileSolve::parse(&name, &contents).map_err(js)?,
             frame: Frame::default(),
+            certificate: String::new(),
         })
     }
 
@@ -107,5 +110,21 @@ impl GraphFile {
     /// The converter's notes, one per line (the anchor it added, …).
     pub fn notes(&self) -> String {
         self.figure.notes().join("\n")
+    }
+
+    /// Certifies the current estimate (call it once `step` is false): the
+    /// refinement to the chordal critical point and a sparse Cholesky of
+    /// the certificate matrix, in the worker. Returns the verdict's kind:
+    /// `certified`, `not-certified`, `not-certifiable` or `failed`.
+    pub fn certify(&mut self) -> String {
+        let verdict = self.figure.certify();
+        self.certificate = verdict.to_string();
+        verdict.kind().to_string()
+    }
+
+    /// The last verdict in words ("certified: this map is within 0.0097 %
+    /// of the best possible (J* ≥ …)"); empty before `certify`.
+    pub fn certificate(&self) -> String {
+        self.certificate.clone()
     }
 }

@@ -159,6 +159,17 @@ impl Smoother {
         self.figure.status()
     }
 
+    /// The certificate of global optimality, in words: for the Apartment
+    /// "not certifiable: landmarks (…)" (the relaxation covers pose graphs).
+    pub fn certificate(&self) -> String {
+        self.figure.certificate().to_string()
+    }
+
+    /// `certified`, `not-certified`, `not-certifiable` or `failed`.
+    pub fn certificate_kind(&self) -> String {
+        self.figure.certificate().kind().to_string()
+    }
+
     /// Tile `id` (`rmse`, …, `false-weight`, `false-sigma`) as the figure
     /// writes it; `undefined` for an unknown id or an absent closure.
     pub fn readout_text(&self, id: Text) -> Option<String> {

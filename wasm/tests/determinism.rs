@@ -17,10 +17,12 @@
 //! determinism`, then check that the wasm run agrees with it.
 
 use springs_scenes::apartment::{apartment, apartment_bad_start};
+use springs_scenes::g2o;
 use springs_scenes::outliers::{with_false_closure, FalseClosure, KernelScope};
 use springs_scenes::presets::{hub, loop_graph};
 use springs_scenes::scene::Scene;
 use springs_scenes::synthetic::synthetic_loop;
+use springs_solver::certify::{certify, Weighting};
 use springs_solver::initialize::Init;
 use springs_solver::optimizer::{
     gauss_newton, levenberg_marquardt, GnConfig, LmConfig, SolveConfig,
@@ -173,7 +175,57 @@ fn digests() -> Vec<(&'static str, u64)> {
         &syn.initial,
         Method::Default(Init::File),
     );
+    // The certificate (issue 21): certified (M3500) and refused with its
+    // escape direction (MITb's Gauss–Newton minimum), both weightings.
+    for (name, text) in [("m3500", M3500), ("mitb", MITB)] {
+        for weighting in [Weighting::Bound, Weighting::SeSync] {
+            let case = match (name, weighting) {
+                ("m3500", Weighting::Bound) => "m3500_certificate_bound",
+                ("m3500", _) => "m3500_certificate_sesync",
+                (_, Weighting::Bound) => "mitb_certificate_bound",
+                _ => "mitb_certificate_sesync",
+            };
+            out.push((case, certificate_digest(text, weighting)));
+        }
+    }
     out
+}
+
+const M3500: &str = include_str!("../../tests/datasets/M3500.g2o");
+const MITB: &str = include_str!("../../tests/datasets/MITb.g2o");
+
+/// FNV-1a over the bits of everything a certificate holds: the refined
+/// poses, F, tr(Λ), η, the bound, the verdict, and the escape eigenpair.
+fn certificate_digest(text: &str, weighting: Weighting) -> u64 {
+    let file = g2o::read(text).unwrap_or_else(|e| panic!("{e}"));
+    let converted = g2o::to_factor_graph(&file).unwrap_or_else(|e| panic!("{e}"));
+    let config = GnConfig {
+        relative_tolerance: 1e-10,
+        ..GnConfig::default()
+    };
+    let solved = gauss_newton(&converted.graph, converted.values.clone(), &config)
+        .unwrap_or_else(|e| panic!("{e}"));
+    let c = certify(&converted.graph, &solved.values, weighting).unwrap_or_else(|e| panic!("{e}"));
+    let mut bits: Vec<u64> = c
+        .poses
+        .iter()
+        .flat_map(|p| [p.x(), p.y(), p.theta()])
+        .chain([c.objective, c.multipliers_trace, c.eta, c.lower_bound])
+        .map(f64::to_bits)
+        .collect();
+    bits.push(u64::from(c.certified));
+    if let Some((eigenvalue, direction)) = &c.escape {
+        bits.extend(
+            std::iter::once(eigenvalue)
+                .chain(direction)
+                .map(|v| v.to_bits()),
+        );
+    }
+    bits.iter().fold(0xcbf2_9ce4_8422_2325, |h, b| {
+        b.to_le_bytes().iter().fold(h, |h, &byte| {
+            (h ^ u64::from(byte)).wrapping_mul(0x0100_0000_01b3)
+        })
+    })
 }
 
 fn golden() -> Vec<(String, u64)> {

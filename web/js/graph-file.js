@@ -215,6 +215,10 @@ export class GraphFileView {
           this.#state('solving', `${f.summary} · ${msg.status}`);
         }
         break;
+      case 'certified':
+        f.certificate = msg;
+        ui.status.dataset.certificate = msg.kind;
+        break;
       case 'frame':
         f.frame?.close?.();
         f.frame = msg.bitmap;
@@ -222,7 +226,7 @@ export class GraphFileView {
         this.#canvas.setAttribute('aria-label', `${f.summary}, solved: the estimate with every factor as a spring coloured by its residual, and J per LM trial.`);
         ui.back.hidden = false;
         this.#setNotes(f.notes);
-        this.#state('drawn', `${f.summary} · ${f.status ?? ''}`);
+        this.#state('drawn', [f.summary, f.status, f.certificate?.text].filter(Boolean).join(' · '));
         this.#onChange(true);
         break;
       case 'error':
@@ -284,6 +288,7 @@ export class GraphFileView {
     ui.back.hidden = true;
     delete ui.status.dataset.iterations;
     delete ui.status.dataset.cost;
+    delete ui.status.dataset.certificate;
     this.#setNotes('');
     this.#state('', IDLE);
     this.#onChange(false);

@@ -19,6 +19,8 @@ import { GraphFileView, FILE_STYLE } from './graph-file.js';
 const APARTMENT_LABEL = 'The Apartment loop as springs: the estimate, dead reckoning, ground truth, landmarks and every factor coloured by its residual. Focus and use the arrow keys to name springs, tensest first.';
 const IDLE_HINT = 'Hover a spring, or focus the figure and use the arrow keys, to name it and its residual e in σ.';
 
+const CERTIFICATE_PENDING = 'Certificate of global optimality: once the solve has stopped.';
+
 /** Milliseconds per LM trial while "run" animates: slow enough to read. */
 const RUN_PACE_MS = 450;
 
@@ -50,6 +52,7 @@ const STYLE = `
 .stage { aspect-ratio: 880 / 420; }
 button[data-testid="inject"][aria-pressed="true"] { background: var(--warn-wash); border-color: var(--warn-edge); color: var(--warn); }
 button[data-testid="inject"][aria-pressed="true"]::before { content: "✓ "; }
+.certificate { margin: 0; padding: 8px 14px; border-top: 1px solid var(--line); font-size: 13.5px; color: var(--ink-soft); }
 .tiles { border-top: 1px solid var(--line); font-variant-numeric: tabular-nums; }
 .tilerow { display: grid; grid-template-columns: 8.5em repeat(7, minmax(0, 1fr)); align-items: end;
   border-bottom: 1px solid var(--line); }
@@ -202,8 +205,10 @@ export class SpringsSmoother extends SpringsFigure {
         this.invalidate();
       },
     });
+    // The certificate of global optimality (Rust's verdict and words).
+    ui.certificate = h('p', { class: 'certificate', 'data-testid': 'certificate', 'data-value': '', text: CERTIFICATE_PENDING });
     return [ui.hint, ui.controls, ...this.#file.parts,
-      h('div', { class: 'tiles' }, tiles('main', ui.rowName, ui.values, '', ''), ui.badRow)];
+      h('div', { class: 'tiles' }, tiles('main', ui.rowName, ui.values, '', ''), ui.badRow), ui.certificate];
   }
 
   /** The file worker draws the reader's graph in the same palette. */
@@ -338,5 +343,10 @@ export class SpringsSmoother extends SpringsFigure {
       ui.badName.textContent = pending ? 'from the bad start: solving…' : 'from the bad start';
     }
     setText(ui.rowName, sm.init === 'bad' ? 'from the bad start' : 'from dead reckoning');
+    const kind = sm.is_done ? sm.certificate_kind() : '';
+    if (ui.certificate.dataset.value !== kind) {
+      ui.certificate.dataset.value = kind;
+      setText(ui.certificate, kind ? `Certificate of global optimality: ${sm.certificate()}.` : CERTIFICATE_PENDING);
+    }
   }
 }

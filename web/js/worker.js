@@ -6,7 +6,8 @@
 // In:  { type: 'solve', file, width, height, dpr, theme } · { type: 'render', width, height, dpr, theme }
 // Out: { type: 'phase', state, text } · { type: 'parsed', summary, notes }
 //      { type: 'progress', progress, iterations, cost, status }
-//      { type: 'solved', progress, iterations, cost, status } · { type: 'frame', width, height, theme, bitmap }
+//      { type: 'solved', progress, iterations, cost, status } · { type: 'certified', kind, text }
+//      { type: 'frame', width, height, theme, bitmap }
 //      { type: 'error', message }
 import init, { GraphFile, last_panic } from '../pkg/springs_wasm.js';
 
@@ -34,6 +35,11 @@ async function solve({ file, width, height, dpr, theme }) {
     post({ type: 'progress', progress: graph.progress, iterations: graph.iterations, cost: graph.cost, status: graph.status() });
   }
   post({ type: 'solved', progress: graph.progress, iterations: graph.iterations, cost: graph.cost, status: graph.status() });
+  // The certificate of global optimality for the solved map (Rust: the
+  // refinement and a sparse Cholesky of S; the verdict's words too).
+  post({ type: 'phase', state: 'certifying', text: `${graph.summary()} · ${graph.status()} · certifying…` });
+  const kind = graph.certify();
+  post({ type: 'certified', kind, text: graph.certificate() });
   await render({ width, height, dpr, theme });
 }
 

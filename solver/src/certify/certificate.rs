@@ -97,7 +97,7 @@ fn shift(system: &mut SparseSystem, n: usize, sigma: f64, anchor: f64) {
 
 /// The verdict on S: `Ok(())` when `S + ηD` factors, else S's most
 /// negative eigenvalue and its eigenvector.
-pub(crate) enum Verdict {
+pub(crate) enum Outcome {
     Certified,
     Refused {
         eigenvalue: f64,
@@ -108,13 +108,13 @@ pub(crate) enum Verdict {
 /// Tests `S + ηD ≻ 0` (S already in `system`) and, on failure, finds the
 /// smallest σ of the sequence η·4ᵏ with `S + σD ≻ 0` and runs Lanczos on
 /// `(S + σD)⁻¹` restricted to the rotations.
-pub(crate) fn test(system: &mut SparseSystem, n: usize, eta: f64) -> Result<Verdict, CertifyError> {
+pub(crate) fn test(system: &mut SparseSystem, n: usize, eta: f64) -> Result<Outcome, CertifyError> {
     let anchor = system.max_diagonal().max(1.0);
     let scale = anchor;
     let saved = system.values.clone();
     shift(system, n, eta, anchor);
     if system.factorize().is_ok() {
-        return Ok(Verdict::Certified);
+        return Ok(Outcome::Certified);
     }
     let mut sigma = eta;
     loop {
@@ -154,7 +154,7 @@ pub(crate) fn test(system: &mut SparseSystem, n: usize, eta: f64) -> Result<Verd
     system.solve_in_place(&mut direction);
     direction.iter_mut().for_each(|d| *d /= mu);
     system.values.copy_from_slice(&saved);
-    Ok(Verdict::Refused {
+    Ok(Outcome::Refused {
         eigenvalue: 1.0 / mu - sigma,
         direction,
     })

@@ -27,6 +27,21 @@ pub enum CertifyError {
     OutOfMemory,
 }
 
+impl CertifyError {
+    /// Whether this says what kind of graph it is (landmarks, a robust
+    /// kernel, several priors, another factor) rather than that something
+    /// went wrong: "not certifiable", not an error in the input.
+    pub fn about_the_graph(&self) -> bool {
+        matches!(
+            self,
+            CertifyError::Landmarks { .. }
+                | CertifyError::Unsupported { .. }
+                | CertifyError::RobustKernel { .. }
+                | CertifyError::Priors { .. }
+        )
+    }
+}
+
 impl fmt::Display for CertifyError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {

@@ -75,6 +75,7 @@ mod lanczos;
 mod problem;
 mod refine;
 mod system;
+mod verdict;
 mod weights;
 
 #[cfg(test)]
@@ -86,9 +87,10 @@ pub use escape::{escape, Escape};
 pub use lanczos::largest_eigenpair;
 pub use problem::{ChordalProblem, Edge};
 pub use refine::{refine, Refinement};
+pub use verdict::{verdict, Verdict};
 pub use weights::Weighting;
 
-use certificate::Verdict;
+use certificate::Outcome;
 use system::SparseSystem;
 
 use crate::geometry::Se2;
@@ -197,10 +199,10 @@ pub fn certify_problem(
         .fold(0.0, f64::max)
         .max((0..n).map(|p| system.diagonal(3 * p)).fold(0.0, f64::max));
     let eta = ETA_RELATIVE * max_m;
-    let verdict = certificate::test(&mut system, n, eta)?;
-    let (certified, escape) = match verdict {
-        Verdict::Certified => (true, None),
-        Verdict::Refused {
+    let outcome = certificate::test(&mut system, n, eta)?;
+    let (certified, escape) = match outcome {
+        Outcome::Certified => (true, None),
+        Outcome::Refused {
             eigenvalue,
             direction,
         } => (false, Some((eigenvalue, direction))),

@@ -207,3 +207,71 @@ fn the_sparse_verdict_agrees_with_dense_eigenvalues() {
         }
     }
 }
+
+#[test]
+fn the_verdict_speaks_of_j_and_names_what_it_cannot_cover() {
+    use super::{verdict, Verdict};
+    use crate::factors::PointObservation;
+    // A square with one noisy loop closure, solved: certified, with J's gap.
+    let noise = Noise::from_sigmas([0.1, 0.1, 0.05]).unwrap();
+    let mut g = FactorGraph::new();
+    g.add(PosePrior::new(0, [0.0; 3], noise).unwrap());
+    let q = std::f64::consts::FRAC_PI_2;
+    for (i, z) in [
+        [1.0, 0.0, q],
+        [1.05, 0.02, q],
+        [0.97, -0.01, q],
+        [1.0, 0.03, q + 0.02],
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        g.add(Between::new(i, (i + 1) % 4, z, noise).unwrap());
+    }
+    let start = Values {
+        poses: vec![
+            Se2::new(0.0, 0.0, 0.0),
+            Se2::new(1.0, 0.0, q),
+            Se2::new(1.0, 1.0, 2.0 * q),
+            Se2::new(0.0, 1.0, -q),
+        ],
+        ..Values::default()
+    };
+    let solved = crate::optimizer::gauss_newton(&g, start, &Default::default())
+        .unwrap()
+        .values;
+    let v = verdict(&g, &solved);
+    let Verdict::Certified {
+        lower_bound,
+        gap,
+        cost,
+    } = v
+    else {
+        panic!("{v}");
+    };
+    assert!(
+        lower_bound > 0.0 && lower_bound <= cost && gap < 1e-3,
+        "{v}"
+    );
+    assert_eq!(v.kind(), "certified");
+    assert!(
+        v.to_string()
+            .starts_with("certified: this map is within 0.0"),
+        "{v}"
+    );
+    // A landmark: not certifiable, once (the reason's own words).
+    let mut with_point = g.clone();
+    with_point
+        .add(PointObservation::new(0, 0, [1.0, 0.5], Noise::isotropic(0.1).unwrap()).unwrap());
+    let mut values = solved.clone();
+    values.landmarks.push(nalgebra::Vector2::new(1.0, 0.5));
+    let v = verdict(&with_point, &values);
+    assert_eq!(v.kind(), "not-certifiable");
+    assert_eq!(v.to_string().matches("not certifiable").count(), 1, "{v}");
+    // A NaN in the estimate: no certificate, said so.
+    let mut broken = solved;
+    broken.poses[2] = Se2::new(f64::NAN, 0.0, 0.0);
+    let v = verdict(&g, &broken);
+    assert_eq!(v.kind(), "failed", "{v}");
+    assert!(v.to_string().starts_with("no certificate: "), "{v}");
+}

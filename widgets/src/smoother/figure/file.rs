@@ -29,6 +29,7 @@
 //! ```
 
 use springs_scenes::g2o;
+use springs_solver::certify::{verdict, Verdict};
 use springs_solver::optimizer::TrialMethod;
 use springs_solver::optimizer::{LevenbergMarquardt, LmConfig, Termination, Workspace};
 use springs_solver::{FactorGraph, Key};
@@ -148,6 +149,15 @@ impl FileSolve {
 
     pub fn factors(&self) -> usize {
         self.graph.len()
+    }
+
+    /// The certificate of global optimality for the current estimate
+    /// ([`certify::verdict`](springs_solver::certify::verdict)): certified
+    /// with how close J is to the best possible, not certified (a lower
+    /// minimum may exist), or not certifiable (landmarks, several priors).
+    /// A full certification: call it once the solve has stopped.
+    pub fn certify(&self) -> Verdict {
+        verdict(&self.graph, self.lm.values())
     }
 
     /// The converter's notes (the anchor it added, skipped tags, …).

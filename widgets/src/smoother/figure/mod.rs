@@ -80,6 +80,7 @@ use std::fmt::Write as _;
 
 use springs_scenes::apartment::{ApartmentConfig, FloorPlan, DEFAULT_SEED};
 use springs_scenes::scene::Scene;
+use springs_solver::certify::{verdict, Verdict};
 use springs_solver::Kernel;
 use tiny_skia::Pixmap;
 
@@ -336,6 +337,14 @@ impl SmootherFigure {
 
     pub fn done(&self) -> bool {
         self.run.done()
+    }
+
+    /// The certificate of global optimality for the estimate shown
+    /// ([`certify::verdict`](springs_solver::certify::verdict)). The
+    /// Apartment has landmarks, which the pose-graph relaxation does not
+    /// cover: its verdict says so, and a robust kernel's says that instead.
+    pub fn certificate(&self) -> Verdict {
+        verdict(self.run.scene.graph(), self.run.values())
     }
 
     /// Whether a step is a GNC stage rather than an LM trial.
