@@ -156,6 +156,11 @@ pub(crate) fn refine_with(
             .enumerate()
             .for_each(|(s, d)| *d = system.diagonal(s));
         let anchor = system.max_diagonal().max(1.0);
+        // A polishing step has brought the gradient under its bar: the
+        // next factorization would only confirm convergence.
+        if polished > 0 && gradient <= POLISH_GRADIENT * anchor {
+            break 'outer;
+        }
         loop {
             // Damp by λ·diag (and anchor pose 0), solve, undo the damping.
             for (s, &d) in diag.iter().enumerate() {
