@@ -54,6 +54,15 @@ node scripts/first-figure.mjs 5 >"$tmp/web.txt"
 say "w15.1's cost per input in the figures' build (scripts/figure-timing.mjs, Node)"
 node scripts/figure-timing.mjs 41 >>"$tmp/web.txt"
 
+# Sections other programs write (bench-incremental.sh, the certify example,
+# hand measurements), each between <!-- NAME: begin … --> and
+# <!-- NAME: end -->, are carried over from the old file, not dropped.
+kept="$tmp/kept.md"
+: >"$kept"
+if [ -f BENCHMARKS.md ]; then
+  awk '/^<!-- [a-z-]+: begin/ { on = 1 } on { print } /^<!-- [a-z-]+: end -->/ { on = 0; print "" }' BENCHMARKS.md >"$kept"
+fi
+
 load_after=$(cut -d' ' -f1-3 /proc/loadavg)
 cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//')
 cores=$(grep -c '^processor' /proc/cpuinfo)
@@ -107,5 +116,9 @@ cores=$(grep -c '^processor' /proc/cpuinfo)
   echo "\`node scripts/figure-timing.mjs\`: what one reader input costs in that build."
   echo
   sed 's/^/- /' "$tmp/web.txt"
+  if [ -s "$kept" ]; then
+    echo
+    cat "$kept"
+  fi
 } >BENCHMARKS.md
 say "wrote BENCHMARKS.md"
