@@ -37,8 +37,10 @@ Options:
                           for the chapter's cost J too
   --json                  print the verdict as JSON
 
-Graphs with landmarks, robust kernels or several priors are reported as not
-certifiable (exit 0). Exit status: 0 verdict printed, 1 bad input, 2 bad
+Landmarks seen as points or by range and bearing are minimised out of the
+chordal problem exactly (pairs of sightings become pose-pose terms); graphs
+with bearing-only sightings, landmark priors, robust kernels or several
+priors are reported as not certifiable (exit 0). Exit status: 0 verdict printed, 1 bad input, 2 bad
 arguments.";
 
 pub fn run(args: &Args) -> Result<String, Failure> {
@@ -170,9 +172,9 @@ fn report(
         if let Some(gap) = c.geodesic_gap() {
             outln!(
                 out,
-                "this map is within {:.4} % of the best possible: J = {j:.9}, J* >= {:.9}",
-                100.0 * gap,
-                c.lower_bound
+                "no map has J below {:.9}, and this one has J = {j:.9} ({:.4} % above that bound)",
+                c.lower_bound,
+                100.0 * gap
             );
         }
     } else {

@@ -334,7 +334,7 @@ fn solve_certify_says_whether_the_map_is_the_global_optimum() {
     let mitb = dataset("MITb.g2o");
     let (code, out, err) = springs(&["solve", &mitb, "--certify"]);
     assert_eq!(code, 0, "{err}");
-    assert!(out.contains("\ncertified: this map is within "), "{out}");
+    assert!(out.contains("\ncertified: no map has J below "), "{out}");
     let (code, out, err) = springs(&[
         "solve",
         &mitb,
@@ -352,7 +352,7 @@ fn solve_certify_says_whether_the_map_is_the_global_optimum() {
     let (code, out, _) = springs(&["solve", &mitb, "--certify", "--json"]);
     assert_eq!(code, 0);
     assert!(
-        out.contains("\"certificate\":\"certified: this map is within "),
+        out.contains("\"certificate\":\"certified: no map has J below "),
         "{out}"
     );
 }

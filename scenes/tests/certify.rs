@@ -114,3 +114,55 @@ fn a_perturbed_optimum_is_refused_and_certified_again_once_refined() {
     assert!(again.certified);
     assert!((again.objective - exact.objective).abs() < 1e-6 * exact.objective);
 }
+
+#[test]
+fn the_apartment_with_its_sightings_is_certified_and_a_wrong_map_is_not() {
+    use springs_scenes::apartment::apartment;
+    use springs_solver::certify::{verdict, Verdict};
+    use springs_solver::optimizer::{levenberg_marquardt, LmConfig};
+    let scene = apartment(42);
+    let graph = scene.graph();
+    let solved = levenberg_marquardt(graph, scene.initial.clone(), &LmConfig::default())
+        .unwrap()
+        .values;
+    let j = graph.cost(&solved);
+    for weighting in [Weighting::Bound, Weighting::SeSync] {
+        let c = certify(graph, &solved, weighting).unwrap();
+        assert!(c.certified, "{weighting:?}: {c:?}");
+        assert!(c.lower_bound <= c.objective, "{weighting:?}");
+        assert!(
+            c.relative_suboptimality() < 1e-5,
+            "{weighting:?}: {}",
+            c.relative_suboptimality()
+        );
+    }
+    // Under the bound weights the certified bound is below J*, so below J.
+    match verdict(graph, &solved) {
+        Verdict::Certified {
+            lower_bound, cost, ..
+        } => {
+            assert!(
+                lower_bound > 0.3 * j && lower_bound < j,
+                "{lower_bound} vs J {j}"
+            );
+            assert_eq!(cost, j);
+        }
+        v => panic!("{v}"),
+    }
+    // The map with every pose turned a quarter turn about its own centre
+    // (sightings now point the wrong way) is a critical point nowhere near
+    // the optimum: refined from there it must either reach the optimum's F
+    // or be refused.
+    let mut wrong = solved.clone();
+    for p in wrong.poses.iter_mut() {
+        *p = Se2::new(p.x(), p.y(), p.theta() + std::f64::consts::FRAC_PI_2);
+    }
+    let best = certify(graph, &solved, Weighting::Bound).unwrap();
+    let c = certify(graph, &wrong, Weighting::Bound).unwrap();
+    assert!(
+        !c.certified || (c.objective - best.objective).abs() <= 1e-6 * best.objective,
+        "a wrong map certified at F {} against the optimum's {}",
+        c.objective,
+        best.objective
+    );
+}

@@ -96,7 +96,7 @@ test('city10000.g2o solves in a worker with progress, the page never blocks over
   assert.match(await status.textContent(), /city10000\.g2o: 10000 poses, \d+ factors · converged/);
   // Certified in the worker: the map is the global optimum (issue 21).
   assert.equal(await status.getAttribute('data-certificate'), 'certified');
-  assert.match(await status.textContent(), /· certified: this map is within 0\.0\d+ % of the best possible \(J\* ≥ 255\.9/);
+  assert.match(await status.textContent(), /· certified: no map has J below 255\.9\d+, and this one has J = 255\.993725 \(0\.0\d+ % above that bound\)/);
   assert.equal(await fig().getByTestId('cancel').isVisible(), false);
   assert.notEqual(await canvasPrint(), apartment, 'the canvas still shows the Apartment');
   assert.match(await fig().locator('canvas').getAttribute('aria-label'), /^city10000\.g2o: 10000 poses/);

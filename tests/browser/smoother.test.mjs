@@ -63,11 +63,11 @@ test('w15.1: rmse near 0.2, inject raises it threefold, Geman–McClure brings i
   const clean = await readout('rmse');
   assert.ok(clean > 0.15 && clean < 0.25, `clean RMSE ${clean} is not near 0.2`);
   assert.equal(await fig.getByTestId('false-weight').getAttribute('data-value'), '');
-  // The certificate's verdict on the Apartment: its sightings are outside
-  // the pose-graph relaxation, and the figure says so (issue 21).
+  // The certificate's verdict on the Apartment under least squares: its
+  // sightings eliminated into the pose graph, the map certified (issue 21).
   const certificate = fig.getByTestId('certificate');
-  assert.equal(await certificate.getAttribute('data-value'), 'not-certifiable');
-  assert.match(await certificate.textContent(), /^Certificate of global optimality: not certifiable: landmarks/);
+  assert.equal(await certificate.getAttribute('data-value'), 'certified');
+  assert.match(await certificate.textContent(), /^Certificate of global optimality: certified: no map has J below \d+\.\d+, and this one has J = /);
 
   const inject = fig.getByTestId('inject');
   assert.equal(await inject.getAttribute('aria-pressed'), 'false');
@@ -87,6 +87,9 @@ test('w15.1: rmse near 0.2, inject raises it threefold, Geman–McClure brings i
   assert.ok(gm < injected / 2, `Geman–McClure RMSE ${gm} vs least squares' ${injected}`);
   assert.ok((await readout('false-weight')) < 0.01);
   assert.ok((await readout('false-sigma')) > 10);
+  // A robust kernel is outside least squares: the certificate says so.
+  assert.equal(await certificate.getAttribute('data-value'), 'not-certifiable');
+  assert.match(await certificate.textContent(), /robust kernel/);
   await fig.screenshot({ path: join(ARTIFACTS, 'w15-1-geman-mcclure.png') });
   // Back near its own clean map (GM on every factor: not least squares' map).
   const gmClean = await cleanOf(inject);

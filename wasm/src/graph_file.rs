@@ -122,8 +122,9 @@ impl GraphFile {
         verdict.kind().to_string()
     }
 
-    /// The last verdict in words ("certified: this map is within 0.0097 %
-    /// of the best possible (J* ≥ …)"); empty before `certify`.
+    /// The last verdict in words ("certified: no map has J below 255.968811,
+    /// and this one has J = 255.993725 (0.0097 % above that bound)"); empty
+    /// before `certify`.
     pub fn certificate(&self) -> String {
         self.certificate.clone()
     }

@@ -159,8 +159,8 @@ impl Smoother {
         self.figure.status()
     }
 
-    /// The certificate of global optimality, in words: for the Apartment
-    /// "not certifiable: landmarks (…)" (the relaxation covers pose graphs).
+    /// The certificate of global optimality, in words ("certified: no map
+    /// has J below …"; with a robust kernel "not certifiable: …").
     pub fn certificate(&self) -> String {
         self.figure.certificate().to_string()
     }

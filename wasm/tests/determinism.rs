@@ -22,12 +22,12 @@ use springs_scenes::outliers::{with_false_closure, FalseClosure, KernelScope};
 use springs_scenes::presets::{hub, loop_graph};
 use springs_scenes::scene::Scene;
 use springs_scenes::synthetic::synthetic_loop;
-use springs_solver::certify::{certify, Weighting};
+use springs_solver::certify::{certify, Certificate, Weighting};
 use springs_solver::initialize::Init;
 use springs_solver::optimizer::{
     gauss_newton, levenberg_marquardt, GnConfig, LmConfig, SolveConfig,
 };
-use springs_solver::{Kernel, Ordering, Values};
+use springs_solver::{FactorGraph, Kernel, Ordering, Values};
 use wasm_bindgen_test::wasm_bindgen_test;
 
 const GOLDEN: &str = include_str!("determinism.golden");
@@ -188,7 +188,17 @@ fn digests() -> Vec<(&'static str, u64)> {
             out.push((case, certificate_digest(text, weighting)));
         }
     }
+    // The Apartment: its sightings eliminated pairwise into the pose graph.
+    let solved = solve(&clean, &clean.initial, lm(Ordering::Amd));
+    out.push((
+        "apartment_certificate_bound",
+        digest_of(&certify_or_panic(clean.graph(), &solved, Weighting::Bound)),
+    ));
     out
+}
+
+fn certify_or_panic(graph: &FactorGraph, values: &Values, weighting: Weighting) -> Certificate {
+    certify(graph, values, weighting).unwrap_or_else(|e| panic!("{e}"))
 }
 
 const M3500: &str = include_str!("../../tests/datasets/M3500.g2o");
@@ -205,7 +215,14 @@ fn certificate_digest(text: &str, weighting: Weighting) -> u64 {
     };
     let solved = gauss_newton(&converted.graph, converted.values.clone(), &config)
         .unwrap_or_else(|e| panic!("{e}"));
-    let c = certify(&converted.graph, &solved.values, weighting).unwrap_or_else(|e| panic!("{e}"));
+    digest_of(&certify_or_panic(
+        &converted.graph,
+        &solved.values,
+        weighting,
+    ))
+}
+
+fn digest_of(c: &Certificate) -> u64 {
     let mut bits: Vec<u64> = c
         .poses
         .iter()

@@ -16,8 +16,8 @@ use crate::geometry::Se2;
 pub const ETA_RELATIVE: f64 = 1e-9;
 
 /// `Λᵢ = sym(Rᵢᵀ (XM)_{Rᵢ})`, from `(XM) = ½ ∂F/∂X` summed edge by edge:
-/// `∂F/∂Rⱼ += 2κ E`, `∂F/∂Rᵢ −= 2κ E R̃ᵀ + 2τ e t̃ᵀ` with
-/// `E = Rⱼ − RᵢR̃`, `e = tⱼ − tᵢ − Rᵢt̃`. Also returns `max ‖(XM)_{tᵢ}‖`,
+/// `∂F/∂Rⱼ += 2κ E + 2τ e bᵀ`, `∂F/∂Rᵢ −= 2κ E R̃ᵀ + 2τ e t̃ᵀ` with
+/// `E = Rⱼ − RᵢR̃`, `e = tⱼ + Rⱼb − tᵢ − Rᵢt̃`. Also returns `max ‖(XM)_{tᵢ}‖`,
 /// zero at a critical point.
 pub fn multipliers(problem: &ChordalProblem, poses: &[Se2]) -> (Vec<Matrix2<f64>>, f64) {
     let n = problem.poses;
@@ -28,8 +28,8 @@ pub fn multipliers(problem: &ChordalProblem, poses: &[Se2]) -> (Vec<Matrix2<f64>
         let (ri, rj) = (xi.rotation().matrix(), xj.rotation().matrix());
         let rt = e.rotation_matrix();
         let big_e = rj - ri * rt;
-        let small_e = xj.translation() - xi.translation() - ri * e.translation;
-        grad_r[e.j] += e.kappa * big_e;
+        let small_e = xj.translation() + rj * e.offset - xi.translation() - ri * e.translation;
+        grad_r[e.j] += e.kappa * big_e + e.tau * small_e * e.offset.transpose();
         grad_r[e.i] -=
             e.kappa * big_e * rt.transpose() + e.tau * small_e * e.translation.transpose();
         grad_t[e.j] += e.tau * small_e;
@@ -67,8 +67,15 @@ pub(crate) fn assemble(
                 h[4 + q][1 + p] -= e.kappa * rt[(p, q)];
             }
         }
-        // τ a aᵀ with X a = tⱼ − tᵢ − Rᵢ t̃.
-        let a = [-1.0, -e.translation.x, -e.translation.y, 1.0, 0.0, 0.0];
+        // τ a aᵀ with X a = tⱼ + Rⱼ b − tᵢ − Rᵢ t̃.
+        let a = [
+            -1.0,
+            -e.translation.x,
+            -e.translation.y,
+            1.0,
+            e.offset.x,
+            e.offset.y,
+        ];
         for r in 0..6 {
             for c in 0..6 {
                 h[r][c] += e.tau * a[r] * a[c];

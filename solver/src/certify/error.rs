@@ -6,9 +6,9 @@ use std::fmt;
 /// relative-pose measurements under least squares.
 #[derive(Clone, Debug, PartialEq)]
 pub enum CertifyError {
-    /// Landmarks (point observations, range/bearing): the SE-Sync
-    /// formulation here has no point variables (CPL-SLAM would).
-    Landmarks { factor: usize },
+    /// Landmarks seen so often that eliminating them pairwise (`problem.rs`)
+    /// would make more than [`MAX_SIGHTING_PAIRS`](super::problem::MAX_SIGHTING_PAIRS) terms.
+    TooManySightings { pairs: usize },
     /// A factor that is neither a between factor nor the gauge prior.
     Unsupported { factor: usize, what: &'static str },
     /// A robust kernel: the certificate is for least squares.
@@ -34,7 +34,7 @@ impl CertifyError {
     pub fn about_the_graph(&self) -> bool {
         matches!(
             self,
-            CertifyError::Landmarks { .. }
+            CertifyError::TooManySightings { .. }
                 | CertifyError::Unsupported { .. }
                 | CertifyError::RobustKernel { .. }
                 | CertifyError::Priors { .. }
@@ -45,10 +45,11 @@ impl CertifyError {
 impl fmt::Display for CertifyError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            CertifyError::Landmarks { factor } => write!(
+            CertifyError::TooManySightings { pairs } => write!(
                 f,
-                "not certifiable: landmarks (factor {factor} observes a point; \
-                 the certificate covers pose graphs)"
+                "not certifiable here: the landmarks' sightings make {pairs} pairs \
+                 (at most {} are eliminated)",
+                super::problem::MAX_SIGHTING_PAIRS
             ),
             CertifyError::Unsupported { factor, what } => {
                 write!(f, "not certifiable: factor {factor} is a {what}")

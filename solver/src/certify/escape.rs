@@ -54,10 +54,11 @@ fn lifted_cost(problem: &ChordalProblem, x: &Lifted) -> f64 {
         .map(|e| {
             let (yi, yj) = (&x.y[e.i], &x.y[e.j]);
             let rot = (yj - yi * e.rotation_matrix()).norm_squared();
-            let tr = (x.t[e.j] - x.t[e.i] - yi * e.translation).norm_squared();
+            let tr = (x.t[e.j] + yj * e.offset - x.t[e.i] - yi * e.translation).norm_squared();
             e.kappa * rot + e.tau * tr
         })
-        .sum()
+        .sum::<f64>()
+        + problem.constant
 }
 
 /// Takes the escape step from a refused certificate (`None` when it was
@@ -118,7 +119,7 @@ pub fn escape(
     }))
 }
 
-/// Rank-3 residuals `√κ (Yⱼ − YᵢR̃)` (6) and `√τ (tⱼ − tᵢ − Yᵢt̃)` (3), and
+/// Rank-3 residuals `√κ (Yⱼ − YᵢR̃)` (6) and `√τ (tⱼ + Yⱼb − tᵢ − Yᵢt̃)` (3), and
 /// their 9×12 Jacobian over (tᵢ, ωᵢ, tⱼ, ωⱼ).
 fn linearize(e: &super::Edge, x: &Lifted) -> ([f64; 9], [[f64; 12]; 9]) {
     let (yi, yj) = (&x.y[e.i], &x.y[e.j]);
@@ -138,14 +139,16 @@ fn linearize(e: &super::Edge, x: &Lifted) -> ([f64; 9], [[f64; 12]; 9]) {
         }
     }
     let yt = yi * e.translation;
-    let et = x.t[e.j] - x.t[e.i] - yt;
-    let st = skew(&yt);
+    let yb = yj * e.offset;
+    let et = x.t[e.j] + yb - x.t[e.i] - yt;
+    let (st, sb) = (skew(&yt), skew(&yb));
     for row in 0..3 {
         r[6 + row] = wt * et[row];
         j[6 + row][row] = -wt;
         j[6 + row][6 + row] = wt;
         for k in 0..3 {
             j[6 + row][3 + k] = wt * st[(row, k)];
+            j[6 + row][9 + k] = -wt * sb[(row, k)];
         }
     }
     (r, j)

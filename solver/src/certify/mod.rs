@@ -12,11 +12,16 @@
 //! an edge joins (SE-Sync's objective; no ½ — city10000 under SE-Sync's
 //! weights gives its published 6.386e2 this way).
 //!
+//! **Landmarks** seen as points or by range and bearing are minimised out
+//! exactly (`problem.rs`): each pair of sightings of one landmark becomes a
+//! translation-only pose-pose term, so everything below stays over poses;
+//! two sightings from one pose leave a constant c in F.
+//!
 //! **First-order conditions.** With the constraints `RᵢᵀRᵢ = I` and the
 //! Lagrangian `tr(XMXᵀ) − Σ tr(Λᵢ(RᵢᵀRᵢ − I))`, stationarity is
 //! `X M = X Λ̄`, `Λ̄ = diag(0, Λ₁, …)`: the translation columns of `XM`
 //! vanish and `Λᵢ = sym(Rᵢᵀ (XM)_{Rᵢ})` ([`multipliers`]). At a critical
-//! point `F(X̂) = tr(Λ)`.
+//! point `F(X̂) = tr(Λ) + c`.
 //!
 //! **The certificate.** `S = M − Λ̄`. For any feasible X,
 //! `F(X) = tr(S XᵀX) + tr(Λ)`, and minimising the translations out leaves
@@ -112,7 +117,8 @@ pub struct Certificate {
     pub multipliers_trace: f64,
     /// The shift of the Cholesky test.
     pub eta: f64,
-    /// `tr(Λ) − 2nη`: a lower bound on F's global minimum when certified.
+    /// `tr(Λ) + c − 2nη` (c: [`ChordalProblem::constant`]): a lower bound
+    /// on F's global minimum when certified.
     pub lower_bound: f64,
     pub certified: bool,
     /// The most negative eigenvalue of S and its eigenvector (translation
@@ -212,7 +218,7 @@ pub fn certify_problem(
         objective: refined.cost,
         multipliers_trace: trace,
         eta,
-        lower_bound: trace - 2.0 * n as f64 * eta,
+        lower_bound: trace + problem.constant - 2.0 * n as f64 * eta,
         certified,
         escape,
         refinement: RefinementSummary {

@@ -2,7 +2,7 @@
 //! Newton's method with Levenberg–Marquardt damping on the residuals
 //! `√(2κ) (Rⱼe₁ − RᵢR̃e₁)` (the Frobenius norm of a difference of 2-D
 //! rotations is √2 times that of its first column) and
-//! `√τ (tⱼ − tᵢ − Rᵢt̃)`, over `tᵢ ← tᵢ + δt`, `θᵢ ← θᵢ + δθ`. The
+//! `√τ (tⱼ + Rⱼb − tᵢ − Rᵢt̃)` (b ≠ 0 for a pair of sightings), over `tᵢ ← tᵢ + δt`, `θᵢ ← θᵢ + δθ`. The
 //! Hessian is Gauss–Newton's JᵀJ plus `Σ r ∂²r`, which in this chart
 //! touches only the θθ diagonal (each residual is linear in t and a
 //! rotation in θ): exact Newton at no extra cost, quadratic convergence
@@ -38,19 +38,28 @@ fn linearize(e: &Edge, xi: &Se2, xj: &Se2) -> ([f64; 4], [[f64; 6]; 4]) {
     let (a, b) = (e.translation.x, e.translation.y);
     let (wr, wt) = ((2.0 * e.kappa).sqrt(), e.tau.sqrt());
     let (rx, ry) = (ci * a - si * b, si * a + ci * b);
+    // Rⱼ b, the lever of a pair of sightings (zero for a pose edge).
+    let (qx, qy) = lever(e, cj, sj);
     let r = [
         wr * (cj - cp),
         wr * (sj - sp),
-        wt * (xj.x() - xi.x() - rx),
-        wt * (xj.y() - xi.y() - ry),
+        wt * (xj.x() + qx - xi.x() - rx),
+        wt * (xj.y() + qy - xi.y() - ry),
     ];
     let j = [
         [0.0, 0.0, wr * sp, 0.0, 0.0, -wr * sj],
         [0.0, 0.0, -wr * cp, 0.0, 0.0, wr * cj],
-        [-wt, 0.0, wt * ry, wt, 0.0, 0.0],
-        [0.0, -wt, -wt * rx, 0.0, wt, 0.0],
+        [-wt, 0.0, wt * ry, wt, 0.0, -wt * qy],
+        [0.0, -wt, -wt * rx, 0.0, wt, wt * qx],
     ];
     (r, j)
+}
+
+/// `Rⱼ b` for pose j's rotation (cos, sin).
+#[inline(always)]
+fn lever(e: &Edge, cj: f64, sj: f64) -> (f64, f64) {
+    let (p, q) = (e.offset.x, e.offset.y);
+    (cj * p - sj * q, sj * p + cj * q)
 }
 
 /// Assembles the Hessian into `system` and Jᵀr into `g`; returns F.
@@ -83,8 +92,10 @@ fn assemble(
         let (cp, sp) = (ci * c - si * s, si * c + ci * s);
         let (a, b) = (e.translation.x, e.translation.y);
         let (rx, ry) = (ci * a - si * b, si * a + ci * b);
+        // ∂²(Rⱼ b)/∂θⱼ² = −Rⱼ b.
+        let (qx, qy) = lever(e, cj, sj);
         h[2][2] += wr * (r[0] * cp + r[1] * sp) + wt * (r[2] * rx + r[3] * ry);
-        h[5][5] -= wr * (r[0] * cj + r[1] * sj);
+        h[5][5] -= wr * (r[0] * cj + r[1] * sj) + wt * (r[2] * qx + r[3] * qy);
         system.add_pair(k, &h);
         for a in 0..6 {
             let v = j[0][a] * r[0] + j[1][a] * r[1] + j[2][a] * r[2] + j[3][a] * r[3];
@@ -93,7 +104,7 @@ fn assemble(
         }
         cost += r.iter().map(|x| x * x).sum::<f64>();
     }
-    cost
+    cost + problem.constant
 }
 
 fn retract(poses: &[Se2], delta: &[f64], out: &mut Vec<Se2>) {
@@ -219,4 +230,46 @@ pub(crate) fn refine_with(
         iterations,
         gradient,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_jacobian_matches_finite_differences_with_and_without_a_lever() {
+        let xi = Se2::new(0.3, -0.7, 0.9);
+        let xj = Se2::new(1.4, 0.2, -2.1);
+        for offset in [Vector2::zeros(), Vector2::new(0.8, -1.3)] {
+            let e = Edge {
+                i: 0,
+                j: 1,
+                rotation: [0.6_f64.cos(), 0.6_f64.sin()],
+                translation: Vector2::new(1.1, 0.4),
+                offset,
+                kappa: 3.0,
+                tau: 7.0,
+            };
+            let (_, j) = linearize(&e, &xi, &xj);
+            let h = 1e-6;
+            for c in 0..6 {
+                let mut d = [0.0; 6];
+                d[c] = h;
+                let mut plus = Vec::new();
+                let mut minus = Vec::new();
+                retract(&[xi, xj], &d, &mut plus);
+                retract(&[xi, xj], &d.map(|v| -v), &mut minus);
+                let (rp, _) = linearize(&e, &plus[0], &plus[1]);
+                let (rm, _) = linearize(&e, &minus[0], &minus[1]);
+                for r in 0..4 {
+                    let fd = (rp[r] - rm[r]) / (2.0 * h);
+                    assert!(
+                        (fd - j[r][c]).abs() <= 1e-7 * (1.0 + fd.abs()),
+                        "offset {offset:?}: ∂r{r}/∂x{c} analytic {} vs {fd}",
+                        j[r][c]
+                    );
+                }
+            }
+        }
+    }
 }

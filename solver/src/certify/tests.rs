@@ -144,8 +144,8 @@ fn dense_min_eigenvalue(problem: &ChordalProblem, poses: &[Se2]) -> f64 {
             -e.translation.x,
             -e.translation.y,
             1.0,
-            0.0,
-            0.0,
+            e.offset.x,
+            e.offset.y,
         ]);
         let local = &a_r * a_r.transpose() * e.kappa + &a_t * a_t.transpose() * e.tau;
         for r in 0..6 {
@@ -182,9 +182,14 @@ fn the_sparse_verdict_agrees_with_dense_eigenvalues() {
         (6, 3.0),
     ] {
         let (g, values) = small_graph(seed, 12, level);
-        for weighting in [Weighting::SeSync, Weighting::Bound] {
-            let c = certify(&g, &values, weighting).unwrap();
-            let problem = ChordalProblem::from_graph(&g, 12, weighting).unwrap();
+        let (gl, vl) = small_landmark_graph(seed, 12, level);
+        for ((g, values), weighting) in [(&g, &values), (&gl, &vl)]
+            .into_iter()
+            .flat_map(|c| [(c, Weighting::SeSync), (c, Weighting::Bound)])
+        {
+            let (g, values) = (g, values);
+            let c = certify(g, values, weighting).unwrap();
+            let problem = ChordalProblem::from_graph(g, 12, weighting).unwrap();
             let dense = dense_min_eigenvalue(&problem, &c.poses);
             assert_eq!(
                 c.certified,
@@ -195,9 +200,11 @@ fn the_sparse_verdict_agrees_with_dense_eigenvalues() {
             if let Some((l, _)) = &c.escape {
                 assert!((l - dense).abs() <= 1e-6 * dense.abs(), "{l} vs {dense}");
             }
-            // At a critical point F = tr Λ.
+            // At a critical point F = tr Λ (+ the constant of sightings
+            // from one pose).
+            let constant = problem.constant;
             assert!(
-                (c.objective - c.multipliers_trace).abs() <= 1e-9 * c.objective.max(1.0),
+                (c.objective - c.multipliers_trace - constant).abs() <= 1e-9 * c.objective.max(1.0),
                 "seed {seed}, {weighting:?}: F {} vs tr Λ {}, gradient {:e}, {} iterations",
                 c.objective,
                 c.multipliers_trace,
@@ -211,7 +218,7 @@ fn the_sparse_verdict_agrees_with_dense_eigenvalues() {
 #[test]
 fn the_verdict_speaks_of_j_and_names_what_it_cannot_cover() {
     use super::{verdict, Verdict};
-    use crate::factors::PointObservation;
+    use crate::factors::Bearing;
     // A square with one noisy loop closure, solved: certified, with J's gap.
     let noise = Noise::from_sigmas([0.1, 0.1, 0.05]).unwrap();
     let mut g = FactorGraph::new();
@@ -255,23 +262,193 @@ fn the_verdict_speaks_of_j_and_names_what_it_cannot_cover() {
     );
     assert_eq!(v.kind(), "certified");
     assert!(
-        v.to_string()
-            .starts_with("certified: this map is within 0.0"),
+        v.to_string().starts_with("certified: no map has J below "),
         "{v}"
     );
-    // A landmark: not certifiable, once (the reason's own words).
-    let mut with_point = g.clone();
-    with_point
-        .add(PointObservation::new(0, 0, [1.0, 0.5], Noise::isotropic(0.1).unwrap()).unwrap());
+    // A bearing-only sighting: not certifiable, said once (the reason's words).
+    let mut with_bearing = g.clone();
+    with_bearing.add(Bearing::new(0, 0, 0.4, Noise::isotropic(0.01).unwrap()).unwrap());
     let mut values = solved.clone();
     values.landmarks.push(nalgebra::Vector2::new(1.0, 0.5));
-    let v = verdict(&with_point, &values);
+    let v = verdict(&with_bearing, &values);
     assert_eq!(v.kind(), "not-certifiable");
     assert_eq!(v.to_string().matches("not certifiable").count(), 1, "{v}");
+    assert!(v.to_string().contains("bearing-only"), "{v}");
     // A NaN in the estimate: no certificate, said so.
     let mut broken = solved;
     broken.poses[2] = Se2::new(f64::NAN, 0.0, 0.0);
     let v = verdict(&g, &broken);
     assert_eq!(v.kind(), "failed", "{v}");
     assert!(v.to_string().starts_with("no certificate: "), "{v}");
+}
+
+/// [`small_graph`] with four landmarks, each seen by range and bearing from
+/// several poses (one of them twice from one pose: the constant term), and
+/// one seen once (no pair: it drops out).
+fn small_landmark_graph(seed: u64, n: usize, noise_level: f64) -> (FactorGraph, Values) {
+    use crate::factors::{PointObservation, RangeBearing};
+    let (mut g, mut values) = small_graph(seed, n, noise_level);
+    let mut rng = Rng(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1);
+    let rb_noise = Noise::from_sigmas([0.05, 0.02]).unwrap();
+    let landmarks: Vec<nalgebra::Vector2<f64>> = (0..5)
+        .map(|_| nalgebra::Vector2::new(rng.range(-3.0, 3.0), rng.range(-3.0, 3.0)))
+        .collect();
+    for (l, m) in landmarks.iter().enumerate().take(4) {
+        for i in (l..n).step_by(2) {
+            let d = values.poses[i].inverse_transform_point(m);
+            let range = d.norm() * (1.0 + 0.1 * noise_level * rng.range(-1.0, 1.0));
+            let bearing = d.y.atan2(d.x) + 0.1 * noise_level * rng.range(-1.0, 1.0);
+            g.add(RangeBearing::new(i, l, range, bearing, rb_noise).unwrap());
+        }
+    }
+    let d = values.poses[1].inverse_transform_point(&landmarks[0]);
+    g.add(
+        PointObservation::new(
+            1,
+            0,
+            [d.x + 0.03, d.y - 0.02],
+            Noise::isotropic(0.1).unwrap(),
+        )
+        .unwrap(),
+    );
+    let d = values.poses[3].inverse_transform_point(&landmarks[4]);
+    g.add(PointObservation::new(3, 4, [d.x, d.y], Noise::isotropic(0.1).unwrap()).unwrap());
+    values.landmarks = landmarks;
+    (g, values)
+}
+
+#[test]
+fn eliminating_the_landmarks_pairwise_is_exact() {
+    // At any poses, the reduced F equals the full chordal cost with every
+    // landmark at its minimiser (the τ-weighted mean of tᵢ + Rᵢz).
+    use crate::factors::FactorModel;
+    for seed in 1..6 {
+        let (g, values) = small_landmark_graph(seed, 12, 0.5);
+        for weighting in [Weighting::SeSync, Weighting::Bound] {
+            let problem = ChordalProblem::from_graph(&g, 12, weighting).unwrap();
+            let mut rng = Rng(seed + 100);
+            let poses: Vec<Se2> = values
+                .poses
+                .iter()
+                .map(|p| {
+                    Se2::new(
+                        p.x() + rng.range(-0.5, 0.5),
+                        p.y() + rng.range(-0.5, 0.5),
+                        p.theta() + rng.range(-0.5, 0.5),
+                    )
+                })
+                .collect();
+            let mut pose_terms = 0.0;
+            let mut seen: Vec<Vec<(nalgebra::Vector2<f64>, f64)>> = vec![Vec::new(); 5];
+            for f in g.factors() {
+                match &f.model {
+                    FactorModel::Between(b) => {
+                        let (i, j) = b.poses();
+                        let (kappa, tau) = weighting.weights(&b.noise.information()).unwrap();
+                        let r = b.delta.rotation();
+                        let e = super::Edge {
+                            i,
+                            j,
+                            rotation: [r.cos(), r.sin()],
+                            translation: b.delta.translation(),
+                            offset: nalgebra::Vector2::zeros(),
+                            kappa,
+                            tau,
+                        };
+                        pose_terms += e.cost(&poses[i], &poses[j]);
+                    }
+                    FactorModel::RangeBearing(o) => {
+                        let (p, l) = o.ends();
+                        let tau = weighting
+                            .range_bearing_weight(o.range, &o.noise.information())
+                            .unwrap();
+                        let z = nalgebra::Vector2::new(o.bearing.cos(), o.bearing.sin()) * o.range;
+                        seen[l].push((poses[p].transform_point(&z), tau));
+                    }
+                    FactorModel::PointObservation(o) => {
+                        let (p, l) = (o.keys()[0].index(), o.keys()[1].index());
+                        let tau = weighting.point_weight(&o.noise.information()).unwrap();
+                        seen[l].push((poses[p].transform_point(&o.point), tau));
+                    }
+                    _ => {}
+                }
+            }
+            let landmark_terms: f64 = seen
+                .iter()
+                .map(|s| {
+                    let total: f64 = s.iter().map(|(_, t)| t).sum();
+                    let mean = s
+                        .iter()
+                        .map(|(u, t)| u * *t)
+                        .sum::<nalgebra::Vector2<f64>>()
+                        / total;
+                    s.iter()
+                        .map(|(u, t)| t * (u - mean).norm_squared())
+                        .sum::<f64>()
+                })
+                .sum();
+            let full = pose_terms + landmark_terms;
+            let reduced = problem.cost(&poses);
+            assert!(
+                (full - reduced).abs() <= 1e-10 * full,
+                "seed {seed}: {full} vs {reduced}"
+            );
+        }
+    }
+}
+
+#[test]
+fn the_bound_weights_keep_every_sighting_below_its_geodesic_term() {
+    use crate::factors::{PointObservation, RangeBearing};
+    let mut rng = Rng(0x005e_ed0f_5197);
+    let mut closest: f64 = 0.0;
+    for _ in 0..20000 {
+        let a = nalgebra::Matrix2::from_fn(|_, _| rng.range(-1.0, 1.0));
+        let scale = nalgebra::Matrix2::from_diagonal(&nalgebra::Vector2::new(
+            rng.range(0.5, 40.0),
+            rng.range(0.5, 200.0),
+        ));
+        let info = scale * (a * a.transpose() + nalgebra::Matrix2::identity() * 0.05) * scale;
+        let noise = Noise::from_information(info).unwrap();
+        let pose = Se2::new(
+            rng.range(-2.0, 2.0),
+            rng.range(-2.0, 2.0),
+            rng.range(-3.1, 3.1),
+        );
+        // Errors from tiny to huge: the landmark anywhere near the sighting.
+        let spread = [0.01, 0.3, 3.0, 30.0][(rng.uniform() * 4.0) as usize % 4];
+        let landmark =
+            nalgebra::Vector2::new(rng.range(-spread, spread), rng.range(-spread, spread))
+                + pose.translation();
+        let values = Values {
+            poses: vec![pose],
+            landmarks: vec![landmark],
+            ..Values::default()
+        };
+        let range = rng.range(0.0, 8.0);
+        let bearing = rng.range(-3.1, 3.1);
+        let z = nalgebra::Vector2::new(bearing.cos(), bearing.sin()) * range;
+        let chordal = |tau: f64| tau * (landmark - pose.transform_point(&z)).norm_squared();
+        let mut g = FactorGraph::new();
+        g.add(RangeBearing::new(0, 0, range, bearing, noise).unwrap());
+        let geodesic = g.cost(&values);
+        let tau = Weighting::Bound.range_bearing_weight(range, &info).unwrap();
+        assert!(
+            chordal(tau) <= geodesic * (1.0 + 1e-12) + 1e-15,
+            "range-bearing: {} > {geodesic}",
+            chordal(tau)
+        );
+        closest = closest.max(chordal(tau) / geodesic.max(1e-300));
+        let mut g = FactorGraph::new();
+        g.add(PointObservation::new(0, 0, [z.x, z.y], noise).unwrap());
+        let geodesic = g.cost(&values);
+        let tau = Weighting::Bound.point_weight(&info).unwrap();
+        assert!(
+            chordal(tau) <= geodesic * (1.0 + 1e-12) + 1e-15,
+            "point: {} > {geodesic}",
+            chordal(tau)
+        );
+    }
+    // Not vacuous: some sighting comes within 10 % of its bound.
+    assert!(closest > 0.9, "largest chordal / geodesic ratio {closest}");
 }

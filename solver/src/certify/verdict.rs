@@ -3,8 +3,11 @@
 //! file, certified in the worker that solved it).
 //!
 //! It always uses the lower-bound weights ([`Weighting::Bound`]), so a
-//! certified verdict speaks of the chapter's own cost J: "this map is within
-//! 0.0097 % of the best possible". Graphs the relaxation does not cover
+//! certified verdict speaks of the chapter's own cost J: "no map has J
+//! below 255.968811, and this one has J = 255.993725 (0.0097 % above that
+//! bound)" (city10000). The bound is as tight as the weights allow: nearly
+//! exact on pose graphs, loose by up to 2× on range–bearing sightings
+//! (`weights.rs`), so the Apartment's map is certified 66 % above it. Graphs the relaxation does not cover
 //! (landmarks, robust kernels, several priors: [`CertifyError::about_the_graph`])
 //! are "not certifiable", with the reason; a failed computation (a NaN in
 //! the estimate) is "no certificate".
@@ -70,16 +73,19 @@ impl fmt::Display for Verdict {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Verdict::Certified {
-                lower_bound, gap, ..
+                lower_bound,
+                gap,
+                cost,
             } if *lower_bound > 0.0 => write!(
                 f,
-                "certified: this map is within {:.4} % of the best possible (J* ≥ {lower_bound:.9})",
+                "certified: no map has J below {lower_bound:.6}, and this one has J = {cost:.6} \
+                 ({:.4} % above that bound)",
                 100.0 * gap
             ),
             // J* ≥ 0 always; a bound at or below it says J − J* ≤ J.
             Verdict::Certified { cost, .. } => write!(
                 f,
-                "certified: this map is within J = {cost:.3e} of the best possible"
+                "certified: this map's J = {cost:.3e} is within that of the best possible"
             ),
             Verdict::NotCertified { eigenvalue } => write!(
                 f,

@@ -25,6 +25,22 @@
 //! block-diagonal Ω with isotropic translations (M3500, city10000) α = 1,
 //! `τ = ω_t / 2`, `κ = Ω_θθ / 4`, and chordal and geodesic terms agree to
 //! second order in the error.
+//!
+//! **Sightings.** A point observation `e = Rᵢᵀ(ℓ − tᵢ) − z` has
+//! `‖ℓ − tᵢ − Rᵢz‖ = ‖e‖`: SE-Sync's τ = 2 / tr(Ω⁻¹), the bound's
+//! τ = λ_min(Ω) / 2. A range–bearing sighting (range r, bearing b) is the
+//! point `z = r (cos b, sin b)`; with the errors `u = r̂ − r` and `β` of
+//! range and bearing,
+//!
+//! ```text
+//! ‖e‖² = u² + 2 r r̂ (1 − cos β) ≤ (1 + ε) u² + (1 + 1/ε) r² β²   (every ε > 0)
+//! ```
+//!
+//! (`2ru(1 − cos β) ≤ εu² + r²(1 − cos β)²/ε`, `(1 − cos β)² ≤ 2(1 − cos β)`,
+//! `1 − cos β ≤ β²/2`). With `Ω ⪰ α diag(1/σ_r², 1/σ_b²)` (α as above) and
+//! the best ε = r²σ_b²/σ_r², τ = α / (2 (σ_r² + r² σ_b²)) keeps the chordal
+//! term below `½ (u, β) Ω (u, β)ᵀ`. SE-Sync's weight for it is that of the
+//! point's first-order covariance: `τ = 2 / (Σ_rr + r² Σ_bb)`, Σ = Ω⁻¹.
 
 use nalgebra::{Matrix2, Matrix3};
 
@@ -78,5 +94,37 @@ impl Weighting {
             }
         };
         (w.0 > 0.0 && w.1 > 0.0 && w.0.is_finite() && w.1.is_finite()).then_some(w)
+    }
+
+    /// τ for a point observed in a pose's frame with information `info`.
+    pub fn point_weight(self, info: &Matrix2<f64>) -> Option<f64> {
+        let tau = match self {
+            Weighting::SeSync => 2.0 / info.try_inverse()?.trace(),
+            Weighting::Bound => info.symmetric_eigenvalues().min() / 2.0,
+        };
+        (tau > 0.0 && tau.is_finite()).then_some(tau)
+    }
+
+    /// τ for a range–bearing sighting at range `range` with information
+    /// `info` over (range, bearing) (module docs).
+    pub fn range_bearing_weight(self, range: f64, info: &Matrix2<f64>) -> Option<f64> {
+        let r2 = range * range;
+        let tau = match self {
+            Weighting::SeSync => {
+                let cov = info.try_inverse()?;
+                2.0 / (cov[(0, 0)] + r2 * cov[(1, 1)])
+            }
+            Weighting::Bound => {
+                let (wr, wb) = (info[(0, 0)], info[(1, 1)]);
+                if !(wr > 0.0 && wb > 0.0) {
+                    return None;
+                }
+                let d = [wr.sqrt().recip(), wb.sqrt().recip()];
+                let scaled = Matrix2::from_fn(|r, c| d[r] * info[(r, c)] * d[c]);
+                let alpha = scaled.symmetric_eigenvalues().min().min(1.0);
+                alpha / (2.0 * (1.0 / wr + r2 / wb))
+            }
+        };
+        (tau > 0.0 && tau.is_finite()).then_some(tau)
     }
 }

@@ -340,9 +340,9 @@ impl SmootherFigure {
     }
 
     /// The certificate of global optimality for the estimate shown
-    /// ([`certify::verdict`](springs_solver::certify::verdict)). The
-    /// Apartment has landmarks, which the pose-graph relaxation does not
-    /// cover: its verdict says so, and a robust kernel's says that instead.
+    /// ([`certify::verdict`](springs_solver::certify::verdict)): under least
+    /// squares the Apartment's map is certified (its sightings eliminated
+    /// into the pose graph); under a robust kernel it is not certifiable.
     pub fn certificate(&self) -> Verdict {
         verdict(self.run.scene.graph(), self.run.values())
     }
