@@ -44,25 +44,24 @@ pub fn into_straight_rgba(pixmap: Pixmap) -> Vec<u8> {
 }
 
 /// Premultiplied RGBA bytes → straight, in place. A figure is opaque almost
-/// everywhere, and opaque pixels are already straight, so four pixels are
+/// everywhere, and opaque pixels are already straight, so eight pixels are
 /// tested at once by their alpha bytes and only a pixel with alpha below
-/// 255 is divided. Plain indexing, no iterator adaptor or copy: the first
-/// frame in wasm runs this before the engine has optimized it, when every
-/// helper is a real call (a word copy per pixel pair cost about 7 ms of the
-/// first 1916 × 914 frame).
+/// 255 is divided. The 32-byte chunks have a length the compiler knows, so
+/// the test reads them without bounds checks (the wasm is built at
+/// opt-level "z", where every check stays in the loop): an opaque
+/// 1916 × 914 frame, 7 MB, is one pass of loads and ANDs.
 fn demultiply_in_place(bytes: &mut [u8]) {
-    let quads = bytes.len() / 16 * 16;
-    let mut i = 0;
-    while i < quads {
-        if bytes[i + 3] & bytes[i + 7] & bytes[i + 11] & bytes[i + 15] != 255 {
-            for px in bytes[i..i + 16].chunks_exact_mut(4) {
+    let mut chunks = bytes.chunks_exact_mut(32);
+    for c in &mut chunks {
+        let a = c[3] & c[7] & c[11] & c[15] & c[19] & c[23] & c[27] & c[31];
+        if a != 255 {
+            for px in c.chunks_exact_mut(4) {
                 demultiply_pixel(px);
             }
         }
-        i += 16;
     }
-    // A pixel count that is not a multiple of four leaves up to three.
-    for px in bytes[quads..].chunks_exact_mut(4) {
+    // A pixel count that is not a multiple of eight leaves up to seven.
+    for px in chunks.into_remainder().chunks_exact_mut(4) {
         demultiply_pixel(px);
     }
 }

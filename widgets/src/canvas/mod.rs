@@ -6,6 +6,7 @@
 
 mod ellipse;
 mod palette;
+mod polygon;
 mod segment;
 mod shapes;
 mod surface;
@@ -17,9 +18,14 @@ pub use palette::{
     contrast_ratio, mix, okabe_ito, relative_luminance, residual_width, with_opacity, Hues,
     Palette, Theme, ThemeError, DARK, LIGHT, PALETTE,
 };
-pub use shapes::{arrow_head, cross, diamond, draw_arrow, draw_outlined, pose_glyph, square};
+pub use shapes::{
+    arrow_head, cross, diamond, diamond_points, draw_arrow, draw_outlined, pose_glyph,
+    pose_glyph_points, square,
+};
 pub use surface::{
     circle_path, line_path, polygon_path, polyline_path, rect_path, Canvas, Dpr, Pen, MAX_SIDE_PX,
 };
-pub use text::{draw_text, text_width, Align, Baseline, Font, TextStyle};
+pub use text::{
+    draw_text, smallest_text_drawn, text_width, Align, Baseline, Font, TextStyle, MIN_TEXT_PX,
+};
 pub use view::{Area, Bounds, ViewTransform};

@@ -64,6 +64,9 @@ pub(crate) fn fill_capsule(
         u32::from(color.blue()),
         u32::from(color.alpha()),
     ];
+    // Full coverage of an opaque colour is the colour itself.
+    let ink = [color.red(), color.green(), color.blue(), 255];
+    let opaque = color.alpha() == 255 && peak >= 1.0;
     let data = pixmap.data_mut();
     for y in y0..=y1 {
         let cy = y as f32 + 0.5;
@@ -78,23 +81,34 @@ pub(crate) fn fill_capsule(
         let py = cy - a.1;
         for x in x0..=x1 {
             let px = x as f32 + 0.5 - a.0;
-            let mut t = px * ux + py * uy;
-            if t < 0.0 {
-                t = 0.0;
-            } else if t > len {
-                t = len;
-            }
-            let (ex, ey) = (px - t * ux, py - t * uy);
-            let d = (ex * ex + ey * ey).sqrt();
+            let t = px * ux + py * uy;
+            // Beside the segment the distance is the perpendicular one,
+            // linear in x; only past an end is it a square root.
+            let d = if t > 0.0 && t < len {
+                let cross = px * uy - py * ux;
+                if cross < 0.0 {
+                    -cross
+                } else {
+                    cross
+                }
+            } else {
+                let t = if t > 0.0 { len } else { 0.0 };
+                let (ex, ey) = (px - t * ux, py - t * uy);
+                (ex * ex + ey * ey).sqrt()
+            };
             let mut cov = reach - d;
             if cov <= 0.0 {
                 continue;
             }
-            if cov > peak {
+            let i = row + x as usize * 4;
+            if cov >= peak {
+                if opaque {
+                    data[i..i + 4].copy_from_slice(&ink);
+                    continue;
+                }
                 cov = peak;
             }
             let cov8 = (cov * 255.0 + 0.5) as u32;
-            let i = row + x as usize * 4;
             blend(&mut data[i..i + 4], src, cov8);
         }
     }
@@ -103,7 +117,7 @@ pub(crate) fn fill_capsule(
 /// Premultiplied source-over of the straight colour `src` at coverage
 /// `cov8` (0–255): `dst = src·α + dst·(1 − α)`, α = alpha·coverage.
 #[inline(always)]
-fn blend(dst: &mut [u8], src: [u32; 4], cov8: u32) {
+pub(super) fn blend(dst: &mut [u8], src: [u32; 4], cov8: u32) {
     let alpha = div255(src[3] * cov8);
     let keep = 255 - alpha;
     if let [r, g, b, a] = dst {
@@ -116,7 +130,7 @@ fn blend(dst: &mut [u8], src: [u32; 4], cov8: u32) {
 
 /// `round(v / 255)` for `v ≤ 255²`.
 #[inline(always)]
-fn div255(v: u32) -> u32 {
+pub(super) fn div255(v: u32) -> u32 {
     (v + 128 + ((v + 128) >> 8)) >> 8
 }
 

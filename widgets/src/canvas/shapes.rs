@@ -13,6 +13,11 @@ use tiny_skia::ColorU8;
 /// A pose glyph: a slim arrowhead of length `len` centred on `at` and
 /// pointing along `dir`, with a notched tail so the heading reads at a glance.
 pub fn pose_glyph(at: (f32, f32), dir: (f32, f32), len: f32) -> Option<Path> {
+    polygon_path(&pose_glyph_points(at, dir, len)?)
+}
+
+/// [`pose_glyph`]'s corners: tip, left, notch, right.
+pub fn pose_glyph_points(at: (f32, f32), dir: (f32, f32), len: f32) -> Option<[(f32, f32); 4]> {
     let (ux, uy) = normalized(dir)?;
     let (nx, ny) = (-uy, ux);
     let (half, w) = (0.5 * len, 0.36 * len);
@@ -20,7 +25,7 @@ pub fn pose_glyph(at: (f32, f32), dir: (f32, f32), len: f32) -> Option<Path> {
     let left = (at.0 - ux * half + nx * w, at.1 - uy * half + ny * w);
     let notch = (at.0 - ux * half * 0.45, at.1 - uy * half * 0.45);
     let right = (at.0 - ux * half - nx * w, at.1 - uy * half - ny * w);
-    polygon_path(&[tip, left, notch, right])
+    Some([tip, left, notch, right])
 }
 
 /// A filled triangular arrowhead with its tip at `tip`, pointing along `dir`.
@@ -62,12 +67,17 @@ pub fn draw_arrow(canvas: &mut Canvas, from: (f32, f32), to: (f32, f32), pen: &P
 
 /// A diamond (square on its corner) of half-diagonal `r`.
 pub fn diamond(at: (f32, f32), r: f32) -> Option<Path> {
-    polygon_path(&[
+    polygon_path(&diamond_points(at, r))
+}
+
+/// [`diamond`]'s corners: top, right, bottom, left.
+pub fn diamond_points(at: (f32, f32), r: f32) -> [(f32, f32); 4] {
+    [
         (at.0, at.1 - r),
         (at.0 + r, at.1),
         (at.0, at.1 + r),
         (at.0 - r, at.1),
-    ])
+    ]
 }
 
 /// An upright square of half-side `r`.

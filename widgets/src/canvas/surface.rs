@@ -237,6 +237,75 @@ impl Canvas {
         );
     }
 
+    /// A small polygon (CSS pixels, at most 8 corners) filled with `fill`
+    /// and ringed `ring` CSS pixels each side in `outline`: what
+    /// [`draw_outlined`](super::draw_outlined) draws for its path, through a
+    /// rasterizer of its own many times faster for glyphs (see
+    /// `polygon.rs`); within a few percent of tiny-skia's pixels.
+    pub fn outlined_polygon(
+        &mut self,
+        points: &[(f32, f32)],
+        fill: ColorU8,
+        outline: ColorU8,
+        ring: f32,
+    ) {
+        let d = self.dpr.get();
+        let mut device = [(0.0, 0.0); 8];
+        let n = points.len().min(device.len());
+        for (to, p) in device.iter_mut().zip(points) {
+            *to = (p.0 * d, p.1 * d);
+        }
+        if points.len() <= device.len() {
+            super::polygon::fill_outlined_polygon(
+                &mut self.pixmap,
+                &device[..n],
+                fill,
+                outline,
+                ring * d,
+            );
+        }
+    }
+
+    /// A straight dashed line from `a` to `b` (CSS pixels), `width` wide,
+    /// dashes `on` long with `off` between, butt-capped, starting with a
+    /// dash at `a`: what `stroke` draws for a two-point path with a dashed
+    /// pen, each dash a quad through [`Canvas::outlined_polygon`]'s
+    /// rasterizer.
+    pub fn dashed_segment(
+        &mut self,
+        (a, b): ((f32, f32), (f32, f32)),
+        width: f32,
+        (on, off): (f32, f32),
+        color: ColorU8,
+    ) {
+        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+        let len = (dx * dx + dy * dy).sqrt();
+        let sane = [a.0, a.1, b.0, b.1, width, on, off]
+            .iter()
+            .all(|v| v.is_finite());
+        if !sane || len < 1e-6 || width <= 0.0 || on <= 0.0 || off < 0.0 {
+            return;
+        }
+        let (ux, uy) = (dx / len, dy / len);
+        let (nx, ny) = (-uy * 0.5 * width, ux * 0.5 * width);
+        let mut t = 0.0;
+        while t < len {
+            let end = (t + on).min(len);
+            let (p, q) = (
+                (a.0 + ux * t, a.1 + uy * t),
+                (a.0 + ux * end, a.1 + uy * end),
+            );
+            let quad = [
+                (p.0 + nx, p.1 + ny),
+                (q.0 + nx, q.1 + ny),
+                (q.0 - nx, q.1 - ny),
+                (p.0 - nx, p.1 - ny),
+            ];
+            self.outlined_polygon(&quad, color, color, 0.0);
+            t += on + off;
+        }
+    }
+
     /// Fills a path given in CSS pixels (non-zero winding).
     pub fn fill(&mut self, path: &Path, color: ColorU8) {
         if color.alpha() == 0 {

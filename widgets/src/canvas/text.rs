@@ -26,12 +26,17 @@
 //! assert!(Font::embedded().unwrap().covers("σ ρ ρ′ λ Ω ‖ × ≈ → ₀₁₂₃₄₅₆₇₈₉ ⊞ ≤ ≥ −"));
 //! ```
 
+use std::cell::{Cell, RefCell};
+use std::collections::HashMap;
+use std::rc::Rc;
 use std::sync::OnceLock;
 
-use tiny_skia::{ColorU8, Path, PathBuilder};
+use tiny_skia::{
+    ColorU8, FillRule, LineCap, LineJoin, Paint, Path, PathBuilder, Pixmap, Stroke, Transform,
+};
 use ttf_parser::{Face, GlyphId, OutlineBuilder};
 
-use super::{Canvas, Pen};
+use super::Canvas;
 
 const FONT_BYTES: &[u8] = include_bytes!("../../assets/DejaVuSans-Springs.ttf");
 
@@ -279,6 +284,39 @@ pub fn text_width(text: &str, size: f32) -> f32 {
     Font::embedded().map_or(0.0, |f| f.width(text, size))
 }
 
+/// The smallest label a page shows, in CSS pixels: every figure's text is
+/// at least this large (checked over every golden case by
+/// [`smallest_text_drawn`]).
+pub const MIN_TEXT_PX: f32 = 12.0;
+
+thread_local! {
+    /// While [`smallest_text_drawn`] runs: the smallest size drawn so far.
+    static SMALLEST: Cell<Option<f32>> = const { Cell::new(None) };
+}
+
+/// Runs `draw` and returns its result with the smallest font size (CSS
+/// pixels) [`draw_text`] drew on this thread meanwhile, `None` if it drew
+/// no text. For tests that hold every label to [`MIN_TEXT_PX`]; calls nest.
+///
+/// ```
+/// use springs_widgets::canvas::{draw_text, smallest_text_drawn, Canvas, Dpr, TextStyle};
+/// let mut c = Canvas::new(80, 30, Dpr::ONE);
+/// let ((), smallest) = smallest_text_drawn(|| {
+///     draw_text(&mut c, "big", (2.0, 20.0), &TextStyle::new(14.0));
+///     draw_text(&mut c, "small", (40.0, 20.0), &TextStyle::new(9.0));
+/// });
+/// assert_eq!(smallest, Some(9.0));
+/// ```
+pub fn smallest_text_drawn<R>(draw: impl FnOnce() -> R) -> (R, Option<f32>) {
+    let outer = SMALLEST.replace(Some(f32::INFINITY));
+    let r = draw();
+    let inner = SMALLEST.replace(outer).filter(|s| s.is_finite());
+    if let (Some(o), Some(i)) = (outer, inner) {
+        SMALLEST.set(Some(o.min(i)));
+    }
+    (r, inner)
+}
+
 /// Draws one line of text at `at` (CSS pixels) and returns the area it
 /// covers, as `(left, top, width, height)` around the cap height and
 /// descent; `None` if nothing was drawn.
@@ -301,18 +339,163 @@ pub fn draw_text(
         Baseline::Middle => at.1 + 0.5 * cap,
         Baseline::Top => at.1 + cap,
     };
-    // Snap the baseline to a device pixel: crisper stems, same on all targets.
+    // Snap the origin to a device pixel: crisper stems, the same on all
+    // targets, and one sprite per label wherever it is drawn.
     let d = canvas.dpr().get();
-    let y = (y * d).round() / d;
-    let path = font.path(text, style.size, (x, y))?;
-    if style.halo > 0.0 {
-        let halo = canvas.palette().halo;
-        canvas.stroke(&path, &Pen::new(halo, 2.0 * style.halo));
-    }
+    let (ox, oy) = ((x * d).round(), (y * d).round());
+    let (x, y) = (ox / d, oy / d);
     let color = style.color.unwrap_or(canvas.palette().text);
-    canvas.fill(&path, color);
+    let key = SpriteKey {
+        text: text.to_string(),
+        size: style.size.to_bits(),
+        dpr: d.to_bits(),
+        color: rgba(color),
+        halo: style.halo.to_bits(),
+        halo_color: rgba(canvas.palette().halo),
+    };
+    let sprite = sprite(font, key, style, color, canvas.palette().halo)?;
+    if let Some(s) = SMALLEST.get() {
+        SMALLEST.set(Some(s.min(style.size)));
+    }
+    blend_sprite(
+        canvas.pixmap_mut(),
+        &sprite.pixmap,
+        (ox as i64 + sprite.left, oy as i64 + sprite.top),
+    );
+    let cap = font.cap_height(style.size);
     let descent = font.descent(style.size);
     Some((x, y - cap, width, cap + descent))
+}
+
+/// A label drawn once: its pixels (premultiplied, on transparent) and
+/// where their top-left corner sits from the origin, in device pixels.
+struct Sprite {
+    pixmap: Pixmap,
+    left: i64,
+    top: i64,
+}
+
+/// Everything a label's pixels depend on (the origin is a whole device
+/// pixel, so not where it is drawn).
+#[derive(Clone, PartialEq, Eq, Hash)]
+struct SpriteKey {
+    text: String,
+    size: u32,
+    dpr: u32,
+    color: [u8; 4],
+    halo: u32,
+    halo_color: [u8; 4],
+}
+
+/// How many labels are kept; past it the cache starts over.
+const SPRITES_KEPT: usize = 1024;
+
+thread_local! {
+    /// Labels drawn before: a figure redraws the same ticks and callouts
+    /// frame after frame, and laying out and filling glyph outlines costs
+    /// far more than blending their pixels. A pure memo: a label's sprite
+    /// is the same whether it was kept or drawn afresh.
+    static SPRITES: RefCell<HashMap<SpriteKey, Option<Rc<Sprite>>>> = RefCell::new(HashMap::new());
+}
+
+fn rgba(c: ColorU8) -> [u8; 4] {
+    [c.red(), c.green(), c.blue(), c.alpha()]
+}
+
+/// The label's sprite, from the memo or drawn now; `None` for no ink.
+fn sprite(
+    font: &Font,
+    key: SpriteKey,
+    style: &TextStyle,
+    color: ColorU8,
+    halo_color: ColorU8,
+) -> Option<Rc<Sprite>> {
+    if let Some(hit) = SPRITES.with_borrow(|m| m.get(&key).cloned()) {
+        return hit;
+    }
+    let d = f32::from_bits(key.dpr);
+    let drawn = draw_sprite(font, &key.text, style, color, halo_color, d).map(Rc::new);
+    SPRITES.with_borrow_mut(|m| {
+        if m.len() >= SPRITES_KEPT {
+            m.clear();
+        }
+        m.insert(key, drawn.clone());
+    });
+    drawn
+}
+
+/// The label at origin (0, 0), halo first, on a transparent pixmap just
+/// large enough.
+fn draw_sprite(
+    font: &Font,
+    text: &str,
+    style: &TextStyle,
+    color: ColorU8,
+    halo_color: ColorU8,
+    d: f32,
+) -> Option<Sprite> {
+    let path = font.path(text, style.size, (0.0, 0.0))?;
+    let b = path.bounds();
+    let margin = style.halo.max(0.0) + 1.0;
+    let left = ((b.left() - margin) * d).floor();
+    let top = ((b.top() - margin) * d).floor();
+    let w = ((b.right() + margin) * d).ceil() - left;
+    let h = ((b.bottom() + margin) * d).ceil() - top;
+    let mut pixmap = Pixmap::new(w as u32, h as u32)?;
+    let ts = Transform::from_row(d, 0.0, 0.0, d, -left, -top);
+    if style.halo > 0.0 {
+        let stroke = Stroke {
+            width: 2.0 * style.halo,
+            line_cap: LineCap::Round,
+            line_join: LineJoin::Round,
+            ..Stroke::default()
+        };
+        pixmap.stroke_path(&path, &paint(halo_color), &stroke, ts, None);
+    }
+    pixmap.fill_path(&path, &paint(color), FillRule::Winding, ts, None);
+    Some(Sprite {
+        pixmap,
+        left: left as i64,
+        top: top as i64,
+    })
+}
+
+fn paint(c: ColorU8) -> Paint<'static> {
+    let mut p = Paint::default();
+    p.set_color_rgba8(c.red(), c.green(), c.blue(), c.alpha());
+    p.anti_alias = true;
+    p
+}
+
+/// Premultiplied source-over of `src` onto `dst` with its top-left corner
+/// at `at` (device pixels), clipped to `dst`: `out = s + d·(1 − αₛ)`.
+fn blend_sprite(dst: &mut Pixmap, src: &Pixmap, at: (i64, i64)) {
+    let (dw, dh) = (i64::from(dst.width()), i64::from(dst.height()));
+    let (sw, sh) = (i64::from(src.width()), i64::from(src.height()));
+    let (x0, x1) = (at.0.max(0), (at.0 + sw).min(dw));
+    let (y0, y1) = (at.1.max(0), (at.1 + sh).min(dh));
+    if x0 >= x1 || y0 >= y1 {
+        return;
+    }
+    let (s, dd) = (src.data(), dst.data_mut());
+    for y in y0..y1 {
+        let srow = ((y - at.1) * sw + (x0 - at.0)) as usize * 4;
+        let drow = (y * dw + x0) as usize * 4;
+        let n = (x1 - x0) as usize * 4;
+        for (p, q) in s[srow..srow + n]
+            .chunks_exact(4)
+            .zip(dd[drow..drow + n].chunks_exact_mut(4))
+        {
+            let a = u32::from(p[3]);
+            if a == 0 {
+                continue;
+            }
+            let keep = 255 - a;
+            for c in 0..4 {
+                q[c] = (u32::from(p[c]) + super::segment::div255(u32::from(q[c]) * keep)) as u8;
+            }
+        }
+    }
 }
 
 #[cfg(test)]

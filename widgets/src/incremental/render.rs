@@ -215,7 +215,7 @@ fn draw_tree(
         }
     }
     if let Some(b) = boxes.iter().find(|b| b.parent.is_none()) {
-        let style = TextStyle::new(11.0)
+        let style = TextStyle::new(12.0)
             .color(pal.text_muted)
             .baseline(Baseline::Middle);
         let label = format!("root: {} variables", b.frontals);
@@ -243,15 +243,18 @@ fn draw_trace(canvas: &mut Canvas, fig: &IncrementalFigure, area: Area) {
         .filter(|t| t.is_finite())
         .fold(0.0f64, f64::max);
     let scale_max = if top > 0.0 { top * 1.1 } else { 1.0 };
-    let muted = TextStyle::new(10.0)
+    let muted = TextStyle::new(12.0)
         .color(pal.text_muted)
         .align(Align::Right)
         .baseline(Baseline::Middle);
+    // The scale's top inside the plot, right of the axis: the margin left
+    // of it holds "0", not "924 µs".
+    let inside = muted.align(Align::Left).baseline(Baseline::Top);
     draw_text(
         canvas,
         &format::millis(scale_max),
-        (area.x - 4.0, area.y),
-        &muted,
+        (area.x + 4.0, area.y + 2.0),
+        &inside,
     );
     draw_text(canvas, "0", (area.x - 4.0, area.bottom()), &muted);
     let n = fig.steps().max(2);
@@ -269,7 +272,7 @@ fn draw_trace(canvas: &mut Canvas, fig: &IncrementalFigure, area: Area) {
         if let Some(path) = polyline_path(points) {
             canvas.stroke(&path, &Pen::new(color, 1.5));
         }
-        let style = TextStyle::new(10.0).color(color);
+        let style = TextStyle::new(12.0).color(color);
         draw_text(
             canvas,
             name,

@@ -79,9 +79,9 @@ pub(crate) fn layout(
         let ew = inner_w / 3.0;
         let legend: [Area; 6] = std::array::from_fn(|i| {
             let (row, col) = ((i / 3) as f32, (i % 3) as f32);
-            Area::new(PAD + col * ew, ly + row * 34.0, ew - 8.0, 32.0)
+            Area::new(PAD + col * ew, ly + row * 38.0, ew - 8.0, 36.0)
         });
-        let loc_y = ly + 2.0 * 34.0 + 8.0;
+        let loc_y = ly + 2.0 * 38.0 + 6.0;
         let location = Area::new(PAD, loc_y, inner_w, h - loc_y - PAD);
         (frames, legend, location)
     } else {
@@ -91,7 +91,7 @@ pub(crate) fn layout(
         let b = Area::new(PAD + pw + GAP, PAD, pw, ph);
         let c = Area::new(PAD, PAD + ph + 8.0, pw, ph);
         let lx = PAD + pw + GAP;
-        let entry_h = ((ph - TITLE_H) / 6.0).clamp(14.0, 32.0);
+        let entry_h = ((ph - TITLE_H) / 6.0).clamp(16.0, 36.0);
         let legend: [Area; 6] =
             std::array::from_fn(|i| Area::new(lx, c.y + TITLE_H + i as f32 * entry_h, pw, entry_h));
         let loc_y = c.bottom() + 10.0;

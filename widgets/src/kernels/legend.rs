@@ -11,12 +11,12 @@ use super::style;
 use super::view::KernelsView;
 use crate::format;
 
-const NAME: f32 = 11.0;
-const VALUES: f32 = 9.5;
+const NAME: f32 = 12.0;
+const VALUES: f32 = 12.0;
 
 pub(crate) fn draw_legend(canvas: &mut Canvas, state: &KernelsView, lay: &KernelsLayout) {
     let pal = canvas.palette();
-    let two_lines = lay.legend.first().is_some_and(|(_, f)| f.h >= 26.0);
+    let two_lines = lay.legend.first().is_some_and(|(_, f)| f.h >= 30.0);
     for &(k, area) in &lay.legend {
         let on = state.is_shown(k);
         let mid = if two_lines {
@@ -63,7 +63,7 @@ pub(crate) fn draw_legend(canvas: &mut Canvas, state: &KernelsView, lay: &Kernel
             let s = TextStyle::new(VALUES)
                 .color(pal.text_muted)
                 .baseline(Baseline::Middle);
-            draw_text(canvas, &text, (sx + sw + 6.0, area.y + 23.0), &s);
+            draw_text(canvas, &text, (sx + sw + 6.0, area.y + 25.0), &s);
         }
     }
 }

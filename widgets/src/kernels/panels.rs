@@ -15,7 +15,7 @@ use super::style;
 use super::view::{Axis, KernelsView, PlotKernel, E_MIN_LOG};
 
 pub(crate) const TITLE: f32 = 12.0;
-pub(crate) const TICK: f32 = 9.5;
+pub(crate) const TICK: f32 = 12.0;
 
 /// The value of `quantity` for `kernel` at `e`.
 pub(crate) fn value(state: &KernelsView, kernel: PlotKernel, quantity: Quantity, e: f64) -> f64 {

@@ -104,7 +104,7 @@ pub(crate) fn draw_bars(canvas: &mut Canvas, state: &OrderingsView, lay: &Orderi
         .baseline(Baseline::Alphabetic);
     let name_style = TextStyle::new(LABEL).baseline(Baseline::Middle);
     let number = TextStyle::new(LABEL).baseline(Baseline::Middle);
-    let note = TextStyle::new(9.0)
+    let note = TextStyle::new(12.0)
         .color(pal.text_muted)
         .baseline(Baseline::Top);
 
@@ -134,7 +134,7 @@ pub(crate) fn draw_bars(canvas: &mut Canvas, state: &OrderingsView, lay: &Orderi
                 .iter()
                 .map(|rw| text_width(&metric.text(rw), LABEL))
                 .fold(0.0f32, f32::max);
-            let room = (col_w - widest - 12.0).max(8.0);
+            let room = (col_w - widest - 18.0).max(8.0);
             let max = rows
                 .iter()
                 .filter_map(|rw| metric.value(rw))
@@ -154,7 +154,8 @@ pub(crate) fn draw_bars(canvas: &mut Canvas, state: &OrderingsView, lay: &Orderi
             };
             draw_text(canvas, &metric.text(row), (label_x, y_mid), &number);
             if let Some(n) = metric.note(row) {
-                if row_h >= 30.0 {
+                // Only where it fits its column (a narrow table drops it).
+                if row_h >= 30.0 && text_width(&n, note.size) <= col_w - 4.0 {
                     draw_text(canvas, &n, (x, y_mid + 0.5 * bar_h + 3.0), &note);
                 }
             }

@@ -10,7 +10,7 @@ const PAD: f32 = 12.0;
 const WIDE: f32 = 640.0;
 pub(crate) const TITLE: f32 = 22.0;
 /// Label size of the table and the plot.
-pub(crate) const LABEL: f32 = 10.5;
+pub(crate) const LABEL: f32 = 12.0;
 
 /// The figure's regions in CSS pixels.
 #[derive(Clone, Debug, PartialEq)]

@@ -19,6 +19,9 @@ fn t(v: f64, lo: f64, hi: f64) -> f32 {
     ((libm::log10(v) - libm::log10(lo)) / (libm::log10(hi) - libm::log10(lo))) as f32
 }
 
+/// Legend rows' pitch, CSS px: 12 px text and a raised exponent.
+const LEGEND_ROW: f32 = 18.0;
+
 pub(crate) fn draw_loglog(canvas: &mut Canvas, state: &OrderingsView, lay: &OrderingsLayout) {
     let pal = canvas.palette();
     let f = lay.plot;
@@ -71,7 +74,7 @@ pub(crate) fn draw_loglog(canvas: &mut Canvas, state: &OrderingsView, lay: &Orde
     canvas.fill_rect(f, pal.background);
     // Grid and ticks.
     let grid = Pen::new(pal.wash, 1.0).with_cap(LineCap::Butt);
-    let tick_style = TextStyle::new(9.0).color(pal.text_muted);
+    let tick_style = TextStyle::new(12.0).color(pal.text_muted);
     for e in e_lo..=e_hi {
         let y = f.bottom() - f.h * t(libm::pow(10.0, f64::from(e)), y_lo, y_hi);
         if let Some(l) = line_path((f.x, y), (f.right(), y)) {
@@ -117,7 +120,7 @@ pub(crate) fn draw_loglog(canvas: &mut Canvas, state: &OrderingsView, lay: &Orde
     if let Some(l) = line_path((x, f.y), (x, f.bottom())) {
         canvas.stroke(&l, &Pen::new(pal.text_muted, 1.0).dashed(3.0, 3.0));
     }
-    let marker = TextStyle::new(9.0)
+    let marker = TextStyle::new(12.0)
         .color(pal.text_muted)
         .align(if x > f.x + 0.8 * f.w {
             Align::Right
@@ -130,7 +133,11 @@ pub(crate) fn draw_loglog(canvas: &mut Canvas, state: &OrderingsView, lay: &Orde
     draw_text(
         canvas,
         &format!("$n$ = {}", state.size()),
-        (x + dx, f.bottom() - 14.0),
+        // Above the "computing…" note while the series grows.
+        (
+            x + dx,
+            f.bottom() - if series.is_complete() { 16.0 } else { 34.0 },
+        ),
         &marker,
     );
 
@@ -162,9 +169,10 @@ pub(crate) fn draw_loglog(canvas: &mut Canvas, state: &OrderingsView, lay: &Orde
         }
     }
 
-    // Legend with exponents, top left inside the box.
-    let style = TextStyle::new(9.5).baseline(Baseline::Middle).halo(2.0);
-    let mut y = f.y + 11.0;
+    // Legend with exponents, top left inside the box: a row holds a
+    // raised exponent, so rows are a line and a half apart.
+    let style = TextStyle::new(12.0).baseline(Baseline::Middle).halo(2.0);
+    let mut y = f.y + 13.0;
     for k in 0..orderings {
         let color = ordering_color(pal, k);
         let x0 = f.x + 8.0;
@@ -178,7 +186,7 @@ pub(crate) fn draw_loglog(canvas: &mut Canvas, state: &OrderingsView, lay: &Orde
         }
         let name = series.orderings()[k].name();
         draw_text(canvas, name, (x0 + 19.0, y), &style);
-        let ex = x0 + 19.0 + text_width("landmarks-first", 9.5) + 8.0;
+        let ex = x0 + 19.0 + text_width("landmarks-first", 12.0) + 8.0;
         match series.exponent(k) {
             Some(p) => {
                 let s = draw_text(canvas, "∝ $n$", (ex, y), &style);
@@ -186,15 +194,15 @@ pub(crate) fn draw_loglog(canvas: &mut Canvas, state: &OrderingsView, lay: &Orde
                 draw_text(
                     canvas,
                     &crate::format::exponent(p),
-                    (right + 1.0, y - 4.0),
-                    &TextStyle::new(8.0).baseline(Baseline::Middle).halo(2.0),
+                    (right + 1.0, y - 5.0),
+                    &TextStyle::new(12.0).baseline(Baseline::Middle).halo(2.0),
                 );
             }
             None => {
                 draw_text(canvas, "…", (ex, y), &style.color(pal.text_muted));
             }
         }
-        y += 13.0;
+        y += LEGEND_ROW;
     }
     if !series.is_complete() {
         let done = series.points().len();
@@ -202,7 +210,7 @@ pub(crate) fn draw_loglog(canvas: &mut Canvas, state: &OrderingsView, lay: &Orde
             canvas,
             &format!("computing… {done} of {} sizes", series.sizes().len()),
             (f.right() - 6.0, f.bottom() - 8.0),
-            &TextStyle::new(9.0)
+            &TextStyle::new(12.0)
                 .color(with_opacity(pal.text_muted, 1.0))
                 .align(Align::Right)
                 .halo(2.0),

@@ -13,8 +13,8 @@ use super::view::{drawable, sigma_markup};
 use super::{SmootherView, Spring, SpringKind};
 
 const GAP: f32 = 7.0;
-const MAIN: f32 = 12.5;
-const NOTE: f32 = 10.5;
+const MAIN: f32 = 13.5;
+const NOTE: f32 = 12.0;
 
 struct Line {
     text: String,

@@ -4,20 +4,21 @@
 //! it was tried from.
 
 use crate::canvas::{
-    circle_path, cross, draw_outlined, draw_text, line_path, polyline_path, Align, Area, Baseline,
-    Canvas, Pen, TextStyle,
+    circle_path, cross, draw_outlined, draw_text, line_path, polyline_path, text_width, Align,
+    Area, Baseline, Canvas, Pen, TextStyle,
 };
 
 use super::{SmootherView, Trial};
 
-const TITLE: f32 = 11.5;
-const TICK: f32 = 9.5;
+const TITLE: f32 = 12.5;
+const TICK: f32 = 12.0;
+const INSET_TITLE: &str = "$J$ per LM trial";
 
 pub(crate) fn draw_inset(canvas: &mut Canvas, state: &SmootherView, area: Area) {
     let pal = canvas.palette();
     draw_text(
         canvas,
-        "$J$ per LM trial",
+        INSET_TITLE,
         (area.x, area.y + 1.0),
         &TextStyle::new(TITLE).baseline(Baseline::Top),
     );
@@ -100,11 +101,17 @@ pub(crate) fn draw_inset(canvas: &mut Canvas, state: &SmootherView, area: Area) 
             .color(pal.text_muted)
             .align(Align::Right)
             .baseline(Baseline::Top);
-        let text = match state.initial_cost.filter(|j| j.is_finite()) {
-            Some(j0) => format!("{} → {}", format_cost(j0), format_cost(cost)),
-            None => format_cost(cost),
-        };
-        draw_text(canvas, &text, (area.right(), area.y + 2.0), &style);
+        // "J₀ → J" when it fits beside the title, else the J it ended on.
+        let room = area.w - text_width(INSET_TITLE, TITLE) - 10.0;
+        let text = state
+            .initial_cost
+            .filter(|j| j.is_finite())
+            .map(|j0| format!("{} → {}", format_cost(j0), format_cost(cost)))
+            .filter(|t| text_width(t, style.size) <= room)
+            .unwrap_or_else(|| format_cost(cost));
+        if text_width(&text, style.size) <= room {
+            draw_text(canvas, &text, (area.right(), area.y + 2.0), &style);
+        }
     }
 
     draw_key(canvas, area, plot);
@@ -157,12 +164,21 @@ fn draw_axes(
     if let Some(axes) = polyline_path([(x0, plot.y), (x0, y0), (plot.right(), y0)]) {
         canvas.stroke(&axes, &rule);
     }
-    let step = match last_x {
-        0..=10 => 1,
-        11..=25 => 5,
-        26..=60 => 10,
-        _ => (last_x / 50).max(1) * 10,
-    };
+    // The smallest 1-2-5 step whose labels do not touch.
+    let per_trial = (x_of(last_x) - x_of(0)) / last_x as f32;
+    let room = text_width(&last_x.to_string(), TICK) + 8.0;
+    let step = [1, 2, 5]
+        .into_iter()
+        .cycle()
+        .scan(1usize, |decade, m| {
+            let s = m * *decade;
+            if m == 5 {
+                *decade *= 10;
+            }
+            Some(s)
+        })
+        .find(|&s| s as f32 * per_trial >= room || s >= last_x)
+        .unwrap_or(1);
     let x_style = TextStyle::new(TICK)
         .color(pal.text_muted)
         .align(Align::Center)

@@ -2,15 +2,15 @@
 //! that do not fit are left out), and the spring-tension ramp at the bottom.
 
 use crate::canvas::{
-    circle_path, diamond, draw_outlined, draw_text, line_path, pose_glyph, with_opacity, Area,
-    Baseline, Canvas, Pen, TextStyle,
+    circle_path, diamond, diamond_points, draw_text, line_path, pose_glyph_points, with_opacity,
+    Area, Baseline, Canvas, Pen, TextStyle,
 };
 
 use super::map::{dead_reckoning_pen, truth_pen, PRIOR_RING};
 use super::{SmootherView, SpringKind};
 
-const ROW: f32 = 17.0;
-const LABEL: f32 = 10.5;
+const ROW: f32 = 19.0;
+const LABEL: f32 = 12.0;
 const SAMPLE: f32 = 22.0;
 const RAMP_HEIGHT: f32 = 42.0;
 
@@ -132,8 +132,8 @@ fn sample(canvas: &mut Canvas, item: Item, ellipse_sigma: f64, at: (f32, f32, f3
     let segment = line_path((x + 1.0, y), (x + SAMPLE - 1.0, y));
     match item {
         Item::Estimate => {
-            if let Some(g) = pose_glyph((cx, y), (1.0, 0.0), 9.0) {
-                draw_outlined(canvas, &g, pal.estimate, pal.halo, 1.0);
+            if let Some(g) = pose_glyph_points((cx, y), (1.0, 0.0), 9.0) {
+                canvas.outlined_polygon(&g, pal.estimate, pal.halo, 1.0);
             }
             "estimate".to_string()
         }
@@ -158,9 +158,7 @@ fn sample(canvas: &mut Canvas, item: Item, ellipse_sigma: f64, at: (f32, f32, f3
             "false loop closure".to_string()
         }
         Item::Landmark => {
-            if let Some(d) = diamond((cx, y), 4.6) {
-                draw_outlined(canvas, &d, pal.landmark, pal.halo, 1.0);
-            }
+            canvas.outlined_polygon(&diamond_points((cx, y), 4.6), pal.landmark, pal.halo, 1.0);
             "landmark estimate".to_string()
         }
         Item::TrueLandmark => {
@@ -178,8 +176,8 @@ fn sample(canvas: &mut Canvas, item: Item, ellipse_sigma: f64, at: (f32, f32, f3
             format!("{}$σ$ covariance", trim_k(ellipse_sigma))
         }
         Item::Prior => {
-            if let Some(g) = pose_glyph((cx, y), (1.0, 0.0), 9.0) {
-                draw_outlined(canvas, &g, pal.estimate, pal.halo, 1.0);
+            if let Some(g) = pose_glyph_points((cx, y), (1.0, 0.0), 9.0) {
+                canvas.outlined_polygon(&g, pal.estimate, pal.halo, 1.0);
             }
             if let Some(ring) = circle_path((cx, y), PRIOR_RING) {
                 canvas.stroke(&ring, &Pen::new(pal.spring_calm, 1.25));
@@ -220,7 +218,7 @@ fn draw_ramp(canvas: &mut Canvas, area: Area) {
         let cell = Area::new(bar.x + i as f32, bar.y, 1.0, bar.h);
         canvas.fill_rect(cell, pal.residual(e));
     }
-    let tick = TextStyle::new(9.5)
+    let tick = TextStyle::new(12.0)
         .color(pal.text_muted)
         .align(crate::canvas::Align::Center)
         .baseline(Baseline::Top);

@@ -4,9 +4,9 @@
 use tiny_skia::ColorU8;
 
 use crate::canvas::{
-    circle_path, diamond, draw_outlined, draw_text, ellipse_path, line_path, polyline_path,
-    pose_glyph, residual_width, with_opacity, Align, Baseline, Canvas, Covariance2, Palette, Pen,
-    TextStyle, ViewTransform,
+    circle_path, diamond, diamond_points, draw_text, ellipse_path, polyline_path,
+    pose_glyph_points, residual_width, with_opacity, Align, Baseline, Canvas, Covariance2, Palette,
+    Pen, TextStyle, ViewTransform,
 };
 
 use super::layout::SmootherLayout;
@@ -84,9 +84,8 @@ pub(crate) fn draw_map(canvas: &mut Canvas, state: &SmootherView, lay: &Smoother
         draw_pose(canvas, p, view);
     }
     for &m in &state.landmarks {
-        if let Some(d) = diamond(view.to_css(m), 4.6) {
-            draw_outlined(canvas, &d, pal.landmark, pal.halo, 1.0);
-        }
+        let d = diamond_points(view.to_css(m), 4.6);
+        canvas.outlined_polygon(&d, pal.landmark, pal.halo, 1.0);
     }
     draw_scale_bar(canvas, lay);
 }
@@ -266,12 +265,9 @@ fn draw_spring(canvas: &mut Canvas, s: &Spring, view: &ViewTransform, quiet: f32
         canvas.segment(a, b, width + 7.0, with_opacity(pal.text, 0.14));
     }
     if s.kind == SpringKind::FalseClosure {
-        let Some(path) = line_path(a, b) else {
-            return;
-        };
         let halo = with_opacity(pal.false_closure, 0.16 * spring_opacity(s, quiet));
-        canvas.stroke(&path, &Pen::new(halo, width + 7.0));
-        canvas.stroke(&path, &Pen::new(color, width).dashed(7.0, 4.0));
+        canvas.segment(a, b, width + 7.0, halo);
+        canvas.dashed_segment((a, b), width, (7.0, 4.0), color);
         for end in [a, b] {
             dot(canvas, end, 0.5 * width + 1.2, color);
         }
@@ -284,8 +280,8 @@ fn draw_pose(canvas: &mut Canvas, p: &Pose, view: &ViewTransform) {
     let pal = canvas.palette();
     let at = view.to_css(p.position);
     let dir = view.heading_to_css(p.heading);
-    if let Some(g) = pose_glyph(at, dir, GLYPH) {
-        draw_outlined(canvas, &g, pal.estimate, pal.halo, 1.0);
+    if let Some(g) = pose_glyph_points(at, dir, GLYPH) {
+        canvas.outlined_polygon(&g, pal.estimate, pal.halo, 1.0);
     }
 }
 
@@ -321,7 +317,7 @@ fn draw_scale_bar(canvas: &mut Canvas, lay: &SmootherLayout) {
     } else {
         format!("{} cm", (metres * 100.0).round() as i64)
     };
-    let style = TextStyle::new(10.5)
+    let style = TextStyle::new(12.0)
         .color(pal.text_muted)
         .align(Align::Center)
         .baseline(Baseline::Alphabetic);

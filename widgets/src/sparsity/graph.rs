@@ -140,7 +140,7 @@ pub(crate) fn draw_graph(canvas: &mut Canvas, state: &SparsityView, lay: &Sparsi
             small || key || (clique && !crowd)
         })
         .collect();
-    let style = TextStyle::new(9.5)
+    let style = TextStyle::new(12.0)
         .baseline(Baseline::Middle)
         .align(Align::Center)
         .halo(2.0);

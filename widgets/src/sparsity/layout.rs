@@ -193,7 +193,7 @@ pub fn layout(state: &SparsityView, width_px: u32, height_px: u32, dpr: f32) -> 
     };
     let omega = MatrixArea::new(omega_area, (0..n).collect(), &dims, dpr);
     let l = MatrixArea::new(l_area, state.order().to_vec(), &dims, dpr);
-    let axis_labels = n > 0 && omega.smallest_block() >= 10.0;
+    let axis_labels = n > 0 && omega.smallest_block() >= 14.0;
 
     let legend_h = strip - 24.0;
     let legend = Area::new(PAD, strip_top, w - 2.0 * PAD, legend_h);

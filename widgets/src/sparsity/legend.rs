@@ -11,7 +11,7 @@ use super::{BlockKind, SparsityView};
 use crate::format::count;
 
 const TITLE_SIZE: f32 = 12.0;
-const LABEL: f32 = 10.5;
+const LABEL: f32 = 12.0;
 
 pub(crate) fn draw_titles(canvas: &mut Canvas, state: &SparsityView, lay: &SparsityLayout) {
     let pal = canvas.palette();

@@ -120,7 +120,7 @@ pub(crate) fn draw_axes(canvas: &mut Canvas, state: &SparsityView, m: &MatrixAre
     let hovered = hovered_variables(state);
     let current = state.highlighted().map(|c| c.variable);
     if labels {
-        let style = TextStyle::new(9.0)
+        let style = TextStyle::new(12.0)
             .color(pal.text_muted)
             .align(Align::Center)
             .baseline(Baseline::Middle);
@@ -312,7 +312,7 @@ fn draw_l_readouts(canvas: &mut Canvas, state: &SparsityView, m: &MatrixArea) {
         let (size, color) = if i == 0 {
             (12.0, pal.text)
         } else {
-            (10.5, pal.text_muted)
+            (12.0, pal.text_muted)
         };
         let style = TextStyle::new(size)
             .color(color)
@@ -320,6 +320,6 @@ fn draw_l_readouts(canvas: &mut Canvas, state: &SparsityView, m: &MatrixArea) {
             .baseline(Baseline::Top)
             .halo(2.0);
         draw_text(canvas, line, (x, y), &style);
-        y += if i == 0 { 17.0 } else { 14.5 };
+        y += if i == 0 { 17.0 } else { 16.0 };
     }
 }

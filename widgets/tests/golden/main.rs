@@ -103,6 +103,27 @@ fn cached_frames_equal_full_renders() {
     assert_eq!(checked, 11);
 }
 
+/// Every label every figure draws, in every case, is at least
+/// [`MIN_TEXT_PX`] CSS pixels (the primitives' own cases under `canvas/`
+/// aside: they test the text drawing itself).
+#[test]
+fn no_figure_text_is_below_12_css_px() {
+    use springs_widgets::canvas::{smallest_text_drawn, MIN_TEXT_PX};
+    let mut drew_text = 0;
+    let small: Vec<String> = cases::all()
+        .filter(|c| !c.name.starts_with("canvas/"))
+        .filter_map(|c| {
+            let (_, smallest) = smallest_text_drawn(c.draw);
+            drew_text += usize::from(smallest.is_some());
+            smallest
+                .filter(|&s| s < MIN_TEXT_PX)
+                .map(|s| format!("{}: a label at {s} CSS px", c.name))
+        })
+        .collect();
+    assert!(drew_text > 20, "only {drew_text} cases drew text");
+    assert!(small.is_empty(), "{}", small.join("\n"));
+}
+
 #[test]
 fn incremental() {
     check(cases::incremental::CASES);
