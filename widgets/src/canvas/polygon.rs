@@ -88,10 +88,19 @@ pub(crate) fn fill_outlined_polygon(
     let data = pixmap.data_mut();
     for y in y0..=y1 {
         let cy = y as f32 + 0.5;
+        // Where the row crosses the outline, once a row (crossing test).
+        let mut crossings = [0.0f32; MAX_CORNERS];
+        let mut m = 0;
+        for &(p, u, len) in &edges[..n] {
+            let qy = p.1 + len * u.1;
+            if (p.1 > cy) != (qy > cy) {
+                crossings[m] = p.0 + (cy - p.1) / (qy - p.1) * (len * u.0);
+                m += 1;
+            }
+        }
         for x in x0..=x1 {
             let cx = x as f32 + 0.5;
             let mut d2 = f32::INFINITY;
-            let mut inside = false;
             for &(p, u, len) in &edges[..n] {
                 let (px, py) = (cx - p.0, cy - p.1);
                 let mut t = px * u.0 + py * u.1;
@@ -105,13 +114,11 @@ pub(crate) fn fill_outlined_polygon(
                 if e2 < d2 {
                     d2 = e2;
                 }
-                // Crossing test on the edge from p to p + len·u.
-                let qy = p.1 + len * u.1;
-                if (p.1 > cy) != (qy > cy) {
-                    let at = p.0 + (cy - p.1) / (qy - p.1) * (len * u.0);
-                    if cx < at {
-                        inside = !inside;
-                    }
+            }
+            let mut inside = false;
+            for &at in &crossings[..m] {
+                if cx < at {
+                    inside = !inside;
                 }
             }
             let d = d2.sqrt();

@@ -115,17 +115,29 @@ pub(crate) fn fill_capsule(
 }
 
 /// Premultiplied source-over of the straight colour `src` at coverage
-/// `cov8` (0–255): `dst = src·α + dst·(1 − α)`, α = alpha·coverage.
+/// `cov8` (0–255): `dst = src·α + dst·(1 − α)`, α = alpha·coverage, each
+/// product rounded as [`div255`] rounds it. Two channels per multiply
+/// (red and blue, green and alpha, in 16-bit lanes of a `u32`): the same
+/// bytes as channel by channel, with half the multiplies.
 #[inline(always)]
 pub(super) fn blend(dst: &mut [u8], src: [u32; 4], cov8: u32) {
     let alpha = div255(src[3] * cov8);
     let keep = 255 - alpha;
     if let [r, g, b, a] = dst {
-        *r = (div255(src[0] * alpha) + div255(u32::from(*r) * keep)) as u8;
-        *g = (div255(src[1] * alpha) + div255(u32::from(*g) * keep)) as u8;
-        *b = (div255(src[2] * alpha) + div255(u32::from(*b) * keep)) as u8;
-        *a = (alpha + div255(u32::from(*a) * keep)) as u8;
+        let ink = div255_lanes((src[0] | (src[2] << 16)) * alpha)
+            + div255_lanes((u32::from(*r) | (u32::from(*b) << 16)) * keep);
+        let rest = div255_lanes((src[1] | (255 << 16)) * alpha)
+            + div255_lanes((u32::from(*g) | (u32::from(*a) << 16)) * keep);
+        (*r, *b) = (ink as u8, (ink >> 16) as u8);
+        (*g, *a) = (rest as u8, (rest >> 16) as u8);
     }
+}
+
+/// [`div255`] in each 16-bit lane of `v` (each lane ≤ 255²).
+#[inline(always)]
+fn div255_lanes(v: u32) -> u32 {
+    let t = v + 0x0080_0080;
+    ((t + ((t >> 8) & 0x00FF_00FF)) >> 8) & 0x00FF_00FF
 }
 
 /// `round(v / 255)` for `v ≤ 255²`.

@@ -58,6 +58,15 @@ impl Metric {
         }
     }
 
+    /// The header where [`Metric::title`] does not fit its column.
+    fn short_title(self) -> &'static str {
+        match self {
+            Metric::Fill => "fill",
+            Metric::Time => "time",
+            m => m.title(),
+        }
+    }
+
     fn value(self, row: &OrderingRow) -> Option<f64> {
         match self {
             Metric::NnzL => Some(row.counts.nnz_l as f64),
@@ -110,7 +119,12 @@ pub(crate) fn draw_bars(canvas: &mut Canvas, state: &OrderingsView, lay: &Orderi
 
     for (c, metric) in METRICS.iter().enumerate() {
         let x = t.x + lay.names + c as f32 * col_w;
-        draw_text(canvas, metric.title(), (x, t.y + HEADER - 9.0), &head);
+        let title = if text_width(metric.title(), head.size) <= col_w - 6.0 {
+            metric.title()
+        } else {
+            metric.short_title()
+        };
+        draw_text(canvas, title, (x, t.y + HEADER - 9.0), &head);
     }
     if let Some(rule) = line_path((t.x, t.y + HEADER - 2.0), (t.right(), t.y + HEADER - 2.0)) {
         canvas.stroke(&rule, &Pen::new(pal.rule, 0.8));

@@ -43,13 +43,20 @@ pub fn render_orderings(state: &OrderingsView, width_px: u32, height_px: u32, dp
 fn draw_title(canvas: &mut Canvas, state: &OrderingsView, lay: &OrderingsLayout) {
     let s = state.structure();
     let nnz_omega = state.rows().first().map_or(0, |r| r.counts.nnz_omega);
-    let text = format!(
-        "{}: {} variables, {} unknowns · nnz(Ω) = {}",
-        state.problem().title(),
-        count(s.num_variables() as u64),
-        count(s.total_dim() as u64),
-        count(nnz_omega as u64)
-    );
+    let (name, nnz) = (state.problem().title(), count(nnz_omega as u64));
+    let vars = count(s.num_variables() as u64);
+    // Longest first; a narrow figure drops the unknowns, then the variables.
+    let text = [
+        format!(
+            "{name}: {vars} variables, {} unknowns · nnz(Ω) = {nnz}",
+            count(s.total_dim() as u64)
+        ),
+        format!("{name}: {vars} variables · nnz(Ω) = {nnz}"),
+        format!("{name} · nnz(Ω) = {nnz}"),
+    ]
+    .into_iter()
+    .find(|t| crate::canvas::text_width(t, 12.0) <= lay.title.w)
+    .unwrap_or_else(|| format!("{name} · nnz(Ω) = {nnz}"));
     crate::sparsity::fit_text(
         canvas,
         &text,

@@ -12,7 +12,7 @@ use super::{SmootherView, SpringKind};
 const ROW: f32 = 19.0;
 const LABEL: f32 = 12.0;
 const SAMPLE: f32 = 22.0;
-const RAMP_HEIGHT: f32 = 42.0;
+const RAMP_HEIGHT: f32 = 44.0;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Item {
@@ -235,6 +235,6 @@ fn draw_ramp(canvas: &mut Canvas, area: Area) {
                 &Pen::new(pal.text_muted, 1.0).with_cap(tiny_skia::LineCap::Butt),
             );
         }
-        draw_text(canvas, &label, (x, bar.bottom() + 4.0), &tick);
+        draw_text(canvas, &label, (x, bar.bottom() + 6.0), &tick);
     }
 }
