@@ -58,6 +58,15 @@ impl Metric {
         }
     }
 
+    /// The header where [`Metric::title`] does not fit its column.
+    fn short_title(self) -> &'static str {
+        match self {
+            Metric::Fill => "fill",
+            Metric::Time => "time",
+            m => m.title(),
+        }
+    }
+
     fn value(self, row: &OrderingRow) -> Option<f64> {
         match self {
             Metric::NnzL => Some(row.counts.nnz_l as f64),
@@ -104,13 +113,18 @@ pub(crate) fn draw_bars(canvas: &mut Canvas, state: &OrderingsView, lay: &Orderi
         .baseline(Baseline::Alphabetic);
     let name_style = TextStyle::new(LABEL).baseline(Baseline::Middle);
     let number = TextStyle::new(LABEL).baseline(Baseline::Middle);
-    let note = TextStyle::new(9.0)
+    let note = TextStyle::new(12.0)
         .color(pal.text_muted)
         .baseline(Baseline::Top);
 
     for (c, metric) in METRICS.iter().enumerate() {
         let x = t.x + lay.names + c as f32 * col_w;
-        draw_text(canvas, metric.title(), (x, t.y + HEADER - 9.0), &head);
+        let title = if text_width(metric.title(), head.size) <= col_w - 6.0 {
+            metric.title()
+        } else {
+            metric.short_title()
+        };
+        draw_text(canvas, title, (x, t.y + HEADER - 9.0), &head);
     }
     if let Some(rule) = line_path((t.x, t.y + HEADER - 2.0), (t.right(), t.y + HEADER - 2.0)) {
         canvas.stroke(&rule, &Pen::new(pal.rule, 0.8));
@@ -134,7 +148,7 @@ pub(crate) fn draw_bars(canvas: &mut Canvas, state: &OrderingsView, lay: &Orderi
                 .iter()
                 .map(|rw| text_width(&metric.text(rw), LABEL))
                 .fold(0.0f32, f32::max);
-            let room = (col_w - widest - 12.0).max(8.0);
+            let room = (col_w - widest - 18.0).max(8.0);
             let max = rows
                 .iter()
                 .filter_map(|rw| metric.value(rw))
@@ -154,7 +168,8 @@ pub(crate) fn draw_bars(canvas: &mut Canvas, state: &OrderingsView, lay: &Orderi
             };
             draw_text(canvas, &metric.text(row), (label_x, y_mid), &number);
             if let Some(n) = metric.note(row) {
-                if row_h >= 30.0 {
+                // Only where it fits its column (a narrow table drops it).
+                if row_h >= 30.0 && text_width(&n, note.size) <= col_w - 4.0 {
                     draw_text(canvas, &n, (x, y_mid + 0.5 * bar_h + 3.0), &note);
                 }
             }
