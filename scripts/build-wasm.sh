@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Builds the figures' WebAssembly package into web/pkg/ (git-ignored):
 #   springs-wasm for wasm32 with the `figures` profile (release, LTO, one
-#   codegen unit, opt-level "z": see the root Cargo.toml) → wasm-bindgen
-#   --target web → wasm-opt -Oz (only when npm's binaryen is installed) →
-#   prints the .wasm size.
+#   codegen unit, opt-level "z": see the root Cargo.toml), twice: the
+#   chapter's figures (springs_wasm*) and the incremental figure
+#   (springs_incremental*) → wasm-bindgen --target web → wasm-opt -O1 (only
+#   when npm's binaryen is installed) → prints each .wasm's size (the
+#   chapter's is the page's download: issue 19 keeps it ≤ 401,650 B gzipped).
 # Installs what is missing (scripts/wasm-tools.sh): the wasm32 target, and
 # wasm-bindgen-cli at exactly the version Cargo.lock pins.
 set -euo pipefail
@@ -14,33 +16,44 @@ say() { printf '[build-wasm] %s\n' "$*"; }
 
 bash scripts/wasm-tools.sh
 
-say "cargo build -p springs-wasm --profile figures --target wasm32-unknown-unknown"
-cargo build -p springs-wasm --profile figures --target wasm32-unknown-unknown
-
-# Generate beside, then swap, so a running server never sees half a package.
+# One crate, two modules (wasm/Cargo.toml's features): the chapter's four
+# figures, and the incremental figure beyond the chapter, which only its
+# element loads. MODULE FEATURE: build, bind and shrink one into $stage.
 stage="${CARGO_TARGET_DIR:-target}/springs-pkg"
 rm -rf "$stage"
-wasm-bindgen --target web --out-dir "$stage" \
-  "${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/figures/springs_wasm.wasm"
-
-wasm=$stage/springs_wasm_bg.wasm
-if [ -x node_modules/.bin/wasm-opt ]; then
-  # npm's binaryen (Debian's wasm-opt 108 breaks these modules: not used).
-  # -Oz --converge: 1 % smaller than -O3 gzipped, no slower in the figures.
-  # --enable-simd: the build uses simd128 (.cargo/config.toml).
-  say "wasm-opt -Oz --converge (npm binaryen $(node_modules/.bin/wasm-opt --version | awk '{ print $3 }'))"
-  node_modules/.bin/wasm-opt -Oz --converge \
-    --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
-    --enable-mutable-globals --enable-reference-types --enable-multivalue \
-    --enable-simd \
-    "$wasm" -o "$wasm.opt"
-  mv "$wasm.opt" "$wasm"
-fi
+module() {
+  say "cargo build -p springs-wasm --profile figures --target wasm32-unknown-unknown --no-default-features --features $2"
+  cargo build -p springs-wasm --profile figures --target wasm32-unknown-unknown \
+    --no-default-features --features "$2"
+  # Generate beside, then swap, so a running server never sees half a package.
+  wasm-bindgen --target web --out-dir "$stage" --out-name "$1" \
+    "${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/figures/springs_wasm.wasm"
+  local wasm=$stage/$1_bg.wasm
+  if [ -x node_modules/.bin/wasm-opt ]; then
+    # npm's binaryen (Debian's wasm-opt 108 breaks these modules: not used).
+    # -O1, not -Oz: LLVM has already optimised for size, and on the chapter's
+    # module (gzip -9) -Oz --converge was 1.0 KB larger than no pass at all
+    # and took 8 minutes; -O1 is 3.0 KB smaller than no pass, in seconds.
+    # It also strips the names section (230 KB raw).
+    # --enable-simd: the build uses simd128 (.cargo/config.toml).
+    say "wasm-opt -O1 (npm binaryen $(node_modules/.bin/wasm-opt --version | awk '{ print $3 }')) $1"
+    node_modules/.bin/wasm-opt -O1 \
+      --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
+      --enable-mutable-globals --enable-reference-types --enable-multivalue \
+      --enable-simd \
+      "$wasm" -o "$wasm.opt"
+    mv "$wasm.opt" "$wasm"
+  fi
+}
+module springs_wasm chapter
+module springs_incremental incremental
 
 rm -rf web/pkg
 mv "$stage" web/pkg
-wasm=web/pkg/springs_wasm_bg.wasm
-raw=$(wc -c <"$wasm")
-gz=$(gzip -9 -c "$wasm" | wc -c)
-printf '[build-wasm] %s: %d bytes raw (%d KiB), %d bytes gzipped (%d KiB)\n' \
-  "$wasm" "$raw" $((raw / 1024)) "$gz" $((gz / 1024))
+for name in springs_wasm springs_incremental; do
+  wasm=web/pkg/${name}_bg.wasm
+  raw=$(wc -c <"$wasm")
+  gz=$(gzip -9 -c "$wasm" | wc -c)
+  printf '[build-wasm] %s: %d bytes raw (%d KiB), %d bytes gzipped (%d KiB)\n' \
+    "$wasm" "$raw" $((raw / 1024)) "$gz" $((gz / 1024))
+done

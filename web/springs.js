@@ -50,7 +50,8 @@ const shared = import('./js/wasm.js').then((w) => {
 import('./pkg/springs_wasm.js').catch(() => {}); // wasm.js imports it (and reports a failure)
 // Every module under js/ but the elements' and the worker: w15.1's first.
 for (const path of ['./js/figure.js', './js/startup.js', './js/guard.js', './js/canvas.js', './js/dom.js', './js/input.js',
-  './js/style.js', './js/theme.js', './js/announce.js', './js/graph-file.js', './js/presets.js', './js/visible.js']) {
+  './js/style.js', './js/theme.js', './js/announce.js', './js/graph-file.js', './js/presets.js', './js/visible.js',
+  './js/wasm-incremental.js']) {
   import(path).catch(() => {}); // a failure is reported by the element modules that import it
 }
 for (const [tag, path, name] of [

@@ -24,6 +24,7 @@ pub mod optimizer;
 pub mod ordering;
 #[cfg(feature = "serde")]
 pub mod serialize;
+pub mod sort;
 pub mod symbolic;
 pub mod variables;
 

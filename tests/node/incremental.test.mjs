@@ -1,13 +1,26 @@
 // Loads the built package (web/pkg, from scripts/build-wasm.sh) in Node and
 // drives the incremental figure (beyond the chapter) through the same API
-// the page uses: one pose per step, times measured here and handed in.
+// the page uses: one pose per step, times measured here and handed in. The
+// figure is its own module (springs_incremental); w15.1's, for comparison,
+// is the chapter's (springs_wasm).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 
 const pkg = new URL('../../web/pkg/', import.meta.url);
-const { initSync, Incremental, Smoother } = await import(new URL('springs_wasm.js', pkg));
-const { memory } = initSync({ module: readFileSync(new URL('springs_wasm_bg.wasm', pkg)) });
+const incrementalModule = await import(new URL('springs_incremental.js', pkg));
+const { initSync, Incremental } = incrementalModule;
+const { memory } = initSync({ module: readFileSync(new URL('springs_incremental_bg.wasm', pkg)) });
+const chapter = await import(new URL('springs_wasm.js', pkg));
+chapter.initSync({ module: readFileSync(new URL('springs_wasm_bg.wasm', pkg)) });
+const { Smoother } = chapter;
+
+test('the chapter\'s module does not carry the incremental figure, nor the other way round', () => {
+  assert.equal(chapter.Incremental, undefined);
+  assert.equal(Smoother.name, 'Smoother');
+  const own = Object.keys(incrementalModule);
+  assert.ok(!own.includes('Smoother') && !own.includes('Sparsity'), own.join(', '));
+});
 
 /** One tick as the page does it: the update and a batch re-solve, each timed. */
 function tick(f) {

@@ -25,24 +25,42 @@
 //! run the figures inside wasm (Node, `tests/node_selfcheck.rs`), and
 //! tests/node runs this API itself.
 
+#[cfg(feature = "chapter")]
 mod back_ends;
+// The incremental module alone uses a few of its checks.
+#[cfg_attr(not(feature = "chapter"), allow(dead_code))]
 mod error;
 mod frame;
+#[cfg(feature = "chapter")]
 mod graph_file;
+#[cfg(feature = "incremental")]
 mod incremental;
+#[cfg(feature = "chapter")]
 mod kernels;
+#[cfg(feature = "chapter")]
 mod orderings;
 mod panic_hook;
+#[cfg(feature = "chapter")]
 mod seed;
+#[cfg(feature = "chapter")]
 mod smoother;
+#[cfg(feature = "chapter")]
 mod sparsity;
 
+#[cfg(feature = "chapter")]
 pub use back_ends::BackEndEntry;
+#[cfg(feature = "chapter")]
 pub use graph_file::GraphFile;
+#[cfg(feature = "incremental")]
 pub use incremental::Incremental;
+#[cfg(feature = "chapter")]
 pub use kernels::Kernels;
+#[cfg(feature = "chapter")]
 pub use orderings::Orderings;
 pub use panic_hook::{describe as describe_panic, last_panic};
+#[cfg(feature = "chapter")]
 pub use seed::draw_seed;
+#[cfg(feature = "chapter")]
 pub use smoother::Smoother;
+#[cfg(feature = "chapter")]
 pub use sparsity::Sparsity;

@@ -43,7 +43,7 @@
 //   measured then (`#drawNow`); then `data-ready` is set, `springs-ready`
 //   fires, and the next figure gets its turn once `started()` has settled.
 
-import { springs, loadWasm } from './wasm.js';
+import { springs, chapterWasm } from './wasm.js';
 import { startFigure } from './startup.js';
 import { guarded, wasmFailure } from './guard.js';
 import { CanvasSize, paint } from './canvas.js';
@@ -58,6 +58,8 @@ const messageOf = (e) => e?.message ?? String(e);
 
 
 export class SpringsFigure extends HTMLElement {
+  /** The wasm module the figure is made from (wasm.js): the chapter's, unless the element names its own. */
+  static wasm = chapterWasm;
   /** The attributes the wasm figure is made from: a change makes a new one (w15.1: scene, seed). */
   static madeFrom = [];
   /** The element's own CSS, after the shared rules. */
@@ -190,7 +192,7 @@ export class SpringsFigure extends HTMLElement {
     try {
       let exports;
       try {
-        if (this.#hadTurn) exports = await loadWasm();
+        if (this.#hadTurn) exports = await this.constructor.wasm.load();
         else ({ exports, done } = await startFigure(this));
         this.#hadTurn = true;
       } catch (e) {

@@ -9,7 +9,8 @@
 // Rust owns the numbers, the sentences and the pixels; this file owns the
 // controls, the readouts and the pace (figure.js the rest).
 
-import { SpringsFigure, springs } from './figure.js';
+import { SpringsFigure } from './figure.js';
+import { incremental, incrementalWasm } from './wasm-incremental.js';
 import { walkKeys, namePointed, onKeys } from './input.js';
 import { h, setText, readout, group, caption, row, setHint } from './dom.js';
 
@@ -45,6 +46,7 @@ function parseSpeed(value) {
 
 export class SpringsIncremental extends SpringsFigure {
   static observedAttributes = ['speed'];
+  static wasm = incrementalWasm;
   static style = STYLE;
   static label = 'Rusty drives the Apartment one pose per step: the map so far, the Bayes tree with the cliques each step re-eliminates lit, and the time of each incremental update against a batch re-solve. Focus and use the arrow keys to name the cliques; Space plays or pauses, S steps.';
   static announced = ['step', 'reeliminated', 'ms-step'];
@@ -52,7 +54,7 @@ export class SpringsIncremental extends SpringsFigure {
   speed = DEFAULT_SPEED;
 
   create() {
-    return new springs.Incremental();
+    return new incremental.Incremental();
   }
 
   apply(name, value) {

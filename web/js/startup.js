@@ -8,7 +8,6 @@
 // most PENDING_WAIT_MS after navigation, so a module that fails to load does
 // not hold the others).
 
-import { loadWasm } from './wasm.js';
 
 /** "Near" the screen: within this fraction of its height above or below. */
 const NEAR = 0.5;
@@ -161,7 +160,7 @@ class StartOrder {
 const order = new StartOrder();
 
 /**
- * A figure's start: the page's one wasm instance, and the figure's turn.
+ * A figure's start: its wasm module's one instance (`el.constructor.wasm`), and the figure's turn.
  * Resolves to `{ exports, done }`: call `done()` once the first frame is
  * drawn (or there was nothing to draw: a hidden figure), and the next figure
  * starts. If the wasm failed to load, the turn is given back and the failure
@@ -169,7 +168,7 @@ const order = new StartOrder();
  */
 export async function startFigure(el) {
   const [loaded, done] = await Promise.all([
-    loadWasm().then((exports) => {
+    el.constructor.wasm.load().then((exports) => {
       order.measureUnreported();
       return { exports };
     }, (error) => ({ error })),

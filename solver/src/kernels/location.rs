@@ -259,7 +259,9 @@ impl Location {
                 }
             }
         }
-        minima.sort_by(f64::total_cmp);
+        // Unstable is the same order here (total_cmp ties are equal bits)
+        // and a smaller copy of the sort in the figures' wasm (crate::sort).
+        minima.sort_unstable_by(f64::total_cmp);
         minima
     }
 

@@ -113,11 +113,12 @@ pub fn schur_marginalize(
             links: Vec::new(),
         })
         .collect();
-    let victim_of: BTreeMap<usize, usize> = eliminated
-        .iter()
-        .enumerate()
-        .map(|(i, &m)| (m, i))
-        .collect();
+    // Inserted one by one: `collect` into a BTreeMap sorts first, one more
+    // copy of the stable sort in the figures' wasm (crate::sort).
+    let mut victim_of: BTreeMap<usize, usize> = BTreeMap::new();
+    for (i, &m) in eliminated.iter().enumerate() {
+        victim_of.insert(m, i);
+    }
     for (&(a, c), block) in &all {
         match (gone[a], gone[c]) {
             (false, false) => {

@@ -1,5 +1,6 @@
 //! Orders that read only the keys: all variables of one kind, then the next.
 
+use crate::sort::sort_indices_by;
 use crate::symbolic::GraphStructure;
 use crate::variables::VarKind;
 
@@ -8,7 +9,8 @@ use crate::variables::VarKind;
 pub(crate) fn kinds_in_turn(s: &GraphStructure, ranks: [VarKind; 3]) -> Vec<usize> {
     let rank = |kind: VarKind| ranks.iter().position(|&k| k == kind).unwrap_or(ranks.len());
     let mut ids: Vec<usize> = (0..s.num_variables()).collect();
-    ids.sort_by_key(|&v| (rank(s.kind(v)), s.keys[v].index(), v));
+    let key = |v: usize| (rank(s.kind(v)), s.keys[v].index(), v);
+    sort_indices_by(&mut ids, &mut |a, b| key(a).cmp(&key(b)));
     ids
 }
 

@@ -5,6 +5,7 @@
 //! factor, by landmark index); then scalars by index. Variables no factor
 //! touches were never met, and go last in id order.
 
+use crate::sort::sort_indices_by;
 use crate::symbolic::GraphStructure;
 use crate::variables::VarKind;
 
@@ -21,7 +22,7 @@ pub(crate) fn chronological(s: &GraphStructure) -> Vec<usize> {
     let touched = |v: usize| first_factor[v] != usize::MAX;
     let mut ids: Vec<usize> = (0..n).collect();
     // Key: (group, time, index, id); group 3 = never touched.
-    ids.sort_by_key(|&v| {
+    let key = |v: usize| {
         let index = s.keys[v].index();
         match (touched(v), s.kind(v)) {
             (false, _) => (3, 0, 0, v),
@@ -29,7 +30,8 @@ pub(crate) fn chronological(s: &GraphStructure) -> Vec<usize> {
             (true, VarKind::Landmark) => (1, first_factor[v], index, v),
             (true, VarKind::Scalar) => (2, index, 0, v),
         }
-    });
+    };
+    sort_indices_by(&mut ids, &mut |a, b| key(a).cmp(&key(b)));
     ids
 }
 

@@ -1,6 +1,7 @@
 //! The map: truth, dead reckoning, ellipses, springs, poses and landmarks,
 //! back to front, and a scale bar.
 
+use springs_solver::sort::sort_indices_by;
 use tiny_skia::ColorU8;
 
 use crate::canvas::{
@@ -197,7 +198,7 @@ fn spring_order(state: &SmootherView) -> Vec<usize> {
         };
         (rank(s.kind), e)
     };
-    order.sort_by(|&a, &b| {
+    sort_indices_by(&mut order, &mut |a, b| {
         let (ka, kb) = (key(a), key(b));
         ka.0.cmp(&kb.0).then(ka.1.total_cmp(&kb.1)).then(a.cmp(&b))
     });

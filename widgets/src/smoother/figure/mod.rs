@@ -80,6 +80,7 @@ use std::fmt::Write as _;
 
 use springs_scenes::apartment::{ApartmentConfig, FloorPlan, DEFAULT_SEED};
 use springs_scenes::scene::Scene;
+use springs_solver::sort::sort_indices_by;
 use springs_solver::Kernel;
 use tiny_skia::Pixmap;
 
@@ -388,7 +389,7 @@ impl SmootherFigure {
             return None;
         }
         let mut ranked: Vec<usize> = (0..errors.len()).collect();
-        ranked.sort_by(|&a, &b| errors[b].total_cmp(&errors[a]));
+        sort_indices_by(&mut ranked, &mut |a, b| errors[b].total_cmp(&errors[a]));
         let n = ranked.len() as i64;
         let next = match self
             .selected
