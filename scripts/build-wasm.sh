@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Builds the figures' WebAssembly package into web/pkg/ (git-ignored):
 #   springs-wasm for wasm32 with the `figures` profile (release, LTO, one
-#   codegen unit, opt-level "z": see the root Cargo.toml), twice: the
-#   chapter's figures (springs_wasm*) and the incremental figure
-#   (springs_incremental*) → wasm-bindgen --target web → wasm-opt -O1 (only
+#   codegen unit, opt-level "z": see the root Cargo.toml), three times: the
+#   chapter's figures (springs_wasm*), the incremental figure
+#   (springs_incremental*) and w15.1's file reader (springs_files*) → wasm-bindgen --target web → wasm-opt -O1 (only
 #   when npm's binaryen is installed) → prints each .wasm's size (the
 #   chapter's is the page's download: issue 19 keeps it ≤ 401,650 B gzipped).
 # Installs what is missing (scripts/wasm-tools.sh): the wasm32 target, and
@@ -16,9 +16,10 @@ say() { printf '[build-wasm] %s\n' "$*"; }
 
 bash scripts/wasm-tools.sh
 
-# One crate, two modules (wasm/Cargo.toml's features): the chapter's four
-# figures, and the incremental figure beyond the chapter, which only its
-# element loads. MODULE FEATURE: build, bind and shrink one into $stage.
+# One crate, three modules (wasm/Cargo.toml's features): the chapter's four
+# figures; the incremental figure beyond the chapter, which only its element
+# loads; w15.1's files (a reader's file, an author's graph object), which only
+# w15.1's worker loads. MODULE FEATURE: build, bind and shrink one into $stage.
 stage="${CARGO_TARGET_DIR:-target}/springs-pkg"
 rm -rf "$stage"
 module() {
@@ -47,10 +48,11 @@ module() {
 }
 module springs_wasm chapter
 module springs_incremental incremental
+module springs_files files
 
 rm -rf web/pkg
 mv "$stage" web/pkg
-for name in springs_wasm springs_incremental; do
+for name in springs_wasm springs_incremental springs_files; do
   wasm=web/pkg/${name}_bg.wasm
   raw=$(wc -c <"$wasm")
   gz=$(gzip -9 -c "$wasm" | wc -c)

@@ -11,7 +11,11 @@ import { readFileSync } from 'node:fs';
 const pkg = new URL('../../web/pkg/', import.meta.url);
 const springs = await import(new URL('springs_wasm.js', pkg));
 springs.initSync({ module: readFileSync(new URL('springs_wasm_bg.wasm', pkg)) });
-const { Smoother, Sparsity, Orderings, Kernels, GraphFile } = springs;
+const { Smoother, Sparsity, Orderings, Kernels } = springs;
+// w15.1's worker's module: the reader's file.
+const files = await import(new URL('springs_files.js', pkg));
+files.initSync({ module: readFileSync(new URL('springs_files_bg.wasm', pkg)) });
+const { GraphFile } = files;
 
 const WRONG = [
   [5, 'the number 5'],

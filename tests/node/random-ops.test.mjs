@@ -16,7 +16,13 @@ import { readFileSync } from 'node:fs';
 const pkg = new URL('../../web/pkg/', import.meta.url);
 const springs = await import(new URL('springs_wasm.js', pkg));
 const { memory } = springs.initSync({ module: readFileSync(new URL('springs_wasm_bg.wasm', pkg)) });
-const { Smoother, Sparsity, Orderings, Kernels, GraphFile } = springs;
+const { Smoother, Sparsity, Orderings, Kernels } = springs;
+// w15.1's worker's module (its own memory, watched too).
+const files = await import(new URL('springs_files.js', pkg));
+const filesMemory = files.initSync({ module: readFileSync(new URL('springs_files_bg.wasm', pkg)) }).memory;
+const { GraphFile } = files;
+/** Both modules' memory, bytes. */
+const memoryBytes = () => memory.buffer.byteLength + filesMemory.buffer.byteLength;
 
 const SEED = (process.env.SPRINGS_SEED ? Number(process.env.SPRINGS_SEED) : 20261215) >>> 0;
 const OPS = Number(process.env.SPRINGS_OPS ?? 10_000);
@@ -291,6 +297,11 @@ test(`${OPS} random UI operations: refusals, never a trap; memory stops growing`
   // The heaviest valid states first, so warm-up holds the run's peak
   // allocations: the largest frames and the largest w15.3 problem.
   for (const fig of Object.values(live)) fig.render(MAX_W, MAX_H, 8);
+  // A remade file lives beside the old one for a moment; in the files
+  // module's own memory, nothing else's peak leaves room for it.
+  const spare = figures.graphFile.make();
+  spare.render(MAX_W, MAX_H, 8);
+  spare.free();
   live.orderings.set_size(500); // the default size, and the largest the ops pick
   for (let k = 0; k < live.orderings.count; k++) live.orderings.prepare(k);
   while (live.orderings.advance_agreement());
@@ -300,11 +311,11 @@ test(`${OPS} random UI operations: refusals, never a trap; memory stops growing`
   const start = performance.now();
   let warm = 0;
   for (let i = 0; i < OPS; i++) {
-    if (i === WARMUP) warm = memory.buffer.byteLength;
+    if (i === WARMUP) warm = memoryBytes();
     once(i);
   }
   const seconds = (performance.now() - start) / 1000;
-  const end = memory.buffer.byteLength;
+  const end = memoryBytes();
   const calls = Object.values(tally).reduce((s, [c]) => s + c, 0);
   const refused = Object.values(tally).reduce((s, [, r]) => s + r, 0);
   console.log(`# ${calls} operations in ${seconds.toFixed(1)} s: ${(calls / seconds).toFixed(0)} ops/s, ${refused} refused with a message, 0 traps`);
@@ -333,7 +344,7 @@ test(`per-event calls leak nothing: ${EVENTS} hovers, readouts and refusals`, ()
     () => k.render(10000, 1, 1), () => Kernels.format(uniform(-1e6, 1e6)),
   ];
   for (let i = 0; i < 2 * calls.length; i++) try { calls[i % calls.length](); } catch {} // warm
-  const before = memory.buffer.byteLength;
+  const before = memoryBytes();
   let refused = 0;
   const start = performance.now();
   for (let i = 0; i < EVENTS; i++) {
@@ -344,7 +355,7 @@ test(`per-event calls leak nothing: ${EVENTS} hovers, readouts and refusals`, ()
       refused += 1;
     }
   }
-  const after = memory.buffer.byteLength;
+  const after = memoryBytes();
   console.log(`# ${EVENTS} per-event calls in ${((performance.now() - start) / 1000).toFixed(1)} s, ${refused} refused; wasm memory ${before} → ${after} bytes`);
   assert.ok(refused > 0, 'the refusals ran');
   assert.equal(after, before, 'wasm memory grew over per-event calls');

@@ -43,6 +43,23 @@ impl GraphFile {
         })
     }
 
+    /// `GraphFile.fromGraph({ version: 1, poses, landmarks, factors })`: an
+    /// author's graph, a JavaScript object in the JSON graph format's schema
+    /// (`graph_object`), solved and drawn as w15.1 shows a reader's file. A
+    /// wrong field throws its path (`factors[3].information: not symmetric
+    /// ([0][1] ≠ [1][0])`).
+    #[wasm_bindgen(js_name = fromGraph)]
+    pub fn from_graph(
+        #[wasm_bindgen(unchecked_param_type = "GraphObject")] graph: JsValue,
+    ) -> Result<GraphFile, JsError> {
+        crate::panic_hook::install();
+        let file = crate::graph_object::read(graph).map_err(|e| JsError::new(&e))?;
+        Ok(GraphFile {
+            figure: FileSolve::from_file("graph", &file).map_err(js)?,
+            frame: Frame::default(),
+        })
+    }
+
     /// One LM trial; false once LM has stopped.
     pub fn step(&mut self) -> Result<bool, JsError> {
         self.figure.step().map_err(js)

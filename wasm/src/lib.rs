@@ -28,11 +28,13 @@
 #[cfg(feature = "chapter")]
 mod back_ends;
 // The incremental module alone uses a few of its checks.
-#[cfg_attr(not(feature = "chapter"), allow(dead_code))]
+#[cfg_attr(not(all(feature = "chapter", feature = "files")), allow(dead_code))]
 mod error;
 mod frame;
-#[cfg(feature = "chapter")]
+#[cfg(feature = "files")]
 mod graph_file;
+#[cfg(feature = "files")]
+mod graph_object;
 #[cfg(feature = "incremental")]
 mod incremental;
 #[cfg(feature = "chapter")]
@@ -49,7 +51,7 @@ mod sparsity;
 
 #[cfg(feature = "chapter")]
 pub use back_ends::BackEndEntry;
-#[cfg(feature = "chapter")]
+#[cfg(feature = "files")]
 pub use graph_file::GraphFile;
 #[cfg(feature = "incremental")]
 pub use incremental::Incremental;

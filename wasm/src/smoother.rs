@@ -14,12 +14,83 @@
 //! keyboard focus, the view) is [`SmootherFigure`] in springs-widgets; each
 //! method here forwards, and a refusal becomes a `JsError` with its message.
 
+use std::collections::BTreeMap;
+
+use serde::Serialize;
 use springs_widgets::smoother::{Readouts, SmootherFigure, BACK_ENDS};
 use wasm_bindgen::prelude::*;
 
 use crate::back_ends::BackEndEntry;
 use crate::error::{js, text, Text};
 use crate::frame::{canvas_api, Frame};
+
+/// The tiles' ids, as `Readouts::text` takes them.
+const TILES: [&str; 8] = [
+    "rmse",
+    "landmark-rmse",
+    "drift",
+    "cost",
+    "iterations",
+    "switched-off",
+    "false-weight",
+    "false-sigma",
+];
+
+#[wasm_bindgen(typescript_custom_section)]
+const READOUTS_TS: &str = r#"
+/** One row of w15.1's readouts (`Smoother.readouts()`); a closure's fields are undefined when none is injected. */
+export interface SmootherRow {
+  rmse: number; landmarkRmse: number; drift: number; cost: number;
+  iterations: number; switchedOff: number;
+  falseWeight?: number; falseSigma?: number;
+  /** Each tile as the figure writes it, by its test id ("rmse", "landmark-rmse", …). */
+  text: Record<string, string>;
+}
+/** `Smoother.readouts()`: the row from the chosen start (`row`), and the bad start's (`bad`, undefined while it is solving). */
+export interface SmootherReadouts { row: SmootherRow; bad?: SmootherRow; }
+"#;
+
+/// One row, as `SmootherRow` above.
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct Row {
+    rmse: f64,
+    landmark_rmse: f64,
+    drift: f64,
+    cost: f64,
+    iterations: u32,
+    switched_off: u32,
+    false_weight: Option<f64>,
+    false_sigma: Option<f64>,
+    text: BTreeMap<&'static str, String>,
+}
+
+impl Row {
+    fn of(r: &Readouts) -> Row {
+        Row {
+            rmse: r.rmse,
+            landmark_rmse: r.landmark_rmse,
+            drift: r.drift,
+            cost: r.cost,
+            iterations: r.iterations as u32,
+            switched_off: r.switched_off as u32,
+            false_weight: r.false_weight,
+            false_sigma: r.false_sigma,
+            text: TILES
+                .iter()
+                .filter_map(|&id| Some((id, r.text(id)?)))
+                .collect(),
+        }
+    }
+}
+
+/// `SmootherReadouts` (not flattened: serde's `flatten` costs the
+/// figures' bundle a buffering serializer).
+#[derive(Serialize)]
+struct AllReadouts {
+    row: Row,
+    bad: Option<Row>,
+}
 
 /// w15.1: the Apartment loop, smoothed by Levenberg–Marquardt, with a false
 /// loop closure to inject and a robust kernel to defend against it.
@@ -39,7 +110,7 @@ impl Smoother {
         }
     }
 
-    fn readouts(&self) -> &Readouts {
+    fn row(&self) -> &Readouts {
         self.figure.readouts()
     }
 
@@ -72,6 +143,20 @@ impl Smoother {
         Ok(Smoother::skin(
             SmootherFigure::try_new_deferred(&scene, seed).map_err(js)?,
         ))
+    }
+
+    /// Every readout of this frame in one plain object (`SmootherReadouts`:
+    /// both rows' numbers and their tiles' text), instead of a call per
+    /// tile.
+    #[wasm_bindgen(unchecked_return_type = "SmootherReadouts")]
+    pub fn readouts(&self) -> Result<JsValue, JsError> {
+        let all = AllReadouts {
+            row: Row::of(self.row()),
+            bad: self.bad_row().map(Row::of),
+        };
+        // Objects, not Maps, for `text` and the flattened row.
+        let to_js = serde_wasm_bindgen::Serializer::new().serialize_maps_as_objects(true);
+        all.serialize(&to_js).map_err(js)
     }
 
     /// Solves the bad-start row if it is still pending; nothing otherwise.
@@ -162,7 +247,7 @@ impl Smoother {
     /// Tile `id` (`rmse`, …, `false-weight`, `false-sigma`) as the figure
     /// writes it; `undefined` for an unknown id or an absent closure.
     pub fn readout_text(&self, id: Text) -> Option<String> {
-        self.readouts().text(&text("readout", &id).ok()?)
+        self.row().text(&text("readout", &id).ok()?)
     }
 
     /// The bad-start row's tile `id`; `undefined` while `bad_pending`.
@@ -209,44 +294,44 @@ impl Smoother {
 
     #[wasm_bindgen(getter)]
     pub fn rmse(&self) -> f64 {
-        self.readouts().rmse
+        self.row().rmse
     }
 
     #[wasm_bindgen(getter)]
     pub fn landmark_rmse(&self) -> f64 {
-        self.readouts().landmark_rmse
+        self.row().landmark_rmse
     }
 
     #[wasm_bindgen(getter)]
     pub fn drift(&self) -> f64 {
-        self.readouts().drift
+        self.row().drift
     }
 
     #[wasm_bindgen(getter)]
     pub fn cost(&self) -> f64 {
-        self.readouts().cost
+        self.row().cost
     }
 
     #[wasm_bindgen(getter)]
     pub fn iterations(&self) -> u32 {
-        self.readouts().iterations as u32
+        self.row().iterations as u32
     }
 
     /// Factors the kernel has switched off (weight below 0.01).
     #[wasm_bindgen(getter)]
     pub fn switched_off(&self) -> u32 {
-        self.readouts().switched_off as u32
+        self.row().switched_off as u32
     }
 
     /// `undefined` when no false closure is injected.
     #[wasm_bindgen(getter)]
     pub fn false_weight(&self) -> Option<f64> {
-        self.readouts().false_weight
+        self.row().false_weight
     }
 
     #[wasm_bindgen(getter)]
     pub fn false_sigma(&self) -> Option<f64> {
-        self.readouts().false_sigma
+        self.row().false_sigma
     }
 
     /// The bad-start row's readouts: `undefined` while `bad_pending`.

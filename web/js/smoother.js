@@ -22,16 +22,16 @@ const IDLE_HINT = 'Hover a spring, or focus the figure and use the arrow keys, t
 /** Milliseconds per LM trial while "run" animates: slow enough to read. */
 const RUN_PACE_MS = 450;
 
-/** The w15.1 readouts: test id, tile name, unit, getter (Rust writes the numbers: readout_text). */
+/** The w15.1 readouts: test id, tile name, unit, field of readouts().row (Rust writes the text: row.text[id]). */
 const READOUTS = [
   ['rmse', 'Trajectory RMSE', 'm', 'rmse'],
-  ['landmark-rmse', 'Landmark RMSE', 'm', 'landmark_rmse'],
+  ['landmark-rmse', 'Landmark RMSE', 'm', 'landmarkRmse'],
   ['drift', 'Final drift', 'm', 'drift'],
   ['cost', 'J', '', 'cost'],
   ['iterations', 'LM trials', '', 'iterations'],
-  ['switched-off', 'Springs switched off', '', 'switched_off'],
-  ['false-weight', 'False closure weight', '', 'false_weight'],
-  ['false-sigma', 'False closure e', 'σ', 'false_sigma'],
+  ['switched-off', 'Springs switched off', '', 'switchedOff'],
+  ['false-weight', 'False closure weight', '', 'falseWeight'],
+  ['false-sigma', 'False closure e', 'σ', 'falseSigma'],
 ];
 
 /** The back-end menu, from Rust (names, labels, parameter symbols, units, ranges); read once the wasm is in. */
@@ -322,14 +322,16 @@ export class SpringsSmoother extends SpringsFigure {
     ui.ellipses.setAttribute('aria-pressed', String(sm.ellipses));
 
     // A deferred bad-start row (started()) shows that it is on its way.
-    const pending = sm.bad_pending;
-    for (const [id, , unit, getter] of READOUTS) {
-      showNumber(ui.values[id], sm[getter], () => sm.readout_text(id), unit);
+    // Every readout of the frame in one object (Rust's), not a call per tile.
+    const { row, bad } = sm.readouts();
+    const pending = !bad;
+    for (const [id, , unit, field] of READOUTS) {
+      showNumber(ui.values[id], row[field], () => row.text[id], unit);
       if (pending) {
         ui.bad[id].dataset.value = '';
         ui.bad[id].textContent = '…';
       } else {
-        showNumber(ui.bad[id], sm[`bad_${getter}`], () => sm.bad_readout_text(id), unit);
+        showNumber(ui.bad[id], bad[field], () => bad.text[id], unit);
       }
     }
     if (pending !== (ui.badRow.dataset.state === 'solving')) {

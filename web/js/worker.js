@@ -1,6 +1,6 @@
 // w15.1's file solver, off the main thread: reads a dropped or picked g2o /
-// TORO file, solves it one Levenberg–Marquardt trial at a time with the same
-// wasm package the page uses (GraphFile), posts progress between trials,
+// TORO file, solves it one Levenberg–Marquardt trial at a time with
+// Springs' files module (pkg/springs_files: GraphFile), posts progress between trials,
 // then draws the solved graph and posts it as an ImageBitmap (transferred).
 //
 // In:  { type: 'solve', file, width, height, dpr, theme } · { type: 'render', width, height, dpr, theme }
@@ -8,7 +8,7 @@
 //      { type: 'progress', progress, iterations, cost, status }
 //      { type: 'solved', progress, iterations, cost, status } · { type: 'frame', width, height, theme, bitmap }
 //      { type: 'error', message }
-import init, { GraphFile, last_panic } from '../pkg/springs_wasm.js';
+import init, { GraphFile, last_panic } from '../pkg/springs_files.js';
 
 let wasm = null; // the instance's exports (memory)
 let graph = null;

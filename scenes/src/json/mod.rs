@@ -73,8 +73,8 @@ mod schema;
 mod write;
 
 pub use error::{JsonGraphError, Problem};
-pub use read::{read, read_file};
-pub use schema::VERSION;
+pub use read::{from_doc, read, read_file};
+pub use schema::{FactorDoc, GraphDoc, LandmarkDoc, PoseDoc, VERSION};
 pub use write::write_json;
 
 /// Whether `path` names a JSON graph (by its extension, `.json` in any

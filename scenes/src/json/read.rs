@@ -18,7 +18,9 @@ pub fn read(text: &str) -> Result<PoseGraphFile, JsonGraphError> {
     // A byte-order mark is skipped, as the g2o reader skips it.
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let doc: GraphDoc = serde_json::from_str(text).map_err(syntax)?;
-    to_file(doc)
+    from_doc(doc, |f| {
+        FactorDoc::deserialize(f).map_err(|e| e.to_string())
+    })
 }
 
 /// Reads a JSON graph file, refusing one over [`MAX_FILE_BYTES`].
@@ -89,7 +91,14 @@ fn information<const N: usize>(
     Ok(info)
 }
 
-fn to_file(doc: GraphDoc) -> Result<PoseGraphFile, JsonGraphError> {
+/// A document already in memory → the checked file, as [`read`] checks text:
+/// `factor` reads one factor's shape (serde's message on a wrong one), and
+/// every refusal names its field path (`factors[3].information: not
+/// symmetric …`). The wasm facade's `Smoother.fromGraph` comes through here.
+pub fn from_doc<F>(
+    doc: GraphDoc<F>,
+    factor: impl Fn(F) -> Result<FactorDoc, String>,
+) -> Result<PoseGraphFile, JsonGraphError> {
     if doc.version != VERSION {
         return Err(field(
             "version".into(),
@@ -127,8 +136,7 @@ fn to_file(doc: GraphDoc) -> Result<PoseGraphFile, JsonGraphError> {
     let mut file = PoseGraphFile::new(Format::G2o);
     for (k, f) in doc.factors.into_iter().enumerate() {
         let at = |name: &str| format!("factors[{k}].{name}");
-        let f = FactorDoc::deserialize(f)
-            .map_err(|e| field(format!("factors[{k}]"), Problem::Shape(e.to_string())))?;
+        let f = factor(f).map_err(|e| field(format!("factors[{k}]"), Problem::Shape(e)))?;
         let edge = match f {
             FactorDoc::Between {
                 from,

@@ -7,9 +7,12 @@ use serde::{Deserialize, Serialize};
 /// The version this reader and writer speak.
 pub const VERSION: u32 = 1;
 
+/// The whole document. `F` is how a factor arrives before it is read on its
+/// own: a `serde_json::Value` from text, a JavaScript value in the wasm
+/// facade (`Smoother.fromGraph`).
 #[derive(Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct GraphDoc {
+pub struct GraphDoc<F = serde_json::Value> {
     pub version: u32,
     pub poses: Vec<PoseDoc>,
     #[serde(default)]
@@ -18,7 +21,7 @@ pub struct GraphDoc {
     /// inside one is named by its index (an internally tagged enum is
     /// buffered, and serde_json's position would be past it).
     #[serde(default)]
-    pub factors: Vec<serde_json::Value>,
+    pub factors: Vec<F>,
     #[serde(default)]
     pub fixed: Vec<u64>,
 }

@@ -61,8 +61,13 @@ impl FileSolve {
     /// Reads `text` (g2o or TORO, detected), converts it and sets up LM from
     /// the file's initial values. `name` is for messages only.
     pub fn parse(name: &str, text: &str) -> Result<FileSolve, SmootherError> {
-        let file = g2o::read(text)?;
-        let converted = g2o::to_factor_graph(&file)?;
+        FileSolve::from_file(name, &g2o::read(text)?)
+    }
+
+    /// A graph already read (a JSON document, an author's JavaScript
+    /// object): converted and set up as [`parse`](Self::parse) does.
+    pub fn from_file(name: &str, file: &g2o::PoseGraphFile) -> Result<FileSolve, SmootherError> {
+        let converted = g2o::to_factor_graph(file)?;
         let config = LmConfig::default();
         let graph = converted.graph;
         let mut workspace = Workspace::new(&graph, &converted.values, &config.ordering)?;
