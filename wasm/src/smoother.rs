@@ -159,6 +159,15 @@ impl Smoother {
         all.serialize(&to_js).map_err(js)
     }
 
+    /// The graph shown, as a file to take home: `format` `"g2o"` or
+    /// `"json"`, `values` `"start"` or `"estimate"` (the page makes the
+    /// Blob and the link).
+    pub fn export(&self, format: Text, values: Text) -> Result<String, JsError> {
+        let format = text("format", &format)?;
+        let values = text("values", &values)?;
+        self.figure.export(&format, &values).map_err(js)
+    }
+
     /// Solves the bad-start row if it is still pending; nothing otherwise.
     pub fn solve_bad_row(&mut self) -> Result<(), JsError> {
         self.figure.try_solve_bad_row().map_err(js)

@@ -34,6 +34,24 @@ const READOUTS = [
   ['false-sigma', 'False closure e', 'σ', 'falseSigma'],
 ];
 
+/** The downloads: format, values, button text, accessible name. */
+const DOWNLOADS = [
+  ['g2o', 'start', 'g2o', 'Download the graph and its start as g2o'],
+  ['json', 'start', 'JSON', 'Download the graph and its start as JSON'],
+  ['g2o', 'estimate', 'g2o, solved', 'Download the graph with its estimate as g2o, solved'],
+  ['json', 'estimate', 'JSON, solved', 'Download the graph with its estimate as JSON, solved'],
+];
+
+/** Offers `text` as a file named `name` (a Blob behind a link clicked once). */
+function download(name, text) {
+  const url = URL.createObjectURL(new Blob([text], { type: name.endsWith('.json') ? 'application/json' : 'text/plain' }));
+  const a = h('a', { href: url, download: name });
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 0);
+}
+
 /** The back-end menu, from Rust (names, labels, parameter symbols, units, ranges); read once the wasm is in. */
 let backEnds = null;
 function menu() {
@@ -163,6 +181,9 @@ export class SpringsSmoother extends SpringsFigure {
     ui.step = button('step', 'Step');
     ui.run = button('run', 'Run', { class: 'primary' });
     ui.reset = button('reset', 'Reset');
+    // Take the graph home: Rust writes the file, the page only makes the link.
+    ui.downloads = DOWNLOADS.map(([format, values, text, label]) =>
+      button(`download-${format}-${values}`, text, { 'aria-label': label, 'data-format': format, 'data-values': values }));
 
     // Disabled until the figure starts.
     ui.controls = h('fieldset', { class: 'controls', disabled: true, 'aria-label': 'Controls' },
@@ -173,6 +194,7 @@ export class SpringsSmoother extends SpringsFigure {
       group('Start from', ui.init),
       group(caption('Levenberg–Marquardt'), row(ui.step, ui.run, ui.reset)),
       group(caption('Marginals'), ui.ellipses),
+      group(caption('Take the graph home'), row(...ui.downloads)),
     );
 
     ui.values = {};
@@ -225,6 +247,11 @@ export class SpringsSmoother extends SpringsFigure {
       sm.step();
     }));
     ui.reset.addEventListener('click', () => this.#change((sm) => sm.reset()));
+    for (const b of ui.downloads) {
+      b.addEventListener('click', () => this.guard((sm) => {
+        download(`apartment-${b.dataset.values}.${b.dataset.format}`, sm.export(b.dataset.format, b.dataset.values));
+      }));
+    }
     ui.run.addEventListener('click', () => this.guard((sm) => {
       if (this.running) return this.stop();
       if (this.#file.leave()) return; // a run behind the reader's graph would step unseen

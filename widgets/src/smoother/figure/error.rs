@@ -5,7 +5,7 @@
 use std::fmt;
 
 use springs_scenes::apartment::{ApartmentError, StartError};
-use springs_scenes::g2o::{ConvertError, G2oError};
+use springs_scenes::g2o::{ConvertError, ExportError, G2oError};
 use springs_scenes::outliers::OutlierError;
 use springs_scenes::scene::SceneError;
 use springs_solver::kernels::KernelError;
@@ -47,6 +47,13 @@ pub enum SmootherError {
     Outlier(OutlierError),
     Apartment(ApartmentError),
     Start(StartError),
+    /// A download's format or values named wrongly (`export`).
+    UnknownExport {
+        what: &'static str,
+        name: String,
+    },
+    /// The graph could not be written as a file.
+    Export(ExportError),
 }
 
 impl fmt::Display for SmootherError {
@@ -79,6 +86,11 @@ impl fmt::Display for SmootherError {
             SmootherError::Outlier(e) => write!(f, "{e}"),
             SmootherError::Apartment(e) => write!(f, "{e}"),
             SmootherError::Start(e) => write!(f, "{e}"),
+            SmootherError::UnknownExport { what, name } => match *what {
+                "format" => write!(f, "format must be 'g2o' or 'json', got '{name}'"),
+                _ => write!(f, "values must be 'start' or 'estimate', got '{name}'"),
+            },
+            SmootherError::Export(e) => write!(f, "{e}"),
         }
     }
 }
@@ -108,4 +120,5 @@ wrap!(
     OutlierError => Outlier,
     ApartmentError => Apartment,
     StartError => Start,
+    ExportError => Export,
 );

@@ -62,6 +62,7 @@
 //! ```
 
 mod error;
+mod export;
 mod file;
 mod run;
 mod settings;

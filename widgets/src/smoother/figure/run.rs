@@ -92,6 +92,12 @@ impl Run {
         })
     }
 
+    /// The scene's graph (the kernel on every factor, the false closure when
+    /// injected: not GNC's surrogates) and the run's start.
+    pub(crate) fn scene_and_start(&self) -> (&FactorGraph, &Values) {
+        (self.scene.graph(), &self.start)
+    }
+
     /// Back to the start, before the first step.
     pub(crate) fn reset(&mut self) -> Result<(), SmootherError> {
         Ok(self.solve.restart(self.start.clone())?)

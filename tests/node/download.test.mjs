@@ -1,0 +1,57 @@
+// Taking the graph home: w15.1's export (Rust writes the text the page
+// offers for download) read back by the Rust readers of the files module —
+// the g2o text by the file reader, the JSON by GraphFile.fromGraph after
+// JSON.parse. Both downloads give the same J, bit for bit. Neither format
+// has the Apartment's range–bearing sightings, so each is written as a
+// body-frame point with its information carried through the polar →
+// Cartesian Jacobian (scenes' g2o export): exact at the measurement, first
+// order away from it, so J read back is near the figure's, not equal
+// (116.584 against 114.552 at the estimate, seed 42).
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+
+const pkg = new URL('../../web/pkg/', import.meta.url);
+const chapter = await import(new URL('springs_wasm.js', pkg));
+chapter.initSync({ module: readFileSync(new URL('springs_wasm_bg.wasm', pkg)) });
+const files = await import(new URL('springs_files.js', pkg));
+files.initSync({ module: readFileSync(new URL('springs_files_bg.wasm', pkg)) });
+const { Smoother } = chapter;
+const { GraphFile } = files;
+
+for (const inject of [false, true]) {
+  test(`the downloads read back to w15.1's J (${inject ? 'with' : 'without'} the false closure)`, () => {
+    const s = new Smoother('apartment', 42);
+    s.set_inject(inject);
+    const shown = s.cost;
+    const n = s.readouts().row.iterations;
+    for (const values of ['estimate', 'start']) {
+      const g2o = new GraphFile('apartment.g2o', s.export('g2o', values));
+      const json = GraphFile.fromGraph(JSON.parse(s.export('json', values)));
+      assert.equal(g2o.factors, inject ? 233 : 232, 'every factor, and no anchor added');
+      assert.equal(json.factors, g2o.factors);
+      assert.equal(json.initial_cost, g2o.initial_cost, `${values}: the two downloads' J`);
+      if (values === 'estimate') {
+        const off = Math.abs(g2o.initial_cost - shown) / shown;
+        assert.ok(off < 0.05, `J read back ${g2o.initial_cost}, shown ${shown}: first-order sightings`);
+        // Solved again from the download, it is already (near) the minimum.
+        while (g2o.step());
+        assert.ok(g2o.cost <= g2o.initial_cost && g2o.cost > 0.9 * g2o.initial_cost, `${g2o.initial_cost} → ${g2o.cost}`);
+      }
+      g2o.free();
+      json.free();
+    }
+    assert.equal(s.readouts().row.iterations, n, 'exporting changes nothing');
+    s.free();
+  });
+}
+
+test('the g2o file names the kernel it cannot store; wrong names are refused', () => {
+  const s = new Smoother('apartment', 42);
+  s.set_kernel('huber');
+  assert.match(s.export('g2o', 'start'), /^# Springs w15\.1: the Apartment, no false loop closure, start; kernel huber \(k 1\)/);
+  assert.throws(() => s.export('png', 'start'), /format must be 'g2o' or 'json', got 'png'/);
+  assert.throws(() => s.export('g2o', 'truth'), /values must be 'start' or 'estimate', got 'truth'/);
+  assert.throws(() => s.export(3, 'start'), /format must be a string, got the number 3/);
+  s.free();
+});
