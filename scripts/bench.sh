@@ -101,7 +101,7 @@ cores=$(grep -c '^processor' /proc/cpuinfo)
   echo "## The bundle and the first figure"
   echo
   echo "\`scripts/build-wasm.sh\` (Cargo profile \`figures\`: LTO, one codegen unit, opt-level \"z\" except springs-solver,"
-  echo "libm, tiny-skia and tiny-skia-path at 3 — the root Cargo.toml says what each costs and buys —, then \`wasm-opt -Oz --converge\`"
+  echo "libm, tiny-skia and tiny-skia-path at 3 — the root Cargo.toml says what each costs and buys —, then \`wasm-opt -O1\` (scripts/build-wasm.sh says why)"
   echo "from npm's binaryen), then \`node scripts/first-figure.mjs 5\`: navigation → w15.1 \`data-ready\` (wasm fetched and"
   echo "compiled, the Apartment solved, the first frame drawn) in headless Chromium with a cold profile per run; then"
   echo "\`node scripts/figure-timing.mjs\`: what one reader input costs in that build."
