@@ -66,7 +66,9 @@ test('w15.1: rmse near 0.2, inject raises it threefold, Geman–McClure brings i
   // The certificate's verdict on the Apartment under least squares: its
   // sightings eliminated into the pose graph, the map certified (issue 21).
   const certificate = fig.getByTestId('certificate');
-  assert.equal(await certificate.getAttribute('data-value'), 'certified');
+  const verdict = (want) => page.waitForFunction((want) => document.querySelector('springs-smoother').shadowRoot
+    .querySelector('[data-testid=certificate]').dataset.value === want, want, { timeout: 20_000, polling: 100 });
+  await verdict('certified');
   assert.match(await certificate.textContent(), /^Certificate of global optimality: certified: no map has J below \d+\.\d+, and this one has J = /);
 
   const inject = fig.getByTestId('inject');
@@ -88,7 +90,7 @@ test('w15.1: rmse near 0.2, inject raises it threefold, Geman–McClure brings i
   assert.ok((await readout('false-weight')) < 0.01);
   assert.ok((await readout('false-sigma')) > 10);
   // A robust kernel is outside least squares: the certificate says so.
-  assert.equal(await certificate.getAttribute('data-value'), 'not-certifiable');
+  await verdict('not-certifiable');
   assert.match(await certificate.textContent(), /robust kernel/);
   await fig.screenshot({ path: join(ARTIFACTS, 'w15-1-geman-mcclure.png') });
   // Back near its own clean map (GM on every factor: not least squares' map).

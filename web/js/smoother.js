@@ -24,17 +24,35 @@ const CERTIFICATE_PENDING = 'Certificate of global optimality: once the solve ha
 /** Milliseconds per LM trial while "run" animates: slow enough to read. */
 const RUN_PACE_MS = 450;
 
-/** The w15.1 readouts: test id, tile name, unit, getter (Rust writes the numbers: readout_text). */
+/** The w15.1 readouts: test id, tile name, unit, field of readouts().row (Rust writes the text: row.text[id]). */
 const READOUTS = [
   ['rmse', 'Trajectory RMSE', 'm', 'rmse'],
-  ['landmark-rmse', 'Landmark RMSE', 'm', 'landmark_rmse'],
+  ['landmark-rmse', 'Landmark RMSE', 'm', 'landmarkRmse'],
   ['drift', 'Final drift', 'm', 'drift'],
   ['cost', 'J', '', 'cost'],
   ['iterations', 'LM trials', '', 'iterations'],
-  ['switched-off', 'Springs switched off', '', 'switched_off'],
-  ['false-weight', 'False closure weight', '', 'false_weight'],
-  ['false-sigma', 'False closure e', 'σ', 'false_sigma'],
+  ['switched-off', 'Springs switched off', '', 'switchedOff'],
+  ['false-weight', 'False closure weight', '', 'falseWeight'],
+  ['false-sigma', 'False closure e', 'σ', 'falseSigma'],
 ];
+
+/** The downloads: format, values, button text, accessible name. */
+const DOWNLOADS = [
+  ['g2o', 'start', 'g2o', 'Download the graph and its start as g2o'],
+  ['json', 'start', 'JSON', 'Download the graph and its start as JSON'],
+  ['g2o', 'estimate', 'g2o, solved', 'Download the graph with its estimate as g2o, solved'],
+  ['json', 'estimate', 'JSON, solved', 'Download the graph with its estimate as JSON, solved'],
+];
+
+/** Offers `text` as a file named `name` (a Blob behind a link clicked once). */
+function download(name, text) {
+  const url = URL.createObjectURL(new Blob([text], { type: name.endsWith('.json') ? 'application/json' : 'text/plain' }));
+  const a = h('a', { href: url, download: name });
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 0);
+}
 
 /** The back-end menu, from Rust (names, labels, parameter symbols, units, ranges); read once the wasm is in. */
 let backEnds = null;
@@ -85,6 +103,12 @@ export class SpringsSmoother extends SpringsFigure {
   /** A reader's file, solved in a worker and shown in place of the Apartment. */
   #file = null;
 
+  /** The certificate worker, the settings it was last asked about, and that request's id. */
+  #certificate = { worker: null, key: null, id: 0 };
+
+  /** The seed the figure was made from. */
+  #seed = 42;
+
   /** The seed drawn for seed="random" (null when the page gave one). */
   #drawn = null;
   /** True while create() writes a drawn seed back: not a new seed to remake from. */
@@ -109,6 +133,7 @@ export class SpringsSmoother extends SpringsFigure {
         this.#reflecting = false;
       }
     }
+    this.#seed = seed;
     // The bad-start row is solved after the first frame (started()).
     return springs.Smoother.deferred(this.getAttribute('scene') ?? 'apartment', seed);
   }
@@ -166,6 +191,9 @@ export class SpringsSmoother extends SpringsFigure {
     ui.step = button('step', 'Step');
     ui.run = button('run', 'Run', { class: 'primary' });
     ui.reset = button('reset', 'Reset');
+    // Take the graph home: Rust writes the file, the page only makes the link.
+    ui.downloads = DOWNLOADS.map(([format, values, text, label]) =>
+      button(`download-${format}-${values}`, text, { 'aria-label': label, 'data-format': format, 'data-values': values }));
 
     // Disabled until the figure starts.
     ui.controls = h('fieldset', { class: 'controls', disabled: true, 'aria-label': 'Controls' },
@@ -176,6 +204,7 @@ export class SpringsSmoother extends SpringsFigure {
       group('Start from', ui.init),
       group(caption('Levenberg–Marquardt'), row(ui.step, ui.run, ui.reset)),
       group(caption('Marginals'), ui.ellipses),
+      group(caption('Take the graph home'), row(...ui.downloads)),
     );
 
     ui.values = {};
@@ -230,6 +259,11 @@ export class SpringsSmoother extends SpringsFigure {
       sm.step();
     }));
     ui.reset.addEventListener('click', () => this.#change((sm) => sm.reset()));
+    for (const b of ui.downloads) {
+      b.addEventListener('click', () => this.guard((sm) => {
+        download(`apartment-${b.dataset.values}.${b.dataset.format}`, sm.export(b.dataset.format, b.dataset.values));
+      }));
+    }
     ui.run.addEventListener('click', () => this.guard((sm) => {
       if (this.running) return this.stop();
       if (this.#file.leave()) return; // a run behind the reader's graph would step unseen
@@ -289,6 +323,8 @@ export class SpringsSmoother extends SpringsFigure {
 
   teardown() {
     this.#file.close();
+    this.#certificate.worker?.terminate();
+    this.#certificate = { worker: null, key: null, id: 0 };
   }
 
   hint(text) {
@@ -327,14 +363,16 @@ export class SpringsSmoother extends SpringsFigure {
     ui.ellipses.setAttribute('aria-pressed', String(sm.ellipses));
 
     // A deferred bad-start row (started()) shows that it is on its way.
-    const pending = sm.bad_pending;
-    for (const [id, , unit, getter] of READOUTS) {
-      showNumber(ui.values[id], sm[getter], () => sm.readout_text(id), unit);
+    // Every readout of the frame in one object (Rust's), not a call per tile.
+    const { row, bad } = sm.readouts();
+    const pending = !bad;
+    for (const [id, , unit, field] of READOUTS) {
+      showNumber(ui.values[id], row[field], () => row.text[id], unit);
       if (pending) {
         ui.bad[id].dataset.value = '';
         ui.bad[id].textContent = '…';
       } else {
-        showNumber(ui.bad[id], sm[`bad_${getter}`], () => sm.bad_readout_text(id), unit);
+        showNumber(ui.bad[id], bad[field], () => bad.text[id], unit);
       }
     }
     if (pending !== (ui.badRow.dataset.state === 'solving')) {
@@ -343,10 +381,41 @@ export class SpringsSmoother extends SpringsFigure {
       ui.badName.textContent = pending ? 'from the bad start: solving…' : 'from the bad start';
     }
     setText(ui.rowName, sm.init === 'bad' ? 'from the bad start' : 'from dead reckoning');
-    const kind = sm.is_done ? sm.certificate_kind() : '';
-    if (ui.certificate.dataset.value !== kind) {
-      ui.certificate.dataset.value = kind;
-      setText(ui.certificate, kind ? `Certificate of global optimality: ${sm.certificate()}.` : CERTIFICATE_PENDING);
+    this.#certify(sm);
+  }
+
+  /**
+   * Asks the certificate worker about the settled map (once per settings);
+   * the line says "certifying…" until the newest answer arrives.
+   */
+  #certify(sm) {
+    const ui = this.ui;
+    if (!sm.is_done) {
+      this.#certificate.key = null;
+      ui.certificate.dataset.value = '';
+      setText(ui.certificate, CERTIFICATE_PENDING);
+      return;
     }
+    const ask = { seed: this.#seed, inject: sm.inject, lie: sm.lie, kernel: sm.kernel, kernelParam: sm.kernel_param, init: sm.init };
+    const key = JSON.stringify(ask);
+    const c = this.#certificate;
+    if (c.key === key) return;
+    c.key = key;
+    c.id += 1;
+    ui.certificate.dataset.value = '';
+    setText(ui.certificate, 'Certificate of global optimality: certifying…');
+    if (!c.worker) {
+      c.worker = new Worker(new URL('./certify-worker.js', import.meta.url), { type: 'module' });
+      c.worker.onmessage = ({ data }) => {
+        if (data.dead) {
+          c.worker?.terminate();
+          c.worker = null;
+        }
+        if (data.id !== c.id) return; // a stale answer: the settings moved on
+        ui.certificate.dataset.value = data.kind;
+        setText(ui.certificate, `Certificate of global optimality: ${data.text}.`);
+      };
+    }
+    c.worker.postMessage({ id: c.id, ...ask });
   }
 }

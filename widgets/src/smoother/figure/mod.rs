@@ -62,6 +62,7 @@
 //! ```
 
 mod error;
+mod export;
 mod file;
 mod run;
 mod settings;
@@ -81,6 +82,7 @@ use std::fmt::Write as _;
 use springs_scenes::apartment::{ApartmentConfig, FloorPlan, DEFAULT_SEED};
 use springs_scenes::scene::Scene;
 use springs_solver::certify::{verdict, Verdict};
+use springs_solver::sort::sort_indices_by;
 use springs_solver::Kernel;
 use tiny_skia::Pixmap;
 
@@ -397,7 +399,7 @@ impl SmootherFigure {
             return None;
         }
         let mut ranked: Vec<usize> = (0..errors.len()).collect();
-        ranked.sort_by(|&a, &b| errors[b].total_cmp(&errors[a]));
+        sort_indices_by(&mut ranked, &mut |a, b| errors[b].total_cmp(&errors[a]));
         let n = ranked.len() as i64;
         let next = match self
             .selected
