@@ -26,9 +26,7 @@
 //! assert!(Font::embedded().unwrap().covers("σ ρ ρ′ λ Ω ‖ × ≈ → ₀₁₂₃₄₅₆₇₈₉ ⊞ ≤ ≥ −"));
 //! ```
 
-use std::cell::{Cell, RefCell};
-use std::collections::HashMap;
-use std::rc::Rc;
+use std::cell::Cell;
 use std::sync::OnceLock;
 
 use tiny_skia::{
@@ -353,15 +351,19 @@ pub fn draw_text(
         halo: style.halo.to_bits(),
         halo_color: rgba(canvas.palette().halo),
     };
-    let sprite = sprite(font, key, style, color, canvas.palette().halo)?;
+    let halo_color = canvas.palette().halo;
+    let dst = canvas.pixmap_mut();
+    with_sprite(font, key, style, color, halo_color, |pixels, place| {
+        blend_sprite(
+            dst,
+            pixels,
+            place,
+            (ox as i64 + place.left, oy as i64 + place.top),
+        );
+    })?;
     if let Some(s) = SMALLEST.get() {
         SMALLEST.set(Some(s.min(style.size)));
     }
-    blend_sprite(
-        canvas.pixmap_mut(),
-        &sprite.pixmap,
-        (ox as i64 + sprite.left, oy as i64 + sprite.top),
-    );
     let cap = font.cap_height(style.size);
     let descent = font.descent(style.size);
     Some((x, y - cap, width, cap + descent))
@@ -371,6 +373,15 @@ pub fn draw_text(
 /// where their top-left corner sits from the origin, in device pixels.
 struct Sprite {
     pixmap: Pixmap,
+    left: i64,
+    top: i64,
+}
+
+/// A sprite's size and its offset from the label's origin.
+#[derive(Clone, Copy)]
+struct Place {
+    width: u32,
+    height: u32,
     left: i64,
     top: i64,
 }
@@ -387,41 +398,32 @@ struct SpriteKey {
     halo_color: [u8; 4],
 }
 
-/// How many labels are kept; past it the cache starts over.
-const SPRITES_KEPT: usize = 1024;
-
-thread_local! {
-    /// Labels drawn before: a figure redraws the same ticks and callouts
-    /// frame after frame, and laying out and filling glyph outlines costs
-    /// far more than blending their pixels. A pure memo: a label's sprite
-    /// is the same whether it was kept or drawn afresh.
-    static SPRITES: RefCell<HashMap<SpriteKey, Option<Rc<Sprite>>>> = RefCell::new(HashMap::new());
-}
-
 fn rgba(c: ColorU8) -> [u8; 4] {
     [c.red(), c.green(), c.blue(), c.alpha()]
 }
 
-/// The label's sprite, from the memo or drawn now; `None` for no ink.
-fn sprite(
+/// Calls `f` with the label's pixels and place; `None` (and no call) for a
+/// label with no ink. Labels are drawn afresh each time: a memo of drawn
+/// labels (tried) made frames faster but let wasm memory creep up under the
+/// random-operations test, which holds it flat after warm-up.
+fn with_sprite(
     font: &Font,
     key: SpriteKey,
     style: &TextStyle,
     color: ColorU8,
     halo_color: ColorU8,
-) -> Option<Rc<Sprite>> {
-    if let Some(hit) = SPRITES.with_borrow(|m| m.get(&key).cloned()) {
-        return hit;
-    }
+    f: impl FnOnce(&[u8], Place),
+) -> Option<()> {
     let d = f32::from_bits(key.dpr);
-    let drawn = draw_sprite(font, &key.text, style, color, halo_color, d).map(Rc::new);
-    SPRITES.with_borrow_mut(|m| {
-        if m.len() >= SPRITES_KEPT {
-            m.clear();
-        }
-        m.insert(key, drawn.clone());
-    });
-    drawn
+    let sprite = draw_sprite(font, &key.text, style, color, halo_color, d)?;
+    let place = Place {
+        width: sprite.pixmap.width(),
+        height: sprite.pixmap.height(),
+        left: sprite.left,
+        top: sprite.top,
+    };
+    f(sprite.pixmap.data(), place);
+    Some(())
 }
 
 /// The label at origin (0, 0), halo first, on a transparent pixmap just
@@ -469,15 +471,15 @@ fn paint(c: ColorU8) -> Paint<'static> {
 
 /// Premultiplied source-over of `src` onto `dst` with its top-left corner
 /// at `at` (device pixels), clipped to `dst`: `out = s + d·(1 − αₛ)`.
-fn blend_sprite(dst: &mut Pixmap, src: &Pixmap, at: (i64, i64)) {
+fn blend_sprite(dst: &mut Pixmap, src: &[u8], place: Place, at: (i64, i64)) {
     let (dw, dh) = (i64::from(dst.width()), i64::from(dst.height()));
-    let (sw, sh) = (i64::from(src.width()), i64::from(src.height()));
+    let (sw, sh) = (i64::from(place.width), i64::from(place.height));
     let (x0, x1) = (at.0.max(0), (at.0 + sw).min(dw));
     let (y0, y1) = (at.1.max(0), (at.1 + sh).min(dh));
     if x0 >= x1 || y0 >= y1 {
         return;
     }
-    let (s, dd) = (src.data(), dst.data_mut());
+    let (s, dd) = (src, dst.data_mut());
     for y in y0..y1 {
         let srow = ((y - at.1) * sw + (x0 - at.0)) as usize * 4;
         let drow = (y * dw + x0) as usize * 4;
