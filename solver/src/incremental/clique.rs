@@ -33,7 +33,8 @@ pub struct Clique {
     pub(crate) l: Vec<f64>,
     /// `y_F`.
     pub(crate) y: Vec<f64>,
-    /// `Λ̃_SS` (column-major, both triangles) and `η̃_S`.
+    /// `Λ̃_SS` (its lower triangle packed column by column: rows q..ns of
+    /// column q, for q in 0..ns) and `η̃_S`.
     pub(crate) separator_information: Vec<f64>,
     pub(crate) separator_eta: Vec<f64>,
     /// The update that last eliminated this clique.
@@ -103,8 +104,24 @@ pub(crate) fn forward_substitute(l: &[f64], n: usize, nf: usize, x: &mut [f64]) 
     }
 }
 
+/// Four running sums, so the additions do not wait on one another (a
+/// clique's separator runs to hundreds of scalars).
 fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
+    let n = a.len().min(b.len());
+    let (a4, b4) = (a[..n].chunks_exact(4), b[..n].chunks_exact(4));
+    let tail: f64 = a4
+        .remainder()
+        .iter()
+        .zip(b4.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    let mut s = [0.0f64; 4];
+    for (x, y) in a4.zip(b4) {
+        for i in 0..4 {
+            s[i] += x[i] * y[i];
+        }
+    }
+    (s[0] + s[1]) + (s[2] + s[3]) + tail
 }
 
 /// Partial Cholesky of the `n × n` system `m` (column-major, lower triangle
@@ -112,15 +129,29 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 /// scalars in place, leaving `[L_FF; L_SF]` in the first `nf` columns, `y_F`
 /// in `eta[..nf]`, and the Schur complement `(Λ̃_SS, η̃_S)` in the trailing
 /// block. Returns the local scalar whose pivot vanished, if one did.
+///
+/// The frontal panel is factored first (each of its columns updated by the
+/// ones before it), then the trailing block takes all `nf` columns in one
+/// pass: its columns are read and written once, not once per frontal scalar.
 pub(crate) fn partial_cholesky(
     m: &mut [f64],
     eta: &mut [f64],
     n: usize,
     nf: usize,
 ) -> Result<(), usize> {
+    let (panel, trailing) = m.split_at_mut(nf * n);
     for k in 0..nf {
-        let (head, tail) = m.split_at_mut((k + 1) * n);
-        let col = &mut head[k * n..];
+        let (done, rest) = panel.split_at_mut(k * n);
+        let col = &mut rest[..n];
+        for p in 0..k {
+            let lp = &done[p * n..(p + 1) * n];
+            let lkp = lp[k];
+            if lkp != 0.0 {
+                for (t, l) in col[k..].iter_mut().zip(&lp[k..]) {
+                    *t -= l * lkp;
+                }
+            }
+        }
         let d = col[k];
         // The diagonal before elimination is not kept, so the test is on
         // the pivot's own scale: positive and not lost to rounding against
@@ -140,14 +171,17 @@ pub(crate) fn partial_cholesky(
         for (e, l) in eta[k + 1..].iter_mut().zip(&col[k + 1..]) {
             *e -= l * ek;
         }
-        // Rank-one update of the trailing lower triangle, column by column.
-        for j in k + 1..n {
-            let ljk = col[j];
+    }
+    // Λ̃_SS = Λ_SS − L_SF L_SFᵀ, lower triangle, column by column.
+    for j in nf..n {
+        let target = &mut trailing[(j - nf) * n + j..(j - nf + 1) * n];
+        for k in 0..nf {
+            let lk = &panel[k * n + j..(k + 1) * n];
+            let ljk = lk[0];
             if ljk == 0.0 {
                 continue;
             }
-            let target = &mut tail[(j - k - 1) * n + j..(j - k) * n];
-            for (t, l) in target.iter_mut().zip(&col[j..]) {
+            for (t, l) in target.iter_mut().zip(lk) {
                 *t -= l * ljk;
             }
         }

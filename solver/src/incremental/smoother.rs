@@ -33,12 +33,12 @@ pub struct UpdateReport {
 #[derive(Clone, Debug)]
 pub struct IncrementalSmoother {
     params: IncrementalParams,
-    slots: Slots,
+    pub(super) slots: Slots,
     factors: Vec<Factor>,
     factor_slots: Vec<Vec<usize>>,
     /// Factors touching each slot.
     factors_of: Vec<Vec<usize>>,
-    tree: BayesTree,
+    pub(super) tree: BayesTree,
     updates: u64,
     /// The next update relinearizes every variable.
     relinearize_all: bool,
@@ -50,6 +50,8 @@ pub struct IncrementalSmoother {
     pub(crate) moved: Vec<bool>,
     /// Scratch for marginals, by slot offset (kept zero between calls).
     pub(crate) work: Vec<f64>,
+    /// Scratch for a clique's dense system while it is eliminated.
+    system: Vec<f64>,
 }
 
 impl IncrementalSmoother {
@@ -68,6 +70,7 @@ impl IncrementalSmoother {
             local: Vec::new(),
             moved: Vec::new(),
             work: Vec::new(),
+            system: Vec::new(),
         })
     }
 
@@ -98,10 +101,6 @@ impl IncrementalSmoother {
 
     pub(crate) fn slots(&self) -> &Slots {
         &self.slots
-    }
-
-    pub(crate) fn slots_mut(&mut self) -> &mut Slots {
-        &mut self.slots
     }
 
     /// How many updates have run.
@@ -439,7 +438,9 @@ impl IncrementalSmoother {
             n += self.slots.dim(v);
         }
         let nf: usize = frontals.iter().map(|&v| self.slots.dim(v)).sum();
-        let mut m = vec![0.0; n * n];
+        let mut m = std::mem::take(&mut self.system);
+        m.clear();
+        m.resize(n * n, 0.0);
         let mut eta = vec![0.0; n];
         for &f in factors {
             let factor = &self.factors[f];
@@ -481,25 +482,29 @@ impl IncrementalSmoother {
                 }
             }
         }
+        let mut at = Vec::new();
         for &child in &children {
             let ch = self.tree.clique(child);
-            let ns = ch.separator_dim;
-            let mut at = Vec::with_capacity(ns);
+            at.clear();
             for &v in &ch.separator {
                 let o = self.local[v];
                 at.extend(o..o + self.slots.dim(v));
             }
+            // The child's packed lower triangle, mirrored into this one's
+            // lower triangle where the orders differ (an orphan's separator
+            // is in the order of its last elimination).
+            let mut packed = ch.separator_information.iter();
             for (q, &col) in at.iter().enumerate() {
-                for (p, &row) in at.iter().enumerate() {
-                    if row >= col {
-                        m[col * n + row] += ch.separator_information[q * ns + p];
-                    }
+                for (&row, v) in at[q..].iter().zip(&mut packed) {
+                    let (r, c) = if row >= col { (row, col) } else { (col, row) };
+                    m[c * n + r] += v;
                 }
                 eta[col] += ch.separator_eta[q];
             }
         }
         let result = partial_cholesky(&mut m, &mut eta, n, nf);
         if let Err(scalar) = result {
+            self.system = m;
             let (mut at, mut which) = (0, vars[0]);
             for &v in &vars {
                 if self.local[v] <= scalar {
@@ -516,15 +521,12 @@ impl IncrementalSmoother {
             self.local[v] = s;
         }
         let ns = n - nf;
-        let mut separator_information = vec![0.0; ns * ns];
-        for q in 0..ns {
-            for p in q..ns {
-                let v = m[(nf + q) * n + nf + p];
-                separator_information[q * ns + p] = v;
-                separator_information[p * ns + q] = v;
-            }
+        let mut separator_information = Vec::with_capacity(ns * (ns + 1) / 2);
+        for q in nf..n {
+            separator_information.extend_from_slice(&m[q * n + q..(q + 1) * n]);
         }
-        m.truncate(n * nf);
+        let l = m[..n * nf].to_vec();
+        self.system = m;
         Ok(Clique {
             frontals,
             separator,
@@ -532,7 +534,7 @@ impl IncrementalSmoother {
             children,
             frontal_dim: nf,
             separator_dim: ns,
-            l: m,
+            l,
             y: eta[..nf].to_vec(),
             separator_eta: eta[nf..].to_vec(),
             separator_information,

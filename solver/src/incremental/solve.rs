@@ -19,14 +19,14 @@ impl IncrementalSmoother {
         let mut stack: Vec<usize> = self.tree().roots.clone();
         let mut x = Vec::new();
         while let Some(c) = stack.pop() {
-            let clique = self.tree().clique(c);
+            let clique = self.tree.clique(c);
             let fresh = clique.eliminated_at == stamp;
             if !fresh && !clique.separator.iter().any(|&v| self.moved[v]) {
                 continue;
             }
             x.clear();
             x.resize(clique.rows(), 0.0);
-            let slots = self.slots();
+            let slots = &mut self.slots;
             let mut o = clique.frontal_dim;
             for &v in &clique.separator {
                 let d = slots.delta(v);
@@ -34,14 +34,12 @@ impl IncrementalSmoother {
                 o += d.len();
             }
             clique.solve_conditional(&mut x);
-            let frontals = clique.frontals.clone();
             stack.extend(&clique.children);
             let mut o = 0;
-            for v in frontals {
-                let off = self.slots().offsets[v];
-                let d = self.slots().dim(v);
+            for &v in &clique.frontals {
+                let off = slots.offsets[v];
+                let d = slots.dim(v);
                 let new = &x[o..o + d];
-                let slots = self.slots_mut();
                 slots.delta[off..off + d].copy_from_slice(new);
                 // Against what the cliques below were solved with, so that
                 // steps below the threshold add up until they exceed it.

@@ -22,8 +22,6 @@
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
-use crate::symbolic::elimination_graph::EliminationGraph;
-
 /// One clique of the new top: local ids.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub(crate) struct NewClique {
@@ -70,8 +68,7 @@ pub(crate) fn eliminate_top(
         list.sort_unstable();
         list.dedup();
     }
-    let mut game = EliminationGraph::from_graph(&adj, weight.to_vec());
-    drop(adj);
+    let mut game = Game::new(adj, weight);
     let mut heap: BinaryHeap<Reverse<(u8, usize, usize)>> = (0..n)
         .map(|v| Reverse((group[v], game.weighted_degree(v), v)))
         .collect();
@@ -81,11 +78,11 @@ pub(crate) fn eliminate_top(
         if game.is_eliminated(v) || game.weighted_degree(v) != degree {
             continue;
         }
-        let out = game.eliminate(v);
-        for e in &out.column {
-            heap.push(Reverse((group[e.to], game.weighted_degree(e.to), e.to)));
+        let column = game.eliminate(v);
+        for &u in &column {
+            heap.push(Reverse((group[u], game.weighted_degree(u), u)));
         }
-        columns[v] = out.column.iter().map(|e| e.to).collect();
+        columns[v] = column;
         order.push(v);
     }
     let mut position = vec![0; n];
@@ -132,6 +129,82 @@ pub(crate) fn eliminate_top(
         position,
         cliques,
         clique_of,
+    }
+}
+
+/// The elimination game on sorted neighbour lists, keeping each vertex's
+/// degree in scalars: [`EliminationGraph`](crate::symbolic) without the fill
+/// bookkeeping, which the top's re-elimination never reads.
+struct Game<'a> {
+    adj: Vec<Vec<usize>>,
+    weight: &'a [usize],
+    weighted_degree: Vec<usize>,
+    eliminated: Vec<bool>,
+    scratch: Vec<usize>,
+}
+
+impl<'a> Game<'a> {
+    fn new(adj: Vec<Vec<usize>>, weight: &'a [usize]) -> Self {
+        let weighted_degree = adj
+            .iter()
+            .map(|list| list.iter().map(|&u| weight[u]).sum())
+            .collect();
+        let eliminated = vec![false; adj.len()];
+        Game {
+            adj,
+            weight,
+            weighted_degree,
+            eliminated,
+            scratch: Vec::new(),
+        }
+    }
+
+    fn weighted_degree(&self, v: usize) -> usize {
+        self.weighted_degree[v]
+    }
+
+    fn is_eliminated(&self, v: usize) -> bool {
+        self.eliminated[v]
+    }
+
+    /// Eliminates `v`, making its live neighbours a clique; returns them
+    /// (sorted by id): the rows of v's column of L.
+    fn eliminate(&mut self, v: usize) -> Vec<usize> {
+        self.eliminated[v] = true;
+        let column = std::mem::take(&mut self.adj[v]);
+        for &u in &column {
+            let old = std::mem::take(&mut self.adj[u]);
+            self.weighted_degree[u] -= self.weight[v];
+            let merged = &mut self.scratch;
+            merged.clear();
+            merged.reserve(old.len() + column.len());
+            let (mut i, mut j) = (0, 0);
+            loop {
+                let a = old.get(i).copied();
+                let b = column.get(j).copied();
+                match (a, b) {
+                    (Some(x), _) if x == v => i += 1,
+                    (_, Some(y)) if y == u => j += 1,
+                    (None, None) => break,
+                    (Some(x), None) => {
+                        merged.push(x);
+                        i += 1;
+                    }
+                    (Some(x), Some(y)) if x <= y => {
+                        merged.push(x);
+                        i += 1;
+                        j += usize::from(x == y);
+                    }
+                    (_, Some(y)) => {
+                        self.weighted_degree[u] += self.weight[y];
+                        merged.push(y);
+                        j += 1;
+                    }
+                }
+            }
+            self.adj[u] = std::mem::replace(&mut self.scratch, old);
+        }
+        column
     }
 }
 
