@@ -26,18 +26,23 @@ landmark enters with its first sighting, at the file's value.
 
 Options:
   --threshold T     relinearize a variable whose delta exceeds T in some
-                    component (default 0.1, GTSAM's)
-  --skip N          check for relinearization every N-th step (default 10)
+                    component (default 0.01; GTSAM's is 0.1)
+  --skip N          check for relinearization every N-th step (default 50;
+                    GTSAM's is 10)
   --wildfire W      stop back-substitution below changes of at most W
-                    (default 0.001)
+                    (default 0.001, GTSAM's)
   --json            print the report as JSON
 
-Each step's time covers the update, the estimate of the newest pose and its
-marginal covariance. After the last pose, one update relinearizes every
-variable and re-eliminates the whole tree (one Gauss-Newton step from the
-estimate), timed on its own. J = sum of rho(e), reported after the drive
-(drive_cost; best_cost with delta back-substituted through every clique, as
-GTSAM's calculateBestEstimate) and after that final step (final_cost).
+The defaults relinearize rarely but thoroughly: on M3500 they end the drive
+within 1e-4 of the batch minimum in about the time GTSAM's 0.1 / 10 take
+(which end 1.2e-2 above it; BENCHMARKS.md). Each step's time covers the
+update, the estimate of the newest pose and its marginal covariance.
+J = sum of rho(e), reported at the end of the drive with no relinearization:
+final_cost at the best estimate (delta back-substituted through every
+clique, as GTSAM's calculateBestEstimate; its time, best_ms, is counted in
+total_ms), drive_cost at the estimate the wildfire left. Then one update
+relinearizes every variable and re-eliminates the whole tree (one
+Gauss-Newton step), timed on its own: relinearized_cost, relinearized_ms.
 Exit status: 0 driven, 1 bad input, 2 bad arguments.";
 
 /// What the drive measured.
@@ -46,12 +51,13 @@ struct Measured {
     reeliminated: Vec<usize>,
     relinearized: usize,
     /// J when the last pose is in (at the estimate, and at the best
-    /// estimate: δ back-substituted through every clique), and after the
-    /// final relinearization.
+    /// estimate: δ back-substituted through every clique, and that pass's
+    /// time), and after the final relinearization of everything.
     drive_cost: f64,
     best_cost: f64,
-    final_cost: f64,
-    final_ms: f64,
+    best_ms: f64,
+    relinearized_cost: f64,
+    relinearized_ms: f64,
 }
 
 pub fn run(args: &Args) -> Result<String, Failure> {
@@ -60,7 +66,9 @@ pub fn run(args: &Args) -> Result<String, Failure> {
             "incremental needs one FILE".into(),
         )));
     };
-    let defaults = IncrementalParams::default();
+    // IncrementalParams::thorough: the drive ends near the batch minimum
+    // without a final relinearization, in about the time of GTSAM's defaults.
+    let defaults = IncrementalParams::thorough();
     let params = IncrementalParams {
         relinearize_threshold: args
             .number("threshold", defaults.relinearize_threshold, 0.0, 1e6)
@@ -77,7 +85,7 @@ pub fn run(args: &Args) -> Result<String, Failure> {
         .map_err(|e| Failure::Input(format!("{path}: {e}")))?;
 
     let steps = d.step_ms.len();
-    let total: f64 = d.step_ms.iter().sum();
+    let total: f64 = d.step_ms.iter().sum::<f64>() + d.best_ms;
     let mut sorted = d.step_ms.clone();
     sorted.sort_by(f64::total_cmp);
     let pct = |p: f64| sorted[((p * steps as f64).ceil() as usize).clamp(1, steps) - 1];
@@ -91,10 +99,12 @@ pub fn run(args: &Args) -> Result<String, Failure> {
         return Ok(escape::json(&Report {
             file: path,
             steps,
+            final_cost: d.best_cost,
             drive_cost: d.drive_cost,
             best_cost: d.best_cost,
-            final_cost: d.final_cost,
-            final_ms: d.final_ms,
+            best_ms: d.best_ms,
+            relinearized_cost: d.relinearized_cost,
+            relinearized_ms: d.relinearized_ms,
             total_ms: total,
             mean_ms: mean,
             p50_ms: p50,
@@ -130,17 +140,22 @@ pub fn run(args: &Args) -> Result<String, Failure> {
         "  re-eliminated   mean {re_mean:.1} variables per step, max {re_max}"
     );
     outln!(out, "  relinearized    {} variables in all", d.relinearized);
-    outln!(out, "  J after the drive {:.7}", d.drive_cost);
     outln!(
         out,
-        "  J, best estimate {:.7} (delta through every clique, no relinearization)",
-        d.best_cost
+        "  final J         {:.7} (best estimate: delta through every clique, {:.1} ms; no relinearization)",
+        d.best_cost,
+        d.best_ms
     );
     outln!(
         out,
-        "  final J         {:.7} (after relinearizing everything once, {:.1} ms)",
-        d.final_cost,
-        d.final_ms
+        "  J, estimate     {:.7} (as the wildfire left it)",
+        d.drive_cost
+    );
+    outln!(
+        out,
+        "  J relinearized  {:.7} (after relinearizing everything once, {:.1} ms)",
+        d.relinearized_cost,
+        d.relinearized_ms
     );
     Ok(out)
 }
@@ -158,8 +173,9 @@ fn drive(
         relinearized: 0,
         drive_cost: f64::NAN,
         best_cost: f64::NAN,
-        final_cost: f64::NAN,
-        final_ms: f64::NAN,
+        best_ms: f64::NAN,
+        relinearized_cost: f64::NAN,
+        relinearized_ms: f64::NAN,
     };
     loop {
         let start = Instant::now();
@@ -169,11 +185,14 @@ fn drive(
         d.relinearized += step.update.relinearized;
     }
     d.drive_cost = drive.cost();
-    d.best_cost = drive.best_cost();
+    let start = Instant::now();
+    let best = drive.smoother().best_estimate();
+    d.best_ms = start.elapsed().as_secs_f64() * 1e3;
+    d.best_cost = drive.cost_at(&best);
     let start = Instant::now();
     drive.smoother_mut().relinearize_all()?;
-    d.final_ms = start.elapsed().as_secs_f64() * 1e3;
-    d.final_cost = drive.cost();
+    d.relinearized_ms = start.elapsed().as_secs_f64() * 1e3;
+    d.relinearized_cost = drive.cost();
     Ok(d)
 }
 
@@ -182,10 +201,13 @@ fn drive(
 struct Report<'a> {
     file: &'a str,
     steps: usize,
+    /// J at the end of the drive (the best estimate), no relinearization.
+    final_cost: f64,
     drive_cost: f64,
     best_cost: f64,
-    final_cost: f64,
-    final_ms: f64,
+    best_ms: f64,
+    relinearized_cost: f64,
+    relinearized_ms: f64,
     total_ms: f64,
     mean_ms: f64,
     p50_ms: f64,

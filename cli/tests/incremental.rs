@@ -50,8 +50,19 @@ fn the_apartment_driven_pose_by_pose_ends_at_the_batch_minimum() {
     let (code, drive, stderr) = springs(&["incremental", &path, "--json"]);
     assert_eq!(code, 0, "{stderr}");
     assert_eq!(field(&drive, "steps"), 55.0, "{drive}");
+    // At the end of the drive, no relinearization of everything: the best
+    // estimate, at or below the estimate the wildfire left. (The Apartment
+    // ends on its loop closure, one update before convergence: M3500 below
+    // is the test of issue 20's tolerance.)
     let j = field(&drive, "final_cost");
+    assert_eq!(j, field(&drive, "best_cost"));
+    assert!(j <= field(&drive, "drive_cost") + 1e-9, "{drive}");
+    assert!(
+        j >= best - 1e-9 && j <= best * 1.001,
+        "J {j} against batch {best}"
+    );
     // One Gauss–Newton step from where the thresholds left the drive.
+    let j = field(&drive, "relinearized_cost");
     assert!(
         (j - best).abs() <= 1e-5 * best,
         "J {j} against batch {best}"
@@ -68,7 +79,7 @@ fn the_apartment_driven_pose_by_pose_ends_at_the_batch_minimum() {
     let (code, drive, _) =
         springs(&[&["incremental", path.as_str(), "--json"][..], &exact].concat());
     assert_eq!(code, 0);
-    let j = field(&drive, "final_cost");
+    let j = field(&drive, "relinearized_cost");
     assert!(
         (j - best).abs() <= 1e-7 * best,
         "J {j} against batch {best}"
@@ -78,6 +89,39 @@ fn the_apartment_driven_pose_by_pose_ends_at_the_batch_minimum() {
     assert!(
         text.contains("55 steps") && text.contains("final J"),
         "{text}"
+    );
+}
+
+#[test]
+fn m3500_driven_with_the_defaults_ends_within_1e_3_of_the_batch_minimum() {
+    // Issue 20's done-when: J at the end of the drive, with no final
+    // relinearization of everything, within 1e-3 of the batch minimum
+    // (Gauss–Newton from the file's values, 68.9574391).
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/datasets/M3500.g2o");
+    let (code, batch, stderr) =
+        springs(&["solve", path, "--init", "file", "--method", "gn", "--json"]);
+    assert_eq!(code, 0, "{stderr}");
+    let best = field(&batch, "final_cost");
+    assert!((best - 68.9574391).abs() < 1e-6, "batch minimum {best}");
+    let (code, drive, stderr) = springs(&["incremental", path, "--json"]);
+    assert_eq!(code, 0, "{stderr}");
+    assert_eq!(field(&drive, "steps"), 3500.0);
+    let j = field(&drive, "final_cost");
+    assert!((j - best).abs() <= 1e-3, "J {j} against batch {best}");
+    // GTSAM's parameters leave the drive further off (BENCHMARKS.md).
+    let (code, gtsam_like, _) = springs(&[
+        "incremental",
+        path,
+        "--threshold",
+        "0.1",
+        "--skip",
+        "10",
+        "--json",
+    ]);
+    assert_eq!(code, 0);
+    assert!(
+        field(&gtsam_like, "final_cost") - best > 1e-3,
+        "{gtsam_like}"
     );
 }
 

@@ -46,7 +46,7 @@ export async function openPage({ path = '', viewport = { width: 1100, height: 90
 }
 
 /** The page's figures, in the chapter's order. */
-export const FIGURES = ['springs-smoother', 'springs-sparsity', 'springs-orderings', 'springs-kernels'];
+export const FIGURES = ['springs-smoother', 'springs-sparsity', 'springs-orderings', 'springs-kernels', 'springs-incremental'];
 
 /** `openPage(options)`, once every figure on it has its first frame (`data-ready`). */
 export async function openFigures(options) {

@@ -30,8 +30,8 @@ test('the page loads with no console error or failed request', async () => {
 });
 
 test('every canvas is drawn, crisp at devicePixelRatio 2', async () => {
-  const canvases = await page.evaluate(() =>
-    [...document.querySelectorAll('springs-smoother, springs-sparsity, springs-orderings, springs-kernels')]
+  const canvases = await page.evaluate((tags) =>
+    [...document.querySelectorAll(tags.join(', '))]
       .flatMap((el) => [...(el.shadowRoot?.querySelectorAll('canvas') ?? [])])
       .map((c) => {
         const { data } = c.getContext('2d').getImageData(0, 0, c.width, c.height);
@@ -43,7 +43,7 @@ test('every canvas is drawn, crisp at devicePixelRatio 2', async () => {
         }
         const r = c.getBoundingClientRect();
         return { w: c.width, h: c.height, cssW: r.width, cssH: r.height, ink: ink / (data.length / 4), colours: colours.size };
-      }));
+      }), FIGURES);
   assert.ok(canvases.length >= 1, 'no canvas on the page');
   for (const c of canvases) {
     assert.ok(c.ink > 0.02, `canvas mostly blank: ${JSON.stringify(c)}`);

@@ -16,7 +16,7 @@ import assert from 'node:assert/strict';
 import { join } from 'node:path';
 import { openPage, canvasStats, ARTIFACTS } from './launch.mjs';
 
-const FIGURES = ['springs-smoother', 'springs-sparsity', 'springs-orderings', 'springs-kernels'];
+const FIGURES = ['springs-smoother', 'springs-sparsity', 'springs-orderings', 'springs-kernels', 'springs-incremental'];
 let page;
 let problems;
 let close;
@@ -83,6 +83,7 @@ for (const [tag, className, how, message] of [
   ['springs-kernels', 'Kernels', 'trap', 'memory access out of bounds'],
   ['springs-orderings', 'Orderings', 'trap', 'memory access out of bounds'],
   ['springs-smoother', 'Smoother', 'free', 'null pointer passed to rust'],
+  ['springs-incremental', 'Incremental', 'trap', 'memory access out of bounds'],
 ]) {
   test(`${tag}: a ${how === 'free' ? 'dead object' : 'trap'} stops the figure with "${message}" inside it`, async () => {
     assert.equal((await state(tag)).alert, null, 'still live after the others stopped');

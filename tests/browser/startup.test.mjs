@@ -8,7 +8,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { openPage } from './launch.mjs';
 
-const FIGURES = ['springs-smoother', 'springs-sparsity', 'springs-orderings', 'springs-kernels'];
+const FIGURES = ['springs-smoother', 'springs-sparsity', 'springs-orderings', 'springs-kernels', 'springs-incremental'];
 let page;
 let problems;
 let close;
@@ -21,7 +21,7 @@ let close;
  */
 const RECORDER = () => {
   window.startup = { ready: {}, puts: {}, made: {} };
-  const NEW = { smoother_new: 'springs-smoother', smoother_deferred: 'springs-smoother', sparsity_new: 'springs-sparsity', orderings_new: 'springs-orderings', kernels_new: 'springs-kernels' };
+  const NEW = { smoother_new: 'springs-smoother', smoother_deferred: 'springs-smoother', sparsity_new: 'springs-sparsity', orderings_new: 'springs-orderings', kernels_new: 'springs-kernels', incremental_new: 'springs-incremental' };
   const watch = (result) => {
     const exports = {};
     for (const [name, value] of Object.entries(result.instance.exports)) {

@@ -28,16 +28,14 @@ use springs_solver::optimizer::{gauss_newton, GnConfig};
 /// The targets of issue 20.
 const J_TOLERANCE: f64 = 1e-3;
 const TIME_RATIO: f64 = 0.2;
-/// Ours again with this relinearization threshold (GTSAM's is 0.1): what
-/// reaching the batch minimum without a final relinearization costs
-/// (`--tight T` changes it).
-const TIGHT_THRESHOLD: f64 = 0.02;
 
 struct Options {
     python: String,
     only: Option<String>,
     runs: usize,
-    tight: f64,
+    /// Ours again with these (threshold, skip): by default
+    /// `IncrementalParams::thorough`, `springs incremental`'s default.
+    tight: (f64, usize),
 }
 
 fn parse(args: &[String]) -> Result<Options, String> {
@@ -45,7 +43,10 @@ fn parse(args: &[String]) -> Result<Options, String> {
         python: "python3".into(),
         only: None,
         runs: 1,
-        tight: TIGHT_THRESHOLD,
+        tight: {
+            let t = IncrementalParams::thorough();
+            (t.relinearize_threshold, t.relinearize_skip)
+        },
     };
     let mut it = args.iter();
     while let Some(a) = it.next() {
@@ -59,11 +60,18 @@ fn parse(args: &[String]) -> Result<Options, String> {
             "--only" => o.only = Some(value("--only")?),
             "--tight" => {
                 let v = value("--tight")?;
-                o.tight = v
+                o.tight.0 = v
                     .parse()
                     .ok()
                     .filter(|t: &f64| t.is_finite() && *t >= 0.0)
                     .ok_or_else(|| format!("--tight must be a number ≥ 0, got {v:?}"))?;
+            }
+            "--tight-skip" => {
+                let v = value("--tight-skip")?;
+                o.tight.1 =
+                    v.parse().ok().filter(|&r| r >= 1).ok_or_else(|| {
+                        format!("--tight-skip must be a whole number ≥ 1, got {v:?}")
+                    })?;
             }
             "--runs" => {
                 let v = value("--runs")?;
@@ -108,7 +116,15 @@ fn ours(problem: &Problem, params: IncrementalParams) -> Result<Run, String> {
         step_ms.push(start.elapsed().as_secs_f64() * 1e3);
         reeliminated += step.update.reeliminated;
     }
-    let (cost, best_cost) = (drive.cost(), drive.best_cost());
+    // The best estimate is what the drive reports, so its pass over the
+    // tree is counted in the drive's time (as the last step's).
+    let cost = drive.cost();
+    let start = Instant::now();
+    let best = drive.smoother().best_estimate();
+    if let Some(last) = step_ms.last_mut() {
+        *last += start.elapsed().as_secs_f64() * 1e3;
+    }
+    let best_cost = drive.cost_at(&best);
     let start = Instant::now();
     drive
         .smoother_mut()
@@ -206,22 +222,25 @@ fn main() -> ExitCode {
             let j_star = problem.graph.cost(&batch.values);
             let defaults = IncrementalParams::default();
             let tight = IncrementalParams {
-                relinearize_threshold: o.tight,
+                relinearize_threshold: o.tight.0,
+                relinearize_skip: o.tight.1,
                 ..defaults
             };
+            let tight_name = format!("{} / {}", o.tight.0, o.tight.1);
+            let default_name = format!(
+                "{} / {}",
+                defaults.relinearize_threshold, defaults.relinearize_skip
+            );
             eprintln!("[isam] {name}: ours, GTSAM's defaults ({} run(s))", o.runs);
             let us = median_run(o.runs, || ours(&problem, defaults))?;
-            eprintln!(
-                "[isam] {name}: ours, threshold {} ({} run(s))",
-                o.tight, o.runs
-            );
+            eprintln!("[isam] {name}: ours, {tight_name} ({} run(s))", o.runs);
             let us_tight = median_run(o.runs, || ours(&problem, tight))?;
             eprintln!("[isam] {name}: GTSAM ISAM2 ({} run(s))", o.runs);
             let them = median_run(o.runs, || gtsam(&problem, &o.python))?;
             let runs = [
-                ("springs", defaults.relinearize_threshold, &us),
-                ("springs", o.tight, &us_tight),
-                ("GTSAM 4.3 ISAM2", defaults.relinearize_threshold, &them),
+                ("springs", &default_name, &us),
+                ("springs", &tight_name, &us_tight),
+                ("GTSAM 4.3 ISAM2", &default_name, &them),
             ];
             for (who, threshold, r) in runs {
                 let (after, after_ms) = match r.relinearized {
@@ -254,9 +273,9 @@ fn main() -> ExitCode {
                 ));
             }
             let verdict = |ok: bool| if ok { "**met**" } else { "**missed**" };
-            for (threshold, r) in [(defaults.relinearize_threshold, &us), (o.tight, &us_tight)] {
+            for (threshold, r) in [(&default_name, &us), (&tight_name, &us_tight)] {
                 targets.push_str(&format!(
-                    "| {name}, threshold {threshold}: J at the end of the drive (best estimate, no final relinearization) within {J_TOLERANCE:.0e} of the batch minimum {j_star:.7} | {:.7} (Δ {:.1e}; GTSAM's {:.1e}) | {} |\n",
+                    "| {name}, ours at {threshold}: J at the end of the drive (best estimate, no final relinearization) within {J_TOLERANCE:.0e} of the batch minimum {j_star:.7} | {:.7} (Δ {:.1e}; GTSAM's {:.1e}) | {} |\n",
                     r.best_cost,
                     r.best_cost - j_star,
                     them.best_cost - j_star,
@@ -264,7 +283,7 @@ fn main() -> ExitCode {
                 ));
                 let ratio = r.times.total_ms / them.times.total_ms;
                 targets.push_str(&format!(
-                    "| {name}, threshold {threshold}: whole drive ≤ {TIME_RATIO}× GTSAM's (defaults) | {ratio:.3} ({} vs {} ms) | {} |\n",
+                    "| {name}, ours at {threshold}: whole drive ≤ {TIME_RATIO}× GTSAM's (defaults) | {ratio:.3} ({} vs {} ms) | {} |\n",
                     ms(r.times.total_ms),
                     ms(them.times.total_ms),
                     verdict(ratio <= TIME_RATIO)
@@ -277,7 +296,7 @@ fn main() -> ExitCode {
             return ExitCode::FAILURE;
         }
     }
-    println!("| problem | smoother | relinearize threshold | steps | total ms | p50 ms | p99 ms | max ms | re-eliminated / step | J, estimate | J, best estimate | best − J* | J after relinearizing all | its ms | ours/GTSAM total | ours/GTSAM p99 |");
+    println!("| problem | smoother | relinearize threshold / skip | steps | total ms | p50 ms | p99 ms | max ms | re-eliminated / step | J, estimate | J, best estimate | best − J* | J after relinearizing all | its ms | ours/GTSAM total | ours/GTSAM p99 |");
     println!("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
     print!("{rows}");
     println!();

@@ -276,7 +276,8 @@ impl Drive {
         self.cost_at(&self.isam.best_estimate())
     }
 
-    fn cost_at(&self, values: &Values) -> f64 {
+    /// J = Σ ρ(e) over the factors entered so far, at `values`.
+    pub fn cost_at(&self, values: &Values) -> f64 {
         self.isam.factors().iter().map(|f| f.cost(values)).sum()
     }
 }

@@ -40,6 +40,22 @@ impl IncrementalParams {
         }
     }
 
+    /// Relinearize rarely but thoroughly: threshold 0.01 checked every 50th
+    /// update (wildfire as GTSAM's). Driving M3500 and city10000 it ends
+    /// within 1e-3 of the batch minimum with no final relinearization, where
+    /// GTSAM's 0.1 / 10 end 1.2e-2 and 3.1e-2 above it, and in about their
+    /// time or less (BENCHMARKS.md, issue 20): a check relinearizes many
+    /// variables at once, and their paths to the root, which overlap, are
+    /// re-eliminated once instead of every tenth update. `springs
+    /// incremental`'s default.
+    pub fn thorough() -> Self {
+        IncrementalParams {
+            relinearize_threshold: 0.01,
+            relinearize_skip: 50,
+            ..IncrementalParams::default()
+        }
+    }
+
     /// Refuses negative or non-finite thresholds and a skip of 0.
     pub fn validate(&self) -> Result<(), IncrementalError> {
         let thresholds = [
