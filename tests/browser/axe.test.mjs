@@ -57,6 +57,7 @@ test('each figure has one polite live region for its changes (besides the hint t
     'springs-sparsity': ['hint', 'announce'],
     'springs-orderings': ['hint', 'announce'],
     'springs-kernels': ['live', 'announce'],
+    'springs-incremental': ['hint', 'announce'],
   });
   const fig = page.locator('springs-smoother');
   const announce = fig.getByTestId('announce');

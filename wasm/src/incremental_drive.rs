@@ -9,8 +9,7 @@
 //! d.final_cost;                                          // J at the best estimate
 //! ```
 
-use springs_scenes::g2o;
-use springs_solver::incremental::{Drive, IncrementalParams};
+use springs_widgets::incremental::FileDrive;
 use wasm_bindgen::prelude::*;
 
 use crate::error::{self, js, Text};
@@ -18,8 +17,7 @@ use crate::error::{self, js, Text};
 /// A file's drive: one pose and its factors per `step`.
 #[wasm_bindgen]
 pub struct IncrementalDrive {
-    drive: Drive,
-    reeliminated: usize,
+    drive: FileDrive,
 }
 
 #[wasm_bindgen]
@@ -37,53 +35,37 @@ impl IncrementalDrive {
         crate::panic_hook::install();
         let name = error::text("file name", &name)?;
         let contents = error::text("file text", &text)?;
-        let file = g2o::read(&contents).map_err(|e| js(format!("{name}: {e}")))?;
-        let converted = g2o::to_factor_graph(&file).map_err(|e| js(format!("{name}: {e}")))?;
-        let params = IncrementalParams {
-            relinearize_threshold: threshold,
-            relinearize_skip: skip as usize,
-            ..IncrementalParams::default()
-        };
-        let drive =
-            Drive::new(converted.graph.factors().to_vec(), converted.values, params).map_err(js)?;
-        Ok(IncrementalDrive {
-            drive,
-            reeliminated: 0,
-        })
+        let drive = FileDrive::parse(&contents, threshold, skip as usize)
+            .map_err(|e| js(format!("{name}: {e}")))?;
+        Ok(IncrementalDrive { drive })
     }
 
     /// The next pose in one update (with its estimate and marginal
     /// covariance, as every drive step); false once every pose is in.
     pub fn step(&mut self) -> Result<bool, JsError> {
-        match self.drive.step().map_err(js)? {
-            Some(step) => {
-                self.reeliminated = step.update.reeliminated;
-                Ok(true)
-            }
-            None => Ok(false),
-        }
+        self.drive.step().map_err(js)
     }
 
     #[wasm_bindgen(getter)]
     pub fn steps(&self) -> u32 {
-        self.drive.schedule().len() as u32
+        self.drive.steps() as u32
     }
 
     #[wasm_bindgen(getter)]
     pub fn step_index(&self) -> u32 {
-        self.drive.steps_done() as u32
+        self.drive.step_index() as u32
     }
 
     /// Variables the last step re-eliminated.
     #[wasm_bindgen(getter)]
     pub fn reeliminated(&self) -> u32 {
-        self.reeliminated as u32
+        self.drive.reeliminated() as u32
     }
 
     /// J at the best estimate (δ back-substituted through every clique), no
     /// relinearization: the CLI's `final_cost`.
     #[wasm_bindgen(getter)]
     pub fn final_cost(&self) -> f64 {
-        self.drive.best_cost()
+        self.drive.final_cost()
     }
 }

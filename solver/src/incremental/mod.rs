@@ -35,6 +35,16 @@
 //!    was. [`IncrementalSmoother::best_estimate`] back-substitutes through
 //!    every clique instead (GTSAM's `calculateBestEstimate`).
 //!
+//! **How often to relinearize.** [`IncrementalParams::default`] is GTSAM's
+//! (threshold 0.1 checked every 10th update): a drive of M3500 then ends
+//! 1.2e-2 above the batch minimum, the linearization error the threshold
+//! leaves. [`IncrementalParams::thorough`] (0.01 every 50th, `springs
+//! incremental`'s default) ends within 1e-4 of it with no final
+//! relinearization, in about the same time or less: a check that moves many
+//! variables at once removes their paths to the root — which overlap near
+//! the root — and re-eliminates that top once, where frequent loose checks
+//! re-eliminate much the same top again and again.
+//!
 //! [`Drive`] feeds a graph to the smoother one pose at a time, as a robot
 //! produces it ([`Schedule`]: each factor enters with its newest pose); the
 //! CLI's `springs incremental`, the bench against GTSAM (`bench/`) and the

@@ -3,6 +3,7 @@
 
 use std::fmt;
 
+use springs_scenes::g2o::{ConvertError, G2oError};
 use springs_solver::incremental::IncrementalError as SmootherError;
 use springs_solver::SolverError;
 
@@ -20,6 +21,10 @@ pub enum IncrementalError {
     /// Times recorded before any step was taken.
     NoStep,
     Canvas(CanvasError),
+    /// A reader's file ([`FileDrive`](super::FileDrive)) the g2o/TORO
+    /// reader or the converter refused.
+    File(G2oError),
+    Convert(ConvertError),
 }
 
 impl fmt::Display for IncrementalError {
@@ -30,6 +35,8 @@ impl fmt::Display for IncrementalError {
             IncrementalError::Time(e) => e.fmt(f),
             IncrementalError::NoStep => write!(f, "no step has been taken to time"),
             IncrementalError::Canvas(e) => e.fmt(f),
+            IncrementalError::File(e) => e.fmt(f),
+            IncrementalError::Convert(e) => e.fmt(f),
         }
     }
 }
@@ -51,5 +58,17 @@ impl From<SolverError> for IncrementalError {
 impl From<CanvasError> for IncrementalError {
     fn from(e: CanvasError) -> Self {
         IncrementalError::Canvas(e)
+    }
+}
+
+impl From<G2oError> for IncrementalError {
+    fn from(e: G2oError) -> Self {
+        IncrementalError::File(e)
+    }
+}
+
+impl From<ConvertError> for IncrementalError {
+    fn from(e: ConvertError) -> Self {
+        IncrementalError::Convert(e)
     }
 }

@@ -29,10 +29,12 @@
 
 mod error;
 mod figure;
+mod file_drive;
 mod render;
 mod tree;
 
 pub use error::IncrementalError;
 pub use figure::{IncrementalFigure, StepRecord};
+pub use file_drive::FileDrive;
 pub use render::render_incremental;
 pub use tree::{layout_tree, CliqueBox};
