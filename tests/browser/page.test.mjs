@@ -42,11 +42,14 @@ test('every canvas is drawn, crisp at devicePixelRatio 2', async () => {
           if (i % 64 === 0) colours.add((data[i] << 16) | (data[i + 1] << 8) | data[i + 2]);
         }
         const r = c.getBoundingClientRect();
-        return { w: c.width, h: c.height, cssW: r.width, cssH: r.height, ink: ink / (data.length / 4), colours: colours.size };
+        return { tag: c.getRootNode().host.localName, w: c.width, h: c.height, cssW: r.width, cssH: r.height, ink: ink / (data.length / 4), colours: colours.size };
       }), FIGURES);
   assert.ok(canvases.length >= 1, 'no canvas on the page');
   for (const c of canvases) {
-    assert.ok(c.ink > 0.02, `canvas mostly blank: ${JSON.stringify(c)}`);
+    // The incremental figure opens before Rusty has driven, so its first
+    // frame is mostly empty (measured 1.7 % ink at 958 CSS px).
+    const floor = c.tag === 'springs-incremental' ? 0.01 : 0.02;
+    assert.ok(c.ink > floor, `canvas mostly blank: ${JSON.stringify(c)}`);
     assert.ok(c.colours > 20, `canvas nearly monochrome: ${JSON.stringify(c)}`);
     assert.ok(Math.abs(c.w - 2 * c.cssW) <= 1 && Math.abs(c.h - 2 * c.cssH) <= 1, `not crisp: ${JSON.stringify(c)}`);
   }
