@@ -39,6 +39,8 @@ mod graph_file;
 mod graph_object;
 #[cfg(feature = "incremental")]
 mod incremental;
+#[cfg(feature = "incremental")]
+mod incremental_drive;
 #[cfg(feature = "chapter")]
 mod kernels;
 #[cfg(feature = "chapter")]
@@ -59,6 +61,8 @@ pub use certificate::ApartmentCertificate;
 pub use graph_file::GraphFile;
 #[cfg(feature = "incremental")]
 pub use incremental::Incremental;
+#[cfg(feature = "incremental")]
+pub use incremental_drive::IncrementalDrive;
 #[cfg(feature = "chapter")]
 pub use kernels::Kernels;
 #[cfg(feature = "chapter")]
