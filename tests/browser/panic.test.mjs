@@ -56,9 +56,13 @@ async function hoverCanvas(tag) {
 /** Patches `Class.prototype.hover` of the page's own wasm module. */
 function breakHover(className, how) {
   return page.evaluate(async ({ className, how }) => {
+    // The incremental figure has its own module (pkg/springs_incremental).
+    const own = className === 'Incremental'
+      ? (await import('/js/wasm-incremental.js')).incrementalWasm
+      : null;
     const { springs, loadWasm } = await import('/js/wasm.js');
-    const exports = await loadWasm();
-    const proto = springs[className].prototype;
+    const exports = own ? await own.load() : await loadWasm();
+    const proto = (own ? own.bindings : springs)[className].prototype;
     const real = proto.hover;
     const raw = `${className.toLowerCase()}_hover`;
     proto.hover = how === 'free'
