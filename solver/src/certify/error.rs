@@ -7,7 +7,7 @@ use std::fmt;
 #[derive(Clone, Debug, PartialEq)]
 pub enum CertifyError {
     /// Landmarks seen so often that eliminating them pairwise (`problem.rs`)
-    /// would make more than [`MAX_SIGHTING_PAIRS`](super::problem::MAX_SIGHTING_PAIRS) terms.
+    /// would make more than [`MAX_SIGHTING_PAIRS`](super::MAX_SIGHTING_PAIRS) terms.
     TooManySightings { pairs: usize },
     /// A factor that is neither a between factor nor the gauge prior.
     Unsupported { factor: usize, what: &'static str },

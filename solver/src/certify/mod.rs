@@ -90,7 +90,7 @@ pub use certificate::{multipliers, ETA_RELATIVE};
 pub use error::CertifyError;
 pub use escape::{escape, Escape};
 pub use lanczos::largest_eigenpair;
-pub use problem::{ChordalProblem, Edge};
+pub use problem::{ChordalProblem, Edge, MAX_SIGHTING_PAIRS};
 pub use refine::{refine, Refinement};
 pub use verdict::{verdict, Verdict};
 pub use weights::Weighting;
