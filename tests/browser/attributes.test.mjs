@@ -47,6 +47,9 @@ const CASES = {
     ['axis', 'sideways', /sideways/, 'log', ['axis', 'aria-pressed', 'true']],
     ['kernels', 'huber nope', /nope/, 'huber gm', ['kernel-gm', 'aria-pressed', 'true']],
   ],
+  'springs-incremental': [
+    ['speed', '7', /speed must be one of .* poses per second, got 7/, '2', ['speed', 'value', '2']],
+  ],
 };
 
 let page;
