@@ -338,29 +338,20 @@ pub fn draw_text(
         Baseline::Top => at.1 + cap,
     };
     // Snap the origin to a device pixel: crisper stems, the same on all
-    // targets, and one sprite per label wherever it is drawn.
+    // targets, and the same pixels wherever a label is drawn.
     let d = canvas.dpr().get();
     let (ox, oy) = ((x * d).round(), (y * d).round());
     let (x, y) = (ox / d, oy / d);
     let color = style.color.unwrap_or(canvas.palette().text);
-    let key = SpriteKey {
-        text: text.to_string(),
-        size: style.size.to_bits(),
-        dpr: d.to_bits(),
-        color: rgba(color),
-        halo: style.halo.to_bits(),
-        halo_color: rgba(canvas.palette().halo),
-    };
-    let halo_color = canvas.palette().halo;
-    let dst = canvas.pixmap_mut();
-    with_sprite(font, key, style, color, halo_color, |pixels, place| {
-        blend_sprite(
-            dst,
-            pixels,
-            place,
-            (ox as i64 + place.left, oy as i64 + place.top),
-        );
-    })?;
+    // Drawn afresh each time: a memo of drawn labels (tried) made frames
+    // faster but let wasm memory creep up under the random-operations test,
+    // which holds it flat after warm-up.
+    let sprite = draw_sprite(font, text, style, color, canvas.palette().halo, d)?;
+    blend_sprite(
+        canvas.pixmap_mut(),
+        &sprite.pixmap,
+        (ox as i64 + sprite.left, oy as i64 + sprite.top),
+    );
     if let Some(s) = SMALLEST.get() {
         SMALLEST.set(Some(s.min(style.size)));
     }
@@ -375,55 +366,6 @@ struct Sprite {
     pixmap: Pixmap,
     left: i64,
     top: i64,
-}
-
-/// A sprite's size and its offset from the label's origin.
-#[derive(Clone, Copy)]
-struct Place {
-    width: u32,
-    height: u32,
-    left: i64,
-    top: i64,
-}
-
-/// Everything a label's pixels depend on (the origin is a whole device
-/// pixel, so not where it is drawn).
-#[derive(Clone, PartialEq, Eq, Hash)]
-struct SpriteKey {
-    text: String,
-    size: u32,
-    dpr: u32,
-    color: [u8; 4],
-    halo: u32,
-    halo_color: [u8; 4],
-}
-
-fn rgba(c: ColorU8) -> [u8; 4] {
-    [c.red(), c.green(), c.blue(), c.alpha()]
-}
-
-/// Calls `f` with the label's pixels and place; `None` (and no call) for a
-/// label with no ink. Labels are drawn afresh each time: a memo of drawn
-/// labels (tried) made frames faster but let wasm memory creep up under the
-/// random-operations test, which holds it flat after warm-up.
-fn with_sprite(
-    font: &Font,
-    key: SpriteKey,
-    style: &TextStyle,
-    color: ColorU8,
-    halo_color: ColorU8,
-    f: impl FnOnce(&[u8], Place),
-) -> Option<()> {
-    let d = f32::from_bits(key.dpr);
-    let sprite = draw_sprite(font, &key.text, style, color, halo_color, d)?;
-    let place = Place {
-        width: sprite.pixmap.width(),
-        height: sprite.pixmap.height(),
-        left: sprite.left,
-        top: sprite.top,
-    };
-    f(sprite.pixmap.data(), place);
-    Some(())
 }
 
 /// The label at origin (0, 0), halo first, on a transparent pixmap just
@@ -471,15 +413,15 @@ fn paint(c: ColorU8) -> Paint<'static> {
 
 /// Premultiplied source-over of `src` onto `dst` with its top-left corner
 /// at `at` (device pixels), clipped to `dst`: `out = s + d·(1 − αₛ)`.
-fn blend_sprite(dst: &mut Pixmap, src: &[u8], place: Place, at: (i64, i64)) {
+fn blend_sprite(dst: &mut Pixmap, src: &Pixmap, at: (i64, i64)) {
     let (dw, dh) = (i64::from(dst.width()), i64::from(dst.height()));
-    let (sw, sh) = (i64::from(place.width), i64::from(place.height));
+    let (sw, sh) = (i64::from(src.width()), i64::from(src.height()));
     let (x0, x1) = (at.0.max(0), (at.0 + sw).min(dw));
     let (y0, y1) = (at.1.max(0), (at.1 + sh).min(dh));
     if x0 >= x1 || y0 >= y1 {
         return;
     }
-    let (s, dd) = (src, dst.data_mut());
+    let (s, dd) = (src.data(), dst.data_mut());
     for y in y0..y1 {
         let srow = ((y - at.1) * sw + (x0 - at.0)) as usize * 4;
         let drow = (y * dw + x0) as usize * 4;
