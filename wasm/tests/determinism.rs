@@ -177,16 +177,13 @@ fn digests() -> Vec<(&'static str, u64)> {
     );
     // The certificate (issue 21): certified (M3500) and refused with its
     // escape direction (MITb's Gauss–Newton minimum), both weightings.
-    for (name, text) in [("m3500", M3500), ("mitb", MITB)] {
-        for weighting in [Weighting::Bound, Weighting::SeSync] {
-            let case = match (name, weighting) {
-                ("m3500", Weighting::Bound) => "m3500_certificate_bound",
-                ("m3500", _) => "m3500_certificate_sesync",
-                (_, Weighting::Bound) => "mitb_certificate_bound",
-                _ => "mitb_certificate_sesync",
-            };
-            out.push((case, certificate_digest(text, weighting)));
-        }
+    for (case, text, weighting) in [
+        ("m3500_certificate_bound", M3500, Weighting::Bound),
+        ("m3500_certificate_sesync", M3500, Weighting::SeSync),
+        ("mitb_certificate_bound", MITB, Weighting::Bound),
+        ("mitb_certificate_sesync", MITB, Weighting::SeSync),
+    ] {
+        out.push((case, certificate_digest(text, weighting)));
     }
     // The Apartment: its sightings eliminated pairwise into the pose graph.
     let solved = solve(&clean, &clean.initial, lm(Ordering::Amd));

@@ -161,7 +161,7 @@ impl ChordalProblem {
                         what: "linear factor",
                     })
                 }
-                FactorModel::PosePrior(_) => unreachable!("counted above"),
+                FactorModel::PosePrior(_) => continue, // counted above
             };
             check_pose(k, pose, poses)?;
             if sightings.len() <= landmark {
