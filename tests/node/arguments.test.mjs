@@ -6,15 +6,12 @@
 // ("memory access out of bounds").
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync } from 'node:fs';
+import { load } from './pkg.mjs';
 
-const pkg = new URL('../../web/pkg/', import.meta.url);
-const springs = await import(new URL('springs_wasm.js', pkg));
-springs.initSync({ module: readFileSync(new URL('springs_wasm_bg.wasm', pkg)) });
+const springs = await load('springs_wasm');
 const { Smoother, Sparsity, Orderings, Kernels } = springs;
 // w15.1's worker's module: the reader's file.
-const files = await import(new URL('springs_files.js', pkg));
-files.initSync({ module: readFileSync(new URL('springs_files_bg.wasm', pkg)) });
+const files = await load('springs_files');
 const { GraphFile } = files;
 
 const WRONG = [

@@ -9,13 +9,10 @@
 // (116.584 against 114.552 at the estimate, seed 42).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync } from 'node:fs';
+import { load } from './pkg.mjs';
 
-const pkg = new URL('../../web/pkg/', import.meta.url);
-const chapter = await import(new URL('springs_wasm.js', pkg));
-chapter.initSync({ module: readFileSync(new URL('springs_wasm_bg.wasm', pkg)) });
-const files = await import(new URL('springs_files.js', pkg));
-files.initSync({ module: readFileSync(new URL('springs_files_bg.wasm', pkg)) });
+const chapter = await load('springs_wasm');
+const files = await load('springs_files');
 const { Smoother } = chapter;
 const { GraphFile } = files;
 

@@ -6,12 +6,10 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
+import { PKG, load } from './pkg.mjs';
 
-const pkg = new URL('../../web/pkg/', import.meta.url);
-const chapter = await import(new URL('springs_wasm.js', pkg));
-chapter.initSync({ module: readFileSync(new URL('springs_wasm_bg.wasm', pkg)) });
-const files = await import(new URL('springs_files.js', pkg));
-files.initSync({ module: readFileSync(new URL('springs_files_bg.wasm', pkg)) });
+const chapter = await load('springs_wasm');
+const files = await load('springs_files');
 const { Smoother } = chapter;
 const { GraphFile } = files;
 
@@ -112,10 +110,10 @@ test('a wrong field is a JsError naming its path', () => {
 });
 
 test('the .d.ts types the objects', () => {
-  const chapterTypes = readFileSync(new URL('springs_wasm.d.ts', pkg), 'utf8');
+  const chapterTypes = readFileSync(new URL('springs_wasm.d.ts', PKG), 'utf8');
   assert.match(chapterTypes, /export interface SmootherReadouts \{ row: SmootherRow; bad\?: SmootherRow; \}/);
   assert.match(chapterTypes, /readouts\(\): SmootherReadouts;/);
-  const fileTypes = readFileSync(new URL('springs_files.d.ts', pkg), 'utf8');
+  const fileTypes = readFileSync(new URL('springs_files.d.ts', PKG), 'utf8');
   assert.match(fileTypes, /export interface GraphObject \{/);
   assert.match(fileTypes, /static fromGraph\(graph: GraphObject\): GraphFile;/);
 });

@@ -5,14 +5,11 @@
 // is the chapter's (springs_wasm).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync } from 'node:fs';
+import { load } from './pkg.mjs';
 
-const pkg = new URL('../../web/pkg/', import.meta.url);
-const incrementalModule = await import(new URL('springs_incremental.js', pkg));
-const { initSync, Incremental } = incrementalModule;
-const { memory } = initSync({ module: readFileSync(new URL('springs_incremental_bg.wasm', pkg)) });
-const chapter = await import(new URL('springs_wasm.js', pkg));
-chapter.initSync({ module: readFileSync(new URL('springs_wasm_bg.wasm', pkg)) });
+const incrementalModule = await load('springs_incremental');
+const { Incremental, memory } = incrementalModule;
+const chapter = await load('springs_wasm');
 const { Smoother } = chapter;
 
 test('the chapter\'s module does not carry the incremental figure, nor the other way round', () => {

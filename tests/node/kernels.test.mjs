@@ -4,10 +4,9 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { inflateSync } from 'node:zlib';
+import { load } from './pkg.mjs';
 
-const pkg = new URL('../../web/pkg/', import.meta.url);
-const { initSync, Kernels } = await import(new URL('springs_wasm.js', pkg));
-const { memory } = initSync({ module: readFileSync(new URL('springs_wasm_bg.wasm', pkg)) });
+const { Kernels, memory } = await load('springs_wasm');
 
 /** An 8-bit RGBA, non-interlaced PNG (what the widgets' goldens are) → { width, height, data }. */
 function decodePng(bytes) {

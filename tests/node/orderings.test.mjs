@@ -2,11 +2,9 @@
 // same API the page uses, timing with the same clock (performance.now()).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync } from 'node:fs';
+import { load } from './pkg.mjs';
 
-const pkg = new URL('../../web/pkg/', import.meta.url);
-const { initSync, Orderings } = await import(new URL('springs_wasm.js', pkg));
-const { memory } = initSync({ module: readFileSync(new URL('springs_wasm_bg.wasm', pkg)) });
+const { Orderings, memory } = await load('springs_wasm');
 
 const ORDERINGS = ['min-degree', 'chronological', 'poses-first', 'landmarks-first'];
 const rows = (o) => Object.fromEntries(ORDERINGS.map((name) => {

@@ -11,15 +11,14 @@
 //   SPRINGS_OPS=50000 …                                           (a longer run)
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync } from 'node:fs';
+import { load } from './pkg.mjs';
 
-const pkg = new URL('../../web/pkg/', import.meta.url);
-const springs = await import(new URL('springs_wasm.js', pkg));
-const { memory } = springs.initSync({ module: readFileSync(new URL('springs_wasm_bg.wasm', pkg)) });
+const springs = await load('springs_wasm');
+const { memory } = springs;
 const { Smoother, Sparsity, Orderings, Kernels } = springs;
 // w15.1's worker's module (its own memory, watched too).
-const files = await import(new URL('springs_files.js', pkg));
-const filesMemory = files.initSync({ module: readFileSync(new URL('springs_files_bg.wasm', pkg)) }).memory;
+const files = await load('springs_files');
+const filesMemory = files.memory;
 const { GraphFile } = files;
 /** Both modules' memory, bytes. */
 const memoryBytes = () => memory.buffer.byteLength + filesMemory.buffer.byteLength;

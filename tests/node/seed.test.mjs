@@ -3,11 +3,9 @@
 // from the drawn seed is made again, the same, from it.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync } from 'node:fs';
+import { load } from './pkg.mjs';
 
-const pkg = new URL('../../web/pkg/', import.meta.url);
-const { initSync, drawSeed, Smoother } = await import(new URL('springs_wasm.js', pkg));
-initSync({ module: readFileSync(new URL('springs_wasm_bg.wasm', pkg)) });
+const { drawSeed, Smoother } = await load('springs_wasm');
 
 test('drawSeed gives whole numbers in 0..2^32, not the same one each time', () => {
   const seeds = Array.from({ length: 8 }, () => drawSeed());

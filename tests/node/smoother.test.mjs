@@ -2,11 +2,9 @@
 // drives w15.1 through the same API the page uses.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync } from 'node:fs';
+import { load } from './pkg.mjs';
 
-const pkg = new URL('../../web/pkg/', import.meta.url);
-const { initSync, Smoother } = await import(new URL('springs_wasm.js', pkg));
-const { memory } = initSync({ module: readFileSync(new URL('springs_wasm_bg.wasm', pkg)) });
+const { Smoother, memory } = await load('springs_wasm');
 
 test('constructs the book scene, solved from dead reckoning', () => {
   const s = new Smoother('apartment', 42);
