@@ -23,7 +23,8 @@ pub use shapes::{
     pose_glyph_points, square,
 };
 pub use surface::{
-    circle_path, line_path, polygon_path, polyline_path, rect_path, Canvas, Dpr, Pen, MAX_SIDE_PX,
+    circle_path, line_path, polygon_path, polyline_path, rect_path, Canvas, Dpr, Pen, Segment,
+    MAX_SIDE_PX,
 };
 pub use text::{
     draw_text, smallest_text_drawn, text_width, Align, Baseline, Font, TextStyle, MIN_TEXT_PX,

@@ -40,6 +40,62 @@ pub(crate) fn fill_capsule(
     width: f32,
     color: ColorU8,
 ) {
+    let rows = (0, i64::from(pixmap.height()));
+    fill_capsule_rows(pixmap, Capsule { a, b, width, color }, rows);
+}
+
+/// A capsule to blend: ends `a`, `b` and `width` in device pixels.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Capsule {
+    pub a: (f32, f32),
+    pub b: (f32, f32),
+    pub width: f32,
+    pub color: ColorU8,
+}
+
+/// Rows a band of [`fill_capsules`] spans: 32 rows of a 1916-pixel frame
+/// are 245 KB, which stay in a core's cache (and its TLB's reach) while
+/// every capsule crossing them is blended.
+const BAND_ROWS: i64 = 32;
+
+/// [`fill_capsule`] for each capsule in turn, blended band of rows by band
+/// of rows: every capsule's part in rows 0–31, then in rows 32–63, and so
+/// on. A pixel sees the same capsules in the same order, each blended from
+/// the same per-row arithmetic, so the bytes equal drawing the capsules one
+/// after another (tested); but a long capsule drawn whole touches one row of
+/// a 7 MB frame after another, each a fresh cache line and page (a steep
+/// spring at 1916 px is 7.5 KB per row), and loads of the destination were
+/// a third of the capsules' samples (perf, natively). Banded, each band is
+/// fetched once. Measured on w15.1's 231 springs at 1916 × 914: a few per
+/// cent in wasm (Node and Chromium, interleaved with the unbanded build),
+/// within the noise natively.
+pub(crate) fn fill_capsules(pixmap: &mut Pixmap, capsules: &[Capsule]) {
+    let h = i64::from(pixmap.height());
+    // Each capsule's rows, once (what `fill_capsule_rows` would visit).
+    let mut lo = i64::MAX;
+    let mut hi = i64::MIN;
+    for c in capsules {
+        let reach = 0.5 * c.width + 0.5;
+        let y0 = (c.a.1.min(c.b.1) - reach).floor();
+        let y1 = (c.a.1.max(c.b.1) + reach).ceil();
+        if y0.is_finite() && y1.is_finite() {
+            lo = lo.min((y0 as i64).max(0));
+            hi = hi.max((y1 as i64).saturating_add(1).min(h));
+        }
+    }
+    let mut top = lo.max(0);
+    while top < hi {
+        let band = (top, (top + BAND_ROWS).min(h));
+        for &c in capsules {
+            fill_capsule_rows(pixmap, c, band);
+        }
+        top = band.1;
+    }
+}
+
+/// [`fill_capsule`]'s rows `y` with `rows.0 ≤ y < rows.1` only.
+fn fill_capsule_rows(pixmap: &mut Pixmap, c: Capsule, rows: (i64, i64)) {
+    let Capsule { a, b, width, color } = c;
     let finite = [a.0, a.1, b.0, b.1, width].iter().all(|v| v.is_finite());
     if !finite || width <= 0.0 || color.alpha() == 0 {
         return;
@@ -55,8 +111,10 @@ pub(crate) fn fill_capsule(
         (1.0, 0.0)
     };
     let (w, h) = (pixmap.width() as i64, pixmap.height() as i64);
-    let y0 = ((a.1.min(b.1) - reach).floor() as i64).max(0);
-    let y1 = ((a.1.max(b.1) + reach).ceil() as i64).min(h - 1);
+    let y0 = ((a.1.min(b.1) - reach).floor() as i64).max(0).max(rows.0);
+    let y1 = ((a.1.max(b.1) + reach).ceil() as i64)
+        .min(h - 1)
+        .min(rows.1 - 1);
     let stride = w as usize * 4;
     let src = [
         u32::from(color.red()),
@@ -64,9 +122,12 @@ pub(crate) fn fill_capsule(
         u32::from(color.blue()),
         u32::from(color.alpha()),
     ];
-    // Full coverage of an opaque colour is the colour itself.
-    let ink = [color.red(), color.green(), color.blue(), 255];
-    let opaque = color.alpha() == 255 && peak >= 1.0;
+    let g = Geometry {
+        a,
+        u: (ux, uy),
+        len,
+        reach,
+    };
     let data = pixmap.data_mut();
     for y in y0..=y1 {
         let cy = y as f32 + 0.5;
@@ -75,42 +136,64 @@ pub(crate) fn fill_capsule(
         };
         let x0 = ((xl - 0.5).floor() as i64).max(0);
         let x1 = ((xr - 0.5).ceil() as i64).min(w - 1);
-        let row = y as usize * stride;
-        // Plain comparisons rather than clamp(): the figures' wasm is built
-        // at opt-level "z", where clamp stays a call in this inner loop.
-        let py = cy - a.1;
-        for x in x0..=x1 {
-            let px = x as f32 + 0.5 - a.0;
-            let t = px * ux + py * uy;
-            // Beside the segment the distance is the perpendicular one,
-            // linear in x; only past an end is it a square root.
-            let d = if t > 0.0 && t < len {
-                let cross = px * uy - py * ux;
-                if cross < 0.0 {
-                    -cross
-                } else {
-                    cross
-                }
-            } else {
-                let t = if t > 0.0 { len } else { 0.0 };
-                let (ex, ey) = (px - t * ux, py - t * uy);
-                (ex * ex + ey * ey).sqrt()
-            };
-            let mut cov = reach - d;
-            if cov <= 0.0 {
-                continue;
-            }
-            let i = row + x as usize * 4;
-            if cov >= peak {
-                if opaque {
-                    data[i..i + 4].copy_from_slice(&ink);
-                    continue;
-                }
-                cov = peak;
-            }
-            let cov8 = (cov * 255.0 + 0.5) as u32;
-            blend(&mut data[i..i + 4], src, cov8);
+        if x0 > x1 {
+            continue;
         }
+        let row = y as usize * stride;
+        let span = &mut data[row + x0 as usize * 4..row + (x1 as usize + 1) * 4];
+        // Every pixel of the span is blended, with no branch on its
+        // coverage (at a line's edges such branches go either way and
+        // mispredict): coverage 0 blends to the same bytes (div255 of
+        // 255·c is c), and full coverage of an opaque colour to the
+        // colour. Plain comparisons rather than clamp(): the figures' wasm
+        // is built at opt-level "z", where clamp stays a call in this loop.
+        let py = cy - a.1;
+        for (k, px) in span.chunks_exact_mut(4).enumerate() {
+            let cov = g.coverage(x0 + k as i64, py);
+            let cov = if cov > peak { peak } else { cov };
+            let cov = if cov > 0.0 { cov } else { 0.0 };
+            blend(px, src, (cov * 255.0 + 0.5) as u32);
+        }
+    }
+}
+
+/// A capsule's geometry, for its coverage pixel by pixel.
+#[derive(Clone, Copy)]
+struct Geometry {
+    a: (f32, f32),
+    u: (f32, f32),
+    len: f32,
+    reach: f32,
+}
+
+impl Geometry {
+    /// The coverage before clamping, `reach − d`, of the pixel in column
+    /// `x` of the row `py` below the first end.
+    #[inline(always)]
+    fn coverage(&self, x: i64, py: f32) -> f32 {
+        let Geometry {
+            a,
+            u: (ux, uy),
+            len,
+            reach,
+        } = *self;
+        let px = x as f32 + 0.5 - a.0;
+        let t = px * ux + py * uy;
+        // Beside the segment the distance is the perpendicular one,
+        // linear in x; only past an end is it a square root.
+        let d = if t > 0.0 && t < len {
+            let cross = px * uy - py * ux;
+            if cross < 0.0 {
+                -cross
+            } else {
+                cross
+            }
+        } else {
+            let t = if t > 0.0 { len } else { 0.0 };
+            let (ex, ey) = (px - t * ux, py - t * uy);
+            (ex * ex + ey * ey).sqrt()
+        };
+        reach - d
     }
 }
 
@@ -242,6 +325,101 @@ mod tests {
                     assert!(worst <= 85, "{a:?}–{b:?} w {width}: a pixel off by {worst}");
                 }
             }
+        }
+    }
+
+    /// Capsules of every width, angle, opacity and length, some past the
+    /// pixmap's edges, on a background with some texture (so that a blend
+    /// out of order would show).
+    fn capsules() -> Vec<Capsule> {
+        let mut out = Vec::new();
+        let mut k = 0u32;
+        let mut next = || {
+            // A fixed sequence (Weyl), not a random one: the test is the same every run.
+            k = k.wrapping_add(0x9E37_79B9);
+            (k >> 8) as f32 / (1u32 << 24) as f32
+        };
+        for i in 0..120 {
+            let a = (next() * 340.0 - 20.0, next() * 240.0 - 20.0);
+            let b = if i % 5 == 0 {
+                (a.0 + next() * 6.0, a.1 + 150.0 * next())
+            } else {
+                (next() * 340.0 - 20.0, next() * 240.0 - 20.0)
+            };
+            let width = 0.3 + 9.0 * next() * next();
+            let alpha = if i % 3 == 0 {
+                255
+            } else {
+                (40.0 + 215.0 * next()) as u8
+            };
+            let color =
+                ColorU8::from_rgba((255.0 * next()) as u8, 90, (255.0 * next()) as u8, alpha);
+            out.push(Capsule { a, b, width, color });
+        }
+        out
+    }
+
+    fn textured(w: u32, h: u32) -> Pixmap {
+        let mut p = Pixmap::new(w, h).unwrap();
+        for (i, px) in p.data_mut().chunks_exact_mut(4).enumerate() {
+            let v = (i * 7 % 251) as u8;
+            px.copy_from_slice(&[v, 255 - v, v / 2, 255]);
+        }
+        p
+    }
+
+    /// Bands change the order in which rows are visited, never what a
+    /// pixel receives: the bytes equal one capsule after another.
+    #[test]
+    fn banded_capsules_equal_one_by_one() {
+        let list = capsules();
+        let (mut banded, mut one_by_one) = (textured(300, 200), textured(300, 200));
+        fill_capsules(&mut banded, &list);
+        for c in &list {
+            fill_capsule(&mut one_by_one, c.a, c.b, c.width, c.color);
+        }
+        assert!(banded == one_by_one);
+    }
+
+    /// The coverage of every pixel measured with the branches on coverage
+    /// that the branch-free loop leaves out: the same bytes.
+    fn reference(pixmap: &mut Pixmap, c: Capsule) {
+        let Capsule { a, b, width, color } = c;
+        let (r, peak) = (0.5 * width, width.min(1.0));
+        let reach = r + 0.5;
+        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+        let len = (dx * dx + dy * dy).sqrt();
+        let (ux, uy) = if len > 1e-6 {
+            (dx / len, dy / len)
+        } else {
+            (1.0, 0.0)
+        };
+        let src = [color.red(), color.green(), color.blue(), color.alpha()].map(u32::from);
+        let w = pixmap.width() as usize;
+        for (i, px) in pixmap.data_mut().chunks_exact_mut(4).enumerate() {
+            let (x, y) = ((i % w) as f32 + 0.5 - a.0, (i / w) as f32 + 0.5 - a.1);
+            let t = x * ux + y * uy;
+            let d = if t > 0.0 && t < len {
+                (x * uy - y * ux).abs()
+            } else {
+                let t = if t > 0.0 { len } else { 0.0 };
+                let (ex, ey) = (x - t * ux, y - t * uy);
+                (ex * ex + ey * ey).sqrt()
+            };
+            let cov = (reach - d).min(peak);
+            if cov > 0.0 {
+                blend(px, src, (cov * 255.0 + 0.5) as u32);
+            }
+        }
+    }
+
+    #[test]
+    fn blending_every_pixel_of_a_span_equals_skipping_uncovered_ones() {
+        for c in capsules() {
+            let (mut ours, mut theirs) = (textured(300, 200), textured(300, 200));
+            fill_capsule(&mut ours, c.a, c.b, c.width, c.color);
+            reference(&mut theirs, c);
+            assert!(ours == theirs, "{c:?}");
         }
     }
 

@@ -11,6 +11,7 @@ use tiny_skia::{
     StrokeDash, Transform,
 };
 
+use super::segment::Capsule;
 use super::{Area, Palette, Theme};
 
 /// The largest pixmap side a figure renders, in device pixels. Larger requests
@@ -79,6 +80,10 @@ impl Pen {
         Pen { cap, ..self }
     }
 }
+
+/// A solid round-capped segment for [`Canvas::segments`]: its ends, width
+/// and colour, in CSS pixels.
+pub type Segment = ((f32, f32), (f32, f32), f32, ColorU8);
 
 /// A pixmap plus the scale from CSS to device pixels, and the palette of
 /// the theme it is drawn in (figures take every colour from it).
@@ -235,6 +240,28 @@ impl Canvas {
             width * d,
             color,
         );
+    }
+
+    /// Solid round-capped segments `(a, b, width, color)` in CSS pixels,
+    /// each as [`Canvas::segment`] draws it and in the order given: the
+    /// same pixels as one `segment` call after another, blended band of
+    /// rows by band of rows so that a frame's hundreds of long springs read
+    /// and write each part of the pixmap once (see `segment.rs`).
+    pub fn segments<I>(&mut self, list: I)
+    where
+        I: IntoIterator<Item = Segment>,
+    {
+        let d = self.dpr.get();
+        let capsules: Vec<Capsule> = list
+            .into_iter()
+            .map(|(a, b, width, color)| Capsule {
+                a: (a.0 * d, a.1 * d),
+                b: (b.0 * d, b.1 * d),
+                width: width * d,
+                color,
+            })
+            .collect();
+        super::segment::fill_capsules(&mut self.pixmap, &capsules);
     }
 
     /// A small polygon (CSS pixels, at most 8 corners) filled with `fill`

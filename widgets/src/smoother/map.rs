@@ -7,7 +7,7 @@ use tiny_skia::ColorU8;
 use crate::canvas::{
     circle_path, diamond, diamond_points, draw_text, ellipse_path, polyline_path,
     pose_glyph_points, residual_width, with_opacity, Align, Baseline, Canvas, Covariance2, Palette,
-    Pen, TextStyle, ViewTransform,
+    Pen, Segment, TextStyle, ViewTransform,
 };
 
 use super::layout::SmootherLayout;
@@ -73,9 +73,21 @@ pub(crate) fn draw_map(canvas: &mut Canvas, state: &SmootherView, lay: &Smoother
         .filter(|s| s.kind == SpringKind::Sighting)
         .count();
     let quiet = sighting_opacity(n_sightings);
+    // Runs of plain springs (capsules) go to the canvas as one batch, drawn
+    // band by band; a spring of another shape ends the run, so the order,
+    // and with it every pixel, is the one-by-one order's.
+    let mut run = Vec::new();
     for i in spring_order(state) {
-        draw_spring(canvas, &state.springs[i], view, quiet, false);
+        let s = &state.springs[i];
+        match plain_capsule(canvas.palette(), s, view, quiet) {
+            Some(c) => run.push(c),
+            None => {
+                canvas.segments(run.drain(..));
+                draw_spring(canvas, s, view, quiet, false);
+            }
+        }
     }
+    canvas.segments(run);
     if let Some(s) = state.hovered.and_then(|i| state.springs.get(i)) {
         if drawable(s) {
             draw_spring(canvas, s, view, quiet, true);
@@ -234,6 +246,21 @@ pub(crate) fn spring_width(s: &Spring) -> f32 {
         SpringKind::Sighting => 0.6 * w,
         _ => w,
     }
+}
+
+/// A plain spring's capsule `(a, b, width, color)`, as [`draw_spring`]
+/// draws it unhovered; `None` for a prior's ring, the false closure, or
+/// ends that are not finite (which `draw_spring` handles).
+fn plain_capsule(pal: &Palette, s: &Spring, view: &ViewTransform, quiet: f32) -> Option<Segment> {
+    if matches!(s.kind, SpringKind::Prior | SpringKind::FalseClosure) {
+        return None;
+    }
+    let (a, b) = (view.to_css(s.from), view.to_css(s.to));
+    if ![a.0, a.1, b.0, b.1].iter().all(|v| v.is_finite()) {
+        return None;
+    }
+    let color = with_opacity(pal.residual(s.e), spring_opacity(s, quiet));
+    Some((a, b, spring_width(s), color))
 }
 
 fn draw_spring(canvas: &mut Canvas, s: &Spring, view: &ViewTransform, quiet: f32, hovered: bool) {
