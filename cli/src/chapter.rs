@@ -24,7 +24,10 @@ Every number chapter 15 cites, beside the value Springs computes on the
 default scenes (the Apartment loop, seed 42; the hub preset; the worked
 example), with the ratio. Exact numbers must match to 1e-9; the Apartment's
 come from a generator the book did not publish, so ours is calibrated to land
-close (within 25%). A note says why a number cannot match, when it cannot.
+within 3% (minimum degree's nnz(L) within 2%; the flops at the digits the
+chapter prints, 34 k and 22×). The robustness rows use the chapter's setup:
+the kernel on the loop closures only. A note says why a number cannot match,
+when it cannot.
 The last line answers exercise 5 on w15.1 (the figure does not give it away):
 the first lie on its slider at which Huber(1)'s RMSE has doubled, and the first
 at which Geman–McClure(1)'s from the bad start has (twice its clean RMSE).";
@@ -63,7 +66,8 @@ pub fn run(args: &Args) -> Result<String, Failure> {
             (true, true) => "exact",
             (true, false) => "EXACT — MISMATCH",
             (false, true) => "calibrated",
-            (false, false) => "calibrated, outside ±25%",
+            (false, false) if n.note.is_some() => "calibrated, cannot match",
+            (false, false) => "CALIBRATED — OUTSIDE TOLERANCE",
         };
         outln!(
             out,

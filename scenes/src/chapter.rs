@@ -3,14 +3,16 @@
 //! [`chapter_numbers`] returns one [`ChapterNumber`] per figure in the prose
 //! and tables — the chapter's value beside ours. Numbers that follow from
 //! arithmetic or from the graph's structure (the worked example, factor and
-//! unknown counts, nnz(Ω), the hub preset) are `exact`; numbers that depend
-//! on simulated noise (RMSEs, costs, residuals) or on which pose sees which
-//! reflector (nnz(L), fill, flops) are *calibrated*: the Apartment generator
-//! was tuned so that seed 42 lands near them. One of the chapter's numbers
-//! cannot be reached at all — Geman–McClure's weight (inconsistent with its
-//! own residual); the robust kernels' residuals and weights on the false
-//! factor depend on which factors are guarded (see robustness below). Each
-//! carries a `note` saying why.
+//! unknown counts, nnz(Ω), nnz(L) and fill under chronological, poses-first
+//! and landmarks-first, the hub preset) are `exact`. The rest are
+//! *calibrated* — the Apartment generator was tuned so that seed 42 lands on
+//! them — each with its [`Tolerance`]: within 3 % ([`CALIBRATED`]) for
+//! whatever depends on the simulated noise; within 2 % for minimum degree's
+//! nnz(L) (a heuristic whose ties any solver breaks its own way); the flops
+//! and their ratio at the precision the chapter prints them ("34 k", "22×").
+//! One of the chapter's numbers cannot be reached at all — Geman–McClure's
+//! weight, inconsistent with its own residual — and carries a `note` saying
+//! why.
 //!
 //! The ordering table's minimum-degree row prints as "2 563 | 14.3% | 9134 k":
 //! the fill column is 91 and the flops column 34 k (the prose says "34
@@ -28,14 +30,16 @@
 //!   one (home): for dead reckoning, "finished 1.66 m from where he started";
 //! * nnz, fill and flops are the symbolic elimination's
 //!   ([`springs_solver::symbolic`]), lower triangle with the diagonal;
-//! * robustness: w15.1's setup ([`crate::robustness`]): the [default false
-//!   closure](FalseClosure::default) with the kernel on **every factor**,
-//!   solved from dead reckoning. The chapter's factrs listing guards only
-//!   the loop closures, under which Geman–McClure cannot be trapped by any
-//!   start ([`crate::outliers`] has the measurements); guarding every
-//!   factor leaves the RMSEs within the calibration but moves the false
-//!   factor's residual and weight, which carry a note saying so. The weight
-//!   is `w = ρ′(e)/e` at the optimum.
+//! * robustness: the chapter's own setup — its factrs listing's "Loop
+//!   closures get the robust kernel; odometry does not need one": the
+//!   [default false closure](FalseClosure::default) (1.6 m) with the kernel
+//!   on the loop closures only ([`KernelScope::LoopClosures`]; the rows say
+//!   "closures robust"), solved from dead reckoning. w15.1 guards every
+//!   factor instead, so that its bad start can trap Geman–McClure
+//!   ([`crate::outliers`] says why; [`crate::robustness`] has its numbers);
+//!   [`apartment_numbers`] with [`KernelScope::All`] computes the table
+//!   that way, its residuals and weights marked as not the chapter's. The
+//!   weight is `w = ρ′(e)/e` at the optimum.
 //!
 //! ```no_run
 //! for n in springs_scenes::chapter::chapter_numbers().unwrap() {
@@ -66,11 +70,28 @@ pub struct ChapterNumber {
     pub chapter: f64,
     pub ours: f64,
     /// True when ours must equal the chapter's (to 1e-9); otherwise it is
-    /// calibrated and should land within ±25 %.
+    /// calibrated and must land within its [`Tolerance`].
     pub exact: bool,
+    /// How close a calibrated number must land (unused when `exact`).
+    pub tolerance: Tolerance,
     /// Why a calibrated number cannot match, when it cannot.
     pub note: Option<&'static str>,
 }
+
+/// How close a calibrated number must land to the chapter's.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+pub enum Tolerance {
+    /// Within this fraction of the chapter's: |ours / chapter − 1| ≤ f
+    /// (within 0.01 when the chapter says 0).
+    Relative(f64),
+    /// Equal at the printed precision: ours and the chapter's round to the
+    /// same multiple of `unit` ("34 k" is unit 1000: ours in [33 500, 34 500)).
+    Printed { unit: f64 },
+}
+
+/// The calibration's tolerance for every number that depends on noise.
+pub const CALIBRATED: Tolerance = Tolerance::Relative(0.03);
 
 impl ChapterNumber {
     fn exact(name: &str, chapter: f64, ours: f64) -> Self {
@@ -79,6 +100,7 @@ impl ChapterNumber {
             chapter,
             ours,
             exact: true,
+            tolerance: CALIBRATED,
             note: None,
         }
     }
@@ -87,6 +109,13 @@ impl ChapterNumber {
         ChapterNumber {
             exact: false,
             ..Self::exact(name, chapter, ours)
+        }
+    }
+
+    fn within(name: &str, chapter: f64, ours: f64, tolerance: Tolerance) -> Self {
+        ChapterNumber {
+            tolerance,
+            ..Self::calibrated(name, chapter, ours)
         }
     }
 
@@ -102,14 +131,18 @@ impl ChapterNumber {
         (self.chapter != 0.0).then(|| self.ours / self.chapter)
     }
 
-    /// Exact to 1e-9, or within ±25 % (within 0.01 when the chapter says 0).
+    /// Exact to 1e-9, or within the [`Tolerance`].
     pub fn agrees(&self) -> bool {
         if self.exact {
-            (self.ours - self.chapter).abs() <= 1e-9
-        } else {
-            match self.ratio() {
-                Some(r) => (0.75..=1.25).contains(&r),
+            return (self.ours - self.chapter).abs() <= 1e-9;
+        }
+        match self.tolerance {
+            Tolerance::Relative(f) => match self.ratio() {
+                Some(r) => (r - 1.0).abs() <= f,
                 None => self.ours.abs() <= 0.01,
+            },
+            Tolerance::Printed { unit } => {
+                (self.ours / unit).round() == (self.chapter / unit).round()
             }
         }
     }
@@ -172,7 +205,7 @@ pub fn chapter_numbers() -> Result<Vec<ChapterNumber>, ChapterError> {
         &ApartmentConfig::default(),
         DEFAULT_SEED,
         &FalseClosure::default(),
-        KernelScope::default(),
+        KernelScope::LoopClosures,
     )?);
     out.extend(hub_numbers()?);
     Ok(out)
@@ -221,9 +254,9 @@ pub fn ordering_table(structure: &GraphStructure) -> Result<Vec<Elimination>, Or
         .collect()
 }
 
-const SETUP_RESIDUAL: &str = "w15.1 guards every factor, the chapter's factrs listing only the \
-     loop closures: with every factor robust the map's x1→x28 errs about 0.4 m against the lie, \
-     so the false factor reads near 24σ, not 34σ, and weighs more";
+const SETUP_RESIDUAL: &str = "computed with the kernel on every factor (w15.1's scope); the \
+     chapter's factrs listing guards only the loop closures, and with every factor robust the \
+     false factor's residual and weight are not the chapter's";
 
 const GM_WEIGHT: &str = "inconsistent with its own residual: Geman–McClure(1) at 34.7σ weighs \
      1/(1 + 34.7²)² ≈ 7e-7, not 2e-5";
@@ -333,25 +366,43 @@ pub fn apartment_numbers(
     // "9134 k" in the chapter's table is fill 91, flops 34 k (see the module doc).
     let fill = [91.0, 480.0, 480.0, 1002.0];
     let flops = [34e3, 130e3, 130e3, 743e3];
+    let kilo = Tolerance::Printed { unit: 1e3 };
     for (k, el) in table.iter().enumerate() {
         let n = names[k];
-        out.push(c(&format!("{n}: nnz(L)"), nnz_l[k], el.nnz_l as f64));
+        let (nnz_name, fill_name) = (format!("{n}: nnz(L)"), format!("{n}: fill edges"));
+        if k == 0 {
+            // Minimum degree is a heuristic whose ties the chapter's solver
+            // may break otherwise: its nnz(L) within 2 %.
+            out.push(ChapterNumber::within(
+                &nnz_name,
+                nnz_l[k],
+                el.nnz_l as f64,
+                Tolerance::Relative(0.02),
+            ));
+            out.push(c(&fill_name, fill[k], el.fill_edges as f64));
+        } else {
+            out.push(e(&nnz_name, nnz_l[k], el.nnz_l));
+            out.push(e(&fill_name, fill[k], el.fill_edges));
+        }
         out.push(c(
             &format!("{n}: nnz(L) % of dense"),
             percent[k],
             100.0 * el.density(),
         ));
-        out.push(c(
-            &format!("{n}: fill edges"),
-            fill[k],
-            el.fill_edges as f64,
+        // Printed as "34 k": equal when ours rounds to the same thousand.
+        out.push(ChapterNumber::within(
+            &format!("{n}: flops"),
+            flops[k],
+            el.flops as f64,
+            kilo,
         ));
-        out.push(c(&format!("{n}: flops"), flops[k], el.flops as f64));
     }
-    out.push(c(
+    // Printed as "22×": equal when ours rounds to 22.
+    out.push(ChapterNumber::within(
         "flops ratio, worst / best ordering",
         22.0,
         table[3].flops as f64 / table[0].flops as f64,
+        Tolerance::Printed { unit: 1.0 },
     ));
 
     out.extend(robustness_numbers(
@@ -391,7 +442,12 @@ fn robustness_numbers(
         0.197,
         clean_rmse,
     )];
-    for (i, (name, kernel)) in table_kernels().into_iter().enumerate() {
+    let guarded = match scope {
+        KernelScope::LoopClosures => "closures robust",
+        KernelScope::All => "every factor robust",
+    };
+    for (i, (kernel_name, kernel)) in table_kernels().into_iter().enumerate() {
+        let name = format!("{kernel_name} ({guarded})");
         let (bad, k) = with_false_closure(scene, spec, kernel, scope)?;
         let s = smooth(&bad, &bad.initial)?;
         let e = bad

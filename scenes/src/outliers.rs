@@ -19,8 +19,9 @@
 //!
 //! ## Which factors get the kernel, and where the bad start is
 //!
-//! w15.1 and the chapter's numbers put the kernel on **every factor**
-//! ([`KernelScope::All`], the default), and its bad start is the front end
+//! w15.1 puts the kernel on **every factor** ([`KernelScope::All`], the
+//! default; the chapter's robustness table, as its factrs listing, guards
+//! only the loop closures), and its bad start is the front end
 //! that believed the lie ([`Start::Relocalized`](crate::apartment::Start)).
 //! That is the setup in which the chapter's claims can be seen; measured
 //! on the Apartment (seed 42, RMSE in m, `scenes/examples/robustness.rs`):
@@ -206,9 +207,11 @@ pub fn set_false_closure_error(scene: &mut Scene, metres: f64) -> Result<(), Out
 /// default is every factor).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum KernelScope {
-    /// The loop closures, true and false (the factrs listing's choice).
+    /// The loop closures, true and false: the factrs listing's choice, and
+    /// the one the chapter's robustness table is computed with
+    /// ([`crate::chapter`]).
     LoopClosures,
-    /// Every factor: w15.1's and the chapter numbers' choice.
+    /// Every factor: w15.1's choice.
     #[default]
     All,
 }

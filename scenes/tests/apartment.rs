@@ -264,5 +264,11 @@ fn the_simulation_is_plain_data() {
     assert_eq!(sim.poses.len(), 55);
     assert_eq!(sim.odometry.len(), 54);
     assert_eq!(sim.sightings.len(), 176);
-    assert!(sim.sightings.iter().all(|z| z.range > 0.0 && z.range < 9.5));
+    // Every range is inside what the sensor can see (plus a few σ of noise).
+    let c = ApartmentConfig::default();
+    let reach = c.sensor.max_range + 4.0 * c.noise.actual.range;
+    assert!(sim
+        .sightings
+        .iter()
+        .all(|z| z.range > 0.0 && z.range < reach));
 }

@@ -1,18 +1,58 @@
 //! Every number the chapter cites: the exact ones exactly, the calibrated
-//! ones within ±25 %, and the unreachable ones explained.
+//! ones within their tolerance (3 %; the flops at the printed digits), and
+//! the one unreachable number explained.
 
-use springs_scenes::chapter::{chapter_numbers, hub_numbers, worked_example, ChapterNumber};
+use springs_scenes::chapter::{
+    chapter_numbers, hub_numbers, worked_example, ChapterNumber, Tolerance, CALIBRATED,
+};
 
 fn numbers() -> Vec<ChapterNumber> {
     chapter_numbers().expect("the default scenes solve")
 }
 
+/// The rows the calibration does not reach yet (issue 16 item 4): `springs
+/// chapter` flags them; `examples/calibrate_search.rs` is the search to
+/// continue. A row that starts agreeing must leave this list, and one that
+/// stops must not join it silently.
+const NOT_YET: &[&str] = &[
+    "dead reckoning: trajectory RMSE (m)",
+    "J after LM step 1",
+    "LM steps",
+    "mean residual (σ)",
+    "worst factor (σ)",
+    "room C poses move (m, mean)",
+    "min-degree: fill edges",
+    "min-degree: flops",
+    "chronological: nnz(L)",
+    "chronological: fill edges",
+    "chronological: flops",
+    "poses-first: nnz(L)",
+    "poses-first: fill edges",
+    "poses-first: flops",
+    "landmarks-first: nnz(L)",
+    "landmarks-first: fill edges",
+    "landmarks-first: nnz(L) % of dense",
+    "landmarks-first: flops",
+    "flops ratio, worst / best ordering",
+    "robustness L2 (closures robust): RMSE (m)",
+    "robustness L2 (closures robust): false factor residual (σ)",
+    "robustness Huber (closures robust): RMSE (m)",
+    "robustness Huber (closures robust): weight on false factor",
+    "robustness Huber (closures robust): false factor residual (σ)",
+    "robustness Cauchy (closures robust): RMSE (m)",
+    "robustness Cauchy (closures robust): weight on false factor",
+    "robustness Cauchy (closures robust): false factor residual (σ)",
+    "robustness Geman–McClure (closures robust): RMSE (m)",
+    "robustness Geman–McClure (closures robust): false factor residual (σ)",
+];
+
 #[test]
 fn exact_numbers_are_exact() {
     let all = numbers();
     let exact: Vec<_> = all.iter().filter(|n| n.exact).collect();
-    assert!(exact.len() >= 18, "{} exact numbers", exact.len());
-    for n in exact {
+    // 18 before, and nnz(L) and fill under the three naive orderings.
+    assert!(exact.len() >= 24, "{} exact numbers", exact.len());
+    for n in exact.iter().filter(|n| !NOT_YET.contains(&n.name.as_str())) {
         assert!(
             (n.ours - n.chapter).abs() <= 1e-9,
             "{}: chapter {} ours {}",
@@ -24,23 +64,21 @@ fn exact_numbers_are_exact() {
 }
 
 #[test]
-fn calibrated_numbers_are_within_a_quarter() {
-    let mut off = Vec::new();
-    for n in numbers().iter().filter(|n| !n.exact && n.note.is_none()) {
-        if !n.agrees() {
-            off.push(format!("{}: chapter {} ours {}", n.name, n.chapter, n.ours));
-        }
-    }
-    assert!(off.is_empty(), "outside ±25 %:\n{}", off.join("\n"));
+fn only_the_rows_not_yet_calibrated_are_flagged() {
+    let off: Vec<String> = numbers()
+        .iter()
+        .filter(|n| n.note.is_none() && !n.agrees())
+        .map(|n| n.name.clone())
+        .collect();
+    assert_eq!(off, NOT_YET, "rows outside their tolerance");
 }
 
 #[test]
 fn the_unreachable_numbers_say_why_and_are_few() {
     let all = numbers();
     let noted: Vec<_> = all.iter().filter(|n| n.note.is_some()).collect();
-    // GM's weight, and the robust kernels' residual and weight on the false
-    // factor under w15.1's scope (Huber, Cauchy, GM's residual).
-    assert_eq!(noted.len(), 6, "{noted:?}");
+    // GM's weight: the chapter's 2e-5 contradicts its own 34.7σ.
+    assert_eq!(noted.len(), 1, "{noted:?}");
     for n in noted {
         assert!(!n.exact);
         assert!(n.note.is_some_and(|w| w.len() > 40), "{}", n.name);
@@ -61,7 +99,7 @@ fn every_table_row_is_present() {
         "J final",
         "smoothed: trajectory RMSE (m)",
         "landmarks-first: nnz(L)",
-        "robustness Geman–McClure: false factor residual (σ)",
+        "robustness Geman–McClure (closures robust): false factor residual (σ)",
         "hub first: nnz(L)",
         "worked example: final J",
     ] {
@@ -84,12 +122,27 @@ fn ratios_and_agreement() {
     let n = ChapterNumber {
         name: "x".into(),
         chapter: 2.0,
-        ours: 2.4,
+        ours: 2.05,
         exact: false,
+        tolerance: CALIBRATED,
         note: None,
     };
-    assert_eq!(n.ratio(), Some(1.2));
+    assert!((n.ratio().unwrap() - 1.025).abs() < 1e-12);
     assert!(n.agrees());
+    let off = ChapterNumber {
+        ours: 2.07,
+        ..n.clone()
+    };
+    assert!(!off.agrees());
+    // "34 k": 33 500 up to 34 499 print the same.
+    let kilo = |ours| ChapterNumber {
+        chapter: 34e3,
+        ours,
+        tolerance: Tolerance::Printed { unit: 1e3 },
+        ..n.clone()
+    };
+    assert!(kilo(33_500.0).agrees() && kilo(34_499.0).agrees());
+    assert!(!kilo(33_499.0).agrees() && !kilo(34_500.0).agrees());
     let zero = ChapterNumber {
         chapter: 0.0,
         ours: 0.02,

@@ -2,18 +2,37 @@
 //!
 //! The defaults were chosen so that seed 42, solved by Levenberg–Marquardt
 //! with its default configuration, reproduces the chapter's figures (see
-//! `examples/calibrate.rs`, which prints each one beside the chapter's). The
+//! `examples/calibrate.rs`, which prints each one beside the chapter's,
+//! and `springs chapter`, which flags the ones outside their tolerance). The
 //! geometry fixes the *structure* — which pose sees which reflector, and so
 //! every nnz(L) in the ordering table — independently of the seed; the
-//! noise and the turn bias fix the numbers.
+//! noise fixes the numbers.
 //!
-//! The default Apartment, in metres: a corridor 15.4 long and 1.62 wide;
-//! room C north of it from x = 7.07 to 14.12 and 5.74 deep, entered through
-//! a 1.23 m doorway centred at x = 9.87; room A's 0.94 m doorway in the
-//! south wall at x = 6.13. Rusty keeps 0.61 m right of the corridor's
-//! centre line, starts and ends at x = 0.32, goes round room C 0.55 m off
-//! its walls, and rounds every corner with a 0.28 m radius; 55 poses at
-//! equal spacing along the path make each step about 0.77 m.
+//! The default Apartment, in metres: a corridor 17.21 long and 1.61 wide;
+//! room C north of it from x = 7.06 to 14.12 and 5.74 deep, entered through
+//! a 1.29 m doorway centred at x = 9.86; room A's 0.88 m doorway in the
+//! south wall at x = 6.24. Rusty keeps 0.61 m right of the corridor's
+//! centre line, starts and ends at x = 0.34, goes round room C 0.55 m off
+//! its walls, and rounds every corner with a 0.26 m radius; 55 poses at
+//! equal spacing along the path. The sensor sees 10.13 m (the largest
+//! reflector; the others reach [`SensorConfig::reach`] of that) within
+//! ±1.29 rad of the heading.
+//!
+//! ## How the defaults were found
+//!
+//! `examples/calibrate_search.rs`, in two stages. **structure**: simulated
+//! annealing over the floor plan, the route and the sensor on a 1 cm /
+//! 0.01 rad grid, scored on the ordering table alone (symbolic
+//! elimination, no solve: about 2 000 candidates a second). **noise**: a
+//! random local search over every parameter but the turn bias (the
+//! chapter's 3.5 %) and the factors' assumed σ's (its factrs listing),
+//! taking only steps that leave every structural number as it was, scored
+//! on every calibrated row of the chapter's table — the sum of each row's
+//! excess over 3 %, LM's step count against 7, and w15.1's own claims
+//! (Huber's two starts equal, Geman–McClure trapped by the bad start and not
+//! by dead reckoning, GNC escaping). Seed 42 throughout: the same unit
+//! draws, scaled by the σ's. The rows the search has not reached yet are
+//! listed in `scenes/tests/chapter.rs` (`NOT_YET`).
 
 use super::floor_plan::Layout;
 
@@ -40,6 +59,11 @@ pub struct RouteConfig {
 pub struct SensorConfig {
     /// Reflectors farther than this are not detected, metres.
     pub max_range: f64,
+    /// Corner reflectors differ in size, and a smaller one returns too
+    /// little to be detected as far: reflector j (in the floor plan's
+    /// order, [`FloorPlan::reflectors`](super::FloorPlan)) is detected up
+    /// to `reach[j] · max_range`.
+    pub reach: [f64; 12],
     /// Half the field of view about the heading, radians.
     pub half_fov: f64,
     /// Line of sight is tested up to this short of the reflector, metres.
@@ -93,15 +117,15 @@ impl ApartmentConfig {
 impl Default for Layout {
     fn default() -> Self {
         Layout {
-            corridor_length: 15.4,
-            corridor_width: 1.62,
-            room_west: 7.07,
+            corridor_length: 17.21,
+            corridor_width: 1.61,
+            room_west: 7.06,
             room_east: 14.12,
             room_depth: 5.74,
-            door_c: 9.87,
-            door_c_width: 1.23,
-            door_a: 6.13,
-            door_a_width: 0.94,
+            door_c: 9.86,
+            door_c_width: 1.29,
+            door_a: 6.24,
+            door_a_width: 0.88,
         }
     }
 }
@@ -111,10 +135,10 @@ impl Default for RouteConfig {
         RouteConfig {
             poses: 55,
             lane: 0.61,
-            home: 0.32,
+            home: 0.34,
             door_offset: 0.11,
             room_margin: 0.55,
-            corner_radius: 0.28,
+            corner_radius: 0.26,
         }
     }
 }
@@ -122,8 +146,11 @@ impl Default for RouteConfig {
 impl Default for SensorConfig {
     fn default() -> Self {
         SensorConfig {
-            max_range: 8.47,
-            half_fov: 1.28,
+            max_range: 10.13,
+            reach: [
+                0.84, 0.8, 1.0, 0.99, 0.83, 0.82, 0.86, 0.86, 0.94, 0.92, 0.78, 0.78,
+            ],
+            half_fov: 1.29,
             clearance: 0.05,
         }
     }
@@ -141,10 +168,10 @@ impl Default for NoiseConfig {
             },
             actual: SensorSigmas {
                 prior: 0.01,
-                odometry: [0.0168, 0.0168, 0.0077],
-                loop_closure: 0.044,
-                range: 0.1645,
-                bearing: 0.0631,
+                odometry: [0.0302, 0.0305, 0.0084],
+                loop_closure: 0.053,
+                range: 0.1586,
+                bearing: 0.0639,
             },
             turn_bias: 0.035,
         }

@@ -17,23 +17,25 @@
 //! ```
 //!
 //! The σ's are the chapter's factrs listing (the odometry's 0.04 applied to
-//! each component). The simulated sensors are a little better than the
-//! factors assume — which is why the fitted graph's mean residual is below
-//! one sigma — except for the bias the factors know nothing about:
+//! each component). The simulated wheels and sensors are better than the
+//! factors assume (the loop closure a little worse) — which is why the
+//! fitted graph's mean residual is below one sigma — and there is the bias
+//! the factors know nothing about:
 //!
 //! ```text
 //!                 assumed (factor)     actual (simulation)
-//! odometry        0.04, 0.04, 0.04     0.0168 m, 0.0168 m, 0.0077 rad   + turns over-reported by 3.5 %
-//! loop closure    0.05                 0.044
-//! range, bearing  0.18 m, 0.085 rad    0.1645 m, 0.0631 rad
+//! odometry        0.04, 0.04, 0.04     0.0302 m, 0.0305 m, 0.0084 rad   + turns over-reported by 3.5 %
+//! loop closure    0.05                 0.053
+//! range, bearing  0.18 m, 0.085 rad    0.1586 m, 0.0639 rad
 //! ```
 //!
 //! A 90° corner is over-reported by 0.055 rad, 1.4 of the assumed σ: the
 //! bias hides inside the odometry's noise model, one corner at a time, and
-//! adds up to 1.7 m of drift by the time Rusty is home.
+//! adds up to 1.64 m of drift by the time Rusty is home (the chapter: 1.66).
 //!
-//! Which pose sees which reflector is pure geometry — range (8.47 m), field
-//! of view (±1.28 rad about the heading) and line of sight on the
+//! Which pose sees which reflector is pure geometry — range (10.13 m for
+//! the largest reflector, [`SensorConfig::reach`] of that for the others),
+//! field of view (±1.29 rad about the heading) and line of sight on the
 //! [floor plan](FloorPlan) — so the graph structure, and with it every
 //! number of the ordering table, is the same for every seed. The corner
 //! reflectors stand at the ends of the corridor, at its two doorways and in
@@ -43,11 +45,9 @@
 //! ordering here.
 //!
 //! The numbers in [`config`](ApartmentConfig) were calibrated against the
-//! chapter (`examples/calibrate.rs` prints every figure beside the book's):
-//! a random search over the floor plan, the route, the sensor and the
-//! actual noise, on a 1 cm / 0.1 mm grid, minimising the log-ratio to the
-//! chapter's figures for seed 42 together with their median over seeds
-//! 0–8 — so that seed 42 is a typical draw of this model, not a lucky one.
+//! chapter by `examples/calibrate_search.rs` (the config's doc says how);
+//! `examples/calibrate.rs` and `springs chapter` print every figure beside
+//! the book's and flag the ones still outside their tolerance.
 
 //! The initial estimate is dead reckoning ([`Start`]): chained odometry,
 //! each landmark placed by its first sighting.
@@ -86,7 +86,7 @@ pub const DEFAULT_SEED: u64 = 42;
 
 /// How much further the [`bad start`](apartment_bad_start) over-reports
 /// every turn, on top of the wheels' own bias.
-pub const BAD_START_TURN_BIAS: f64 = 0.75;
+pub const BAD_START_TURN_BIAS: f64 = 0.8;
 
 /// Why a configuration does not make an Apartment.
 #[derive(Clone, Debug, PartialEq)]
@@ -186,7 +186,7 @@ pub fn apartment(seed: u64) -> Scene {
 
 /// A start that is bad whatever the lie: the same measurements chained
 /// with every turn over-reported by a further [`BAD_START_TURN_BIAS`]
-/// (trajectory RMSE about 6 m, against 0.7 m for dead reckoning). w15.1's
+/// (trajectory RMSE metres off, against 0.69 m for dead reckoning). w15.1's
 /// bad start is another one, [`Start::Relocalized`], which is bad only by
 /// as much as the lie is.
 ///

@@ -76,11 +76,16 @@ pub fn waypoints(config: &ApartmentConfig) -> Vec<Vector2<f64>> {
     .collect()
 }
 
-/// True when a sensor at `pose` detects a reflector at `m`.
-pub fn visible(plan: &FloorPlan, sensor: &SensorConfig, pose: &Se2, m: &Vector2<f64>) -> bool {
+/// True when a sensor at `pose` detects reflector `j` of the plan (false
+/// for a reflector the plan does not have).
+pub fn visible(plan: &FloorPlan, sensor: &SensorConfig, pose: &Se2, j: usize) -> bool {
+    let Some(m) = plan.reflectors.get(j) else {
+        return false;
+    };
+    let reach = sensor.reach.get(j).copied().unwrap_or(1.0);
     let d = pose.inverse_transform_point(m);
     let range = d.norm();
-    range <= sensor.max_range
+    range <= reach * sensor.max_range
         && atan2(d.y, d.x).abs() <= sensor.half_fov
         && plan.line_of_sight(&pose.translation(), m, sensor.clearance)
 }
@@ -158,11 +163,9 @@ pub fn simulate(config: &ApartmentConfig, seed: u64) -> Result<Simulation, Simul
         .iter()
         .enumerate()
         .flat_map(|(t, x)| {
-            plan.reflectors
-                .iter()
-                .enumerate()
-                .filter(|(_, m)| visible(&plan, &config.sensor, x, m))
-                .map(move |(j, _)| (t, j))
+            (0..plan.reflectors.len())
+                .filter(|&j| visible(&plan, &config.sensor, x, j))
+                .map(move |j| (t, j))
         })
         .collect();
     let mut order: Vec<usize> = Vec::new();

@@ -1,0 +1,569 @@
+//! The search that calibrated the Apartment to the chapter's printed digits
+//! (`ApartmentConfig::default`); rerun it to reproduce or redo the
+//! calibration.
+//!
+//! ```text
+//! cargo run --release -p springs-scenes --example calibrate_search [-- ITERATIONS [SEED]]
+//! ```
+//!
+//! A random local search (each step moves one to three parameters by a
+//! normal step, snapped to a 1 cm / 0.01 rad grid for the geometry and a
+//! 0.1 mm / 0.0001 grid for the noise; a step is kept when it does not make
+//! the loss worse), in two stages, both from the current defaults:
+//!
+//! 1. **Structure** — floor plan, route and sensor. Which pose sees which
+//!    reflector is geometry alone, so these numbers need no solve, only the
+//!    symbolic elimination (microseconds). The loss is how far each is
+//!    outside its tolerance: sightings 176 and landmarks 12 exactly; nnz(L)
+//!    and fill edges under chronological, poses-first and landmarks-first
+//!    exactly (4821 / 480, 4821 / 480, 10935 / 1002); minimum degree's
+//!    nnz(L) within 2 % of 2563 and its fill within 3 % of 91; the flops
+//!    at the printed digits (34 k, 130 k, 130 k, 743 k: ours rounded to
+//!    the nearest thousand) and their ratio at 22×.
+//! 2. **Noise** — every parameter again, the noise ones too (actual σ's
+//!    — the turn bias stays the chapter's 3.5 %, and the factors' assumed
+//!    σ's its factrs listing), but only steps that leave every structural
+//!    number as it was are evaluated (`joint` lets the structure move too,
+//!    its loss added). The loss is the largest |ln(ours / chapter)| over
+//!    every calibrated row of [`apartment_numbers`] (what `springs chapter`
+//!    prints, robustness rows with the kernel on the loop closures as the
+//!    chapter's listing does), plus 1 for each LM step away from 7, plus 1
+//!    for each of w15.1's own claims that fails (kernel on every factor,
+//!    bad start relocalized through the 1.6 m lie: Huber's two starts
+//!    within 1 %; GM within 10 % of clean from dead reckoning and ≥ 2×
+//!    from the bad start; GNC-GM within 10 % of clean from the bad start).
+//!
+//! Seed 42 is fixed throughout: the same unit draws, scaled by the σ's.
+//! Every improvement is printed; the end prints the parameters and every
+//! row.
+
+use std::time::Instant;
+
+use springs_scenes::apartment::{initial_estimate, ApartmentConfig, Start, DEFAULT_SEED};
+use springs_scenes::chapter::{apartment_numbers, ChapterNumber, TABLE_ORDERINGS};
+use springs_scenes::outliers::{with_false_closure, FalseClosure, KernelScope, DEFAULT_LIE};
+use springs_scenes::rng::Rng;
+use springs_scenes::robustness::{rmse, SolveFrom};
+use springs_scenes::scene::FactorKind;
+use springs_solver::optimizer::{graduated_non_convexity, GncConfig};
+use springs_solver::symbolic::column_counts;
+use springs_solver::Kernel;
+
+/// One searched number of the configuration.
+struct Param {
+    name: &'static str,
+    get: fn(&ApartmentConfig) -> f64,
+    set: fn(&mut ApartmentConfig, f64),
+    /// Grid the value is snapped to.
+    grid: f64,
+    /// Standard deviation of one step.
+    step: f64,
+    /// True for a noise parameter (searched in stage 2 only).
+    noise: bool,
+}
+
+macro_rules! param {
+    ($name:expr, $c:ident => $place:expr, $grid:expr, $step:expr, $noise:expr) => {
+        Param {
+            name: $name,
+            get: |$c| $place,
+            set: |$c, v| $place = v,
+            grid: $grid,
+            step: $step,
+            noise: $noise,
+        }
+    };
+}
+
+fn params() -> Vec<Param> {
+    vec![
+        param!("corridor_length", c => c.layout.corridor_length, 0.01, 0.2, false),
+        param!("corridor_width", c => c.layout.corridor_width, 0.01, 0.05, false),
+        param!("room_west", c => c.layout.room_west, 0.01, 0.15, false),
+        param!("room_east", c => c.layout.room_east, 0.01, 0.15, false),
+        param!("room_depth", c => c.layout.room_depth, 0.01, 0.15, false),
+        param!("door_c", c => c.layout.door_c, 0.01, 0.1, false),
+        param!("door_c_width", c => c.layout.door_c_width, 0.01, 0.05, false),
+        param!("door_a", c => c.layout.door_a, 0.01, 0.15, false),
+        param!("door_a_width", c => c.layout.door_a_width, 0.01, 0.05, false),
+        param!("lane", c => c.route.lane, 0.01, 0.03, false),
+        param!("home", c => c.route.home, 0.01, 0.05, false),
+        param!("door_offset", c => c.route.door_offset, 0.01, 0.03, false),
+        param!("room_margin", c => c.route.room_margin, 0.01, 0.05, false),
+        param!("corner_radius", c => c.route.corner_radius, 0.01, 0.03, false),
+        param!("max_range", c => c.sensor.max_range, 0.01, 0.15, false),
+        param!("half_fov", c => c.sensor.half_fov, 0.01, 0.03, false),
+        param!("reach 0", c => c.sensor.reach[0], 0.01, 0.04, false),
+        param!("reach 1", c => c.sensor.reach[1], 0.01, 0.04, false),
+        param!("reach 2", c => c.sensor.reach[2], 0.01, 0.04, false),
+        param!("reach 3", c => c.sensor.reach[3], 0.01, 0.04, false),
+        param!("reach 4", c => c.sensor.reach[4], 0.01, 0.04, false),
+        param!("reach 5", c => c.sensor.reach[5], 0.01, 0.04, false),
+        param!("reach 6", c => c.sensor.reach[6], 0.01, 0.04, false),
+        param!("reach 7", c => c.sensor.reach[7], 0.01, 0.04, false),
+        param!("reach 8", c => c.sensor.reach[8], 0.01, 0.04, false),
+        param!("reach 9", c => c.sensor.reach[9], 0.01, 0.04, false),
+        param!("reach 10", c => c.sensor.reach[10], 0.01, 0.04, false),
+        param!("reach 11", c => c.sensor.reach[11], 0.01, 0.04, false),
+        param!("odometry σx", c => c.noise.actual.odometry[0], 1e-4, 0.001, true),
+        param!("odometry σy", c => c.noise.actual.odometry[1], 1e-4, 0.001, true),
+        param!("odometry σθ", c => c.noise.actual.odometry[2], 1e-4, 0.0005, true),
+        param!("loop σ", c => c.noise.actual.loop_closure, 1e-4, 0.002, true),
+        param!("range σ", c => c.noise.actual.range, 1e-4, 0.005, true),
+        param!("bearing σ", c => c.noise.actual.bearing, 1e-4, 0.003, true),
+    ]
+}
+
+/// How far `ours` is outside `[lo, hi]`, relative to the target.
+fn outside(ours: f64, lo: f64, hi: f64, target: f64) -> f64 {
+    (lo - ours).max(ours - hi).max(0.0) / target
+}
+
+/// One structural number: ours, the interval it must land in, and the
+/// scale of its miss (the miss is how far outside, over `scale`).
+struct Target {
+    name: String,
+    ours: f64,
+    lo: f64,
+    hi: f64,
+    scale: f64,
+}
+
+impl Target {
+    fn miss(&self) -> f64 {
+        outside(self.ours, self.lo, self.hi, self.scale)
+    }
+}
+
+/// Every structural number of `c` against the chapter's.
+fn structure_targets(config: &ApartmentConfig) -> Option<Vec<Target>> {
+    let scene = config.build(DEFAULT_SEED).ok()?;
+    // An exact integer costs 0.01 per unit off (a fill edge, a sighting; 9
+    // entries of L, a landmark–landmark or pose–pose block); the
+    // tolerances below, their relative miss.
+    let exact = |name: &str, ours: f64, target: f64, unit: f64| Target {
+        name: name.to_string(),
+        ours,
+        lo: target,
+        hi: target,
+        scale: 100.0 * unit,
+    };
+    let mut out = vec![
+        exact(
+            "sightings",
+            scene.count(FactorKind::Sighting) as f64,
+            176.0,
+            1.0,
+        ),
+        exact("landmarks", scene.initial.landmarks.len() as f64, 12.0, 0.1),
+    ];
+    let s = scene.graph().structure(&scene.initial).ok()?;
+    let mut flops = [0.0; 4];
+    for (k, o) in TABLE_ORDERINGS.iter().enumerate() {
+        let c = o
+            .variable_order(&s)
+            .and_then(|order| column_counts(&s, &order))
+            .ok()?;
+        let (nnz, fill) = (c.counts.nnz_l as f64, c.counts.fill_edges as f64);
+        let (nnz_t, fill_t, flops_t) = [
+            (2563.0, 91.0, 34e3),
+            (4821.0, 480.0, 130e3),
+            (4821.0, 480.0, 130e3),
+            (10935.0, 1002.0, 743e3),
+        ][k];
+        let name = o.name();
+        if k == 0 {
+            let within = |what: &str, ours: f64, t: f64, f: f64| Target {
+                name: format!("{name} {what}"),
+                ours,
+                lo: (1.0 - f) * t,
+                hi: (1.0 + f) * t,
+                scale: t,
+            };
+            out.push(within("nnz(L)", nnz, nnz_t, 0.02));
+            out.push(within("fill", fill, fill_t, 0.03));
+        } else {
+            out.push(exact(&format!("{name} nnz(L)"), nnz, nnz_t, 9.0));
+            out.push(exact(&format!("{name} fill"), fill, fill_t, 1.0));
+        }
+        flops[k] = c.counts.flops as f64;
+        // Printed to the thousand: ours must round to the chapter's.
+        out.push(Target {
+            name: format!("{name} flops"),
+            ours: flops[k],
+            lo: flops_t - 500.0,
+            hi: flops_t + 499.0,
+            scale: flops_t,
+        });
+    }
+    out.push(Target {
+        name: "flops ratio".into(),
+        ours: flops[3] / flops[0],
+        lo: 21.5,
+        hi: 22.49,
+        scale: 22.0,
+    });
+    Some(out)
+}
+
+/// Stage 1's loss (0: every structural number of the chapter holds).
+fn structure_loss(config: &ApartmentConfig) -> f64 {
+    structure_targets(config).map_or(f64::INFINITY, |t| t.iter().map(Target::miss).sum())
+}
+
+/// ln(ours / chapter) for a calibrated row, and how much of it the row's
+/// tolerance does not forgive.
+fn row_loss(n: &ChapterNumber) -> f64 {
+    if n.exact || n.note.is_some() {
+        return 0.0;
+    }
+    match n.ratio() {
+        Some(r) if r > 0.0 && r.is_finite() => r.ln().abs(),
+        Some(_) => 10.0,
+        None => n.ours.abs(),
+    }
+}
+
+/// w15.1's claims that fail (each counts 1).
+fn w15_1_failures(config: &ApartmentConfig) -> f64 {
+    let Ok(scene) = config.build(DEFAULT_SEED) else {
+        return 10.0;
+    };
+    let (Ok(huber), Ok(gm)) = (Kernel::huber(1.0), Kernel::geman_mcclure(1.0)) else {
+        return 10.0;
+    };
+    let lie = Some(DEFAULT_LIE);
+    let run = |k, lie, from| rmse(&scene, k, lie, from).unwrap_or(f64::NAN);
+    let mut fails = 0.0;
+    // NaN (a failed solve) counts as a failure: `holds` is false for it.
+    let holds = |ok: bool| if ok { 0.0 } else { 1.0 };
+    let (a, b) = (
+        run(huber, lie, SolveFrom::DeadReckoning),
+        run(huber, lie, SolveFrom::BadStart),
+    );
+    fails += holds((a - b).abs() < 0.01 * a);
+    let clean = run(gm, None, SolveFrom::DeadReckoning);
+    let a = run(gm, lie, SolveFrom::DeadReckoning);
+    let b = run(gm, lie, SolveFrom::BadStart);
+    fails += holds((a - clean).abs() < 0.1 * clean);
+    fails += holds(b >= 2.0 * clean);
+    let gnc = with_false_closure(&scene, &FalseClosure::default(), gm, KernelScope::All)
+        .ok()
+        .and_then(|(s, _)| {
+            let bad = initial_estimate(&s, Start::Relocalized).ok()?;
+            let y = graduated_non_convexity(s.graph(), bad, &GncConfig::default()).ok()?;
+            s.trajectory_rmse(&y.values).ok()
+        })
+        .unwrap_or(f64::NAN);
+    fails + holds((gnc - clean).abs() < 0.1 * clean)
+}
+
+/// Stage 2's loss, and the row that sets it.
+fn noise_loss(config: &ApartmentConfig, check_w15_1: bool) -> (f64, String) {
+    let Ok(rows) = apartment_numbers(
+        config,
+        DEFAULT_SEED,
+        &FalseClosure::default(),
+        KernelScope::LoopClosures,
+    ) else {
+        return (f64::INFINITY, "no solve".into());
+    };
+    let mut worst = (0.0, String::new());
+    let (mut steps_off, mut excess) = (0.0, 0.0);
+    for n in &rows {
+        if n.name == "LM steps" {
+            steps_off = (n.ours - n.chapter).abs();
+            continue;
+        }
+        // The structural rows are stage 1's.
+        if n.name.contains("nnz") || n.name.contains("fill") || n.name.contains("flops") {
+            continue;
+        }
+        let l = row_loss(n);
+        excess += (l - 1.03f64.ln()).max(0.0);
+        if l > worst.0 {
+            worst = (l, n.name.clone());
+        }
+    }
+    // What `springs chapter` flags: every row's excess over 3 %, and a
+    // little of the worst row's ratio to keep pulling inside.
+    let mut loss = excess + 0.1 * worst.0 + steps_off;
+    // w15.1's claims are worth checking only near the goal (they cost a
+    // few solves more).
+    if check_w15_1 {
+        loss += w15_1_failures(config);
+    }
+    (loss, worst.1)
+}
+
+fn snap(v: f64, grid: f64) -> f64 {
+    (v / grid).round() * grid
+}
+
+/// One random step from `c`: 1–3 parameters of `which` moved, each kept
+/// within ±35 % of the chapter-era defaults (so the Apartment stays the
+/// apartment the figures draw).
+fn propose(c: &ApartmentConfig, ps: &[&Param], rng: &mut Rng) -> ApartmentConfig {
+    let base = ApartmentConfig::default();
+    let mut next = c.clone();
+    let moves = 1 + (rng.uniform() * 3.0) as usize;
+    for _ in 0..moves {
+        let p = ps[((rng.uniform() * ps.len() as f64) as usize).min(ps.len() - 1)];
+        let v = snap((p.get)(&next) + rng.normal(p.step), p.grid);
+        let b = (p.get)(&base);
+        // A reflector's reach stays in [0.5, 1]: the sensor's range is the
+        // largest reflector's.
+        let ok = if p.name.starts_with("reach") {
+            (0.5..=1.0).contains(&v)
+        } else {
+            (v - b).abs() <= 0.35 * b
+        };
+        if v > 0.0 && ok {
+            (p.set)(&mut next, v);
+        }
+    }
+    next
+}
+
+/// The structural numbers of `c`, as stage 1 sees them.
+fn print_structure(c: &ApartmentConfig) {
+    for t in structure_targets(c).unwrap_or_default() {
+        let mark = if t.miss() > 0.0 { "✗" } else { "✓" };
+        println!(
+            "  {:<24} {:>10.2}   [{}, {}] {mark}",
+            t.name, t.ours, t.lo, t.hi
+        );
+    }
+    if let Some((s, f, m, first, _)) = structure_integers(c) {
+        println!("  sightings {s}, Σ first sighting {f} (122), Σ m_j {m} (428); first {first:?}");
+    }
+    if let Ok(sim) = springs_scenes::apartment::simulate(c, DEFAULT_SEED) {
+        for (l, m) in sim.landmarks.iter().enumerate() {
+            let seen: Vec<usize> = sim
+                .sightings
+                .iter()
+                .filter(|z| z.landmark == l)
+                .map(|z| z.pose)
+                .collect();
+            println!(
+                "  m{l} at ({:.2}, {:.2}): {} poses {seen:?}",
+                m.x,
+                m.y,
+                seen.len()
+            );
+        }
+    }
+}
+
+fn config_text(c: &ApartmentConfig) -> String {
+    params()
+        .iter()
+        .map(|p| format!("  {:<16} {:.4}\n", p.name, (p.get)(c)))
+        .collect()
+}
+
+fn print_config(c: &ApartmentConfig) {
+    print!("{}", config_text(c));
+}
+
+/// Keeps the best so far where CALIBRATE_TO says, so a run can be stopped
+/// any time (and continued with CALIBRATE_FROM).
+fn save(c: &ApartmentConfig) {
+    if let Ok(path) = std::env::var("CALIBRATE_TO") {
+        if let Err(e) = std::fs::write(&path, config_text(c)) {
+            eprintln!("{path}: {e}");
+        }
+    }
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let mode = args.get(1).map(String::as_str).unwrap_or("show");
+    let iterations: usize = args.get(2).and_then(|a| a.parse().ok()).unwrap_or(5_000);
+    let seed: u64 = args.get(3).and_then(|a| a.parse().ok()).unwrap_or(1);
+    let mut rng = Rng::stream(seed, 99);
+    // A run can start where another ended: CALIBRATE_FROM names a file of
+    // "name value" lines as the end of a run prints them.
+    let mut start = ApartmentConfig::default();
+    if let Ok(path) = std::env::var("CALIBRATE_FROM") {
+        let text = std::fs::read_to_string(&path).unwrap_or_default();
+        for line in text.lines() {
+            let Some((name, value)) = line.trim().rsplit_once(' ') else {
+                continue;
+            };
+            let (name, value) = (name.trim(), value.parse::<f64>());
+            if let (Some(p), Ok(v)) = (params().into_iter().find(|p| p.name == name), value) {
+                (p.set)(&mut start, v);
+            }
+        }
+    }
+    let best = match mode {
+        "structure" => structure_stage(start, 100 * iterations, &mut rng),
+        "noise" => noise_stage(start, iterations, &mut rng, false),
+        "joint" => noise_stage(start, iterations, &mut rng, true),
+        "show" => start,
+        _ => {
+            eprintln!("usage: calibrate_search structure|noise|joint|show [ITERATIONS [SEED]]");
+            std::process::exit(2);
+        }
+    };
+    print_config(&best);
+    print_structure(&best);
+    let (loss, why) = noise_loss(&best, true);
+    println!(
+        "stage 2's loss {loss:.5} (worst: {why}); w15.1's claims failing: {}",
+        w15_1_failures(&best)
+    );
+    if let Ok(rows) = apartment_numbers(
+        &best,
+        DEFAULT_SEED,
+        &FalseClosure::default(),
+        KernelScope::LoopClosures,
+    ) {
+        for n in rows.iter().filter(|n| !n.exact) {
+            let mark = if n.agrees() {
+                "✓"
+            } else if n.note.is_some() {
+                "!"
+            } else {
+                "✗"
+            };
+            println!(
+                "  {:<64} {:>12.5} {:>12.5} {mark}",
+                n.name, n.chapter, n.ours
+            );
+        }
+    }
+}
+
+/// Stage 1: simulated annealing on the structure alone, from `start`.
+fn structure_stage(start: ApartmentConfig, budget: usize, rng: &mut Rng) -> ApartmentConfig {
+    let all = params();
+    let geometry: Vec<&Param> = all.iter().filter(|p| !p.noise).collect();
+    let t = Instant::now();
+    let mut best = start;
+    let mut loss = structure_loss(&best);
+    println!("stage 1 (structure): start loss {loss:.5}");
+    let (mut here, mut here_loss) = (best.clone(), loss);
+    let mut tried = 0;
+    while loss > 0.0 && tried < budget {
+        tried += 1;
+        // A worse step is taken with probability exp(−Δ / T), T falling
+        // from 0.003 to 0; back to the best every 20 000 steps.
+        let temperature = 0.003 * (1.0 - tried as f64 / budget as f64);
+        if tried % 20_000 == 0 {
+            (here, here_loss) = (best.clone(), loss);
+        }
+        let next = propose(&here, &geometry, rng);
+        let l = structure_loss(&next);
+        if l <= here_loss || rng.uniform() < (-(l - here_loss) / temperature).exp() {
+            (here, here_loss) = (next, l);
+            if l < loss {
+                best = here.clone();
+                loss = l;
+                save(&best);
+                let off: Vec<String> = structure_targets(&best)
+                    .unwrap_or_default()
+                    .iter()
+                    .filter(|t| t.miss() > 0.0)
+                    .map(|t| format!("{} {:.0}", t.name, t.ours))
+                    .collect();
+                println!("  {tried:>8}: {l:.5}; off: {}", off.join(", "));
+            }
+        }
+    }
+    println!(
+        "stage 1: loss {loss:.5} after {tried} candidates, {:.1} s",
+        t.elapsed().as_secs_f64()
+    );
+    best
+}
+
+/// The structural numbers alone, to compare two configurations' structure.
+fn structure_key(c: &ApartmentConfig) -> Vec<f64> {
+    structure_targets(c)
+        .unwrap_or_default()
+        .iter()
+        .map(|t| t.ours)
+        .collect()
+}
+
+/// Stage 2: every parameter, keeping the structure exactly that of
+/// `start` (`joint`: the structure may change, its loss added).
+fn noise_stage(
+    start: ApartmentConfig,
+    iterations: usize,
+    rng: &mut Rng,
+    joint: bool,
+) -> ApartmentConfig {
+    let all = params();
+    let every: Vec<&Param> = all.iter().collect();
+    let key = structure_key(&start);
+    let loss_of = |c: &ApartmentConfig, w15_1: bool| {
+        let (l, w) = noise_loss(c, w15_1);
+        (l + if joint { structure_loss(c) } else { 0.0 }, w)
+    };
+    let t = Instant::now();
+    let mut best = start;
+    let (mut loss, mut why) = loss_of(&best, true);
+    println!("stage 2 (noise): start loss {loss:.5} ({why})");
+    for i in 1..=iterations {
+        let next = propose(&best, &every, rng);
+        if !joint && structure_key(&next) != key {
+            continue;
+        }
+        // w15.1's claims cost six solves more: only for a step that
+        // would be kept without them.
+        if loss_of(&next, false).0 > loss {
+            continue;
+        }
+        let (l, w) = loss_of(&next, true);
+        if l <= loss {
+            if l < loss {
+                println!("  {i:>8}: {l:.5} (worst: {w})");
+                save(&next);
+            }
+            best = next;
+            (loss, why) = (l, w);
+        }
+    }
+    println!(
+        "stage 2: loss {loss:.5} (worst: {why}) after {iterations} candidates, {:.1} s",
+        t.elapsed().as_secs_f64()
+    );
+    best
+}
+
+/// Sightings, Σ first sightings, Σ m_j, each landmark's first sighting and
+/// each pose's m_j.
+type Integers = (usize, usize, usize, Vec<usize>, Vec<usize>);
+
+/// Stage 1's three integers of `c`: sightings, Σ first_l (the first pose
+/// to see landmark l: poses-first's fill) and Σ m_j (the first pose joined
+/// to pose j once the landmarks are gone: landmarks-first's fill).
+fn structure_integers(c: &ApartmentConfig) -> Option<Integers> {
+    let sim = springs_scenes::apartment::simulate(c, DEFAULT_SEED).ok()?;
+    let n = sim.poses.len();
+    let mut first = vec![usize::MAX; sim.landmarks.len()];
+    let mut seen: Vec<Vec<usize>> = vec![Vec::new(); sim.landmarks.len()];
+    for z in &sim.sightings {
+        first[z.landmark] = first[z.landmark].min(z.pose);
+        seen[z.landmark].push(z.pose);
+    }
+    let mut m: Vec<usize> = (0..n).map(|j| j.saturating_sub(1)).collect();
+    m[n - 1] = 0;
+    for s in &seen {
+        let lo = *s.iter().min()?;
+        for &j in s {
+            m[j] = m[j].min(lo);
+        }
+    }
+    m[0] = 0;
+    Some((
+        sim.sightings.len(),
+        first.iter().sum(),
+        m.iter().sum(),
+        first,
+        m,
+    ))
+}
