@@ -42,7 +42,7 @@
 //!   graduated non-convexity, whose first stage is least squares, does not
 //!   care where it starts.
 //! * The bill: GM(1) on every factor also discounts honest 1–3σ residuals,
-//!   so its clean map (0.240) is not the L2 one (0.188). "Clean" for a back
+//!   so its clean map (0.245) is not the L2 one (0.203). "Clean" for a back
 //!   end is that back end on the graph without the false closure.
 //!
 //! The lie points back along x1's heading: pushed forward instead, the

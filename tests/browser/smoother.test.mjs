@@ -107,8 +107,9 @@ test('w15.1: the robustness ladder — dcs and gnc-gm each bring rmse back near 
   const l2Clean = await readout('rmse');
   await inject.click();
   let previous = await changed('rmse', l2Clean);
-  // Measured in Chromium (RMSE m, clean / with the lie): L2 0.188 / 0.702,
-  // DCS 0.179 / 0.179, GNC-GM 0.245 / 0.245; each against its own clean map.
+  // Measured natively (scenes/examples/robustness.rs; RMSE m, clean / with
+  // the lie): L2 0.203 / 0.711, DCS 0.173 / 0.173, GNC-GM 0.221 / 0.221;
+  // each against its own clean map.
   for (const kernel of ['dcs', 'gnc-gm']) {
     await fig.getByTestId('kernel').selectOption(kernel);
     const rmse = await changed('rmse', previous);

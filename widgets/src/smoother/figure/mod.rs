@@ -29,13 +29,13 @@
 //!   reaches x28. It is self-consistent with the lie everywhere but at the
 //!   tear into x28 and the true closure home, and it is dead reckoning when
 //!   no lie is injected. A start that is merely bad (turns over-reported by
-//!   a further 75 %) traps Geman–McClure whatever the lie, even at 0 m;
+//!   a further 80 %) traps Geman–McClure whatever the lie, even at 0 m;
 //!   this one traps it only once the lie is big enough, which is what
 //!   exercise 5 asks the reader to find.
 //!
 //! A back end's clean map is that back end without the false closure: GM(1)
 //! on every factor also discounts honest 2σ residuals (weight 0.04), so its
-//! clean RMSE is 0.240 m, not least squares' 0.188. The tiles' "switched
+//! clean RMSE is 0.245 m, not least squares' 0.203. The tiles' "switched
 //! off" counts the factors whose weight is below 0.01.
 //!
 //! ```

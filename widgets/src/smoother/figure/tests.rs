@@ -114,9 +114,9 @@ fn render_and_hover_name_a_spring() {
     assert!(s.worst().contains("false loop closure"));
 }
 
-/// Measured (seed 42, 1.6 m lie, parameter 1, RMSE in m, clean / odometry
-/// start / bad start): L2 0.188 / 0.702 / 0.702, DCS 0.179 / 0.179 / 0.179,
-/// GNC-GM 0.245 / 0.245 / 0.245.
+/// Measured natively by `scenes/examples/robustness.rs` (seed 42, 1.6 m lie,
+/// parameter 1, RMSE in m, clean / odometry start / bad start): L2 0.203 /
+/// 0.711 / 0.711, DCS 0.173 / 0.173 / 0.173, GNC-GM 0.221 / 0.221 / 0.221.
 #[test]
 fn dcs_and_gnc_gm_heal_the_false_closure_from_either_start() {
     let mut s = figure();
