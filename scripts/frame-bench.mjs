@@ -12,29 +12,9 @@
 //   WEB=/old/web,/new/web node scripts/frame-bench.mjs 120   (builds compared:
 //       every build's page open at once, frames alternating between them,
 //       the p95s printed as ratios of the first's)
-import { existsSync } from 'node:fs';
-import { mkdtemp, rm } from 'node:fs/promises';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { launchChromium } from './chromium.mjs';
-import { serve } from './serve.mjs';
+import { BUDGET_MS, builds, ms, openBuild, pct } from './frame-page.mjs';
 
-const ROOT = fileURLToPath(new URL('../', import.meta.url));
-const WEBS = (process.env.WEB ?? join(ROOT, 'web')).split(',').filter(Boolean);
-const FRAMES = Number(process.argv[2] ?? 90);
-const BUDGET_MS = 16;
-
-if (!Number.isInteger(FRAMES) || FRAMES < 10 || FRAMES > 2000) {
-  console.error(`frames must be a whole number from 10 to 2000, got ${process.argv[2]}`);
-  process.exit(2);
-}
-for (const web of WEBS) {
-  if (!existsSync(join(web, 'pkg/springs_wasm_bg.wasm'))) {
-    console.error(`no ${join(web, 'pkg/springs_wasm_bg.wasm')}: run scripts/build-wasm.sh first`);
-    process.exit(1);
-  }
-}
+const { webs: WEBS, frames: FRAMES } = builds(90);
 
 /** In the page, once: the figure with the false closure in, and what a frame needs. */
 const SETUP = async () => {
@@ -67,19 +47,9 @@ const FRAME = (lie) => {
 
 /** The page of `web` in its own browser, w15.1 ready and set up. */
 async function open(web) {
-  const server = await serve({ root: web, port: 0 });
-  const url = `http://127.0.0.1:${server.address().port}/`;
-  const profile = await mkdtemp(join(tmpdir(), 'springs-frame-bench-'));
-  const context = await launchChromium(profile, { viewport: { width: 1280, height: 900 }, deviceScaleFactor: 2 });
-  const page = context.pages()[0] ?? (await context.newPage());
-  await page.goto(url, { waitUntil: 'load' });
+  const { page, close } = await openBuild(web);
   await page.waitForSelector('springs-smoother[data-ready]', { timeout: 60_000 });
   const size = await page.evaluate(SETUP);
-  const close = async () => {
-    await context.close();
-    await new Promise((ok) => server.close(ok));
-    await rm(profile, { recursive: true, force: true });
-  };
   return { web, page, close, ...size, render: [], frame: [], solve: [] };
 }
 
@@ -101,12 +71,6 @@ try {
 } finally {
   for (const r of results) await r.close();
 }
-
-const pct = (list, p) => {
-  const s = [...list].sort((a, b) => a - b);
-  return s[Math.min(s.length - 1, Math.ceil(p * s.length) - 1)];
-};
-const ms = (x) => `${x.toFixed(1)} ms`;
 
 for (const r of results) {
   if (results.length > 1) console.log(`== ${r.web}`);
