@@ -22,6 +22,8 @@
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
+use crate::symbolic::elimination_graph::merge_clique;
+
 /// One clique of the new top: local ids.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub(crate) struct NewClique {
@@ -175,33 +177,18 @@ impl<'a> Game<'a> {
         for &u in &column {
             let old = std::mem::take(&mut self.adj[u]);
             self.weighted_degree[u] -= self.weight[v];
-            let merged = &mut self.scratch;
-            merged.clear();
-            merged.reserve(old.len() + column.len());
-            let (mut i, mut j) = (0, 0);
-            loop {
-                let a = old.get(i).copied();
-                let b = column.get(j).copied();
-                match (a, b) {
-                    (Some(x), _) if x == v => i += 1,
-                    (_, Some(y)) if y == u => j += 1,
-                    (None, None) => break,
-                    (Some(x), None) => {
-                        merged.push(x);
-                        i += 1;
-                    }
-                    (Some(x), Some(y)) if x <= y => {
-                        merged.push(x);
-                        i += 1;
-                        j += usize::from(x == y);
-                    }
-                    (_, Some(y)) => {
-                        self.weighted_degree[u] += self.weight[y];
-                        merged.push(y);
-                        j += 1;
-                    }
-                }
-            }
+            let (weight, degree) = (self.weight, &mut self.weighted_degree[u]);
+            merge_clique(
+                &old,
+                &column,
+                (v, u),
+                |&x| x,
+                &mut self.scratch,
+                |w| {
+                    *degree += weight[w];
+                    w
+                },
+            );
             self.adj[u] = std::mem::replace(&mut self.scratch, old);
         }
         column

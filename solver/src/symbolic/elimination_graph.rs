@@ -107,54 +107,79 @@ impl EliminationGraph {
         for &Edge { to: u, .. } in &column {
             let old = std::mem::take(&mut self.adj[u]);
             self.weighted_degree[u] -= self.weight[v];
-            let merged = &mut self.scratch;
-            merged.clear();
-            merged.reserve(old.len() + column.len());
-            let (mut i, mut j) = (0, 0);
-            loop {
-                // Skip v in u's list and u in the clique.
-                if i < old.len() && old[i].to == v {
-                    i += 1;
-                    continue;
-                }
-                if j < column.len() && column[j].to == u {
-                    j += 1;
-                    continue;
-                }
-                match (old.get(i), column.get(j)) {
-                    (None, None) => break,
-                    (Some(&e), None) => {
-                        merged.push(e);
-                        i += 1;
-                    }
-                    (Some(&e), Some(c)) if e.to <= c.to => {
-                        merged.push(e);
-                        i += 1;
-                        if e.to == c.to {
-                            j += 1;
-                        }
-                    }
-                    (_, Some(c)) => {
-                        let w = c.to;
-                        self.weighted_degree[u] += self.weight[w];
-                        merged.push(Edge {
-                            to: w,
-                            origin: BlockOrigin::Fill { created_by: v },
+            let (weight, degree) = (&self.weight, &mut self.weighted_degree[u]);
+            merge_clique(
+                &old,
+                &column,
+                (v, u),
+                |e| e.to,
+                &mut self.scratch,
+                |w| {
+                    *degree += weight[w];
+                    if u < w {
+                        fill.push(FillEdge {
+                            a: u,
+                            b: w,
+                            created_by: v,
                         });
-                        if u < w {
-                            fill.push(FillEdge {
-                                a: u,
-                                b: w,
-                                created_by: v,
-                            });
-                        }
-                        j += 1;
                     }
-                }
-            }
+                    Edge {
+                        to: w,
+                        origin: BlockOrigin::Fill { created_by: v },
+                    }
+                },
+            );
             self.adj[u] = std::mem::replace(&mut self.scratch, old);
         }
         Eliminated { column, fill }
+    }
+}
+
+/// One neighbour's step of the game: when `v` is eliminated, its neighbour
+/// `u` gains every other member of `v`'s clique. Merges `column` (v's live
+/// neighbours) into `old` (u's), both sorted by `id`, into `merged`, leaving
+/// out `v` and `u` themselves; `gained(w)` is called, in id order, for each
+/// neighbour `w` that `u` did not have, and gives the entry to keep for it.
+/// Shared by [`EliminationGraph`] and the incremental top's lean game.
+pub(crate) fn merge_clique<T: Copy>(
+    old: &[T],
+    column: &[T],
+    (v, u): (usize, usize),
+    id: impl Fn(&T) -> usize,
+    merged: &mut Vec<T>,
+    mut gained: impl FnMut(usize) -> T,
+) {
+    merged.clear();
+    merged.reserve(old.len() + column.len());
+    let (mut i, mut j) = (0, 0);
+    loop {
+        // Skip v in u's list and u in the clique.
+        if i < old.len() && id(&old[i]) == v {
+            i += 1;
+            continue;
+        }
+        if j < column.len() && id(&column[j]) == u {
+            j += 1;
+            continue;
+        }
+        match (old.get(i), column.get(j)) {
+            (None, None) => break,
+            (Some(&e), None) => {
+                merged.push(e);
+                i += 1;
+            }
+            (Some(&e), Some(c)) if id(&e) <= id(c) => {
+                merged.push(e);
+                i += 1;
+                if id(&e) == id(c) {
+                    j += 1;
+                }
+            }
+            (_, Some(c)) => {
+                merged.push(gained(id(c)));
+                j += 1;
+            }
+        }
     }
 }
 
