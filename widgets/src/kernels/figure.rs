@@ -31,7 +31,7 @@ use std::fmt;
 use tiny_skia::Pixmap;
 
 use super::{
-    drag_value, hit_test, render_kernels, Axis, Hit, KernelsView, PlotKernel, Readout, Target,
+    drag_value, hit_test, Axis, Hit, KernelsFrames, KernelsView, PlotKernel, Readout, Target,
     E_MAX, OUTLIER_RANGE, PARAM_RANGE, X_RANGE,
 };
 use crate::canvas::Theme;
@@ -122,6 +122,8 @@ pub struct KernelsFigure {
     grabbed: Option<Hit>,
     /// The last render's size, for hit tests.
     drawn: CanvasSize,
+    /// The cached layer that a marker drag draws over.
+    frames: KernelsFrames,
 }
 
 impl KernelsFigure {
@@ -325,7 +327,7 @@ impl KernelsFigure {
     /// the hit tests that follow.
     pub fn render(&mut self, width: u32, height: u32, dpr: f64) -> Result<Pixmap, KernelsError> {
         let size = CanvasSize::new(width, height, dpr)?;
-        let pixmap = render_kernels(&self.view, width, height, size.dpr);
+        let pixmap = self.frames.render(&self.view, width, height, size.dpr);
         self.drawn = size;
         Ok(pixmap)
     }

@@ -61,7 +61,7 @@ mod view;
 
 pub use figure::{kernel_named, KernelsError, KernelsFigure};
 pub use hit::{drag_value, hit_test, Hit, OUTLIER_SLOP};
-pub use render::render_kernels;
+pub use render::{render_kernels, KernelsFrames};
 pub use view::{
     Axis, KernelsView, PlotKernel, Readout, Target, E_MAX, E_MIN_LOG, LOG_NUDGE_DECADES, MAX_PATH,
     NUDGE, OUTLIER_RANGE, PARAM_RANGE, X_RANGE,

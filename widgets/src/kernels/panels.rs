@@ -1,6 +1,7 @@
 //! The three kernel panels: ρ(e), the influence ρ′(e) and the weight
-//! w(e) = ρ′(e)/e of every shown kernel, with the e-marker and each curve's
-//! value at it.
+//! w(e) = ρ′(e)/e of every shown kernel ([`draw_panels`]), and over them
+//! the e-marker with each curve's value at it ([`draw_markers`], the only
+//! part that follows the marker's drag).
 
 use tiny_skia::LineCap;
 
@@ -110,9 +111,20 @@ pub(crate) fn value_axis(state: &KernelsView, panel: &Panel) -> AxisMap {
     }
 }
 
+/// Each panel's title, axes and curves: everything but the marker.
 pub(crate) fn draw_panels(canvas: &mut Canvas, state: &KernelsView, lay: &KernelsLayout) {
     for panel in &lay.panels {
         draw_panel(canvas, state, panel);
+    }
+}
+
+/// Each panel's e-marker, over its curves.
+pub(crate) fn draw_markers(canvas: &mut Canvas, state: &KernelsView, lay: &KernelsLayout) {
+    for panel in &lay.panels {
+        if panel.plot.w < 10.0 || panel.plot.h < 10.0 {
+            continue;
+        }
+        draw_marker(canvas, state, panel, &value_axis(state, panel));
     }
 }
 
@@ -177,7 +189,6 @@ fn draw_panel(canvas: &mut Canvas, state: &KernelsView, panel: &Panel) {
             }
         }
     }
-    draw_marker(canvas, state, panel, &y);
 }
 
 /// The surrogate of the GNC frame shown, once μ is finite.
