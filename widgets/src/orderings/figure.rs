@@ -33,7 +33,7 @@
 use tiny_skia::Pixmap;
 
 use super::{
-    hit_test_orderings, render_orderings, Factorization, OrderingRow, OrderingsError,
+    hit_test_orderings, Factorization, OrderingRow, OrderingsError, OrderingsFrames,
     OrderingsHover, OrderingsView, Problem, COMPARED, MAX_POSES, MIN_POSES,
 };
 use crate::canvas::Theme;
@@ -67,6 +67,8 @@ pub struct OrderingsFigure {
     hovered: Option<OrderingsHover>,
     /// The last render's size, for hit tests.
     drawn: CanvasSize,
+    /// The cached layer a size drag draws over.
+    frames: OrderingsFrames,
 }
 
 /// `synthetic:<poses>` out of range is refused, as the size control refuses
@@ -103,6 +105,7 @@ impl OrderingsFigure {
             generation: 0,
             hovered: None,
             drawn: CanvasSize::UNDRAWN,
+            frames: OrderingsFrames::default(),
         })
     }
 
@@ -266,7 +269,7 @@ impl OrderingsFigure {
     /// the hit tests that follow.
     pub fn render(&mut self, width: u32, height: u32, dpr: f64) -> Result<Pixmap, OrderingsError> {
         let size = CanvasSize::new(width, height, dpr)?;
-        let pixmap = render_orderings(&self.view, width, height, size.dpr);
+        let pixmap = self.frames.render(&self.view, width, height, size.dpr);
         self.drawn = size;
         Ok(pixmap)
     }

@@ -1,6 +1,7 @@
 //! Exercise 7's plot: nnz(L) against the synthetic loop's size on log–log
-//! axes, one line per ordering, each labelled with its fitted exponent, and
-//! the size control's value marked.
+//! axes, one line per ordering, each labelled with its fitted exponent
+//! ([`draw_loglog`]), and the size control's value marked over them
+//! ([`draw_size_marker`], the only part a drag of the size slider moves).
 
 use tiny_skia::LineCap;
 
@@ -22,18 +23,35 @@ fn t(v: f64, lo: f64, hi: f64) -> f32 {
 /// Legend rows' pitch, CSS px: 12 px text and a raised exponent.
 const LEGEND_ROW: f32 = 18.0;
 
+/// The plot's size axis: the series' sizes, at least a decade; `None`
+/// when the plot is too small to draw or has no sizes.
+fn size_range(state: &OrderingsView, lay: &OrderingsLayout) -> Option<(f64, f64)> {
+    let f = lay.plot;
+    if f.w < 30.0 || f.h < 30.0 {
+        return None;
+    }
+    let sizes = state.series().sizes();
+    let (&lo, &hi) = (sizes.first()?, sizes.last()?);
+    Some((lo as f64, (hi as f64).max(lo as f64 * 10.0)))
+}
+
+/// The legend's extent inside the box (top left): its right edge and the
+/// bottom of its last row, CSS px.
+fn legend_corner(lay: &OrderingsLayout, orderings: usize) -> (f32, f32) {
+    let f = lay.plot;
+    let right = f.x + 8.0 + 19.0 + text_width("landmarks-first", 12.0) + 8.0 + 50.0;
+    (right, f.y + 13.0 + (orderings as f32 - 0.5) * LEGEND_ROW)
+}
+
+/// Everything of the plot but the size marker.
 pub(crate) fn draw_loglog(canvas: &mut Canvas, state: &OrderingsView, lay: &OrderingsLayout) {
     let pal = canvas.palette();
     let f = lay.plot;
-    if f.w < 30.0 || f.h < 30.0 {
-        return;
-    }
-    let series = state.series();
-    let sizes = series.sizes();
-    let (Some(&x_lo), Some(&x_hi)) = (sizes.first(), sizes.last()) else {
+    let Some((x_lo, x_hi)) = size_range(state, lay) else {
         return;
     };
-    let (x_lo, x_hi) = (x_lo as f64, (x_hi as f64).max(x_lo as f64 * 10.0));
+    let series = state.series();
+    let sizes = series.sizes();
     // y: whole decades around every point computed (10³–10⁸ by default).
     let nnz = series
         .points()
@@ -114,33 +132,6 @@ pub(crate) fn draw_loglog(canvas: &mut Canvas, state: &OrderingsView, lay: &Orde
         canvas.stroke(&r, &Pen::new(pal.rule, 0.8));
     }
 
-    // The size control's value.
-    let n = state.size() as f64;
-    let x = f.x + f.w * t(n, x_lo, x_hi).clamp(0.0, 1.0);
-    if let Some(l) = line_path((x, f.y), (x, f.bottom())) {
-        canvas.stroke(&l, &Pen::new(pal.text_muted, 1.0).dashed(3.0, 3.0));
-    }
-    let marker = TextStyle::new(12.0)
-        .color(pal.text_muted)
-        .align(if x > f.x + 0.8 * f.w {
-            Align::Right
-        } else {
-            Align::Left
-        })
-        .baseline(Baseline::Top)
-        .halo(2.0);
-    let dx = if x > f.x + 0.8 * f.w { -3.0 } else { 3.0 };
-    draw_text(
-        canvas,
-        &format!("$n$ = {}", state.size()),
-        // Above the "computing…" note while the series grows.
-        (
-            x + dx,
-            f.bottom() - if series.is_complete() { 16.0 } else { 34.0 },
-        ),
-        &marker,
-    );
-
     // The lines; poses-first dashed over chronological, which it often
     // equals exactly.
     let orderings = series.orderings().len();
@@ -216,4 +207,46 @@ pub(crate) fn draw_loglog(canvas: &mut Canvas, state: &OrderingsView, lay: &Orde
                 .halo(2.0),
         );
     }
+}
+
+/// The size control's value: a dashed rule over the lines, and its label.
+pub(crate) fn draw_size_marker(canvas: &mut Canvas, state: &OrderingsView, lay: &OrderingsLayout) {
+    let pal = canvas.palette();
+    let f = lay.plot;
+    let Some((x_lo, x_hi)) = size_range(state, lay) else {
+        return;
+    };
+    let series = state.series();
+    let n = state.size() as f64;
+    let x = f.x + f.w * t(n, x_lo, x_hi).clamp(0.0, 1.0);
+    // The rule stops short of the legend rather than cross its text.
+    let (legend_right, legend_bottom) = legend_corner(lay, series.orderings().len());
+    let top = if x < legend_right {
+        legend_bottom + 4.0
+    } else {
+        f.y
+    };
+    if let Some(l) = line_path((x, top), (x, f.bottom())) {
+        canvas.stroke(&l, &Pen::new(pal.text_muted, 1.0).dashed(3.0, 3.0));
+    }
+    let marker = TextStyle::new(12.0)
+        .color(pal.text_muted)
+        .align(if x > f.x + 0.8 * f.w {
+            Align::Right
+        } else {
+            Align::Left
+        })
+        .baseline(Baseline::Top)
+        .halo(2.0);
+    let dx = if x > f.x + 0.8 * f.w { -3.0 } else { 3.0 };
+    draw_text(
+        canvas,
+        &format!("$n$ = {}", state.size()),
+        // Above the "computing…" note while the series grows.
+        (
+            x + dx,
+            f.bottom() - if series.is_complete() { 16.0 } else { 34.0 },
+        ),
+        &marker,
+    );
 }

@@ -45,7 +45,7 @@ pub use figure::{OrderingsFigure, MAX_REPEATS};
 pub use hit::{hit_test_orderings, OrderingsHover};
 pub use layout::{layout, OrderingsLayout};
 pub use problem::{ParseProblemError, Problem, MAX_POSES, MIN_POSES, SYNTHETIC_SEED};
-pub use render::{ordering_color, render_orderings};
+pub use render::{ordering_color, render_orderings, OrderingsFrames};
 pub use series::{fit_slope, ScalingSeries, SeriesPoint, SERIES_SIZES};
 /// The counts live beside `eliminate` in springs-solver; the name `Counts`
 /// is the figure's.
