@@ -116,17 +116,28 @@ fn draw_map(canvas: &mut Canvas, fig: &IncrementalFigure, area: Area) {
         .map(|b| b.padded(0.6));
     let Some(world) = world else { return };
     let view = ViewTransform::fit(world, area, 4.0);
-    let wall = Pen::new(pal.wall, 3.0);
-    for [a, b] in &fig.walls {
-        if let Some(path) = line_path(view.to_css(*a), view.to_css(*b)) {
-            canvas.stroke(&path, &wall);
-        }
-    }
+    // Walls and springs are round-capped lines: capsules, in one batch
+    // each (Canvas::segments), many times faster than tiny-skia's strokes
+    // for the drive's hundreds of thin springs.
+    let ends = |a: [f64; 2], b: [f64; 2]| {
+        let (a, b) = (view.to_css(a), view.to_css(b));
+        [a.0, a.1, b.0, b.1]
+            .iter()
+            .all(|v| v.is_finite())
+            .then_some((a, b))
+    };
+    canvas.segments(
+        fig.walls
+            .iter()
+            .filter_map(|&[a, b]| ends(a, b))
+            .map(|(a, b)| (a, b, 3.0, pal.wall)),
+    );
     let isam = fig.drive().smoother();
     let estimate = isam.estimate();
-    let thin = Pen::new(pal.spring_calm, 1.0);
-    let sighting = Pen::new(crate::canvas::with_opacity(pal.landmark, 0.25), 0.75);
-    let closure = Pen::new(okabe_ito::ORANGE, 1.6);
+    let thin = (pal.spring_calm, 1.0);
+    let sighting = (crate::canvas::with_opacity(pal.landmark, 0.25), 0.75);
+    let closure = (okabe_ito::ORANGE, 1.6);
+    let mut springs = Vec::new();
     for f in isam.factors() {
         let keys = f.keys();
         let (Some(a), Some(b)) = (
@@ -135,22 +146,23 @@ fn draw_map(canvas: &mut Canvas, fig: &IncrementalFigure, area: Area) {
         ) else {
             continue;
         };
-        let pen = match (&f.model, keys[1]) {
+        let (color, width) = match (&f.model, keys[1]) {
             (FactorModel::Between(bf), _) => {
                 let (i, j) = bf.poses();
                 if i.abs_diff(j) == 1 {
-                    &thin
+                    thin
                 } else {
-                    &closure
+                    closure
                 }
             }
-            (_, Key::Landmark(_)) => &sighting,
-            _ => &thin,
+            (_, Key::Landmark(_)) => sighting,
+            _ => thin,
         };
-        if let Some(path) = line_path(view.to_css(a), view.to_css(b)) {
-            canvas.stroke(&path, pen);
+        if let Some((a, b)) = ends(a, b) {
+            springs.push((a, b, width, color));
         }
     }
+    canvas.segments(springs);
     for (i, m) in estimate.landmarks.iter().enumerate() {
         if isam.contains(Key::Landmark(i)) {
             if let Some(path) = diamond(view.to_css([m.x, m.y]), 3.5) {
