@@ -7,7 +7,7 @@
 // precedes a frame (a re-solve, an elimination step) is applied untimed and
 // reported apart.
 //   w15.2 (springs-sparsity)    the elimination played step by step, the
-//                                preset changed whenever it ends
+//                                preset changed (at step 0) whenever it ends
 //   w15.3 (springs-orderings)   the size slider's changes (set_size) swept
 //   w15.4 (springs-kernels)     the marker dragged: e swept over 0–12 σ
 //   incremental                 the drive, one pose a step
@@ -42,7 +42,10 @@ const FRAME = ([tag, i]) => {
     case 'springs-sparsity':
       if (!f.step_forward()) {
         const presets = ['loop', 'hub', 'apartment', 'chain'];
+        // A preset opens with its game finished: back to step 0, so the
+        // frames that follow are the elimination's steps.
         f.set_preset(presets[(presets.indexOf(f.preset) + 1) % presets.length]);
+        f.reset();
       }
       break;
     case 'springs-orderings': {

@@ -8,7 +8,7 @@
 //! - `smoother` (w15.1, the default): the Apartment with the false loop
 //!   closure in, the lie dragged 0 → 5 m → 0, 1916 × 914;
 //! - `sparsity` (w15.2): the elimination played step by step, the preset
-//!   changed whenever it ends, 1916 × 838;
+//!   changed (at step 0) whenever it ends, 1916 × 838;
 //! - `orderings` (w15.3): the size slider swept, 1916 × 838;
 //! - `kernels` (w15.4): the marker dragged over 0–12 σ, 1916 × 958;
 //! - `incremental`: the drive, one pose a step, 1916 × 958.
@@ -55,7 +55,10 @@ impl Bench for Sparsity {
             let presets = ["loop", "hub", "apartment", "chain"];
             let now = self.0.view().preset().map_or("", |p| p.name());
             let k = presets.iter().position(|p| *p == now).unwrap_or(0);
+            // A preset opens with its game finished: back to step 0, so
+            // the frames that follow are the elimination's steps.
             self.0.set_preset(presets[(k + 1) % presets.len()])?;
+            self.0.reset();
         }
         Ok(())
     }

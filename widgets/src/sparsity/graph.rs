@@ -32,17 +32,28 @@ pub(crate) fn draw_graph(canvas: &mut Canvas, state: &SparsityView, lay: &Sparsi
     let small = n <= SMALL;
     let thin = if small { 1.0 } else { 0.7 };
 
-    // Springs: every Ω edge, faded once either end is eliminated.
+    // Springs are round-capped straight lines: capsules, each group in
+    // one batch (Canvas::segments, many times faster than tiny-skia's
+    // strokes for the Apartment's hundreds), the groups in this order.
+    let spring = |a: usize, b: usize, width: f32, color| {
+        let (p, q) = (at(a), at(b));
+        [p.0, p.1, q.0, q.1]
+            .iter()
+            .all(|v| v.is_finite())
+            .then_some((p, q, width, color))
+    };
+    // Every Ω edge, faded once either end is eliminated.
+    let mut dead = Vec::new();
     let mut live_edges = Vec::new();
     for (a, b) in model.edges() {
         let kind = model.block_kind(a, b).unwrap_or(BlockKind::Other);
         let live = state.drawn_live(a) && state.drawn_live(b);
-        let mut pen = spring_pen(pal, kind);
-        pen.width *= thin;
+        let pen = spring_pen(pal, kind);
+        let width = pen.width * thin;
         if live {
-            live_edges.push((a, b, pen));
-        } else if let Some(p) = line_path(at(a), at(b)) {
-            canvas.stroke(&p, &Pen::new(with_opacity(pen.color, GONE), pen.width));
+            live_edges.extend(spring(a, b, width, pen.color));
+        } else {
+            dead.extend(spring(a, b, width, with_opacity(pen.color, GONE)));
         }
     }
     // Fill made so far: the dead under the live springs, the live over
@@ -58,23 +69,16 @@ pub(crate) fn draw_graph(canvas: &mut Canvas, state: &SparsityView, lay: &Sparsi
             continue;
         }
         if state.drawn_live(f.a) && state.drawn_live(f.b) {
-            live_fill.push(*f);
-        } else if let Some(p) = line_path(at(f.a), at(f.b)) {
-            let pen = Pen::new(with_opacity(pal.fill_in, 0.22), 1.3 * thin);
-            canvas.stroke(&p, &pen);
+            let color = with_opacity(pal.fill_in, 0.85);
+            live_fill.extend(spring(f.a, f.b, 1.3 * thin, color));
+        } else {
+            let color = with_opacity(pal.fill_in, 0.22);
+            dead.extend(spring(f.a, f.b, 1.3 * thin, color));
         }
     }
-    for (a, b, pen) in &live_edges {
-        if let Some(p) = line_path(at(*a), at(*b)) {
-            canvas.stroke(&p, pen);
-        }
-    }
-    for f in &live_fill {
-        if let Some(p) = line_path(at(f.a), at(f.b)) {
-            let pen = Pen::new(with_opacity(pal.fill_in, 0.85), 1.3 * thin);
-            canvas.stroke(&p, &pen);
-        }
-    }
+    canvas.segments(dead);
+    canvas.segments(live_edges);
+    canvas.segments(live_fill);
     // Factor squares (small graphs): a factor graph, not just a graph.
     if small {
         draw_factor_squares(canvas, state, lay);
@@ -90,10 +94,8 @@ pub(crate) fn draw_graph(canvas: &mut Canvas, state: &SparsityView, lay: &Sparsi
             }
         }
         for f in &c.fill {
-            if let Some(p) = line_path(at(f.a), at(f.b)) {
-                canvas.stroke(&p, &Pen::new(pal.halo, 4.6));
-                canvas.stroke(&p, &Pen::new(pal.fill_in, 2.6));
-            }
+            canvas.segments(spring(f.a, f.b, 4.6, pal.halo));
+            canvas.segments(spring(f.a, f.b, 2.6, pal.fill_in));
         }
     }
 
