@@ -5,8 +5,8 @@
 //! its neighbours (thick).
 
 use crate::canvas::{
-    circle_path, diamond, draw_outlined, draw_text, line_path, square, with_opacity, Align,
-    Baseline, Canvas, Palette, Pen, TextStyle,
+    circle_path, diamond, diamond_points, draw_outlined, draw_text, line_path, square,
+    with_opacity, Align, Baseline, Canvas, Palette, Pen, Segment, TextStyle,
 };
 use springs_solver::VarKind;
 
@@ -101,9 +101,16 @@ pub(crate) fn draw_graph(canvas: &mut Canvas, state: &SparsityView, lay: &Sparsi
 
     // Variables.
     let hovered = hovered_variables(state);
+    // In id order, so glyphs that overlap stack as they always did; runs
+    // of pose discs go to the canvas as one batch.
+    let mut discs = Vec::new();
     for v in 0..n {
-        draw_variable(canvas, state, v, at(v));
+        if !pose_discs(&mut discs, canvas.palette(), state, v, at(v)) {
+            canvas.segments(discs.drain(..));
+            draw_landmark(canvas, state, v, at(v));
+        }
     }
+    canvas.segments(discs);
     if let Some(c) = current {
         ring(
             canvas,
@@ -304,25 +311,49 @@ fn glyph_scale(state: &SparsityView) -> f32 {
     }
 }
 
-fn draw_variable(canvas: &mut Canvas, state: &SparsityView, v: usize, p: (f32, f32)) {
-    let pal = canvas.palette();
-    let var = &state.model().variables[v];
-    let live = state.drawn_live(v);
+/// A pose's glyph as discs (capsules of no length, many times faster than
+/// tiny-skia's circle paths): a live one ringed in the halo colour, an
+/// eliminated one hollow, ringed faintly (the background disc first, so
+/// springs stay hidden under the ring's inner half). False, and nothing
+/// pushed, for a landmark.
+fn pose_discs(
+    discs: &mut Vec<Segment>,
+    pal: &Palette,
+    state: &SparsityView,
+    v: usize,
+    p: (f32, f32),
+) -> bool {
+    if state.model().variables[v].kind() == VarKind::Landmark {
+        return false;
+    }
+    if !(p.0.is_finite() && p.1.is_finite()) {
+        return true;
+    }
     let g = glyph_scale(state);
-    let (path, color) = match var.kind() {
-        VarKind::Landmark => (
-            diamond(p, LANDMARK_R * g),
-            block_color(pal, BlockKind::Border),
-        ),
-        _ => (
-            circle_path(p, POSE_R * g),
-            block_color(pal, BlockKind::Band),
-        ),
-    };
-    let Some(path) = path else { return };
-    if live {
-        draw_outlined(canvas, &path, color, pal.halo, 1.2 * g);
+    let r = POSE_R * g;
+    let color = block_color(pal, BlockKind::Band);
+    let mut disc = |radius: f32, color| discs.push((p, p, 2.0 * radius, color));
+    if state.drawn_live(v) {
+        disc(r + 1.2 * g, pal.halo);
+        disc(r, color);
     } else {
+        disc(r, pal.background);
+        disc(r + 0.5, with_opacity(color, 0.45));
+        disc(r - 0.5, pal.background);
+    }
+    true
+}
+
+/// A landmark's glyph: a diamond, ringed in the halo colour while live
+/// (Canvas::outlined_polygon), hollow and faint once eliminated.
+fn draw_landmark(canvas: &mut Canvas, state: &SparsityView, v: usize, p: (f32, f32)) {
+    let pal = canvas.palette();
+    let g = glyph_scale(state);
+    let color = block_color(pal, BlockKind::Border);
+    if state.drawn_live(v) {
+        let points = diamond_points(p, LANDMARK_R * g);
+        canvas.outlined_polygon(&points, color, pal.halo, 1.2 * g);
+    } else if let Some(path) = diamond(p, LANDMARK_R * g) {
         canvas.fill(&path, pal.background);
         canvas.stroke(&path, &Pen::new(with_opacity(color, 0.45), 1.0));
     }
