@@ -7,6 +7,7 @@
 mod ellipse;
 mod palette;
 mod polygon;
+mod rect;
 mod segment;
 mod shapes;
 mod surface;

@@ -344,16 +344,14 @@ impl Canvas {
             .fill_path(path, &paint, FillRule::Winding, ts, None);
     }
 
-    /// Fills a rectangle given in CSS pixels.
+    /// Fills a rectangle given in CSS pixels, anti-aliased by the area each
+    /// pixel has inside it (see `rect.rs`: many times faster than
+    /// tiny-skia's path pipeline for the matrices' small blocks).
     pub fn fill_rect(&mut self, area: Area, color: ColorU8) {
-        if let Some(r) = Rect::from_xywh(area.x, area.y, area.w, area.h) {
-            if color.alpha() == 0 {
-                return;
-            }
-            let paint = solid(color);
-            let ts = self.transform();
-            self.pixmap.fill_rect(r, &paint, ts, None);
-        }
+        let d = self.dpr.get();
+        let (x0, y0) = (area.x * d, area.y * d);
+        let (x1, y1) = ((area.x + area.w) * d, (area.y + area.h) * d);
+        super::rect::fill_rect_px(&mut self.pixmap, (x0, y0, x1, y1), color);
     }
 }
 
