@@ -5,6 +5,7 @@
 //! [`Dpr`]. World geometry goes through a [`ViewTransform`] (metres, y up).
 
 mod ellipse;
+mod layer;
 mod palette;
 mod polygon;
 mod rect;
@@ -15,6 +16,7 @@ mod text;
 mod view;
 
 pub use ellipse::{body_to_world, ellipse_path, Covariance2};
+pub use layer::Layer;
 pub use palette::{
     contrast_ratio, mix, okabe_ito, relative_luminance, residual_width, with_opacity, Hues,
     Palette, Theme, ThemeError, DARK, LIGHT, PALETTE,

@@ -17,7 +17,7 @@
 
 use tiny_skia::Pixmap;
 
-use crate::canvas::{Canvas, Dpr};
+use crate::canvas::{Canvas, Dpr, Layer};
 
 use super::layout::{layout, KernelsLayout};
 use super::legend::{draw_legend, draw_readouts};
@@ -36,10 +36,10 @@ pub fn render_kernels(state: &KernelsView, width_px: u32, height_px: u32, dpr: f
     KernelsFrames::default().render(state, width_px, height_px, dpr)
 }
 
-/// The frames of one figure: its cached layer, if any.
+/// The frames of one figure: its kept layer.
 #[derive(Clone, Debug, Default)]
 pub struct KernelsFrames {
-    layer: Option<(LayerKey, Pixmap)>,
+    layer: Layer<LayerKey>,
 }
 
 /// Everything the layer is drawn from: the size, and the state with the
@@ -72,17 +72,12 @@ impl KernelsFrames {
         let lay = layout(state, width_px, height_px, dpr);
         let dpr = Dpr::clamped(dpr);
         let key = LayerKey::of(state, (width_px, height_px), dpr);
-        let layer = match self.layer.take() {
-            Some((k, pixmap)) if k == key => (k, pixmap),
-            _ => {
-                let pixmap = draw_layer(state, &lay, (width_px, height_px), dpr);
-                (key, pixmap)
-            }
-        };
-        let mut canvas = Canvas::on(layer.1.clone(), dpr, state.theme());
+        let layer = self
+            .layer
+            .get(key, || draw_layer(state, &lay, (width_px, height_px), dpr));
+        let mut canvas = Canvas::on(layer.clone(), dpr, state.theme());
         draw_markers(&mut canvas, state, &lay);
         draw_readouts(&mut canvas, state, &lay);
-        self.layer = Some(layer);
         canvas.into_pixmap()
     }
 }

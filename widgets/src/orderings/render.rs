@@ -18,7 +18,7 @@
 
 use tiny_skia::{ColorU8, Pixmap};
 
-use crate::canvas::{Canvas, Dpr, Palette, TextStyle, Theme};
+use crate::canvas::{Canvas, Dpr, Layer, Palette, TextStyle, Theme};
 use crate::format::count;
 
 use super::bars::draw_bars;
@@ -54,10 +54,10 @@ pub fn render_orderings(state: &OrderingsView, width_px: u32, height_px: u32, dp
     OrderingsFrames::default().render(state, width_px, height_px, dpr)
 }
 
-/// The frames of one figure: its cached layer, if any.
+/// The frames of one figure: its kept layer.
 #[derive(Clone, Debug, Default)]
 pub struct OrderingsFrames {
-    layer: Option<(LayerKey, Pixmap)>,
+    layer: Layer<LayerKey>,
 }
 
 /// Everything the layer is drawn from.
@@ -89,19 +89,15 @@ impl OrderingsFrames {
             layout: lay.clone(),
             series: state.series().clone(),
         };
-        let layer = match self.layer.take() {
-            Some((k, pixmap)) if k == key => (k, pixmap),
-            _ => {
-                let mut canvas = Canvas::themed(width_px, height_px, dpr, state.theme());
-                draw_loglog(&mut canvas, state, &lay);
-                (key, canvas.into_pixmap())
-            }
-        };
-        let mut canvas = Canvas::on(layer.1.clone(), dpr, state.theme());
+        let layer = self.layer.get(key, || {
+            let mut canvas = Canvas::themed(width_px, height_px, dpr, state.theme());
+            draw_loglog(&mut canvas, state, &lay);
+            canvas.into_pixmap()
+        });
+        let mut canvas = Canvas::on(layer.clone(), dpr, state.theme());
         draw_title(&mut canvas, state, &lay);
         draw_bars(&mut canvas, state, &lay);
         draw_size_marker(&mut canvas, state, &lay);
-        self.layer = Some(layer);
         canvas.into_pixmap()
     }
 }

@@ -28,7 +28,7 @@
 
 use tiny_skia::{Pixmap, PremultipliedColorU8};
 
-use crate::canvas::{Area, Canvas, Dpr, Theme};
+use crate::canvas::{Area, Canvas, Dpr, Layer, Theme};
 
 use super::callouts::draw_callouts;
 use super::inset::draw_inset;
@@ -37,10 +37,10 @@ use super::legend::{draw_legend, legend_items, Item};
 use super::map::{draw_backdrop, draw_map, BackdropKey};
 use super::SmootherView;
 
-/// The frames of one figure: its cached layer, if any.
+/// The frames of one figure: its kept layer.
 #[derive(Default)]
 pub struct SmootherFrames {
-    layer: Option<(LayerKey, Pixmap)>,
+    layer: Layer<LayerKey>,
 }
 
 /// Everything the layer is drawn from.
@@ -80,24 +80,19 @@ impl SmootherFrames {
         let lay = layout(state, width_px, height_px, dpr);
         let dpr = Dpr::clamped(dpr);
         let key = LayerKey::of(state, &lay, (width_px, height_px), dpr);
-        let layer = match self.layer.take() {
-            Some((k, pixmap)) if k == key => (k, pixmap),
-            _ => {
-                let pixmap = draw_layer(state, &lay, (width_px, height_px), dpr);
-                (key, pixmap)
-            }
-        };
-        let mut canvas = Canvas::on(layer.1.clone(), dpr, state.theme);
+        let layer = self
+            .layer
+            .get(key, || draw_layer(state, &lay, (width_px, height_px), dpr));
+        let mut canvas = Canvas::on(layer.clone(), dpr, state.theme);
         draw_map(&mut canvas, state, &lay);
         draw_callouts(&mut canvas, state, &lay);
         // The panel is restored over anything of the map that spilled into it.
-        if let Some(p) = panel_px(&lay, dpr, &layer.1) {
-            copy_rect(&layer.1, canvas.pixmap_mut(), p);
+        if let Some(p) = panel_px(&lay, dpr, layer) {
+            copy_rect(layer, canvas.pixmap_mut(), p);
         }
         if let Some(f) = lay.inset {
             draw_inset(&mut canvas, state, f);
         }
-        self.layer = Some(layer);
         canvas.into_pixmap()
     }
 }
