@@ -246,6 +246,53 @@ pub const TABLE_ORDERINGS: [Ordering; 4] = [
     Ordering::LandmarksFirst,
 ];
 
+/// One row of the chapter's ordering table, as printed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OrderingRow {
+    /// The ordering's name as `springs chapter` prints it.
+    pub name: &'static str,
+    pub nnz_l: f64,
+    /// nnz(L) as a percentage of the dense lower triangle.
+    pub percent: f64,
+    pub fill: f64,
+    /// Printed to the thousand ("34 k").
+    pub flops: f64,
+}
+
+/// The chapter's ordering table, one row per [`TABLE_ORDERINGS`] entry. Its
+/// minimum-degree row prints as "2 563 | 14.3% | 9134 k": fill 91, flops
+/// 34 k (see the module doc).
+pub const ORDERING_TABLE: [OrderingRow; 4] = [
+    OrderingRow {
+        name: "min-degree",
+        nnz_l: 2563.0,
+        percent: 14.3,
+        fill: 91.0,
+        flops: 34e3,
+    },
+    OrderingRow {
+        name: "chronological",
+        nnz_l: 4821.0,
+        percent: 26.9,
+        fill: 480.0,
+        flops: 130e3,
+    },
+    OrderingRow {
+        name: "poses-first",
+        nnz_l: 4821.0,
+        percent: 26.9,
+        fill: 480.0,
+        flops: 130e3,
+    },
+    OrderingRow {
+        name: "landmarks-first",
+        nnz_l: 10935.0,
+        percent: 60.9,
+        fill: 1002.0,
+        flops: 743e3,
+    },
+];
+
 /// The symbolic cost of each of [`TABLE_ORDERINGS`] on `structure`.
 pub fn ordering_table(structure: &GraphStructure) -> Result<Vec<Elimination>, OrderingError> {
     TABLE_ORDERINGS
@@ -355,44 +402,33 @@ pub fn apartment_numbers(
         11.0,
         100.0 * table[0].nnz_omega as f64 / dense as f64,
     ));
-    let names = [
-        "min-degree",
-        "chronological",
-        "poses-first",
-        "landmarks-first",
-    ];
-    let nnz_l = [2563.0, 4821.0, 4821.0, 10935.0];
-    let percent = [14.3, 26.9, 26.9, 60.9];
-    // "9134 k" in the chapter's table is fill 91, flops 34 k (see the module doc).
-    let fill = [91.0, 480.0, 480.0, 1002.0];
-    let flops = [34e3, 130e3, 130e3, 743e3];
     let kilo = Tolerance::Printed { unit: 1e3 };
-    for (k, el) in table.iter().enumerate() {
-        let n = names[k];
+    for (k, (el, row)) in table.iter().zip(&ORDERING_TABLE).enumerate() {
+        let n = row.name;
         let (nnz_name, fill_name) = (format!("{n}: nnz(L)"), format!("{n}: fill edges"));
         if k == 0 {
             // Minimum degree is a heuristic whose ties the chapter's solver
             // may break otherwise: its nnz(L) within 2 %.
             out.push(ChapterNumber::within(
                 &nnz_name,
-                nnz_l[k],
+                row.nnz_l,
                 el.nnz_l as f64,
                 Tolerance::Relative(0.02),
             ));
-            out.push(c(&fill_name, fill[k], el.fill_edges as f64));
+            out.push(c(&fill_name, row.fill, el.fill_edges as f64));
         } else {
-            out.push(e(&nnz_name, nnz_l[k], el.nnz_l));
-            out.push(e(&fill_name, fill[k], el.fill_edges));
+            out.push(e(&nnz_name, row.nnz_l, el.nnz_l));
+            out.push(e(&fill_name, row.fill, el.fill_edges));
         }
         out.push(c(
             &format!("{n}: nnz(L) % of dense"),
-            percent[k],
+            row.percent,
             100.0 * el.density(),
         ));
         // Printed as "34 k": equal when ours rounds to the same thousand.
         out.push(ChapterNumber::within(
             &format!("{n}: flops"),
-            flops[k],
+            row.flops,
             el.flops as f64,
             kilo,
         ));

@@ -1,0 +1,512 @@
+//! The Apartment's ordering table searched over the *incidence structure*
+//! itself — which pose sees which reflector — rather than over the geometry
+//! that decides it (`calibrate_search.rs structure`).
+//!
+//! ```text
+//! cargo run --release -p springs-scenes --example structure_search -- MODE [BUDGET [SEED]]
+//!   show       the default Apartment's structure and the identities below
+//!   free       annealing over station windows anywhere on the route
+//!   geometric  the same, each reflector's sightings kept inside the poses
+//!              that can see it at all (field of view, line of sight, the
+//!              largest reflector's range: `SensorConfig` with reach 1)
+//! ```
+//!
+//! A candidate gives each of the 12 reflectors (floor-plan order) up to two
+//! windows of route stations, `[a, b]`; pose t sees reflector j when t is in
+//! one of j's windows (and, `geometric`, j is visible from t). The graph is
+//! then built exactly as [`ApartmentConfig::build`] builds it — prior,
+//! odometry chain, the closure x₅₄–x₀, sightings by pose then reflector, the
+//! landmarks numbered by first sighting — and scored with the crate's own
+//! counts: [`TABLE_ORDERINGS`] through [`column_counts`], the chapter's
+//! printed rows ([`ORDERING_TABLE`]) as targets. No solve: ~20 000
+//! candidates a second.
+//!
+//! ## What the counts reduce to
+//!
+//! With 55 poses in a chain, the closure x₅₄–x₀ and every landmark seen,
+//! the naive orderings' counts are closed forms (the `show` mode checks them
+//! against [`column_counts`]). Let fⱼ be landmark j's first sighting pose,
+//! cₜ = #{j : fⱼ ≤ t}, and for pose t, mₜ the lowest pose it is joined to
+//! once the landmarks are gone: mₜ = min(t − 1, min{fⱼ : t sees j}), m₀ = 0,
+//! m₅₄ = 0 (the closure).
+//!
+//! ```text
+//! poses-first = chronological (the same order: landmarks are numbered by first sighting)
+//!   eliminating xₜ joins x_{t+1}, x₅₄ and every landmark seen so far:
+//!   nnz(L) = 5553 − 6·Σfⱼ          fill = 602 − Σfⱼ     → 4821 and 480 both need Σfⱼ = 122
+//!   flops  = Σₜ 3wₜ² + 12wₜ + 14 + landmarks' clique,  wₜ = 6 + 2cₜ (t ≤ 52)
+//!          = const + 12·Σₜ cₜ² + …,   Σₜ cₜ² = Σᵢⱼ (55 − max(fᵢ, fⱼ))
+//! landmarks-first
+//!   landmark j welds the poses that see it; then row t of L is [mₜ, t − 1]:
+//!   fill = 1430 − Σmₜ,  nnz(L) = 1917 + 9·fill    → 10935 and 1002 both need Σmₜ = 428
+//!   flops = Σⱼ (18·|Sⱼ|² + 18·|Sⱼ| + 5) + Σₖ 3wₖ² + 12wₖ + 14,  wₖ = 3·#{t > k : mₜ ≤ k}
+//! ```
+//!
+//! So the exact rows are two integers (Σf = 122, Σm = 428), and poses-first's
+//! flops are fixed by the first sightings alone.
+
+use std::time::Instant;
+
+use springs_scenes::apartment::{simulate, visible, ApartmentConfig, FloorPlan, DEFAULT_SEED};
+use springs_scenes::chapter::{ORDERING_TABLE, TABLE_ORDERINGS};
+use springs_scenes::rng::Rng;
+use springs_solver::symbolic::{column_counts, GraphStructure};
+use springs_solver::Key;
+
+const POSES: usize = 55;
+const REFLECTORS: usize = 12;
+const SIGHTINGS: usize = 176;
+/// Windows per reflector: one pass, and a revisit.
+const WINDOWS: usize = 2;
+
+/// Which poses see which reflector: for each reflector (floor-plan order),
+/// the poses that see it, ascending.
+type Incidence = Vec<Vec<usize>>;
+
+/// Builds the graph structure [`ApartmentConfig::build`] would build for
+/// this incidence: variables x₀…x₅₄ then the landmarks by first sighting
+/// (ties in floor-plan order, as `simulate` numbers them); factors the
+/// prior, the odometry chain, the closure x₅₄–x₀, then sightings by pose.
+fn structure(seen: &Incidence) -> GraphStructure {
+    let mut pairs: Vec<(usize, usize)> = seen
+        .iter()
+        .enumerate()
+        .flat_map(|(j, ts)| ts.iter().map(move |&t| (t, j)))
+        .collect();
+    pairs.sort_unstable();
+    let mut order: Vec<usize> = Vec::new();
+    for &(_, j) in &pairs {
+        if !order.contains(&j) {
+            order.push(j);
+        }
+    }
+    let mut rank = vec![usize::MAX; REFLECTORS];
+    for (k, &j) in order.iter().enumerate() {
+        rank[j] = k;
+    }
+    let mut keys: Vec<Key> = (0..POSES).map(Key::Pose).collect();
+    keys.extend((0..order.len()).map(Key::Landmark));
+    let mut factors = vec![vec![0]];
+    factors.extend((0..POSES - 1).map(|t| vec![t, t + 1]));
+    factors.push(vec![POSES - 1, 0]);
+    factors.extend(pairs.iter().map(|&(t, j)| vec![t, POSES + rank[j]]));
+    GraphStructure { keys, factors }
+}
+
+/// The four orderings' (nnz(L), fill, flops), counted by the crate.
+fn table(s: &GraphStructure) -> Option<[(usize, usize, u64); 4]> {
+    let mut out = [(0, 0, 0); 4];
+    for (k, o) in TABLE_ORDERINGS.iter().enumerate() {
+        let order = o.variable_order(s).ok()?;
+        let c = column_counts(s, &order).ok()?.counts;
+        out[k] = (c.nnz_l, c.fill_edges, c.flops);
+    }
+    Some(out)
+}
+
+/// How far `x` is outside `[lo, hi]`.
+fn outside(x: f64, lo: f64, hi: f64) -> f64 {
+    (lo - x).max(x - hi).max(0.0)
+}
+
+/// The printed interval of a number printed to `unit`.
+fn printed(target: f64, unit: f64) -> (f64, f64) {
+    (target - 0.5 * unit, target + 0.5 * unit - 1e-9)
+}
+
+/// The rows of the ordering table a candidate misses, each with its miss in
+/// the row's own unit (an entry of L, a fill edge, a thousand flops, 1× of
+/// ratio); empty when every structural row holds.
+fn misses(seen: &Incidence) -> Vec<(String, f64)> {
+    let n: usize = seen.iter().map(Vec::len).sum();
+    let mut out = Vec::new();
+    if n != SIGHTINGS {
+        out.push(("sightings".to_string(), n.abs_diff(SIGHTINGS) as f64));
+    }
+    // A landmark needs two sightings to be more than a guess.
+    let thin: usize = seen.iter().map(|s| 2usize.saturating_sub(s.len())).sum();
+    if thin > 0 {
+        out.push(("landmarks seen twice".to_string(), thin as f64));
+    }
+    let Some(t) = table(&structure(seen)) else {
+        out.push(("no structure".to_string(), 1e6));
+        return out;
+    };
+    for (k, (row, &(nnz, fill, flops))) in ORDERING_TABLE.iter().zip(&t).enumerate() {
+        let (nnz, fill, flops) = (nnz as f64, fill as f64, flops as f64);
+        let (nl, nh, fl, fh) = if k == 0 {
+            // Minimum degree: nnz(L) within 2 %, its fill within 3 %.
+            (
+                0.98 * row.nnz_l,
+                1.02 * row.nnz_l,
+                0.97 * row.fill,
+                1.03 * row.fill,
+            )
+        } else {
+            (row.nnz_l, row.nnz_l, row.fill, row.fill)
+        };
+        let miss = outside(nnz, nl, nh);
+        if miss > 0.0 {
+            out.push((format!("{}: nnz(L) {nnz}", row.name), miss));
+        }
+        let miss = outside(fill, fl.ceil(), fh.floor());
+        if miss > 0.0 {
+            out.push((format!("{}: fill {fill}", row.name), miss));
+        }
+        let (lo, hi) = printed(row.flops, 1e3);
+        let miss = outside(flops, lo, hi) / 1e3;
+        if miss > 0.0 {
+            out.push((format!("{}: flops {flops}", row.name), miss));
+        }
+    }
+    let ratio = t[3].2 as f64 / t[0].2 as f64;
+    let (lo, hi) = printed(22.0, 1.0);
+    let miss = outside(ratio, lo, hi);
+    if miss > 0.0 {
+        out.push((format!("ratio {ratio:.2}"), miss));
+    }
+    out
+}
+
+/// The loss annealing lowers: sightings off weigh most, then an entry of L
+/// (÷ 9: a pose–pose block), a fill edge, a thousand flops, a tenth of ×.
+fn loss(seen: &Incidence) -> f64 {
+    misses(seen)
+        .iter()
+        .map(|(name, m)| {
+            let w = if name == "sightings" || name == "landmarks seen twice" {
+                5.0
+            } else if name.contains("nnz") {
+                1.0 / 9.0
+            } else if name.starts_with("ratio") {
+                10.0
+            } else if name.contains("flops") && !name.starts_with("min-degree") {
+                3.0
+            } else {
+                1.0
+            };
+            w * m
+        })
+        .sum()
+}
+
+/// Up to [`WINDOWS`] windows of stations per reflector, `a > b` empty.
+#[derive(Clone, Debug, PartialEq)]
+struct Windows([[(i32, i32); WINDOWS]; REFLECTORS]);
+
+impl Windows {
+    /// The windows covering `seen` (the first and last run of each).
+    fn around(seen: &Incidence) -> Self {
+        let mut w = [[(1, 0); WINDOWS]; REFLECTORS];
+        for (j, ts) in seen.iter().enumerate() {
+            let mut runs: Vec<(i32, i32)> = Vec::new();
+            for &t in ts {
+                let t = t as i32;
+                match runs.last_mut() {
+                    Some(r) if r.1 + 1 == t => r.1 = t,
+                    _ => runs.push((t, t)),
+                }
+            }
+            if runs.len() > WINDOWS {
+                // Merge the runs with the smallest gaps until two remain.
+                while runs.len() > WINDOWS {
+                    let k = (0..runs.len() - 1)
+                        .min_by_key(|&k| runs[k + 1].0 - runs[k].1)
+                        .unwrap_or(0);
+                    runs[k].1 = runs[k + 1].1;
+                    runs.remove(k + 1);
+                }
+            }
+            for (k, r) in runs.into_iter().enumerate() {
+                w[j][k] = r;
+            }
+        }
+        Windows(w)
+    }
+
+    /// The incidence: in a window, and (when `allowed`) visible at all.
+    fn incidence(&self, allowed: Option<&Incidence>) -> Incidence {
+        (0..REFLECTORS)
+            .map(|j| {
+                (0..POSES)
+                    .filter(|&t| {
+                        let t32 = t as i32;
+                        self.0[j].iter().any(|&(a, b)| a <= t32 && t32 <= b)
+                            && allowed.is_none_or(|g| g[j].contains(&t))
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// One random change: an end of a window moved by 1–3 stations, a
+    /// window shifted, or an empty one opened at a random station.
+    fn propose(&self, rng: &mut Rng) -> Self {
+        let mut next = self.clone();
+        let pick = |rng: &mut Rng, n: usize| ((rng.uniform() * n as f64) as usize).min(n - 1);
+        let j = pick(rng, REFLECTORS);
+        let k = pick(rng, WINDOWS);
+        let d = 1 + pick(rng, 3) as i32;
+        let d = if rng.uniform() < 0.5 { -d } else { d };
+        let last = POSES as i32 - 1;
+        let (a, b) = &mut next.0[j][k];
+        if *a > *b {
+            let t = pick(rng, POSES) as i32;
+            (*a, *b) = (t, t);
+        } else {
+            match pick(rng, 3) {
+                0 => *a += d,
+                1 => *b += d,
+                _ => {
+                    *a += d;
+                    *b += d;
+                }
+            }
+            *a = (*a).clamp(0, last + 1);
+            *b = (*b).clamp(-1, last);
+        }
+        next
+    }
+}
+
+/// The incidence of an Apartment configuration, as its simulation sees it.
+fn incidence_of(config: &ApartmentConfig) -> Option<Incidence> {
+    let sim = simulate(config, DEFAULT_SEED).ok()?;
+    let plan = FloorPlan::new(&config.layout);
+    let mut seen: Incidence = vec![Vec::new(); REFLECTORS];
+    for (t, x) in sim.poses.iter().enumerate() {
+        for (j, s) in seen.iter_mut().enumerate() {
+            if visible(&plan, &config.sensor, x, j) {
+                s.push(t);
+            }
+        }
+    }
+    Some(seen)
+}
+
+/// Σ first sightings and Σ mₜ (see the module doc).
+fn identities(seen: &Incidence) -> (usize, usize, Vec<usize>) {
+    let first: Vec<usize> = seen.iter().filter_map(|s| s.first().copied()).collect();
+    let mut m: Vec<usize> = (0..POSES).map(|t| t.saturating_sub(1)).collect();
+    m[POSES - 1] = 0;
+    for s in seen {
+        if let Some(&lo) = s.first() {
+            for &t in s {
+                m[t] = m[t].min(lo);
+            }
+        }
+    }
+    (first.iter().sum(), m.iter().sum(), first)
+}
+
+fn report(seen: &Incidence) {
+    let s = structure(seen);
+    if let Some(t) = table(&s) {
+        for (row, (nnz, fill, flops)) in ORDERING_TABLE.iter().zip(t) {
+            println!(
+                "  {:<16} nnz(L) {nnz:>6} ({:>6})  fill {fill:>5} ({:>5})  flops {flops:>7} ({:>7})",
+                row.name, row.nnz_l, row.fill, row.flops
+            );
+        }
+        println!("  ratio {:.3} (22)", t[3].2 as f64 / t[0].2 as f64);
+        let (sf, sm, first) = identities(seen);
+        println!(
+            "  Σ first {sf} (122), Σ m {sm} (428): closed forms nnz_PF {} fill_PF {}, fill_LF {} nnz_LF {}",
+            5553 - 6 * sf as i64,
+            602 - sf as i64,
+            1430 - sm as i64,
+            1917 + 9 * (1430 - sm as i64)
+        );
+        println!("  first sightings {first:?}");
+    }
+    let n: usize = seen.iter().map(Vec::len).sum();
+    println!("  sightings {n}");
+    for (j, ts) in seen.iter().enumerate() {
+        println!("  reflector {j:>2}: {:>2} poses {ts:?}", ts.len());
+    }
+    for (name, m) in misses(seen) {
+        println!("  ✗ {name} (off by {m})");
+    }
+}
+
+/// A searched state: it proposes a neighbour and says what it sees.
+trait State: Clone {
+    fn propose(&self, rng: &mut Rng, allowed: Option<&Incidence>) -> Self;
+    fn incidence(&self, allowed: Option<&Incidence>) -> Incidence;
+}
+
+impl State for Windows {
+    fn propose(&self, rng: &mut Rng, _: Option<&Incidence>) -> Self {
+        Windows::propose(self, rng)
+    }
+    fn incidence(&self, allowed: Option<&Incidence>) -> Incidence {
+        Windows::incidence(self, allowed)
+    }
+}
+
+/// Any set of sightings: a step moves one sighting to a station next to
+/// another sighting of a (maybe other) reflector, keeping the count.
+#[derive(Clone, Debug, PartialEq)]
+struct Pairs(Incidence);
+
+impl State for Pairs {
+    fn propose(&self, rng: &mut Rng, allowed: Option<&Incidence>) -> Self {
+        let mut next = self.clone();
+        let pick = |rng: &mut Rng, n: usize| ((rng.uniform() * n as f64) as usize).min(n - 1);
+        let from = pick(rng, REFLECTORS);
+        if next.0[from].len() > 2 {
+            let k = pick(rng, next.0[from].len());
+            next.0[from].remove(k);
+        }
+        let to = pick(rng, REFLECTORS);
+        let seen = &next.0[to];
+        let t = if seen.is_empty() || rng.uniform() < 0.1 {
+            pick(rng, POSES)
+        } else {
+            let t = seen[pick(rng, seen.len())] as i64 + if rng.uniform() < 0.5 { -1 } else { 1 };
+            t.clamp(0, POSES as i64 - 1) as usize
+        };
+        let ok = allowed.is_none_or(|g| g[to].contains(&t));
+        if ok && !next.0[to].contains(&t) {
+            next.0[to].push(t);
+            next.0[to].sort_unstable();
+        }
+        next
+    }
+    fn incidence(&self, _: Option<&Incidence>) -> Incidence {
+        self.0.clone()
+    }
+}
+
+/// Simulated annealing on [`loss`] from `start`: T falls from `hot` to
+/// hot/200 geometrically; back to the best every 50 000 steps.
+fn anneal<S: State>(
+    start: S,
+    budget: usize,
+    hot: f64,
+    rng: &mut Rng,
+    allowed: Option<&Incidence>,
+) -> (S, f64) {
+    let started = Instant::now();
+    let mut here = start;
+    let mut here_loss = loss(&here.incidence(allowed));
+    let (mut best, mut best_loss) = (here.clone(), here_loss);
+    println!("start loss {here_loss:.3}");
+    for step in 0..budget {
+        if best_loss == 0.0 {
+            break;
+        }
+        let temperature = hot * (0.005f64).powf(step as f64 / budget as f64);
+        if step % 50_000 == 0 {
+            (here, here_loss) = (best.clone(), best_loss);
+        }
+        let next = here.propose(rng, allowed);
+        let l = loss(&next.incidence(allowed));
+        if l <= here_loss || rng.uniform() < (-(l - here_loss) / temperature).exp() {
+            (here, here_loss) = (next, l);
+            if l < best_loss {
+                (best, best_loss) = (here.clone(), l);
+                let off: Vec<String> = misses(&best.incidence(allowed))
+                    .into_iter()
+                    .map(|(n, m)| format!("{n} ({m:.1})"))
+                    .collect();
+                println!("  {step:>8}: {l:.3}; {}", off.join(", "));
+            }
+        }
+    }
+    println!(
+        "best loss {best_loss:.3} after {:.1} s",
+        started.elapsed().as_secs_f64()
+    );
+    (best, best_loss)
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let mode = args.get(1).map(String::as_str).unwrap_or("show");
+    let budget: usize = args
+        .get(2)
+        .and_then(|a| a.parse().ok())
+        .unwrap_or(1_000_000);
+    let seed: u64 = args.get(3).and_then(|a| a.parse().ok()).unwrap_or(1);
+    let config = ApartmentConfig::default();
+    let Some(now) = incidence_of(&config) else {
+        eprintln!("the default Apartment does not simulate");
+        std::process::exit(1);
+    };
+    println!("the default Apartment:");
+    report(&now);
+    let allowed = match mode {
+        "show" => return,
+        "free" | "subsets" => None,
+        "geometric" | "geometric-subsets" => {
+            let mut wide = config.clone();
+            wide.sensor.reach = [1.0; REFLECTORS];
+            if let Some(r) = std::env::var("RANGE").ok().and_then(|r| r.parse().ok()) {
+                wide.sensor.max_range = r;
+            }
+            incidence_of(&wide)
+        }
+        _ => {
+            eprintln!(
+                "usage: structure_search show|free|subsets|geometric|geometric-subsets [BUDGET [SEED]]"
+            );
+            std::process::exit(2);
+        }
+    };
+    let allowed = allowed.as_ref();
+    if let Some(g) = allowed {
+        println!("visible at all (reach 1):");
+        for (j, ts) in g.iter().enumerate() {
+            println!("  reflector {j:>2}: {:>2} poses {ts:?}", ts.len());
+        }
+    }
+    let mut rng = Rng::stream(seed, 7);
+    // STRUCTURE_FROM: a file of one reflector's poses a line (what
+    // STRUCTURE_TO writes) to continue from, skipping the windows stage.
+    let from = std::env::var("STRUCTURE_FROM")
+        .ok()
+        .and_then(|p| std::fs::read_to_string(p).ok())
+        .map(|text| read_incidence(&text));
+    let mut seen = match from {
+        Some(seen) => seen,
+        None => {
+            let (windows, _) = anneal(Windows::around(&now), budget, 2.0, &mut rng, allowed);
+            println!("windows {:?}", windows.0);
+            windows.incidence(allowed)
+        }
+    };
+    if mode.ends_with("subsets") && loss(&seen) > 0.0 {
+        // Then any set of sightings, from the best windows.
+        let (pairs, _) = anneal(Pairs(seen), budget, 0.5, &mut rng, allowed);
+        seen = pairs.0;
+    }
+    report(&seen);
+    if let Ok(path) = std::env::var("STRUCTURE_TO") {
+        if let Err(e) = std::fs::write(&path, write_incidence(&seen)) {
+            eprintln!("{path}: {e}");
+        }
+    }
+}
+
+fn write_incidence(seen: &Incidence) -> String {
+    seen.iter()
+        .map(|ts| {
+            let t: Vec<String> = ts.iter().map(usize::to_string).collect();
+            t.join(" ") + "\n"
+        })
+        .collect()
+}
+
+fn read_incidence(text: &str) -> Incidence {
+    let mut seen: Incidence = text
+        .lines()
+        .map(|l| {
+            l.split_whitespace()
+                .filter_map(|t| t.parse().ok())
+                .collect()
+        })
+        .collect();
+    seen.resize(REFLECTORS, Vec::new());
+    seen
+}
