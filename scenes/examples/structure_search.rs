@@ -329,6 +329,121 @@ fn report(seen: &Incidence) {
     }
 }
 
+/// Poses-first's three rows (nnz(L), fill, flops) hold for an incidence
+/// exactly when they hold for its first sightings alone (the module doc):
+/// every sorted vector f of 12 first sightings with Σf = 122 (what the nnz
+/// and fill rows need) is enumerated, and its nnz(L) and flops counted by
+/// the crate on the incidence where landmark j is seen at fⱼ and by x₅₄
+/// (x₅₄'s column is the landmarks' clique anyway; only the fill, which
+/// subtracts Ω's edges, differs from the 176-sighting graph's). The search is pruned by
+/// Σₜ cₜ² = Σᵢ (55 − f₍ᵢ₎)(2i + 1), which the flops grow with (12 flops
+/// per unit): a partial vector whose cheapest completion already exceeds the
+/// most spread vector's by `SLACK` cannot print 130 k.
+fn first_sightings_bound() {
+    const SUM: usize = 122;
+    // 12·SLACK flops above the most spread vector's (129 033): ample.
+    const SLACK: usize = 200;
+    let s2 = |f: &[usize]| -> usize {
+        f.iter()
+            .enumerate()
+            .map(|(i, &x)| (POSES - x) * (2 * i + 1))
+            .sum()
+    };
+    // The most spread: as much as possible as late as possible.
+    let spread = [0, 0, 0, 0, 0, 0, 0, 0, 0, 14, 54, 54];
+    let limit = s2(&spread) + SLACK;
+    let pf = |f: &[usize]| -> Option<(usize, usize, u64)> {
+        let seen: Incidence = f
+            .iter()
+            .map(|&x| {
+                if x == POSES - 1 {
+                    vec![x]
+                } else {
+                    vec![x, POSES - 1]
+                }
+            })
+            .collect();
+        table(&structure(&seen)).map(|t| t[2])
+    };
+    let (mut visited, mut ok): (usize, Vec<[usize; REFLECTORS]>) = (0, Vec::new());
+    let row = &ORDERING_TABLE[2];
+    let (lo, hi) = printed(row.flops, 1e3);
+    let mut f = [0usize; REFLECTORS];
+    // Depth-first over nondecreasing vectors.
+    fn walk(
+        i: usize,
+        lo_x: usize,
+        rem: usize,
+        f: &mut [usize; REFLECTORS],
+        s2_so_far: usize,
+        limit: usize,
+        leaf: &mut dyn FnMut(&[usize; REFLECTORS]),
+    ) {
+        if i == REFLECTORS {
+            if rem == 0 {
+                leaf(f);
+            }
+            return;
+        }
+        let n = REFLECTORS - i;
+        for x in lo_x..POSES {
+            if x * n > rem {
+                break;
+            }
+            if rem - x > (POSES - 1) * (n - 1) {
+                continue;
+            }
+            // Cheapest completion: the rest as late as possible, ≥ x.
+            let mut vals = vec![x; n - 1];
+            let mut r = rem - x - x * (n - 1);
+            for v in vals.iter_mut().rev() {
+                let add = (POSES - 1 - x).min(r);
+                *v += add;
+                r -= add;
+            }
+            let here = (POSES - x) * (2 * i + 1);
+            let rest: usize = vals
+                .iter()
+                .enumerate()
+                .map(|(k, &v)| (POSES - v) * (2 * (i + 1 + k) + 1))
+                .sum();
+            if s2_so_far + here + rest > limit {
+                continue;
+            }
+            f[i] = x;
+            walk(i + 1, x, rem - x, f, s2_so_far + here, limit, leaf);
+        }
+    }
+    let started = Instant::now();
+    walk(0, 0, SUM, &mut f, 0, limit, &mut |f| {
+        visited += 1;
+        // Its fill differs (24 sightings, not 176); nnz(L) and flops do not.
+        if let Some((nnz, _, flops)) = pf(f) {
+            let flops = flops as f64;
+            if nnz as f64 == row.nnz_l && flops >= lo && flops <= hi {
+                ok.push(*f);
+            }
+        }
+    });
+    println!(
+        "Σf = {SUM}: {visited} vectors counted ({:.1} s), {} print poses-first's row (4821, 480, 130 k)",
+        started.elapsed().as_secs_f64(),
+        ok.len()
+    );
+    let min_of = |k: usize| ok.iter().map(|f| f[k]).min();
+    println!(
+        "  every one has its last first sighting ≥ {:?}, the one before ≥ {:?}, and ≤ {:?} zeros",
+        min_of(REFLECTORS - 1),
+        min_of(REFLECTORS - 2),
+        ok.iter()
+            .map(|f| f.iter().filter(|&&x| x == 0).count())
+            .max()
+    );
+    for f in ok.iter().take(3) {
+        println!("  e.g. {f:?}");
+    }
+}
+
 /// A searched state: it proposes a neighbour and says what it sees.
 trait State: Clone {
     fn propose(&self, rng: &mut Rng, allowed: Option<&Incidence>) -> Self;
@@ -368,6 +483,59 @@ impl State for Pairs {
         };
         let ok = allowed.is_none_or(|g| g[to].contains(&t));
         if ok && !next.0[to].contains(&t) {
+            next.0[to].push(t);
+            next.0[to].sort_unstable();
+        }
+        next
+    }
+    fn incidence(&self, _: Option<&Incidence>) -> Incidence {
+        self.0.clone()
+    }
+}
+
+/// Any set of sightings with every landmark's first sighting pinned: a
+/// step moves one later sighting to a station next to another one, so
+/// poses-first's and chronological's rows (fixed by the first sightings
+/// alone, see the module doc) never change.
+#[derive(Clone, Debug, PartialEq)]
+struct Pinned(Incidence);
+
+impl Pinned {
+    /// `seen` with reflector j's sightings before `first[j]` dropped and
+    /// `first[j]` added; `first` is handed out in the order of `seen`'s own
+    /// first sightings, so the reflectors keep their rank.
+    fn new(seen: &Incidence, first: &[usize]) -> Self {
+        let mut by_first: Vec<usize> = (0..REFLECTORS).collect();
+        by_first.sort_by_key(|&j| (seen[j].first().copied().unwrap_or(POSES), j));
+        let mut sorted = first.to_vec();
+        sorted.sort_unstable();
+        let mut out = seen.clone();
+        for (&j, &f) in by_first.iter().zip(&sorted) {
+            out[j].retain(|&t| t > f);
+            out[j].insert(0, f);
+        }
+        Pinned(out)
+    }
+}
+
+impl State for Pinned {
+    fn propose(&self, rng: &mut Rng, _: Option<&Incidence>) -> Self {
+        let mut next = self.clone();
+        let pick = |rng: &mut Rng, n: usize| ((rng.uniform() * n as f64) as usize).min(n - 1);
+        let from = pick(rng, REFLECTORS);
+        if next.0[from].len() > 2 {
+            let k = 1 + pick(rng, next.0[from].len() - 1);
+            next.0[from].remove(k);
+        }
+        let to = pick(rng, REFLECTORS);
+        let seen = &next.0[to];
+        let t = if rng.uniform() < 0.1 {
+            pick(rng, POSES)
+        } else {
+            let t = seen[pick(rng, seen.len())] as i64 + if rng.uniform() < 0.5 { -1 } else { 1 };
+            t.clamp(0, POSES as i64 - 1) as usize
+        };
+        if t > seen[0] && !seen.contains(&t) {
             next.0[to].push(t);
             next.0[to].sort_unstable();
         }
@@ -438,6 +606,10 @@ fn main() {
     report(&now);
     let allowed = match mode {
         "show" => return,
+        "bound" => {
+            first_sightings_bound();
+            return;
+        }
         "free" | "subsets" => None,
         "geometric" | "geometric-subsets" => {
             let mut wide = config.clone();
@@ -449,7 +621,7 @@ fn main() {
         }
         _ => {
             eprintln!(
-                "usage: structure_search show|free|subsets|geometric|geometric-subsets [BUDGET [SEED]]"
+                "usage: structure_search show|bound|free|subsets|geometric|geometric-subsets [BUDGET [SEED]]"
             );
             std::process::exit(2);
         }
@@ -476,7 +648,17 @@ fn main() {
             windows.incidence(allowed)
         }
     };
-    if mode.ends_with("subsets") && loss(&seen) > 0.0 {
+    // FIRST: twelve first-sighting poses to pin (a vector poses-first's
+    // rows accept), then any later sightings.
+    let first: Option<Vec<usize>> = std::env::var("FIRST").ok().map(|f| {
+        f.split_whitespace()
+            .filter_map(|t| t.parse().ok())
+            .collect()
+    });
+    if let Some(first) = first.filter(|f| f.len() == REFLECTORS) {
+        let (pinned, _) = anneal(Pinned::new(&seen, &first), budget, 0.5, &mut rng, None);
+        seen = pinned.0;
+    } else if mode.ends_with("subsets") && loss(&seen) > 0.0 {
         // Then any set of sightings, from the best windows.
         let (pairs, _) = anneal(Pairs(seen), budget, 0.5, &mut rng, allowed);
         seen = pairs.0;

@@ -12,6 +12,7 @@ pub mod g2o;
 pub mod ill_conditioned;
 #[cfg(feature = "serde")]
 pub mod json;
+pub mod ordering_identities;
 pub mod outliers;
 pub mod presets;
 pub mod rng;

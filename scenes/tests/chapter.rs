@@ -153,3 +153,39 @@ fn ratios_and_agreement() {
     let exact = ChapterNumber { exact: true, ..n };
     assert!(!exact.agrees());
 }
+
+/// The closed forms the structure search prunes with
+/// (`springs_scenes::ordering_identities`) hold on the default Apartment:
+/// poses-first's nnz(L) and fill are its first sightings' sum,
+/// landmarks-first's fill its Σmₜ, and landmarks-first's nnz(L) is nnz(Ω)
+/// plus nine entries per fill edge.
+#[test]
+fn the_naive_orderings_are_two_integers() {
+    use springs_scenes::apartment::apartment;
+    use springs_scenes::chapter::ordering_table;
+    use springs_scenes::ordering_identities::{LoopIncidence, Predicted};
+    let scene = apartment(springs_scenes::apartment::DEFAULT_SEED);
+    let structure = scene.graph().structure(&scene.initial).unwrap();
+    let t = ordering_table(&structure).unwrap();
+    let inc = LoopIncidence::of(&scene).expect("every landmark is seen");
+    let p = inc.predicted();
+    assert_eq!(
+        (t[1].nnz_l, t[1].fill_edges),
+        (p.poses_first_nnz_l, p.poses_first_fill)
+    );
+    assert_eq!(
+        (t[2].nnz_l, t[2].fill_edges),
+        (p.poses_first_nnz_l, p.poses_first_fill)
+    );
+    assert_eq!(t[3].fill_edges, p.landmarks_first_fill);
+    assert_eq!(t[3].nnz_l, t[3].nnz_omega + 9 * t[3].fill_edges);
+    // The chapter's rows, read back through the identities: Σf = 122 and
+    // Σm = 428 (ours: 144 and 472).
+    let chapter = Predicted::of(inc.poses, inc.landmarks, inc.sightings, 122, 428);
+    let rows = springs_scenes::chapter::ORDERING_TABLE;
+    assert_eq!(chapter.poses_first_nnz_l as f64, rows[2].nnz_l);
+    assert_eq!(chapter.poses_first_fill as f64, rows[2].fill);
+    assert_eq!(chapter.landmarks_first_fill as f64, rows[3].fill);
+    let nnz_lf = t[3].nnz_omega + 9 * chapter.landmarks_first_fill;
+    assert_eq!(nnz_lf as f64, rows[3].nnz_l);
+}
