@@ -5,11 +5,40 @@
 //! ```text
 //! cargo run --release -p springs-scenes --example structure_search -- MODE [BUDGET [SEED]]
 //!   show       the default Apartment's structure and the identities below
+//!   bound      every first-sighting vector poses-first's three rows accept
 //!   free       annealing over station windows anywhere on the route
-//!   geometric  the same, each reflector's sightings kept inside the poses
+//!   subsets    then over any set of sightings (one moved at a time)
+//!   geometric, geometric-subsets
+//!              the same, each reflector's sightings kept inside the poses
 //!              that can see it at all (field of view, line of sight, the
-//!              largest reflector's range: `SensorConfig` with reach 1)
+//!              largest reflector's range — RANGE=metres to widen it:
+//!              `SensorConfig` with reach 1)
+//! env STRUCTURE_FROM=file   start from an incidence (one reflector's poses a
+//!                           line, floor-plan order), skipping the windows stage
+//!     STRUCTURE_TO=file     write the best incidence there
+//!     FIRST="f0 … f11"      pin the twelve first sightings (a vector `bound`
+//!                           lists), so poses-first's rows hold throughout
 //! ```
+//!
+//! ## What it found (seed 42's structure does not depend on the seed)
+//!
+//! * `bound`: 221 704 sorted vectors of first sightings with Σf = 122 print
+//!   poses-first's 4 821 / 480 / 130 k; in every one the last landmark is
+//!   first seen at x₃₇ or later and the one before at x₂₂ or later.
+//! * `subsets` (2.5 M + 2.5 M steps, seed 2): all six exact rows at once,
+//!   landmarks-first's density too; flops 34.9 k / 131.5 k / 745.7 k,
+//!   minimum degree's fill 84, ratio 21.4.
+//! * `FIRST="0 0 0 0 0 0 0 8 16 17 30 51"` from there (1.5 M, seed 4):
+//!   `structure_best.txt` (`STRUCTURE_FROM=scenes/examples/structure_best.txt
+//!   … free 0` prints it) — chronological's and poses-first's rows all,
+//!   landmarks-first's flops (743 492) and density, its fill 999 (1 002);
+//!   minimum degree nnz(L) 2 515, fill 83, flops 35 565; ratio 20.9. Only
+//!   77 of its sightings are possible on the floor plan.
+//! * `geometric-subsets` (RANGE=20): stuck with landmarks-first's fill at
+//!   979 and minimum degree at 100 / 38.5 k — the floor plan lets the
+//!   sensor see only 191 pose–reflector pairs at the default range.
+//!
+//! No incidence met minimum degree's fill and flops together with the rest.
 //!
 //! A candidate gives each of the 12 reflectors (floor-plan order) up to two
 //! windows of route stations, `[a, b]`; pose t sees reflector j when t is in
@@ -43,7 +72,10 @@
 //! ```
 //!
 //! So the exact rows are two integers (Σf = 122, Σm = 428), and poses-first's
-//! flops are fixed by the first sightings alone.
+//! flops are fixed by the first sightings alone:
+//! flops = K + 12·Σₜ cₜ² + 36·#{fⱼ = 54} for a constant K, which is what
+//! lets `bound` prune (`springs_scenes::ordering_identities` has the
+//! algebra; `tests/chapter.rs` checks it on the Apartment).
 
 use std::time::Instant;
 
@@ -80,7 +112,7 @@ fn structure(seen: &Incidence) -> GraphStructure {
             order.push(j);
         }
     }
-    let mut rank = vec![usize::MAX; REFLECTORS];
+    let mut rank = [usize::MAX; REFLECTORS];
     for (k, &j) in order.iter().enumerate() {
         rank[j] = k;
     }
@@ -335,10 +367,11 @@ fn report(seen: &Incidence) {
 /// and fill rows need) is enumerated, and its nnz(L) and flops counted by
 /// the crate on the incidence where landmark j is seen at fⱼ and by x₅₄
 /// (x₅₄'s column is the landmarks' clique anyway; only the fill, which
-/// subtracts Ω's edges, differs from the 176-sighting graph's). The search is pruned by
-/// Σₜ cₜ² = Σᵢ (55 − f₍ᵢ₎)(2i + 1), which the flops grow with (12 flops
-/// per unit): a partial vector whose cheapest completion already exceeds the
-/// most spread vector's by `SLACK` cannot print 130 k.
+/// subtracts Ω's edges, differs from the 176-sighting graph's). The walk is
+/// pruned by S₂ = Σᵢ (55 − f₍ᵢ₎)(2i + 1) = Σₜ cₜ²: flops = K + 12·S₂ +
+/// 36·#{fⱼ = 54}, so a partial vector whose cheapest completion already has
+/// S₂ more than `SLACK` above the most spread vector's (129 033 flops, two
+/// fⱼ = 54) prints at least 129 033 − 72 + 12·201 > 130 500: never 130 k.
 fn first_sightings_bound() {
     const SUM: usize = 122;
     // 12·SLACK flops above the most spread vector's (129 033): ample.

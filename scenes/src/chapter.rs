@@ -21,6 +21,25 @@
 //! graph allows: the pose cycle alone needs 52 fill edges, and 2563 − 1917
 //! entries of fill need at least 72.
 //!
+//! The naive orderings' six exact rows are two integers
+//! ([`ordering_identities`](crate::ordering_identities)): chronological's and
+//! poses-first's 4 821 and 480 both say the landmarks' first sightings sum
+//! to Σf = 122 (ours: 144), landmarks-first's 10 935 and 1 002 that Σmₜ =
+//! 428 (ours: 472). Poses-first's flops depend on the first sightings alone,
+//! and "130 k" holds for 221 704 of the sorted vectors with Σf = 122 — every
+//! one with a landmark first seen at x₃₇ or later and another at x₂₂ or
+//! later (`examples/structure_search.rs bound`, counted by the symbolic
+//! elimination). The table is not self-contradictory as far as we could
+//! tell: searched over which pose sees which reflector, one incidence
+//! (`examples/structure_best.txt`) meets chronological's and poses-first's
+//! rows and landmarks-first's flops and density at once, three fill edges
+//! short of 1 002, with minimum degree's nnz(L) inside 2 % but its fill (83)
+//! and flops (35.6 k) outside; none was found with minimum degree's rows
+//! too, and none is proved impossible. It is not the Apartment's: only 77 of
+//! its 176 sightings could be made from where the floor plan lets the
+//! sensor see (191 pose–reflector pairs in all, for the chapter's 176), which
+//! is also why calibrating the geometry could not reach the table.
+//!
 //! How the Apartment is solved, for every number here:
 //!
 //! * Levenberg–Marquardt with [`LmConfig::default`], from dead reckoning;

@@ -12,7 +12,8 @@ fn numbers() -> Vec<ChapterNumber> {
 
 /// The rows the calibration does not reach yet (issue 16 item 4): `springs
 /// chapter` flags them; `examples/calibrate_search.rs` is the search to
-/// continue. A row that starts agreeing must leave this list, and one that
+/// continue (`examples/structure_search.rs` for the ordering table's rows,
+/// which the floor plan's visibility does not reach: see `chapter`'s doc). A row that starts agreeing must leave this list, and one that
 /// stops must not join it silently.
 const NOT_YET: &[&str] = &[
     "dead reckoning: trajectory RMSE (m)",

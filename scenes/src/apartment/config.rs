@@ -32,7 +32,12 @@
 //! (Huber's two starts equal, Geman–McClure trapped by the bad start and not
 //! by dead reckoning, GNC escaping). Seed 42 throughout: the same unit
 //! draws, scaled by the σ's. The rows the search has not reached yet are
-//! listed in `scenes/tests/chapter.rs` (`NOT_YET`).
+//! listed in `scenes/tests/chapter.rs` (`NOT_YET`). The ordering table's
+//! rows cannot be reached by moving this geometry: the floor plan lets the
+//! sensor see 191 pose–reflector pairs in all, for 176 sightings, and
+//! `examples/structure_search.rs`, searching the incidence itself, found
+//! the table reachable only with sightings the plan does not allow (see
+//! [`crate::chapter`]).
 
 use super::floor_plan::Layout;
 
