@@ -6,12 +6,13 @@
 //! test drags over one to check the key misses nothing).
 //!
 //! ```
-//! use springs_widgets::canvas::Layer;
+//! use springs_widgets::canvas::{Dpr, Layer, Surface, Theme};
 //! use tiny_skia::Pixmap;
 //! let mut layer = Layer::default();
+//! let surface = Surface { size: (4, 4), dpr: Dpr::ONE, theme: Theme::Light };
 //! let mut draws = 0;
 //! for key in [1, 1, 2] {
-//!     layer.get(key, || {
+//!     layer.get(surface, key, || {
 //!         draws += 1;
 //!         Pixmap::new(4, 4).unwrap()
 //!     });
@@ -21,10 +22,22 @@
 
 use tiny_skia::Pixmap;
 
-/// The kept layer and the key it was drawn from, if any.
+use super::{Dpr, Theme};
+
+/// What every layer is drawn on: the pixmap's size in device pixels, the
+/// device pixels per CSS pixel and the palette.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Surface {
+    pub size: (u32, u32),
+    pub dpr: Dpr,
+    pub theme: Theme,
+}
+
+/// The kept layer and what it was drawn from (its surface and a figure's
+/// own key), if any.
 #[derive(Clone, Debug)]
 pub struct Layer<K> {
-    kept: Option<(K, Pixmap)>,
+    kept: Option<(Surface, K, Pixmap)>,
 }
 
 impl<K> Default for Layer<K> {
@@ -34,12 +47,13 @@ impl<K> Default for Layer<K> {
 }
 
 impl<K: PartialEq> Layer<K> {
-    /// The layer for `key`: the kept one if it was drawn from an equal key,
-    /// else `draw()`'s, which is kept in its place.
-    pub fn get(&mut self, key: K, draw: impl FnOnce() -> Pixmap) -> &Pixmap {
-        if !self.kept.as_ref().is_some_and(|(k, _)| *k == key) {
+    /// The layer for `surface` and `key`: the kept one if it was drawn from
+    /// equal ones, else `draw()`'s, which is kept in its place.
+    pub fn get(&mut self, surface: Surface, key: K, draw: impl FnOnce() -> Pixmap) -> &Pixmap {
+        let same = |(s, k, _): &(Surface, K, Pixmap)| *s == surface && *k == key;
+        if !self.kept.as_ref().is_some_and(same) {
             self.kept = None;
         }
-        &self.kept.get_or_insert_with(|| (key, draw())).1
+        &self.kept.get_or_insert_with(|| (surface, key, draw())).2
     }
 }

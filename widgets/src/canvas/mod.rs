@@ -16,7 +16,7 @@ mod text;
 mod view;
 
 pub use ellipse::{body_to_world, ellipse_path, Covariance2};
-pub use layer::Layer;
+pub use layer::{Layer, Surface};
 pub use palette::{
     contrast_ratio, mix, okabe_ito, relative_luminance, residual_width, with_opacity, Hues,
     Palette, Theme, ThemeError, DARK, LIGHT, PALETTE,

@@ -17,7 +17,7 @@
 
 use tiny_skia::Pixmap;
 
-use crate::canvas::{Canvas, Dpr, Layer};
+use crate::canvas::{Canvas, Dpr, Layer, Surface};
 
 use super::layout::{layout, KernelsLayout};
 use super::legend::{draw_legend, draw_readouts};
@@ -42,20 +42,18 @@ pub struct KernelsFrames {
     layer: Layer<LayerKey>,
 }
 
-/// Everything the layer is drawn from: the size, and the state with the
+/// Beside the surface, what the layer is drawn from: the state with the
 /// marker at 0 (the one input the layer does not read).
 #[derive(Clone, Debug, PartialEq)]
 struct LayerKey {
-    size: (u32, u32),
-    dpr: Dpr,
     state: KernelsView,
 }
 
 impl LayerKey {
-    fn of(state: &KernelsView, size: (u32, u32), dpr: Dpr) -> LayerKey {
+    fn of(state: &KernelsView) -> LayerKey {
         let mut state = state.clone();
         state.set_e(0.0);
-        LayerKey { size, dpr, state }
+        LayerKey { state }
     }
 }
 
@@ -71,10 +69,13 @@ impl KernelsFrames {
     ) -> Pixmap {
         let lay = layout(state, width_px, height_px, dpr);
         let dpr = Dpr::clamped(dpr);
-        let key = LayerKey::of(state, (width_px, height_px), dpr);
-        let layer = self
-            .layer
-            .get(key, || draw_layer(state, &lay, (width_px, height_px), dpr));
+        let surface = Surface {
+            size: (width_px, height_px),
+            dpr,
+            theme: state.theme(),
+        };
+        let draw = || draw_layer(state, &lay, (width_px, height_px), dpr);
+        let layer = self.layer.get(surface, LayerKey::of(state), draw);
         let mut canvas = Canvas::on(layer.clone(), dpr, state.theme());
         draw_markers(&mut canvas, state, &lay);
         draw_readouts(&mut canvas, state, &lay);

@@ -18,7 +18,7 @@
 
 use tiny_skia::{ColorU8, Pixmap};
 
-use crate::canvas::{Canvas, Dpr, Layer, Palette, TextStyle, Theme};
+use crate::canvas::{Canvas, Dpr, Layer, Palette, Surface, TextStyle};
 use crate::format::count;
 
 use super::bars::draw_bars;
@@ -63,9 +63,6 @@ pub struct OrderingsFrames {
 /// Everything the layer is drawn from.
 #[derive(Clone, Debug, PartialEq)]
 struct LayerKey {
-    size: (u32, u32),
-    dpr: Dpr,
-    theme: Theme,
     layout: OrderingsLayout,
     series: ScalingSeries,
 }
@@ -82,14 +79,16 @@ impl OrderingsFrames {
     ) -> Pixmap {
         let lay = layout(state, width_px, height_px, dpr);
         let dpr = Dpr::clamped(dpr);
-        let key = LayerKey {
+        let surface = Surface {
             size: (width_px, height_px),
             dpr,
             theme: state.theme(),
+        };
+        let key = LayerKey {
             layout: lay.clone(),
             series: state.series().clone(),
         };
-        let layer = self.layer.get(key, || {
+        let layer = self.layer.get(surface, key, || {
             let mut canvas = Canvas::themed(width_px, height_px, dpr, state.theme());
             draw_loglog(&mut canvas, state, &lay);
             canvas.into_pixmap()

@@ -10,7 +10,7 @@
 //! and [`render_smoother`](super::render_smoother) composes every frame
 //! the same way from a fresh layer, so a cached frame is the full render's
 //! pixels by construction; the layer is redrawn whenever its inputs (a
-//! [`LayerKey`]: sizes, theme, layout, backdrop and legend inputs) differ.
+//! the surface's sizes and theme, a `LayerKey`'s layout, backdrop and legend inputs) differ.
 //! While a reader drags the lie slider only the estimate moves, so a frame
 //! skips the walls, truth, dead reckoning and legend (the golden test
 //! `cached_frames_equal_full_renders` checks the pixels over a drag).
@@ -28,7 +28,7 @@
 
 use tiny_skia::{Pixmap, PremultipliedColorU8};
 
-use crate::canvas::{Area, Canvas, Dpr, Layer, Theme};
+use crate::canvas::{Area, Canvas, Dpr, Layer, Surface};
 
 use super::callouts::draw_callouts;
 use super::inset::draw_inset;
@@ -43,23 +43,17 @@ pub struct SmootherFrames {
     layer: Layer<LayerKey>,
 }
 
-/// Everything the layer is drawn from.
+/// Beside the surface, everything the layer is drawn from.
 #[derive(Clone, Debug, PartialEq)]
 struct LayerKey {
-    size: (u32, u32),
-    dpr: Dpr,
-    theme: Theme,
     layout: SmootherLayout,
     backdrop: BackdropKey,
     legend: (Vec<Item>, u64),
 }
 
 impl LayerKey {
-    fn of(state: &SmootherView, lay: &SmootherLayout, size: (u32, u32), dpr: Dpr) -> LayerKey {
+    fn of(state: &SmootherView, lay: &SmootherLayout) -> LayerKey {
         LayerKey {
-            size,
-            dpr,
-            theme: state.theme,
             layout: *lay,
             backdrop: BackdropKey::of(state),
             legend: (legend_items(state), state.ellipse_sigma.to_bits()),
@@ -79,10 +73,13 @@ impl SmootherFrames {
     ) -> Pixmap {
         let lay = layout(state, width_px, height_px, dpr);
         let dpr = Dpr::clamped(dpr);
-        let key = LayerKey::of(state, &lay, (width_px, height_px), dpr);
-        let layer = self
-            .layer
-            .get(key, || draw_layer(state, &lay, (width_px, height_px), dpr));
+        let surface = Surface {
+            size: (width_px, height_px),
+            dpr,
+            theme: state.theme,
+        };
+        let draw = || draw_layer(state, &lay, (width_px, height_px), dpr);
+        let layer = self.layer.get(surface, LayerKey::of(state, &lay), draw);
         let mut canvas = Canvas::on(layer.clone(), dpr, state.theme);
         draw_map(&mut canvas, state, &lay);
         draw_callouts(&mut canvas, state, &lay);
