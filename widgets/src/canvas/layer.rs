@@ -9,7 +9,7 @@
 //! use springs_widgets::canvas::{Dpr, Layer, Surface, Theme};
 //! use tiny_skia::Pixmap;
 //! let mut layer = Layer::default();
-//! let surface = Surface { size: (4, 4), dpr: Dpr::ONE, theme: Theme::Light };
+//! let surface = Surface::new(4, 4, Dpr::ONE, Theme::Light);
 //! let mut draws = 0;
 //! for key in [1, 1, 2] {
 //!     layer.get(surface, key, || {
@@ -31,6 +31,16 @@ pub struct Surface {
     pub size: (u32, u32),
     pub dpr: Dpr,
     pub theme: Theme,
+}
+
+impl Surface {
+    pub fn new(width_px: u32, height_px: u32, dpr: Dpr, theme: Theme) -> Surface {
+        Surface {
+            size: (width_px, height_px),
+            dpr,
+            theme,
+        }
+    }
 }
 
 /// The kept layer and what it was drawn from (its surface and a figure's

@@ -69,11 +69,7 @@ impl KernelsFrames {
     ) -> Pixmap {
         let lay = layout(state, width_px, height_px, dpr);
         let dpr = Dpr::clamped(dpr);
-        let surface = Surface {
-            size: (width_px, height_px),
-            dpr,
-            theme: state.theme(),
-        };
+        let surface = Surface::new(width_px, height_px, dpr, state.theme());
         let draw = || draw_layer(state, &lay, (width_px, height_px), dpr);
         let layer = self.layer.get(surface, LayerKey::of(state), draw);
         let mut canvas = Canvas::on(layer.clone(), dpr, state.theme());

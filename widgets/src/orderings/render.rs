@@ -79,11 +79,7 @@ impl OrderingsFrames {
     ) -> Pixmap {
         let lay = layout(state, width_px, height_px, dpr);
         let dpr = Dpr::clamped(dpr);
-        let surface = Surface {
-            size: (width_px, height_px),
-            dpr,
-            theme: state.theme(),
-        };
+        let surface = Surface::new(width_px, height_px, dpr, state.theme());
         let key = LayerKey {
             layout: lay.clone(),
             series: state.series().clone(),
