@@ -81,6 +81,7 @@ use std::time::Instant;
 
 use springs_scenes::apartment::{simulate, visible, ApartmentConfig, FloorPlan, DEFAULT_SEED};
 use springs_scenes::chapter::{ORDERING_TABLE, TABLE_ORDERINGS};
+use springs_scenes::ordering_identities::LoopIncidence;
 use springs_scenes::rng::Rng;
 use springs_solver::symbolic::{column_counts, GraphStructure};
 use springs_solver::Key;
@@ -316,21 +317,6 @@ fn incidence_of(config: &ApartmentConfig) -> Option<Incidence> {
     Some(seen)
 }
 
-/// Σ first sightings and Σ mₜ (see the module doc).
-fn identities(seen: &Incidence) -> (usize, usize, Vec<usize>) {
-    let first: Vec<usize> = seen.iter().filter_map(|s| s.first().copied()).collect();
-    let mut m: Vec<usize> = (0..POSES).map(|t| t.saturating_sub(1)).collect();
-    m[POSES - 1] = 0;
-    for s in seen {
-        if let Some(&lo) = s.first() {
-            for &t in s {
-                m[t] = m[t].min(lo);
-            }
-        }
-    }
-    (first.iter().sum(), m.iter().sum(), first)
-}
-
 fn report(seen: &Incidence) {
     let s = structure(seen);
     if let Some(t) = table(&s) {
@@ -341,15 +327,19 @@ fn report(seen: &Incidence) {
             );
         }
         println!("  ratio {:.3} (22)", t[3].2 as f64 / t[0].2 as f64);
-        let (sf, sm, first) = identities(seen);
-        println!(
-            "  Σ first {sf} (122), Σ m {sm} (428): closed forms nnz_PF {} fill_PF {}, fill_LF {} nnz_LF {}",
-            5553 - 6 * sf as i64,
-            602 - sf as i64,
-            1430 - sm as i64,
-            1917 + 9 * (1430 - sm as i64)
-        );
-        println!("  first sightings {first:?}");
+        if let Some(inc) = LoopIncidence::from_sightings(POSES, seen) {
+            let p = inc.predicted();
+            println!(
+                "  Σ first {} (122), Σ m {} (428): closed forms nnz_PF {} fill_PF {}, fill_LF {} nnz_LF {}",
+                inc.first_sum(),
+                inc.lowest_sum(),
+                p.poses_first_nnz_l,
+                p.poses_first_fill,
+                p.landmarks_first_fill,
+                p.landmarks_first_nnz_l
+            );
+            println!("  first sightings {:?}", inc.first);
+        }
     }
     let n: usize = seen.iter().map(Vec::len).sum();
     println!("  sightings {n}");

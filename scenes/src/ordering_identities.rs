@@ -59,6 +59,9 @@ pub struct Predicted {
     pub poses_first_nnz_l: usize,
     pub poses_first_fill: usize,
     pub landmarks_first_fill: usize,
+    /// nnz(Ω) + 9·fill, nnz(Ω) = 15n + 3L + 6S (diagonal blocks, the
+    /// chain and the closure, the sightings).
+    pub landmarks_first_nnz_l: usize,
 }
 
 impl LoopIncidence {
@@ -66,19 +69,27 @@ impl LoopIncidence {
     /// never seen or a pose lies outside the scene.
     pub fn of(scene: &Scene) -> Option<Self> {
         let poses = scene.initial.poses.len();
-        let landmarks = scene.initial.landmarks.len();
-        let mut first = vec![usize::MAX; landmarks];
-        let mut seen: Vec<Vec<usize>> = vec![Vec::new(); landmarks];
+        let mut seen: Vec<Vec<usize>> = vec![Vec::new(); scene.initial.landmarks.len()];
         for k in scene.indices_of(FactorKind::Sighting) {
             let info = scene.info(k)?;
             let (j, t) = (info.landmark()?, info.poses().next()?);
-            if j >= landmarks || t >= poses {
+            if t >= poses {
                 return None;
             }
-            first[j] = first[j].min(t);
-            seen[j].push(t);
+            seen.get_mut(j)?.push(t);
         }
-        if first.contains(&usize::MAX) || poses < 2 {
+        Self::from_sightings(poses, &seen)
+    }
+
+    /// The incidence of `poses` poses where landmark j is seen from the
+    /// poses `seen[j]` (in any order), or `None` when a landmark is never
+    /// seen, a pose is out of range or there are fewer than two poses.
+    pub fn from_sightings(poses: usize, seen: &[Vec<usize>]) -> Option<Self> {
+        let first = seen
+            .iter()
+            .map(|s| s.iter().copied().min())
+            .collect::<Option<Vec<usize>>>()?;
+        if poses < 2 || seen.iter().flatten().any(|&t| t >= poses) {
             return None;
         }
         let mut lowest: Vec<usize> = (0..poses).map(|t| t.saturating_sub(1)).collect();
@@ -90,8 +101,8 @@ impl LoopIncidence {
         }
         Some(LoopIncidence {
             poses,
-            landmarks,
-            sightings: scene.count(FactorKind::Sighting),
+            landmarks: seen.len(),
+            sightings: seen.iter().map(Vec::len).sum(),
             first,
             lowest,
         })
@@ -123,11 +134,13 @@ impl Predicted {
     /// The closed forms for n poses, L landmarks, S sightings, Σfⱼ and Σmₜ.
     pub fn of(n: usize, l: usize, s: usize, first_sum: usize, lowest_sum: usize) -> Self {
         let f = first_sum;
+        let landmarks_first_fill = (n * (n - 1) / 2 - n).saturating_sub(lowest_sum);
         Predicted {
             poses_first_nnz_l: (6 * n + 9 * (2 * n - 3) + 6 * n * l + 3 * l + 2 * l * (l - 1))
                 .saturating_sub(6 * f),
             poses_first_fill: (n - 3 + n * l + l * (l - 1) / 2).saturating_sub(s + f),
-            landmarks_first_fill: (n * (n - 1) / 2 - n).saturating_sub(lowest_sum),
+            landmarks_first_fill,
+            landmarks_first_nnz_l: 15 * n + 3 * l + 6 * s + 9 * landmarks_first_fill,
         }
     }
 }

@@ -180,6 +180,7 @@ fn the_naive_orderings_are_two_integers() {
     );
     assert_eq!(t[3].fill_edges, p.landmarks_first_fill);
     assert_eq!(t[3].nnz_l, t[3].nnz_omega + 9 * t[3].fill_edges);
+    assert_eq!(t[3].nnz_l, p.landmarks_first_nnz_l);
     // The chapter's rows, read back through the identities: Σf = 122 and
     // Σm = 428 (ours: 144 and 472).
     let chapter = Predicted::of(inc.poses, inc.landmarks, inc.sightings, 122, 428);
@@ -189,4 +190,5 @@ fn the_naive_orderings_are_two_integers() {
     assert_eq!(chapter.landmarks_first_fill as f64, rows[3].fill);
     let nnz_lf = t[3].nnz_omega + 9 * chapter.landmarks_first_fill;
     assert_eq!(nnz_lf as f64, rows[3].nnz_l);
+    assert_eq!(chapter.landmarks_first_nnz_l as f64, rows[3].nnz_l);
 }
