@@ -230,7 +230,7 @@ impl Canvas {
     /// CSS pixels wide: what `stroke` draws for a two-point path with a
     /// solid round-capped pen, through a rasterizer of its own many times
     /// faster for thin lines (see `segment.rs`); within a few percent of
-    /// tiny-skia's pixels.
+    /// tiny-skia's pixels. Non-finite ends or width draw nothing.
     pub fn segment(&mut self, a: (f32, f32), b: (f32, f32), width: f32, color: ColorU8) {
         let d = self.dpr.get();
         super::segment::fill_capsule(
@@ -246,7 +246,8 @@ impl Canvas {
     /// each as [`Canvas::segment`] draws it and in the order given: the
     /// same pixels as one `segment` call after another, blended band of
     /// rows by band of rows so that a frame's hundreds of long springs read
-    /// and write each part of the pixmap once (see `segment.rs`).
+    /// and write each part of the pixmap once (see `segment.rs`). A segment
+    /// with a non-finite end or width draws nothing, as `segment`'s does.
     pub fn segments<I>(&mut self, list: I)
     where
         I: IntoIterator<Item = Segment>,
@@ -465,6 +466,13 @@ mod tests {
             &p,
             &Pen::new(ColorU8::from_rgba(0, 0, 0, 255), 1.0).dashed(-1.0, 0.0),
         );
+        let ink = ColorU8::from_rgba(0, 0, 0, 255);
+        c.segments([
+            ((f32::NAN, 1.0), (10.0, 10.0), 2.0, ink),
+            ((1.0, 1.0), (f32::INFINITY, 10.0), 2.0, ink),
+            ((1.0, 1.0), (10.0, 10.0), f32::NAN, ink),
+        ]);
+        c.segment((1.0, 1.0), (1.0, f32::NEG_INFINITY), 2.0, ink);
         assert!(c.pixmap().data().iter().all(|&b| b == 0));
         let broken = polyline_path([
             (0.0, 0.0),

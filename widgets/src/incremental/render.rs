@@ -119,18 +119,10 @@ fn draw_map(canvas: &mut Canvas, fig: &IncrementalFigure, area: Area) {
     // Walls and springs are round-capped lines: capsules, in one batch
     // each (Canvas::segments), many times faster than tiny-skia's strokes
     // for the drive's hundreds of thin springs.
-    let ends = |a: [f64; 2], b: [f64; 2]| {
-        let (a, b) = (view.to_css(a), view.to_css(b));
-        [a.0, a.1, b.0, b.1]
-            .iter()
-            .all(|v| v.is_finite())
-            .then_some((a, b))
-    };
     canvas.segments(
         fig.walls
             .iter()
-            .filter_map(|&[a, b]| ends(a, b))
-            .map(|(a, b)| (a, b, 3.0, pal.wall)),
+            .map(|&[a, b]| (view.to_css(a), view.to_css(b), 3.0, pal.wall)),
     );
     let isam = fig.drive().smoother();
     let estimate = isam.estimate();
@@ -158,9 +150,7 @@ fn draw_map(canvas: &mut Canvas, fig: &IncrementalFigure, area: Area) {
             (_, Key::Landmark(_)) => sighting,
             _ => thin,
         };
-        if let Some((a, b)) = ends(a, b) {
-            springs.push((a, b, width, color));
-        }
+        springs.push((view.to_css(a), view.to_css(b), width, color));
     }
     canvas.segments(springs);
     for (i, m) in estimate.landmarks.iter().enumerate() {

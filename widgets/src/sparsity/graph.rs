@@ -35,13 +35,7 @@ pub(crate) fn draw_graph(canvas: &mut Canvas, state: &SparsityView, lay: &Sparsi
     // Springs are round-capped straight lines: capsules, each group in
     // one batch (Canvas::segments, many times faster than tiny-skia's
     // strokes for the Apartment's hundreds), the groups in this order.
-    let spring = |a: usize, b: usize, width: f32, color| {
-        let (p, q) = (at(a), at(b));
-        [p.0, p.1, q.0, q.1]
-            .iter()
-            .all(|v| v.is_finite())
-            .then_some((p, q, width, color))
-    };
+    let spring = |a: usize, b: usize, width: f32, color| (at(a), at(b), width, color);
     // Every Ω edge, faded once either end is eliminated.
     let mut dead = Vec::new();
     let mut live_edges = Vec::new();
@@ -51,9 +45,9 @@ pub(crate) fn draw_graph(canvas: &mut Canvas, state: &SparsityView, lay: &Sparsi
         let pen = spring_pen(pal, kind);
         let width = pen.width * thin;
         if live {
-            live_edges.extend(spring(a, b, width, pen.color));
+            live_edges.push(spring(a, b, width, pen.color));
         } else {
-            dead.extend(spring(a, b, width, with_opacity(pen.color, GONE)));
+            dead.push(spring(a, b, width, with_opacity(pen.color, GONE)));
         }
     }
     // Fill made so far: the dead under the live springs, the live over
@@ -70,10 +64,10 @@ pub(crate) fn draw_graph(canvas: &mut Canvas, state: &SparsityView, lay: &Sparsi
         }
         if state.drawn_live(f.a) && state.drawn_live(f.b) {
             let color = with_opacity(pal.fill_in, 0.85);
-            live_fill.extend(spring(f.a, f.b, 1.3 * thin, color));
+            live_fill.push(spring(f.a, f.b, 1.3 * thin, color));
         } else {
             let color = with_opacity(pal.fill_in, 0.22);
-            dead.extend(spring(f.a, f.b, 1.3 * thin, color));
+            dead.push(spring(f.a, f.b, 1.3 * thin, color));
         }
     }
     canvas.segments(dead);
@@ -94,8 +88,8 @@ pub(crate) fn draw_graph(canvas: &mut Canvas, state: &SparsityView, lay: &Sparsi
             }
         }
         for f in &c.fill {
-            canvas.segments(spring(f.a, f.b, 4.6, pal.halo));
-            canvas.segments(spring(f.a, f.b, 2.6, pal.fill_in));
+            canvas.segments([spring(f.a, f.b, 4.6, pal.halo)]);
+            canvas.segments([spring(f.a, f.b, 2.6, pal.fill_in)]);
         }
     }
 
@@ -325,9 +319,6 @@ fn pose_discs(
 ) -> bool {
     if state.model().variables[v].kind() == VarKind::Landmark {
         return false;
-    }
-    if !(p.0.is_finite() && p.1.is_finite()) {
-        return true;
     }
     let g = glyph_scale(state);
     let r = POSE_R * g;
