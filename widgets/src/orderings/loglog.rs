@@ -35,12 +35,34 @@ fn size_range(state: &OrderingsView, lay: &OrderingsLayout) -> Option<(f64, f64)
     Some((lo as f64, (hi as f64).max(lo as f64 * 10.0)))
 }
 
-/// The legend's extent inside the box (top left): its right edge and the
-/// bottom of its last row, CSS px.
-fn legend_corner(lay: &OrderingsLayout, orderings: usize) -> (f32, f32) {
-    let f = lay.plot;
-    let right = f.x + 8.0 + 19.0 + text_width("landmarks-first", 12.0) + 8.0 + 50.0;
-    (right, f.y + 13.0 + (orderings as f32 - 0.5) * LEGEND_ROW)
+/// Where the legend sits, top left inside the box (CSS px): each row's
+/// swatch starts at `x`, its name 19 px on, its exponent at `exponent_x`;
+/// the first row's middle is at `y`.
+struct LegendPlace {
+    x: f32,
+    y: f32,
+    exponent_x: f32,
+}
+
+impl LegendPlace {
+    fn of(lay: &OrderingsLayout) -> LegendPlace {
+        let f = lay.plot;
+        let x = f.x + 8.0;
+        LegendPlace {
+            x,
+            y: f.y + 13.0,
+            exponent_x: x + 19.0 + text_width("landmarks-first", 12.0) + 8.0,
+        }
+    }
+
+    /// The legend's extent: its right edge (room for "∝ n" and a raised
+    /// exponent) and the bottom of its last row.
+    fn corner(&self, orderings: usize) -> (f32, f32) {
+        (
+            self.exponent_x + 50.0,
+            self.y + (orderings as f32 - 0.5) * LEGEND_ROW,
+        )
+    }
 }
 
 /// Everything of the plot but the size marker.
@@ -163,10 +185,11 @@ pub(crate) fn draw_loglog(canvas: &mut Canvas, state: &OrderingsView, lay: &Orde
     // Legend with exponents, top left inside the box: a row holds a
     // raised exponent, so rows are a line and a half apart.
     let style = TextStyle::new(12.0).baseline(Baseline::Middle).halo(2.0);
-    let mut y = f.y + 13.0;
+    let place = LegendPlace::of(lay);
+    let (x0, ex) = (place.x, place.exponent_x);
+    let mut y = place.y;
     for k in 0..orderings {
         let color = ordering_color(pal, k);
-        let x0 = f.x + 8.0;
         if let Some(l) = line_path((x0, y), (x0 + 14.0, y)) {
             let pen = if k == 2 {
                 Pen::new(color, 1.8).dashed(4.0, 2.0)
@@ -177,7 +200,6 @@ pub(crate) fn draw_loglog(canvas: &mut Canvas, state: &OrderingsView, lay: &Orde
         }
         let name = series.orderings()[k].name();
         draw_text(canvas, name, (x0 + 19.0, y), &style);
-        let ex = x0 + 19.0 + text_width("landmarks-first", 12.0) + 8.0;
         match series.exponent(k) {
             Some(p) => {
                 let s = draw_text(canvas, "∝ $n$", (ex, y), &style);
@@ -220,7 +242,7 @@ pub(crate) fn draw_size_marker(canvas: &mut Canvas, state: &OrderingsView, lay: 
     let n = state.size() as f64;
     let x = f.x + f.w * t(n, x_lo, x_hi).clamp(0.0, 1.0);
     // The rule stops short of the legend rather than cross its text.
-    let (legend_right, legend_bottom) = legend_corner(lay, series.orderings().len());
+    let (legend_right, legend_bottom) = LegendPlace::of(lay).corner(series.orderings().len());
     let top = if x < legend_right {
         legend_bottom + 4.0
     } else {
