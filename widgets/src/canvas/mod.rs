@@ -21,6 +21,7 @@ pub use palette::{
     contrast_ratio, mix, okabe_ito, relative_luminance, residual_width, with_opacity, Hues,
     Palette, Theme, ThemeError, DARK, LIGHT, PALETTE,
 };
+pub(crate) use rect::fill_rect_px;
 pub use shapes::{
     arrow_head, cross, diamond, diamond_points, draw_arrow, draw_outlined, pose_glyph,
     pose_glyph_points, square,

@@ -26,9 +26,9 @@
 //! assert_eq!(second, render_smoother(&state, 360, 240, 1.0));
 //! ```
 
-use tiny_skia::{Pixmap, PremultipliedColorU8};
+use tiny_skia::Pixmap;
 
-use crate::canvas::{Area, Canvas, Dpr, Layer, Surface};
+use crate::canvas::{fill_rect_px, Area, Canvas, Dpr, Layer, Surface};
 
 use super::callouts::draw_callouts;
 use super::inset::draw_inset;
@@ -96,15 +96,8 @@ fn draw_layer(state: &SmootherView, lay: &SmootherLayout, (w, h): (u32, u32), dp
     draw_backdrop(&mut canvas, state, lay);
     let background = canvas.palette().background;
     if let Some(p) = panel_px(lay, dpr, canvas.pixmap()) {
-        let c = tiny_skia::Color::from_rgba8(
-            background.red(),
-            background.green(),
-            background.blue(),
-            background.alpha(),
-        )
-        .premultiply()
-        .to_color_u8();
-        fill_rect(canvas.pixmap_mut(), p, c);
+        let corners = (p.x0 as f32, p.y0 as f32, p.x1 as f32, p.y1 as f32);
+        fill_rect_px(canvas.pixmap_mut(), corners, background);
     }
     if let Some(f) = lay.legend {
         draw_legend(&mut canvas, state, f);
@@ -164,16 +157,5 @@ fn copy_rect(from: &Pixmap, to: &mut Pixmap, r: PxRect) {
     for y in r.y0..r.y1 {
         let (a, b) = (y * stride + r.x0 * 4, y * stride + r.x1 * 4);
         dst[a..b].copy_from_slice(&src[a..b]);
-    }
-}
-
-fn fill_rect(to: &mut Pixmap, r: PxRect, c: PremultipliedColorU8) {
-    let stride = to.width() as usize * 4;
-    let bytes = [c.red(), c.green(), c.blue(), c.alpha()];
-    let dst = to.data_mut();
-    for y in r.y0..r.y1 {
-        for px in dst[y * stride + r.x0 * 4..y * stride + r.x1 * 4].chunks_exact_mut(4) {
-            px.copy_from_slice(&bytes);
-        }
     }
 }
