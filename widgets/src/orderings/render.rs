@@ -11,9 +11,9 @@
 //! and the marker, never the series, whose sizes are fixed: so a drag
 //! redraws the table over a copy of the plot instead of its dozens of tick
 //! labels and haloed legend entries (half of a frame). The layer is
-//! redrawn whenever its inputs (a `LayerKey`: sizes, theme, layout, the
-//! series) differ; [`render_orderings`] composes a frame the same way from a
-//! fresh layer, so a cached frame is the full render's pixels by
+//! redrawn whenever its inputs (the surface: sizes and theme; a `LayerKey`:
+//! layout, the series) differ; [`render_orderings`] composes a frame the
+//! same way from a fresh layer, so a cached frame is the full render's pixels by
 //! construction (`cached_frames_equal_full_renders`).
 
 use tiny_skia::{ColorU8, Pixmap};

@@ -9,8 +9,9 @@
 //!
 //! and [`render_smoother`](super::render_smoother) composes every frame
 //! the same way from a fresh layer, so a cached frame is the full render's
-//! pixels by construction; the layer is redrawn whenever its inputs (a
-//! the surface's sizes and theme, a `LayerKey`'s layout, backdrop and legend inputs) differ.
+//! pixels by construction; the layer is redrawn whenever its inputs (the
+//! surface's sizes and theme; a `LayerKey`'s layout, backdrop and legend
+//! inputs) differ.
 //! While a reader drags the lie slider only the estimate moves, so a frame
 //! skips the walls, truth, dead reckoning and legend (the golden test
 //! `cached_frames_equal_full_renders` checks the pixels over a drag).
