@@ -40,7 +40,7 @@
 use std::time::Instant;
 
 use springs_scenes::apartment::{initial_estimate, ApartmentConfig, Start, DEFAULT_SEED};
-use springs_scenes::chapter::{apartment_numbers, ChapterNumber, TABLE_ORDERINGS};
+use springs_scenes::chapter::{apartment_numbers, ChapterNumber, ORDERING_TABLE, TABLE_ORDERINGS};
 use springs_scenes::outliers::{with_false_closure, FalseClosure, KernelScope, DEFAULT_LIE};
 use springs_scenes::rng::Rng;
 use springs_scenes::robustness::{rmse, SolveFrom};
@@ -165,12 +165,8 @@ fn structure_targets(config: &ApartmentConfig) -> Option<Vec<Target>> {
             .and_then(|order| column_counts(&s, &order))
             .ok()?;
         let (nnz, fill) = (c.counts.nnz_l as f64, c.counts.fill_edges as f64);
-        let (nnz_t, fill_t, flops_t) = [
-            (2563.0, 91.0, 34e3),
-            (4821.0, 480.0, 130e3),
-            (4821.0, 480.0, 130e3),
-            (10935.0, 1002.0, 743e3),
-        ][k];
+        let row = &ORDERING_TABLE[k];
+        let (nnz_t, fill_t, flops_t) = (row.nnz_l, row.fill, row.flops);
         let name = o.name();
         if k == 0 {
             let within = |what: &str, ours: f64, t: f64, f: f64| Target {
