@@ -3,7 +3,7 @@
 //! calibration.
 //!
 //! ```text
-//! cargo run --release -p springs-scenes --example calibrate_search [-- ITERATIONS [SEED]]
+//! cargo run --release -p springs-scenes --example calibrate_search -- structure|noise|joint|show [ITERATIONS [SEED]]
 //! ```
 //!
 //! A random local search (each step moves one to three parameters by a
@@ -11,15 +11,26 @@
 //! 0.1 mm / 0.0001 grid for the noise; a step is kept when it does not make
 //! the loss worse), in two stages, both from the current defaults:
 //!
-//! 1. **Structure** — floor plan, route and sensor. Which pose sees which
-//!    reflector is geometry alone, so these numbers need no solve, only the
-//!    symbolic elimination (microseconds). The loss is how far each is
-//!    outside its tolerance: sightings 176 and landmarks 12 exactly; nnz(L)
-//!    and fill edges under chronological, poses-first and landmarks-first
-//!    exactly (4821 / 480, 4821 / 480, 10935 / 1002); minimum degree's
-//!    nnz(L) within 2 % of 2563 and its fill within 3 % of 91; the flops
-//!    at the printed digits (34 k, 130 k, 130 k, 743 k: ours rounded to
-//!    the nearest thousand) and their ratio at 22×.
+//! 1. **Structure** — floor plan, route, sensor and where each reflector
+//!    hangs (its wall, how far along, which side it faces, its aperture:
+//!    [`Mount`](springs_scenes::apartment::Mount); a step slides a
+//!    reflector along the walls laid end to end, flips its side, or now and
+//!    then drops it anywhere). Which pose sees which reflector is geometry
+//!    alone, so these numbers need no solve, only the symbolic elimination
+//!    (microseconds). The loss is how far each is outside its tolerance:
+//!    sightings 176 and landmarks 12 exactly; nnz(L) and fill edges under
+//!    chronological, poses-first and landmarks-first exactly (4821 / 480,
+//!    4821 / 480, 10935 / 1002); minimum degree's nnz(L) within 2 % of
+//!    2563 and its fill within 3 % of 91; the naive orderings' flops at
+//!    the printed digits (130 k, 130 k, 743 k: ours rounded to the nearest
+//!    thousand), minimum degree's and the ratio within 3 % — they cannot
+//!    be met to the digit: beside nnz(L) = 2563, flops = Σⱼ cⱼ² ≥
+//!    nnz(L)²/189 = 34 757 for any order (Cauchy–Schwarz over the 189
+//!    columns), which prints "35 k", and then 743 k / 34 757 ≤ 21.4, not
+//!    "22×"; plus the metres by which any two reflectors hang closer than
+//!    0.6 m.
+//!    `CALIBRATE_SENSOR=1` keeps the walls and the route (and with them
+//!    dead reckoning) and moves the reflectors and the sensor only.
 //! 2. **Noise** — every parameter again, the noise ones too (actual σ's
 //!    — the turn bias stays the chapter's 3.5 %, and the factors' assumed
 //!    σ's its factrs listing), but only steps that leave every structural
@@ -34,12 +45,19 @@
 //!    from the bad start; GNC-GM within 10 % of clean from the bad start).
 //!
 //! Seed 42 is fixed throughout: the same unit draws, scaled by the σ's.
+//!
+//! `CALIBRATE_FROM=file` starts from a configuration as a run's end prints
+//! it ("name value" lines; `CALIBRATE_TO=file` keeps a run's best there as
+//! it goes). `structure_mounts.txt` beside this file is one such start: a
+//! structure with every exact row of the ordering table (see its head).
 //! Every improvement is printed; the end prints the parameters and every
 //! row.
 
 use std::time::Instant;
 
-use springs_scenes::apartment::{initial_estimate, ApartmentConfig, Start, DEFAULT_SEED};
+use springs_scenes::apartment::{
+    initial_estimate, ApartmentConfig, FloorPlan, Start, DEFAULT_SEED,
+};
 use springs_scenes::chapter::{apartment_numbers, ChapterNumber, ORDERING_TABLE, TABLE_ORDERINGS};
 use springs_scenes::outliers::{with_false_closure, FalseClosure, KernelScope, DEFAULT_LIE};
 use springs_scenes::rng::Rng;
@@ -75,6 +93,32 @@ macro_rules! param {
     };
 }
 
+/// Reflector `j`'s place as metres along `c`'s walls laid end to end
+/// (in [`FloorPlan::walls`]'s order): one number, so a step can slide a
+/// reflector off one wall onto the next.
+fn outline_at(c: &ApartmentConfig, j: usize) -> f64 {
+    let walls = FloorPlan::new(&c.layout).walls;
+    let m = c.layout.reflectors[j];
+    let before: f64 = walls[..m.wall].iter().map(|w| w.length()).sum();
+    before + m.along * walls[m.wall].length()
+}
+
+/// Hangs reflector `j` `at` metres along `c`'s walls (modulo their length).
+fn hang_at(c: &mut ApartmentConfig, j: usize, at: f64) {
+    let walls = FloorPlan::new(&c.layout).walls;
+    let total: f64 = walls.iter().map(|w| w.length()).sum();
+    let mut s = at.rem_euclid(total);
+    for (k, w) in walls.iter().enumerate() {
+        let len = w.length();
+        if s <= len || k + 1 == walls.len() {
+            c.layout.reflectors[j].wall = k;
+            c.layout.reflectors[j].along = (s / len).clamp(0.0, 1.0);
+            return;
+        }
+        s -= len;
+    }
+}
+
 fn params() -> Vec<Param> {
     vec![
         param!("corridor_length", c => c.layout.corridor_length, 0.01, 0.2, false),
@@ -105,6 +149,126 @@ fn params() -> Vec<Param> {
         param!("reach 9", c => c.sensor.reach[9], 0.01, 0.04, false),
         param!("reach 10", c => c.sensor.reach[10], 0.01, 0.04, false),
         param!("reach 11", c => c.sensor.reach[11], 0.01, 0.04, false),
+        Param {
+            name: "at 0",
+            get: |c| outline_at(c, 0),
+            set: |c, v| hang_at(c, 0, v),
+            grid: 0.01,
+            step: 0.8,
+            noise: false,
+        },
+        param!("side 0", c => c.layout.reflectors[0].side, 1.0, 0.0, false),
+        param!("accept 0", c => c.layout.reflectors[0].acceptance, 0.01, 0.1, false),
+        Param {
+            name: "at 1",
+            get: |c| outline_at(c, 1),
+            set: |c, v| hang_at(c, 1, v),
+            grid: 0.01,
+            step: 0.8,
+            noise: false,
+        },
+        param!("side 1", c => c.layout.reflectors[1].side, 1.0, 0.0, false),
+        param!("accept 1", c => c.layout.reflectors[1].acceptance, 0.01, 0.1, false),
+        Param {
+            name: "at 2",
+            get: |c| outline_at(c, 2),
+            set: |c, v| hang_at(c, 2, v),
+            grid: 0.01,
+            step: 0.8,
+            noise: false,
+        },
+        param!("side 2", c => c.layout.reflectors[2].side, 1.0, 0.0, false),
+        param!("accept 2", c => c.layout.reflectors[2].acceptance, 0.01, 0.1, false),
+        Param {
+            name: "at 3",
+            get: |c| outline_at(c, 3),
+            set: |c, v| hang_at(c, 3, v),
+            grid: 0.01,
+            step: 0.8,
+            noise: false,
+        },
+        param!("side 3", c => c.layout.reflectors[3].side, 1.0, 0.0, false),
+        param!("accept 3", c => c.layout.reflectors[3].acceptance, 0.01, 0.1, false),
+        Param {
+            name: "at 4",
+            get: |c| outline_at(c, 4),
+            set: |c, v| hang_at(c, 4, v),
+            grid: 0.01,
+            step: 0.8,
+            noise: false,
+        },
+        param!("side 4", c => c.layout.reflectors[4].side, 1.0, 0.0, false),
+        param!("accept 4", c => c.layout.reflectors[4].acceptance, 0.01, 0.1, false),
+        Param {
+            name: "at 5",
+            get: |c| outline_at(c, 5),
+            set: |c, v| hang_at(c, 5, v),
+            grid: 0.01,
+            step: 0.8,
+            noise: false,
+        },
+        param!("side 5", c => c.layout.reflectors[5].side, 1.0, 0.0, false),
+        param!("accept 5", c => c.layout.reflectors[5].acceptance, 0.01, 0.1, false),
+        Param {
+            name: "at 6",
+            get: |c| outline_at(c, 6),
+            set: |c, v| hang_at(c, 6, v),
+            grid: 0.01,
+            step: 0.8,
+            noise: false,
+        },
+        param!("side 6", c => c.layout.reflectors[6].side, 1.0, 0.0, false),
+        param!("accept 6", c => c.layout.reflectors[6].acceptance, 0.01, 0.1, false),
+        Param {
+            name: "at 7",
+            get: |c| outline_at(c, 7),
+            set: |c, v| hang_at(c, 7, v),
+            grid: 0.01,
+            step: 0.8,
+            noise: false,
+        },
+        param!("side 7", c => c.layout.reflectors[7].side, 1.0, 0.0, false),
+        param!("accept 7", c => c.layout.reflectors[7].acceptance, 0.01, 0.1, false),
+        Param {
+            name: "at 8",
+            get: |c| outline_at(c, 8),
+            set: |c, v| hang_at(c, 8, v),
+            grid: 0.01,
+            step: 0.8,
+            noise: false,
+        },
+        param!("side 8", c => c.layout.reflectors[8].side, 1.0, 0.0, false),
+        param!("accept 8", c => c.layout.reflectors[8].acceptance, 0.01, 0.1, false),
+        Param {
+            name: "at 9",
+            get: |c| outline_at(c, 9),
+            set: |c, v| hang_at(c, 9, v),
+            grid: 0.01,
+            step: 0.8,
+            noise: false,
+        },
+        param!("side 9", c => c.layout.reflectors[9].side, 1.0, 0.0, false),
+        param!("accept 9", c => c.layout.reflectors[9].acceptance, 0.01, 0.1, false),
+        Param {
+            name: "at 10",
+            get: |c| outline_at(c, 10),
+            set: |c, v| hang_at(c, 10, v),
+            grid: 0.01,
+            step: 0.8,
+            noise: false,
+        },
+        param!("side 10", c => c.layout.reflectors[10].side, 1.0, 0.0, false),
+        param!("accept 10", c => c.layout.reflectors[10].acceptance, 0.01, 0.1, false),
+        Param {
+            name: "at 11",
+            get: |c| outline_at(c, 11),
+            set: |c, v| hang_at(c, 11, v),
+            grid: 0.01,
+            step: 0.8,
+            noise: false,
+        },
+        param!("side 11", c => c.layout.reflectors[11].side, 1.0, 0.0, false),
+        param!("accept 11", c => c.layout.reflectors[11].acceptance, 0.01, 0.1, false),
         param!("odometry σx", c => c.noise.actual.odometry[0], 1e-4, 0.001, true),
         param!("odometry σy", c => c.noise.actual.odometry[1], 1e-4, 0.001, true),
         param!("odometry σθ", c => c.noise.actual.odometry[2], 1e-4, 0.0005, true),
@@ -183,28 +347,56 @@ fn structure_targets(config: &ApartmentConfig) -> Option<Vec<Target>> {
             out.push(exact(&format!("{name} fill"), fill, fill_t, 1.0));
         }
         flops[k] = c.counts.flops as f64;
-        // Printed to the thousand: ours must round to the chapter's.
+        // Printed to the thousand: ours must round to the chapter's — but
+        // minimum degree's "34 k" cannot, beside its 2 563 (flops = Σ c² ≥
+        // nnz(L)² / 189 = 34 757 for any order, Cauchy–Schwarz), so it,
+        // and with it the ratio (≤ 743 499 / 34 757 = 21.4, not "22×"),
+        // are asked for within 3 %.
+        let (lo, hi) = if k == 0 {
+            (0.97 * flops_t, 1.03 * flops_t)
+        } else {
+            (flops_t - 500.0, flops_t + 499.0)
+        };
         out.push(Target {
             name: format!("{name} flops"),
             ours: flops[k],
-            lo: flops_t - 500.0,
-            hi: flops_t + 499.0,
+            lo,
+            hi,
             scale: flops_t,
         });
     }
     out.push(Target {
         name: "flops ratio".into(),
         ours: flops[3] / flops[0],
-        lo: 21.5,
-        hi: 22.49,
+        lo: 0.97 * 22.0,
+        hi: 1.03 * 22.0,
         scale: 22.0,
     });
     Some(out)
 }
 
-/// Stage 1's loss (0: every structural number of the chapter holds).
+/// How close two reflectors may hang, metres: nearer, the map would draw
+/// one on top of the other.
+const APART: f64 = 0.6;
+
+/// How far the reflectors crowd closer than [`APART`], summed over pairs.
+fn crowding(config: &ApartmentConfig) -> f64 {
+    let m = FloorPlan::new(&config.layout).reflectors;
+    let mut sum = 0.0;
+    for (i, a) in m.iter().enumerate() {
+        for b in &m[i + 1..] {
+            sum += (APART - (a - b).norm()).max(0.0);
+        }
+    }
+    sum
+}
+
+/// Stage 1's loss (0: every structural number of the chapter holds, and
+/// no two reflectors crowd).
 fn structure_loss(config: &ApartmentConfig) -> f64 {
-    structure_targets(config).map_or(f64::INFINITY, |t| t.iter().map(Target::miss).sum())
+    structure_targets(config).map_or(f64::INFINITY, |t| {
+        t.iter().map(Target::miss).sum::<f64>() + crowding(config)
+    })
 }
 
 /// ln(ours / chapter) for a calibrated row, and how much of it the row's
@@ -296,6 +488,10 @@ fn snap(v: f64, grid: f64) -> f64 {
     (v / grid).round() * grid
 }
 
+/// About the default outline's length, metres: where a reflector may be
+/// dropped anywhere.
+const OUTLINE: f64 = 54.0;
+
 /// One random step from `c`: 1–3 parameters of `which` moved, each kept
 /// within ±35 % of the chapter-era defaults (so the Apartment stays the
 /// apartment the figures draw).
@@ -305,16 +501,32 @@ fn propose(c: &ApartmentConfig, ps: &[&Param], rng: &mut Rng) -> ApartmentConfig
     let moves = 1 + (rng.uniform() * 3.0) as usize;
     for _ in 0..moves {
         let p = ps[((rng.uniform() * ps.len() as f64) as usize).min(ps.len() - 1)];
-        let v = snap((p.get)(&next) + rng.normal(p.step), p.grid);
+        let here = (p.get)(&next);
+        // A reflector changes sides by a flip, and now and then hangs
+        // anywhere on the walls (its place is taken modulo the outline).
+        if p.name.starts_with("side") {
+            (p.set)(&mut next, -here);
+            continue;
+        }
+        if p.name.starts_with("at ") && rng.uniform() < 0.1 {
+            (p.set)(&mut next, snap(rng.uniform() * OUTLINE, p.grid));
+            continue;
+        }
+        let v = snap(here + rng.normal(p.step), p.grid);
         let b = (p.get)(&base);
-        // A reflector's reach stays in [0.5, 1]: the sensor's range is the
-        // largest reflector's.
+        // A reflector's reach stays in [0.5, 1] (the sensor's range is the
+        // largest reflector's), its aperture in [0.2, π] (π: a corner's,
+        // no limit but the walls), its place anywhere.
         let ok = if p.name.starts_with("reach") {
             (0.5..=1.0).contains(&v)
+        } else if p.name.starts_with("accept") {
+            (0.2..=std::f64::consts::PI).contains(&v)
+        } else if p.name.starts_with("at ") {
+            true
         } else {
             (v - b).abs() <= 0.35 * b
         };
-        if v > 0.0 && ok {
+        if (v > 0.0 || p.name.starts_with("at ")) && ok {
             (p.set)(&mut next, v);
         }
     }
@@ -435,7 +647,19 @@ fn main() {
 /// Stage 1: simulated annealing on the structure alone, from `start`.
 fn structure_stage(start: ApartmentConfig, budget: usize, rng: &mut Rng) -> ApartmentConfig {
     let all = params();
-    let geometry: Vec<&Param> = all.iter().filter(|p| !p.noise).collect();
+    // CALIBRATE_SENSOR=1 keeps the floor plan's walls and the route (and
+    // with them dead reckoning's drift) and moves the reflectors and the
+    // sensor only.
+    let sensor_only = std::env::var_os("CALIBRATE_SENSOR").is_some();
+    let sensor_param = |p: &&Param| {
+        ["at ", "side", "accept", "reach", "max_range", "half_fov"]
+            .iter()
+            .any(|k| p.name.starts_with(k))
+    };
+    let geometry: Vec<&Param> = all
+        .iter()
+        .filter(|p| !p.noise && (!sensor_only || sensor_param(p)))
+        .collect();
     let t = Instant::now();
     let mut best = start;
     let mut loss = structure_loss(&best);

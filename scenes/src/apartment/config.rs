@@ -14,9 +14,11 @@
 //! south wall at x = 6.24. Rusty keeps 0.61 m right of the corridor's
 //! centre line, starts and ends at x = 0.34, goes round room C 0.55 m off
 //! its walls, and rounds every corner with a 0.26 m radius; 55 poses at
-//! equal spacing along the path. The sensor sees 10.13 m (the largest
-//! reflector; the others reach [`SensorConfig::reach`] of that) within
-//! ±1.29 rad of the heading.
+//! equal spacing along the path. The twelve reflectors stand in the
+//! outline's corners, with no aperture of their own ([`Mount`] acceptance
+//! π): the walls alone decide who sees them. The sensor sees 10.13 m (the
+//! largest reflector; the others reach [`SensorConfig::reach`] of that)
+//! within ±1.29 rad of the heading.
 //!
 //! ## How the defaults were found
 //!
@@ -37,9 +39,13 @@
 //! sensor see 191 pose–reflector pairs in all, for 176 sightings, and
 //! `examples/structure_search.rs`, searching the incidence itself, found
 //! the table reachable only with sightings the plan does not allow (see
-//! [`crate::chapter`]).
+//! [`crate::chapter`]). Reflectors hung anywhere on the walls, each facing
+//! one side with its own aperture ([`Mount`]), reach it: stage 1 over the
+//! mounts found `examples/structure_mounts.txt`, where every exact row of
+//! the table holds — but its noise is not calibrated yet, so the default
+//! keeps the corners.
 
-use super::floor_plan::Layout;
+use super::floor_plan::{Layout, Mount};
 
 /// The route through the floor plan.
 #[derive(Clone, Debug, PartialEq)]
@@ -131,6 +137,28 @@ impl Default for Layout {
             door_c_width: 1.29,
             door_a: 6.24,
             door_a_width: 0.88,
+            // The corners of the outline, with no aperture of their own: the
+            // corridor's four, the two doorways' jambs, room C's four.
+            reflectors: [
+                (0, 0.0),
+                (0, 1.0),
+                (3, 1.0),
+                (1, 1.0),
+                (2, 1.0),
+                (3, 0.0),
+                (6, 1.0),
+                (7, 0.0),
+                (8, 0.0),
+                (8, 1.0),
+                (10, 0.0),
+                (10, 1.0),
+            ]
+            .map(|(wall, along)| Mount {
+                wall,
+                along,
+                side: 1.0,
+                acceptance: std::f64::consts::PI,
+            }),
         }
     }
 }

@@ -70,7 +70,7 @@ mod start;
 use std::fmt;
 
 pub use config::{ApartmentConfig, NoiseConfig, RouteConfig, SensorConfig, SensorSigmas};
-pub use floor_plan::{FloorPlan, Layout, LayoutError, Wall};
+pub use floor_plan::{FloorPlan, Layout, LayoutError, Mount, Wall};
 pub use route::{Route, RouteError};
 pub use simulate::{simulate, visible, waypoints, Sighting, Simulation, SimulationError};
 pub use start::{initial_estimate, Start, StartError};

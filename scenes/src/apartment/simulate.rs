@@ -87,6 +87,7 @@ pub fn visible(plan: &FloorPlan, sensor: &SensorConfig, pose: &Se2, j: usize) ->
     let range = d.norm();
     range <= reach * sensor.max_range
         && atan2(d.y, d.x).abs() <= sensor.half_fov
+        && plan.returns_to(j, &pose.translation())
         && plan.line_of_sight(&pose.translation(), m, sensor.clearance)
 }
 
