@@ -35,10 +35,22 @@
 //! rows and landmarks-first's flops and density at once, three fill edges
 //! short of 1 002, with minimum degree's nnz(L) inside 2 % but its fill (83)
 //! and flops (35.6 k) outside; none was found with minimum degree's rows
-//! too, and none is proved impossible. It is not the Apartment's: only 77 of
-//! its 176 sightings could be made from where the floor plan lets the
-//! sensor see (191 pose–reflector pairs in all, for the chapter's 176), which
-//! is also why calibrating the geometry could not reach the table.
+//! too. It is not the Apartment's: only 77 of its 176 sightings could be
+//! made from where the corners of the floor plan let the sensor see (191
+//! pose–reflector pairs in all, for the chapter's 176), which is also why
+//! calibrating the geometry could not reach the table. With the reflectors
+//! hung anywhere on the walls, each with its aperture
+//! ([`Mount`](crate::apartment::Mount)), a floor plan does reach it:
+//! `examples/structure_mounts.txt` meets all six exact rows, minimum
+//! degree's nnz(L) inside 2 %, its fill (88) and the flops outside — its
+//! noise is not calibrated yet, so the default Apartment is not it.
+//!
+//! Minimum degree's flops cannot be met at the printed digits, and with
+//! them the ratio: with flops = Σⱼ cⱼ² over the 189 scalar columns of L
+//! and Σⱼ cⱼ = nnz(L) = 2 563, Cauchy–Schwarz gives flops ≥ 2 563² / 189 =
+//! 34 757, "35 k"; and then 743 k / 34 757 ≤ 21.4, "21×", not "22×". The
+//! naive orderings' flops fit the same definition (chronological's 130 k
+//! from Σf = 122 above).
 //!
 //! How the Apartment is solved, for every number here:
 //!
