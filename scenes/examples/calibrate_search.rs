@@ -23,12 +23,13 @@
 //!    4821 / 480, 10935 / 1002); minimum degree's nnz(L) within 2 % of
 //!    2563 and its fill within 3 % of 91; the naive orderings' flops at
 //!    the printed digits (130 k, 130 k, 743 k: ours rounded to the nearest
-//!    thousand), minimum degree's and the ratio within 3 % — they cannot
-//!    be met to the digit: beside nnz(L) = 2563, flops = Σⱼ cⱼ² ≥
-//!    nnz(L)²/189 = 34 757 for any order (Cauchy–Schwarz over the 189
-//!    columns), which prints "35 k", and then 743 k / 34 757 ≤ 21.4, not
-//!    "22×"; plus the metres by which any two reflectors hang closer than
-//!    0.6 m.
+//!    thousand) — not minimum degree's or the ratio, which cannot be met:
+//!    beside nnz(L) = 2563, flops = Σⱼ cⱼ² ≥ nnz(L)²/189 = 34 757 for any
+//!    order (Cauchy–Schwarz over the 189 columns), "35 k", and then
+//!    743 k / 34 757 ≤ 21.4, not "22×" (`springs chapter` notes both);
+//!    dead reckoning's RMSE and drift within 3 % (no solve, and the route
+//!    is this stage's); plus the metres by which any two reflectors hang
+//!    closer than 0.6 m.
 //!    `CALIBRATE_SENSOR=1` keeps the walls and the route (and with them
 //!    dead reckoning) and moves the reflectors and the sensor only.
 //! 2. **Noise** — every parameter again, the noise ones too (actual σ's
@@ -322,7 +323,6 @@ fn structure_targets(config: &ApartmentConfig) -> Option<Vec<Target>> {
         exact("landmarks", scene.initial.landmarks.len() as f64, 12.0, 0.1),
     ];
     let s = scene.graph().structure(&scene.initial).ok()?;
-    let mut flops = [0.0; 4];
     for (k, o) in TABLE_ORDERINGS.iter().enumerate() {
         let c = o
             .variable_order(&s)
@@ -346,32 +346,42 @@ fn structure_targets(config: &ApartmentConfig) -> Option<Vec<Target>> {
             out.push(exact(&format!("{name} nnz(L)"), nnz, nnz_t, 9.0));
             out.push(exact(&format!("{name} fill"), fill, fill_t, 1.0));
         }
-        flops[k] = c.counts.flops as f64;
-        // Printed to the thousand: ours must round to the chapter's — but
-        // minimum degree's "34 k" cannot, beside its 2 563 (flops = Σ c² ≥
-        // nnz(L)² / 189 = 34 757 for any order, Cauchy–Schwarz), so it,
-        // and with it the ratio (≤ 743 499 / 34 757 = 21.4, not "22×"),
-        // are asked for within 3 %.
-        let (lo, hi) = if k == 0 {
-            (0.97 * flops_t, 1.03 * flops_t)
-        } else {
-            (flops_t - 500.0, flops_t + 499.0)
-        };
-        out.push(Target {
-            name: format!("{name} flops"),
-            ours: flops[k],
-            lo,
-            hi,
-            scale: flops_t,
-        });
+        // Printed to the thousand: ours must round to the chapter's. Not
+        // minimum degree's "34 k", which cannot beside its 2 563 (flops =
+        // Σ c² ≥ nnz(L)² / 189 = 34 757 for any order, Cauchy–Schwarz),
+        // and with it the ratio (≤ 743 499 / 34 757 = 21.4, not "22×"):
+        // `springs chapter` notes both, and they are not searched.
+        if k > 0 {
+            out.push(Target {
+                name: format!("{name} flops"),
+                ours: c.counts.flops as f64,
+                lo: flops_t - 500.0,
+                hi: flops_t + 499.0,
+                scale: flops_t,
+            });
+        }
     }
-    out.push(Target {
-        name: "flops ratio".into(),
-        ours: flops[3] / flops[0],
-        lo: 0.97 * 22.0,
-        hi: 1.03 * 22.0,
-        scale: 22.0,
-    });
+    // Dead reckoning needs no solve either, and it is the route's: within
+    // 3 % of the chapter's 0.581 m RMSE and 1.66 m drift (the noise stage
+    // could not move the route far without changing the structure).
+    let dr = scene.dead_reckoning.as_ref()?;
+    let within = |name: &str, ours: f64, t: f64| Target {
+        name: name.into(),
+        ours,
+        lo: 0.97 * t,
+        hi: 1.03 * t,
+        scale: t,
+    };
+    out.push(within(
+        "dead reckoning RMSE",
+        scene.trajectory_rmse(dr).ok()?,
+        0.581,
+    ));
+    out.push(within(
+        "dead reckoning drift",
+        scene.final_drift(dr).ok()?,
+        1.66,
+    ));
     Some(out)
 }
 
@@ -544,6 +554,12 @@ fn print_structure(c: &ApartmentConfig) {
     }
     if let Some((s, f, m, first, _)) = structure_integers(c) {
         println!("  sightings {s}, Σ first sighting {f} (122), Σ m_j {m} (428); first {first:?}");
+    }
+    for (j, m) in c.layout.reflectors.iter().enumerate() {
+        println!(
+            "  mount {j}: wall {} along {:.6} side {} acceptance {:.2}",
+            m.wall, m.along, m.side, m.acceptance
+        );
     }
     if let Ok(sim) = springs_scenes::apartment::simulate(c, DEFAULT_SEED) {
         for (l, m) in sim.landmarks.iter().enumerate() {

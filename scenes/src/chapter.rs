@@ -9,10 +9,11 @@
 //! them — each with its [`Tolerance`]: within 3 % ([`CALIBRATED`]) for
 //! whatever depends on the simulated noise; within 2 % for minimum degree's
 //! nnz(L) (a heuristic whose ties any solver breaks its own way); the flops
-//! and their ratio at the precision the chapter prints them ("34 k", "22×").
-//! One of the chapter's numbers cannot be reached at all — Geman–McClure's
-//! weight, inconsistent with its own residual — and carries a `note` saying
-//! why.
+//! at the precision the chapter prints them ("130 k").
+//! Three of the chapter's numbers cannot be reached at all, each carrying
+//! a `note` saying why: Geman–McClure's weight, inconsistent with its own
+//! residual, and minimum degree's flops with the ratio they set,
+//! inconsistent with its own nnz(L) (below).
 //!
 //! The ordering table's minimum-degree row prints as "2 563 | 14.3% | 9134 k":
 //! the fill column is 91 and the flops column 34 k (the prose says "34
@@ -45,7 +46,7 @@
 //! degree's nnz(L) inside 2 %, its fill (88) and the flops outside — its
 //! noise is not calibrated yet, so the default Apartment is not it.
 //!
-//! Minimum degree's flops cannot be met at the printed digits, and with
+//! Minimum degree's flops cannot be met at the printed digits, nor with
 //! them the ratio: with flops = Σⱼ cⱼ² over the 189 scalar columns of L
 //! and Σⱼ cⱼ = nnz(L) = 2 563, Cauchy–Schwarz gives flops ≥ 2 563² / 189 =
 //! 34 757, "35 k"; and then 743 k / 34 757 ≤ 21.4, "21×", not "22×". The
@@ -336,6 +337,12 @@ const SETUP_RESIDUAL: &str = "computed with the kernel on every factor (w15.1's 
      chapter's factrs listing guards only the loop closures, and with every factor robust the \
      false factor's residual and weight are not the chapter's";
 
+const MD_FLOPS: &str = "inconsistent with its own nnz(L): flops = Σ c² over L's 189 columns, \
+     with Σ c = 2 563, is at least 2 563² / 189 = 34 757 for any order (Cauchy–Schwarz): 35 k, not 34 k";
+
+const FLOPS_RATIO: &str = "inconsistent with its own table: 743 k over minimum degree's flops, at \
+     least 34 757 beside its nnz(L) of 2 563, is at most 21.4: 21×, not 22×";
+
 const GM_WEIGHT: &str = "inconsistent with its own residual: Geman–McClure(1) at 34.7σ weighs \
      1/(1 + 34.7²)² ≈ 7e-7, not 2e-5";
 
@@ -456,20 +463,20 @@ pub fn apartment_numbers(
             row.percent,
             100.0 * el.density(),
         ));
-        // Printed as "34 k": equal when ours rounds to the same thousand.
-        out.push(ChapterNumber::within(
-            &format!("{n}: flops"),
-            row.flops,
-            el.flops as f64,
-            kilo,
-        ));
+        // Printed as "130 k": equal when ours rounds to the same thousand;
+        // minimum degree's "34 k" cannot be (MD_FLOPS).
+        let flops_name = format!("{n}: flops");
+        out.push(if k == 0 {
+            ChapterNumber::unreachable(&flops_name, row.flops, el.flops as f64, MD_FLOPS)
+        } else {
+            ChapterNumber::within(&flops_name, row.flops, el.flops as f64, kilo)
+        });
     }
-    // Printed as "22×": equal when ours rounds to 22.
-    out.push(ChapterNumber::within(
+    out.push(ChapterNumber::unreachable(
         "flops ratio, worst / best ordering",
         22.0,
         table[3].flops as f64 / table[0].flops as f64,
-        Tolerance::Printed { unit: 1.0 },
+        FLOPS_RATIO,
     ));
 
     out.extend(robustness_numbers(

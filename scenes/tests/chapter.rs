@@ -23,7 +23,6 @@ const NOT_YET: &[&str] = &[
     "worst factor (σ)",
     "room C poses move (m, mean)",
     "min-degree: fill edges",
-    "min-degree: flops",
     "chronological: nnz(L)",
     "chronological: fill edges",
     "chronological: flops",
@@ -34,7 +33,6 @@ const NOT_YET: &[&str] = &[
     "landmarks-first: fill edges",
     "landmarks-first: nnz(L) % of dense",
     "landmarks-first: flops",
-    "flops ratio, worst / best ordering",
     "robustness L2 (closures robust): RMSE (m)",
     "robustness L2 (closures robust): false factor residual (σ)",
     "robustness Huber (closures robust): RMSE (m)",
@@ -78,8 +76,23 @@ fn only_the_rows_not_yet_calibrated_are_flagged() {
 fn the_unreachable_numbers_say_why_and_are_few() {
     let all = numbers();
     let noted: Vec<_> = all.iter().filter(|n| n.note.is_some()).collect();
-    // GM's weight: the chapter's 2e-5 contradicts its own 34.7σ.
-    assert_eq!(noted.len(), 1, "{noted:?}");
+    // GM's weight: the chapter's 2e-5 contradicts its own 34.7σ; minimum
+    // degree's 34 k flops its own 2 563 (and so the 22×).
+    let names: Vec<&str> = noted.iter().map(|n| n.name.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "min-degree: flops",
+            "flops ratio, worst / best ordering",
+            "robustness Geman–McClure (closures robust): weight on false factor"
+        ],
+        "{noted:?}"
+    );
+    // The bound the notes cite: Σ c² ≥ (Σ c)² / n for the chapter's own
+    // nnz(L) over 189 columns, and the ratio it leaves.
+    let bound = (2563.0f64 * 2563.0 / 189.0).ceil();
+    assert_eq!(bound, 34757.0);
+    assert!(bound >= 34500.0 && 743_499.0 / bound < 21.5);
     for n in noted {
         assert!(!n.exact);
         assert!(n.note.is_some_and(|w| w.len() > 40), "{}", n.name);
