@@ -49,8 +49,8 @@
 //!
 //! `CALIBRATE_FROM=file` starts from a configuration as a run's end prints
 //! it ("name value" lines; `CALIBRATE_TO=file` keeps a run's best there as
-//! it goes). `structure_mounts.txt` beside this file is one such start: a
-//! structure with every exact row of the ordering table (see its head).
+//! it goes). `closure` scores which two poses the false closure should
+//! join (every pair, on the robustness rows).
 //! Every improvement is printed; the end prints the parameters and every
 //! row.
 
@@ -382,6 +382,18 @@ fn structure_targets(config: &ApartmentConfig) -> Option<Vec<Target>> {
         scene.final_drift(dr).ok()?,
         1.66,
     ));
+    // And how far off it is in room C: the smoother moves those poses
+    // about that far (the chapter's "about 0.4 m").
+    let truth = scene.truth.as_ref()?;
+    let room: Vec<f64> = dr
+        .poses
+        .iter()
+        .zip(&truth.poses)
+        .filter(|(_, x)| config.in_room_c(&x.translation()))
+        .map(|(e, x)| (e.translation() - x.translation()).norm())
+        .collect();
+    let room_mean = room.iter().sum::<f64>() / room.len().max(1) as f64;
+    out.push(within("dead reckoning room C", room_mean, 0.4));
     Some(out)
 }
 
@@ -422,12 +434,21 @@ fn row_loss(n: &ChapterNumber) -> f64 {
     }
 }
 
-/// w15.1's claims that fail (each counts 1).
+/// w15.1's claims that fail (each counts 1): what the Chromium tests
+/// assert at the chapter's lie, every factor guarded, the bad start
+/// relocalized through the lie — Huber's two starts within 1 %; GM within
+/// 10 % of its clean map from dead reckoning and at least twice it from
+/// the bad start; GNC-GM and DCS within 10 % of their own clean maps from
+/// both starts.
 fn w15_1_failures(config: &ApartmentConfig) -> f64 {
     let Ok(scene) = config.build(DEFAULT_SEED) else {
         return 10.0;
     };
-    let (Ok(huber), Ok(gm)) = (Kernel::huber(1.0), Kernel::geman_mcclure(1.0)) else {
+    let (Ok(huber), Ok(gm), Ok(dcs)) = (
+        Kernel::huber(1.0),
+        Kernel::geman_mcclure(1.0),
+        Kernel::dcs(1.0),
+    ) else {
         return 10.0;
     };
     let lie = Some(DEFAULT_LIE);
@@ -435,6 +456,7 @@ fn w15_1_failures(config: &ApartmentConfig) -> f64 {
     let mut fails = 0.0;
     // NaN (a failed solve) counts as a failure: `holds` is false for it.
     let holds = |ok: bool| if ok { 0.0 } else { 1.0 };
+    let near = |a: f64, clean: f64| (a - clean).abs() <= 0.1 * clean;
     let (a, b) = (
         run(huber, lie, SolveFrom::DeadReckoning),
         run(huber, lie, SolveFrom::BadStart),
@@ -443,17 +465,30 @@ fn w15_1_failures(config: &ApartmentConfig) -> f64 {
     let clean = run(gm, None, SolveFrom::DeadReckoning);
     let a = run(gm, lie, SolveFrom::DeadReckoning);
     let b = run(gm, lie, SolveFrom::BadStart);
-    fails += holds((a - clean).abs() < 0.1 * clean);
+    fails += holds(near(a, clean));
     fails += holds(b >= 2.0 * clean);
-    let gnc = with_false_closure(&scene, &FalseClosure::default(), gm, KernelScope::All)
+    let clean = run(dcs, None, SolveFrom::DeadReckoning);
+    fails += holds(near(run(dcs, lie, SolveFrom::DeadReckoning), clean));
+    fails += holds(near(run(dcs, lie, SolveFrom::BadStart), clean));
+    let gnc = |s: &springs_scenes::scene::Scene, start| {
+        graduated_non_convexity(s.graph(), start, &GncConfig::default())
+            .ok()
+            .and_then(|y| s.trajectory_rmse(&y.values).ok())
+            .unwrap_or(f64::NAN)
+    };
+    let mut clean_scene = scene.clone();
+    clean_scene.set_kernel(gm);
+    let gnc_clean = gnc(&clean_scene, clean_scene.initial.clone());
+    let (a, b) = with_false_closure(&scene, &FalseClosure::default(), gm, KernelScope::All)
         .ok()
-        .and_then(|(s, _)| {
-            let bad = initial_estimate(&s, Start::Relocalized).ok()?;
-            let y = graduated_non_convexity(s.graph(), bad, &GncConfig::default()).ok()?;
-            s.trajectory_rmse(&y.values).ok()
-        })
-        .unwrap_or(f64::NAN);
-    fails + holds((gnc - clean).abs() < 0.1 * clean)
+        .map_or((f64::NAN, f64::NAN), |(s, _)| {
+            let bad = initial_estimate(&s, Start::Relocalized).ok();
+            (
+                gnc(&s, s.initial.clone()),
+                bad.map_or(f64::NAN, |bad| gnc(&s, bad)),
+            )
+        });
+    fails + holds(near(a, gnc_clean)) + holds(near(b, gnc_clean))
 }
 
 /// Stage 2's loss, and the row that sets it.
@@ -525,12 +560,12 @@ fn propose(c: &ApartmentConfig, ps: &[&Param], rng: &mut Rng) -> ApartmentConfig
         let v = snap(here + rng.normal(p.step), p.grid);
         let b = (p.get)(&base);
         // A reflector's reach stays in [0.5, 1] (the sensor's range is the
-        // largest reflector's), its aperture in [0.2, π] (π: a corner's,
-        // no limit but the walls), its place anywhere.
+        // largest reflector's), its aperture in [0.2, π/2] (seen from the
+        // side of the wall it faces only), its place anywhere.
         let ok = if p.name.starts_with("reach") {
             (0.5..=1.0).contains(&v)
         } else if p.name.starts_with("accept") {
-            (0.2..=std::f64::consts::PI).contains(&v)
+            (0.2..=std::f64::consts::FRAC_PI_2).contains(&v)
         } else if p.name.starts_with("at ") {
             true
         } else {
@@ -569,8 +604,22 @@ fn print_structure(c: &ApartmentConfig) {
                 .filter(|z| z.landmark == l)
                 .map(|z| z.pose)
                 .collect();
+            // How far off its wall's normal the reflector is seen: the
+            // aperture the structure actually uses.
+            let plan = FloorPlan::new(&c.layout);
+            let widest = (0..plan.reflectors.len())
+                .find(|&j| (plan.reflectors[j] - m).norm() < 1e-12)
+                .map_or(f64::NAN, |j| {
+                    let normal = plan.facing[j].0;
+                    seen.iter()
+                        .map(|&t| {
+                            let d = sim.poses[t].translation() - m;
+                            (d.dot(&normal) / d.norm()).clamp(-1.0, 1.0).acos()
+                        })
+                        .fold(0.0, f64::max)
+                });
             println!(
-                "  m{l} at ({:.2}, {:.2}): {} poses {seen:?}",
+                "  m{l} at ({:.2}, {:.2}): {} poses {seen:?}, widest {widest:.2} rad off its wall's normal",
                 m.x,
                 m.y,
                 seen.len()
@@ -621,10 +670,20 @@ fn main() {
             }
         }
     }
+    // A reflector hung on a wall is seen from the side it faces only: an
+    // aperture over π/2 (a corner's π, the defaults) would let the sensor
+    // see it through its wall.
+    for m in start.layout.reflectors.iter_mut() {
+        m.acceptance = m.acceptance.min(std::f64::consts::FRAC_PI_2);
+    }
     let best = match mode {
         "structure" => structure_stage(start, 100 * iterations, &mut rng),
         "noise" => noise_stage(start, iterations, &mut rng, false),
         "joint" => noise_stage(start, iterations, &mut rng, true),
+        "closure" => {
+            closure_scan(&start);
+            return;
+        }
         "show" => start,
         _ => {
             eprintln!("usage: calibrate_search structure|noise|joint|show [ITERATIONS [SEED]]");
@@ -745,7 +804,7 @@ fn noise_stage(
     println!("stage 2 (noise): start loss {loss:.5} ({why})");
     for i in 1..=iterations {
         let next = propose(&best, &every, rng);
-        if !joint && structure_key(&next) != key {
+        if (!joint && structure_key(&next) != key) || crowding(&next) > 0.0 {
             continue;
         }
         // w15.1's claims cost six solves more: only for a step that
@@ -802,4 +861,36 @@ fn structure_integers(c: &ApartmentConfig) -> Option<Integers> {
         first,
         m,
     ))
+}
+
+/// Which poses the false closure should join: every pair `from < to` at
+/// least five apart, scored on the robustness rows alone (the sum of each
+/// row's excess over 3 %), the best twenty printed.
+fn closure_scan(config: &ApartmentConfig) {
+    let n = config.route.poses;
+    let mut scored: Vec<(f64, usize, usize)> = Vec::new();
+    for from in 0..n {
+        for to in from + 5..n {
+            let closure = FalseClosure {
+                from,
+                to,
+                ..FalseClosure::default()
+            };
+            let Ok(rows) =
+                apartment_numbers(config, DEFAULT_SEED, &closure, KernelScope::LoopClosures)
+            else {
+                continue;
+            };
+            let excess: f64 = rows
+                .iter()
+                .filter(|r| r.name.starts_with("robustness"))
+                .map(|r| (row_loss(r) - 1.03f64.ln()).max(0.0))
+                .sum();
+            scored.push((excess, from, to));
+        }
+    }
+    scored.sort_by(|a, b| a.0.total_cmp(&b.0));
+    for (excess, from, to) in scored.iter().take(20) {
+        println!("  x{from}–x{to}: {excess:.4}");
+    }
 }

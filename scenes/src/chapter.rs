@@ -25,8 +25,8 @@
 //! The naive orderings' six exact rows are two integers
 //! ([`ordering_identities`](crate::ordering_identities)): chronological's and
 //! poses-first's 4 821 and 480 both say the landmarks' first sightings sum
-//! to Σf = 122 (ours: 144), landmarks-first's 10 935 and 1 002 that Σmₜ =
-//! 428 (ours: 472). Poses-first's flops depend on the first sightings alone,
+//! to Σf = 122, landmarks-first's 10 935 and 1 002 that Σmₜ = 428 — the
+//! Apartment's, both. Poses-first's flops depend on the first sightings alone,
 //! and "130 k" holds for 221 704 of the sorted vectors with Σf = 122 — every
 //! one with a landmark first seen at x₃₇ or later and another at x₂₂ or
 //! later (`examples/structure_search.rs bound`, counted by the symbolic
@@ -36,15 +36,14 @@
 //! rows and landmarks-first's flops and density at once, three fill edges
 //! short of 1 002, with minimum degree's nnz(L) inside 2 % but its fill (83)
 //! and flops (35.6 k) outside; none was found with minimum degree's rows
-//! too. It is not the Apartment's: only 77 of its 176 sightings could be
-//! made from where the corners of the floor plan let the sensor see (191
-//! pose–reflector pairs in all, for the chapter's 176), which is also why
-//! calibrating the geometry could not reach the table. With the reflectors
-//! hung anywhere on the walls, each with its aperture
-//! ([`Mount`](crate::apartment::Mount)), a floor plan does reach it:
-//! `examples/structure_mounts.txt` meets all six exact rows, minimum
-//! degree's nnz(L) inside 2 %, its fill (88) and the flops outside — its
-//! noise is not calibrated yet, so the default Apartment is not it.
+//! too. Only 77 of its 176 sightings could be made with the reflectors in
+//! the floor plan's corners (they allowed 191 pose–reflector pairs in all,
+//! for the chapter's 176), which is why calibrating that geometry could not
+//! reach the table. With the reflectors hung anywhere on the walls, each
+//! facing one side with its aperture ([`Mount`](crate::apartment::Mount)),
+//! the Apartment reaches it (`examples/calibrate_search.rs`): all six exact
+//! rows, minimum degree's nnz(L) and fill inside their tolerance, and
+//! landmarks-first's flops 3 % high (766 k against 743 k).
 //!
 //! Minimum degree's flops cannot be met at the printed digits, nor with
 //! them the ratio: with flops = Σⱼ cⱼ² over the 189 scalar columns of L

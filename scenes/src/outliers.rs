@@ -2,8 +2,7 @@
 //!
 //! Place recognition that confuses two places reports that pose j, seen
 //! from pose i, is somewhere it is not — in the Apartment, a spot in room C
-//! (x28) mistaken for the corridor by the front door (x1), fifty-odd poses
-//! of evidence apart. The lie is built from
+//! (x26) mistaken for home (x0), half the route of evidence apart. The lie is built from
 //! the truth: the true relative pose `xᵢ⁻¹ xⱼ`, with its translation pushed
 //! `error` metres back along pose i's heading,
 //!
@@ -38,11 +37,11 @@
 //!   the stretch. Wheels slip too, so the odometry is guarded.
 //! * With the kernel on every factor, from the relocalized start, Huber
 //!   (convex) lands where it lands from dead reckoning; Geman–McClure
-//!   keeps the tear open and the lie in, and fails from about 1.5 m of lie;
+//!   keeps the tear open and the lie in, and fails from about 1.3 m of lie;
 //!   graduated non-convexity, whose first stage is least squares, does not
 //!   care where it starts.
 //! * The bill: GM(1) on every factor also discounts honest 1–3σ residuals,
-//!   so its clean map (0.245) is not the L2 one (0.203). "Clean" for a back
+//!   so its clean map (0.216) is not the L2 one (0.203). "Clean" for a back
 //!   end is that back end on the graph without the false closure.
 //!
 //! The lie points back along x1's heading: pushed forward instead, the
@@ -84,12 +83,14 @@ pub struct FalseClosure {
 }
 
 impl Default for FalseClosure {
-    /// The Apartment's: x1, at the start of the outbound corridor, confused with
-    /// x28 in room C, 1.6 m out, σ 0.05 like the true loop closure.
+    /// The Apartment's: x0, home, confused with x26 in room C, 1.6 m out,
+    /// σ 0.05 like the true loop closure. (Which two poses is calibrated:
+    /// `examples/calibrate_search.rs closure` scores every pair on the
+    /// chapter's robustness table.)
     fn default() -> Self {
         FalseClosure {
-            from: 1,
-            to: 28,
+            from: 0,
+            to: 26,
             error: DEFAULT_LIE,
             sigma: 0.05,
             kernel: Kernel::L2,

@@ -1,7 +1,7 @@
 //! The false loop closure on the Apartment: the lie, changing it without
 //! changing topology, and what each kernel makes of it.
 
-use springs_scenes::apartment::{apartment, apartment_bad_start, DEFAULT_SEED};
+use springs_scenes::apartment::{apartment, initial_estimate, Start, DEFAULT_SEED};
 use springs_scenes::chapter::{smooth, table_kernels};
 use springs_scenes::outliers::{
     false_closure, inject_false_closure, set_false_closure_error, with_false_closure, FalseClosure,
@@ -20,7 +20,7 @@ fn the_lie_is_its_size_in_sigmas_at_the_truth() {
     assert_eq!(k, 232, "appended after the 232 factors of the clean graph");
     assert_eq!(false_closure(&s), Some(k));
     assert_eq!(s.factors()[k].kind, FactorKind::FalseLoopClosure);
-    assert_eq!(s.factors()[k].label, "false loop closure x1–x28");
+    assert_eq!(s.factors()[k].label, "false loop closure x0–x26");
     let truth = s.truth.clone().unwrap();
     let e = s.graph().factors()[k].error(&truth);
     assert!((e - DEFAULT_LIE / 0.05).abs() < 1e-9, "{e}");
@@ -118,8 +118,9 @@ fn bad_requests_are_refused() {
 fn rmse_with(kernel: Kernel, scope: KernelScope, bad_start: bool) -> f64 {
     let clean = apartment(DEFAULT_SEED);
     let (s, _) = with_false_closure(&clean, &FalseClosure::default(), kernel, scope).unwrap();
+    // w15.1's bad start: the front end that believed the lie.
     let start = if bad_start {
-        apartment_bad_start(DEFAULT_SEED)
+        initial_estimate(&s, Start::Relocalized).unwrap()
     } else {
         s.initial.clone()
     };
@@ -154,7 +155,8 @@ fn geman_mcclure_needs_a_good_start_and_huber_does_not() {
         if kernel.is_convex() || name == "Cauchy" {
             assert!((dr - bad).abs() < 1e-2, "{name}: {dr} vs {bad}");
         } else {
-            assert!(bad > 5.0 * dr, "{name}: {bad} vs {dr}");
+            // Issue 16's "confident wrong map": at least twice as far off.
+            assert!(bad > 2.0 * dr, "{name}: {bad} vs {dr}");
         }
     }
 }

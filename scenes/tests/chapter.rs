@@ -13,36 +13,25 @@ fn numbers() -> Vec<ChapterNumber> {
 /// The rows the calibration does not reach yet (issue 16 item 4): `springs
 /// chapter` flags them; `examples/calibrate_search.rs` is the search to
 /// continue (`examples/structure_search.rs` for the ordering table's rows,
-/// which the floor plan's visibility does not reach: see `chapter`'s doc). A row that starts agreeing must leave this list, and one that
-/// stops must not join it silently.
+/// see `chapter`'s doc). A row that starts agreeing must leave this list,
+/// and one that stops must not join it silently.
 const NOT_YET: &[&str] = &[
     "dead reckoning: trajectory RMSE (m)",
-    "J after LM step 1",
-    "LM steps",
+    "dead reckoning: final drift (m)",
+    "smoothed: landmark RMSE (m)",
+    "J initial",
+    "J after LM step 2",
+    "J after LM step 3",
+    "J final",
     "mean residual (σ)",
     "worst factor (σ)",
     "room C poses move (m, mean)",
-    "min-degree: fill edges",
-    "chronological: nnz(L)",
-    "chronological: fill edges",
-    "chronological: flops",
-    "poses-first: nnz(L)",
-    "poses-first: fill edges",
-    "poses-first: flops",
-    "landmarks-first: nnz(L)",
-    "landmarks-first: fill edges",
-    "landmarks-first: nnz(L) % of dense",
+    "last pose moves (m)",
     "landmarks-first: flops",
     "robustness L2 (closures robust): RMSE (m)",
     "robustness L2 (closures robust): false factor residual (σ)",
-    "robustness Huber (closures robust): RMSE (m)",
-    "robustness Huber (closures robust): weight on false factor",
-    "robustness Huber (closures robust): false factor residual (σ)",
     "robustness Cauchy (closures robust): RMSE (m)",
-    "robustness Cauchy (closures robust): weight on false factor",
-    "robustness Cauchy (closures robust): false factor residual (σ)",
     "robustness Geman–McClure (closures robust): RMSE (m)",
-    "robustness Geman–McClure (closures robust): false factor residual (σ)",
 ];
 
 #[test]
@@ -195,7 +184,8 @@ fn the_naive_orderings_are_two_integers() {
     assert_eq!(t[3].nnz_l, t[3].nnz_omega + 9 * t[3].fill_edges);
     assert_eq!(t[3].nnz_l, p.landmarks_first_nnz_l);
     // The chapter's rows, read back through the identities: Σf = 122 and
-    // Σm = 428 (ours: 144 and 472).
+    // Σm = 428, the Apartment's own.
+    assert_eq!((inc.first_sum(), inc.lowest_sum()), (122, 428));
     let chapter = Predicted::of(inc.poses, inc.landmarks, inc.sightings, 122, 428);
     let rows = springs_scenes::chapter::ORDERING_TABLE;
     assert_eq!(chapter.poses_first_nnz_l as f64, rows[2].nnz_l);

@@ -13,7 +13,7 @@
 //! -- --nocapture`).
 
 use springs_scenes::apartment::{
-    apartment, apartment_bad_start, initial_estimate, Start, BAD_START_TURN_BIAS, DEFAULT_SEED,
+    apartment, apartment_bad_start, initial_estimate, Start, DEFAULT_SEED,
 };
 use springs_scenes::chapter::{smooth, with_false_closure, KernelScope};
 use springs_scenes::outliers::FalseClosure;
@@ -76,7 +76,9 @@ fn gnc_from_the_bad_start_reaches_the_clean_map_where_plain_gm_does_not() {
         KernelScope::All,
     )
     .unwrap();
-    let bad = apartment_bad_start(DEFAULT_SEED);
+    // w15.1's bad start: the front end that believed the lie (the merely
+    // bad start, turns +80 %, does not trap plain GM on this Apartment).
+    let bad = initial_estimate(&scene, Start::Relocalized).unwrap();
     // Plain GM gets all the LM trials it wants: at the default cap of 100 it
     // is still crawling (1.86 m); given room it converges, to a worse map.
     let patient = LmConfig {
@@ -89,7 +91,7 @@ fn gnc_from_the_bad_start_reaches_the_clean_map_where_plain_gm_does_not() {
     let (gnc, s) = rmse_gnc(&scene, &bad);
     let r = &s.report;
     println!(
-        "GM(1) on every factor, from the bad start (turns +{BAD_START_TURN_BIAS}): \
+        "GM(1) on every factor, from the relocalized bad start: \
          clean graph {clean_rmse:.4} m (L2: {l2_clean:.4} m) | plain GM {plain_rmse:.4} m \
          (J {:.2}, {} LM trials) | GNC-GM {gnc:.4} m (J {:.2}, {} outer iterations, {} LM \
          trials, μ₀ = {:.1}); false closure e = {:.1}σ, w = {:.1e}",

@@ -40,9 +40,9 @@ fn the_bad_start_believes_the_lie_and_is_dead_reckoning_without_one() {
     assert_eq!(initial_estimate(&scene, Start::Relocalized).unwrap(), dr);
     let k = inject_false_closure(&mut scene, &FalseClosure::default()).unwrap();
     let bad = initial_estimate(&scene, Start::Relocalized).unwrap();
-    // The false closure holds exactly; everything before x28 is dead reckoning.
+    // The false closure holds exactly; everything before x26 is dead reckoning.
     assert!(scene.graph().factors()[k].error(&bad) < 1e-9);
-    assert_eq!(bad.poses[..28], dr.poses[..28]);
+    assert_eq!(bad.poses[..26], dr.poses[..26]);
     assert!(scene.graph().factors()[k].error(&dr) > 10.0);
 }
 

@@ -8,18 +8,20 @@
 //! every nnz(L) in the ordering table — independently of the seed; the
 //! noise fixes the numbers.
 //!
-//! The default Apartment, in metres: a corridor 17.21 long and 1.61 wide;
-//! room C north of it from x = 7.06 to 14.12 and 5.74 deep, entered through
-//! a 1.29 m doorway centred at x = 9.86; room A's 0.88 m doorway in the
-//! south wall at x = 6.24. Rusty keeps 0.61 m right of the corridor's
-//! centre line, starts and ends at x = 0.34, goes round room C 0.55 m off
-//! its walls, and rounds every corner with a 0.26 m radius; 55 poses at
-//! equal spacing along the path. The twelve reflectors stand in the
-//! outline's corners, with no aperture of their own ([`Mount`] acceptance
-//! π): the walls alone decide who sees them. The sensor sees 10.13 m (the
-//! largest reflector; the others reach [`SensorConfig::reach`] of that)
-//! within ±1.29 rad of the heading.
-//!
+//! The default Apartment, in metres: a corridor 16.92 long and 1.27 wide;
+//! room C north of it from x = 6.41 to 14.96 and 3.82 deep, entered through
+//! a 1.84 m doorway centred at x = 10.45; room A's 0.82 m doorway in the
+//! south wall at x = 5.17. Rusty keeps 0.43 m right of the corridor's
+//! centre line, starts and ends at x = 0.25, goes round room C 0.47 m off
+//! its walls, and rounds every corner with a 0.17 m radius; 55 poses at
+//! equal spacing along the path. Seven reflectors hang on the corridor's
+//! south wall facing north (one by home, six from x = 5.94 to its east
+//! end), one on its north wall by home and one on its west end; three on
+//! room C's east wall. Each is seen within its aperture (0.51 to 1.57 rad
+//! off its wall's normal, [`Mount`]). The sensor sees 17.07 m (the largest
+//! reflector; the others reach [`SensorConfig::reach`] of that) within
+//! ±1.29 rad of the heading.
+
 //! ## How the defaults were found
 //!
 //! `examples/calibrate_search.rs`, in two stages. **structure**: simulated
@@ -39,11 +41,10 @@
 //! sensor see 191 pose–reflector pairs in all, for 176 sightings, and
 //! `examples/structure_search.rs`, searching the incidence itself, found
 //! the table reachable only with sightings the plan does not allow (see
-//! [`crate::chapter`]). Reflectors hung anywhere on the walls, each facing
-//! one side with its own aperture ([`Mount`]), reach it: stage 1 over the
-//! mounts found `examples/structure_mounts.txt`, where every exact row of
-//! the table holds — but its noise is not calibrated yet, so the default
-//! keeps the corners.
+//! [`crate::chapter`]) — with the reflectors in the corners. Hung anywhere
+//! on the walls, each facing one side with its own aperture ([`Mount`]),
+//! they reach it: stage 1 over the mounts found the default's structure,
+//! where every exact row of the table holds, and stage 2 its noise.
 
 use super::floor_plan::{Layout, Mount};
 
@@ -128,36 +129,36 @@ impl ApartmentConfig {
 impl Default for Layout {
     fn default() -> Self {
         Layout {
-            corridor_length: 17.21,
-            corridor_width: 1.61,
-            room_west: 7.06,
-            room_east: 14.12,
-            room_depth: 5.74,
-            door_c: 9.86,
-            door_c_width: 1.29,
-            door_a: 6.24,
-            door_a_width: 0.88,
-            // The corners of the outline, with no aperture of their own: the
-            // corridor's four, the two doorways' jambs, room C's four.
+            corridor_length: 16.92,
+            corridor_width: 1.27,
+            room_west: 6.41,
+            room_east: 14.96,
+            room_depth: 3.82,
+            door_c: 10.45,
+            door_c_width: 1.84,
+            door_a: 5.17,
+            door_a_width: 0.82,
+            // Each reflector: its wall, how far along it, the side it faces and
+            // its aperture (a Mount).
             reflectors: [
-                (0, 0.0),
-                (0, 1.0),
-                (3, 1.0),
-                (1, 1.0),
-                (2, 1.0),
-                (3, 0.0),
-                (6, 1.0),
-                (7, 0.0),
-                (8, 0.0),
-                (8, 1.0),
-                (10, 0.0),
-                (10, 1.0),
+                (0, 0.464567, -1.0, 1.38),
+                (2, 0.025210, 1.0, 1.18),
+                (3, 0.031861, 1.0, 1.54),
+                (4, 0.516381, -1.0, 1.57),
+                (3, 0.365370, 1.0, 1.57),
+                (3, 0.111402, 1.0, 1.54),
+                (3, 0.241076, 1.0, 1.57),
+                (3, 0.999118, 1.0, 1.57),
+                (3, 0.178492, 1.0, 1.56),
+                (10, 0.489529, -1.0, 0.51),
+                (10, 0.036649, -1.0, 1.23),
+                (10, 0.248691, -1.0, 1.13),
             ]
-            .map(|(wall, along)| Mount {
+            .map(|(wall, along, side, acceptance)| Mount {
                 wall,
                 along,
-                side: 1.0,
-                acceptance: std::f64::consts::PI,
+                side,
+                acceptance,
             }),
         }
     }
@@ -167,11 +168,11 @@ impl Default for RouteConfig {
     fn default() -> Self {
         RouteConfig {
             poses: 55,
-            lane: 0.61,
-            home: 0.34,
-            door_offset: 0.11,
-            room_margin: 0.55,
-            corner_radius: 0.26,
+            lane: 0.43,
+            home: 0.25,
+            door_offset: 0.08,
+            room_margin: 0.47,
+            corner_radius: 0.17,
         }
     }
 }
@@ -179,9 +180,9 @@ impl Default for RouteConfig {
 impl Default for SensorConfig {
     fn default() -> Self {
         SensorConfig {
-            max_range: 10.13,
+            max_range: 17.07,
             reach: [
-                0.84, 0.8, 1.0, 0.99, 0.83, 0.82, 0.86, 0.86, 0.94, 0.92, 0.78, 0.78,
+                0.86, 0.95, 0.56, 0.52, 0.74, 0.54, 0.57, 0.89, 0.54, 0.63, 0.91, 0.9,
             ],
             half_fov: 1.29,
             clearance: 0.05,
@@ -202,9 +203,9 @@ impl Default for NoiseConfig {
             actual: SensorSigmas {
                 prior: 0.01,
                 odometry: [0.0302, 0.0305, 0.0084],
-                loop_closure: 0.053,
-                range: 0.1586,
-                bearing: 0.0639,
+                loop_closure: 0.0403,
+                range: 0.1371,
+                bearing: 0.0803,
             },
             turn_bias: 0.035,
         }

@@ -18,31 +18,31 @@
 //!
 //! The σ's are the chapter's factrs listing (the odometry's 0.04 applied to
 //! each component). The simulated wheels and sensors are better than the
-//! factors assume (the loop closure a little worse) — which is why the
-//! fitted graph's mean residual is below one sigma — and there is the bias
+//! factors assume — which is why the fitted graph's mean residual is below
+//! one sigma — and there is the bias
 //! the factors know nothing about:
 //!
 //! ```text
 //!                 assumed (factor)     actual (simulation)
 //! odometry        0.04, 0.04, 0.04     0.0302 m, 0.0305 m, 0.0084 rad   + turns over-reported by 3.5 %
-//! loop closure    0.05                 0.053
-//! range, bearing  0.18 m, 0.085 rad    0.1586 m, 0.0639 rad
+//! loop closure    0.05                 0.0403
+//! range, bearing  0.18 m, 0.085 rad    0.1371 m, 0.0803 rad
 //! ```
 //!
 //! A 90° corner is over-reported by 0.055 rad, 1.4 of the assumed σ: the
 //! bias hides inside the odometry's noise model, one corner at a time, and
-//! adds up to 1.64 m of drift by the time Rusty is home (the chapter: 1.66).
+//! adds up to 1.55 m of drift by the time Rusty is home (the chapter: 1.66).
 //!
-//! Which pose sees which reflector is pure geometry — range (10.13 m for
+//! Which pose sees which reflector is pure geometry — range (17.07 m for
 //! the largest reflector, [`SensorConfig::reach`] of that for the others),
-//! field of view (±1.29 rad about the heading) and line of sight on the
-//! [floor plan](FloorPlan) — so the graph structure, and with it every
-//! number of the ordering table, is the same for every seed. The corner
-//! reflectors stand at the ends of the corridor, at its two doorways and in
-//! room C's corners, so most are seen from a long stretch of corridor on
-//! the way out and again on the way home: eliminating one first welds all
-//! those poses into a clique, which is why landmarks-first is the worst
-//! ordering here.
+//! field of view (±1.29 rad about the heading), line of sight on the
+//! [floor plan](FloorPlan) and the reflector's aperture about the normal
+//! of the wall it hangs on ([`Mount`]) — so the graph structure, and with
+//! it every number of the ordering table, is the same for every seed. Most
+//! reflectors hang on the corridor's south wall, so they are seen from a
+//! long stretch of corridor on the way out and again on the way home:
+//! eliminating one first welds all those poses into a clique, which is why
+//! landmarks-first is the worst ordering here.
 //!
 //! The numbers in [`config`](ApartmentConfig) were calibrated against the
 //! chapter by `examples/calibrate_search.rs` (the config's doc says how);
@@ -186,15 +186,15 @@ pub fn apartment(seed: u64) -> Scene {
 
 /// A start that is bad whatever the lie: the same measurements chained
 /// with every turn over-reported by a further [`BAD_START_TURN_BIAS`]
-/// (trajectory RMSE metres off, against 0.69 m for dead reckoning). w15.1's
+/// (80 %, on top of the wheels' 3.5 %). w15.1's
 /// bad start is another one, [`Start::Relocalized`], which is bad only by
 /// as much as the lie is.
 ///
 /// With the false closure present and a kernel on every factor
 /// ([`KernelScope::All`](crate::outliers::KernelScope::All)), L2, Huber and
-/// Cauchy land from here exactly where they land from dead reckoning;
-/// Geman–McClure, whose objective is not convex, settles into a
-/// self-consistent wrong map several metres off.
+/// Cauchy land from here where they land from dead reckoning — and on this
+/// Apartment Geman–McClure lands near it too (0.205 m against 0.235 from
+/// dead reckoning): it is w15.1's bad start that traps it.
 pub fn apartment_bad_start(seed: u64) -> Values {
     initial_estimate(
         &apartment(seed),

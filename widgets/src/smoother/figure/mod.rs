@@ -26,12 +26,12 @@
 //!   spring off, as it would a slipping wheel's.
 //! * **The bad start is the front end that believed the lie**: dead
 //!   reckoning, relocalized through the false closure when the robot
-//!   reaches x28. It is self-consistent with the lie everywhere but at the
-//!   tear into x28 and the true closure home, and it is dead reckoning when
-//!   no lie is injected. A start that is merely bad (turns over-reported by
-//!   a further 80 %) traps Geman–McClure whatever the lie, even at 0 m;
-//!   this one traps it only once the lie is big enough, which is what
-//!   exercise 5 asks the reader to find.
+//!   reaches x26. It is self-consistent with the lie everywhere but at the
+//!   tear into x26 and the true closure home, and it is dead reckoning when
+//!   no lie is injected. It traps Geman–McClure only once the lie is big
+//!   enough, which is what exercise 5 asks the reader to find (a start
+//!   that is merely bad, turns over-reported by a further 80 %, does not
+//!   trap it on this Apartment).
 //!
 //! A back end's clean map is that back end without the false closure: GM(1)
 //! on every factor also discounts honest 2σ residuals (weight 0.04), so its
