@@ -30,8 +30,8 @@
 //! and "130 k" holds for 221 704 of the sorted vectors with Σf = 122 — every
 //! one with a landmark first seen at x₃₇ or later and another at x₂₂ or
 //! later (`examples/structure_search.rs bound`, counted by the symbolic
-//! elimination). The table is not self-contradictory as far as we could
-//! tell: searched over which pose sees which reflector, one incidence
+//! elimination). Minimum degree's flops aside (below), the table is not
+//! self-contradictory as far as we could tell: searched over which pose sees which reflector, one incidence
 //! (`examples/structure_best.txt`) meets chronological's and poses-first's
 //! rows and landmarks-first's flops and density at once, three fill edges
 //! short of 1 002, with minimum degree's nnz(L) inside 2 % but its fill (83)
