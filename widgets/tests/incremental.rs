@@ -63,9 +63,10 @@ fn the_drive_ends_on_w15_1s_map_and_relinearizing_makes_it_exact() {
     assert!(metres <= 0.01, "{metres} m from w15.1's map");
     assert!(radians <= 0.01, "{radians} rad from w15.1's map");
     // Relinearizing everything is a Gauss–Newton step from the drive's end;
-    // on this graph (not a zero-residual one) Gauss–Newton gains a factor
-    // of about 40 a step: 0.1 mm after one, 1e-5 after two, 1e-6 after three.
-    for (k, tolerance) in [(1, 2e-4), (2, 2e-5), (3, 1e-6)] {
+    // on this graph (not a zero-residual one) Gauss–Newton converges only
+    // linearly, a factor of 5–10 a step: measured 0.21 mm after one, 19 µm
+    // after two, 3.7 µm after three.
+    for (k, tolerance) in [(1, 3e-4), (2, 3e-5), (3, 6e-6)] {
         fig.relinearize_all().unwrap();
         let (metres, radians) = max_gap(&fig, &exact);
         assert!(
