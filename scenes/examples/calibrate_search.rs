@@ -60,10 +60,11 @@ use springs_scenes::apartment::{
     initial_estimate, ApartmentConfig, FloorPlan, Start, DEFAULT_SEED,
 };
 use springs_scenes::chapter::{apartment_numbers, ChapterNumber, ORDERING_TABLE, TABLE_ORDERINGS};
+use springs_scenes::ordering_identities::LoopIncidence;
 use springs_scenes::outliers::{with_false_closure, FalseClosure, KernelScope, DEFAULT_LIE};
 use springs_scenes::rng::Rng;
 use springs_scenes::robustness::{rmse, SolveFrom};
-use springs_scenes::scene::FactorKind;
+use springs_scenes::scene::{pose_shifts, FactorKind};
 use springs_solver::optimizer::{graduated_non_convexity, GncConfig};
 use springs_solver::symbolic::column_counts;
 use springs_solver::Kernel;
@@ -385,15 +386,12 @@ fn structure_targets(config: &ApartmentConfig) -> Option<Vec<Target>> {
     // And how far off it is in room C: the smoother moves those poses
     // about that far (the chapter's "about 0.4 m").
     let truth = scene.truth.as_ref()?;
-    let room: Vec<f64> = dr
-        .poses
-        .iter()
-        .zip(&truth.poses)
-        .filter(|(_, x)| config.in_room_c(&x.translation()))
-        .map(|(e, x)| (e.translation() - x.translation()).norm())
-        .collect();
-    let room_mean = room.iter().sum::<f64>() / room.len().max(1) as f64;
-    out.push(within("dead reckoning room C", room_mean, 0.4));
+    let off = pose_shifts(dr, truth).ok()?;
+    out.push(within(
+        "dead reckoning room C",
+        config.room_c_mean(&off, truth),
+        0.4,
+    ));
     Some(out)
 }
 
@@ -587,8 +585,19 @@ fn print_structure(c: &ApartmentConfig) {
             t.name, t.ours, t.lo, t.hi
         );
     }
-    if let Some((s, f, m, first, _)) = structure_integers(c) {
-        println!("  sightings {s}, Σ first sighting {f} (122), Σ m_j {m} (428); first {first:?}");
+    if let Some(inc) = c
+        .build(DEFAULT_SEED)
+        .ok()
+        .as_ref()
+        .and_then(LoopIncidence::of)
+    {
+        println!(
+            "  sightings {}, Σ first sighting {} (122), Σ m_j {} (428); first {:?}",
+            inc.sightings,
+            inc.first_sum(),
+            inc.lowest_sum(),
+            inc.first
+        );
     }
     for (j, m) in c.layout.reflectors.iter().enumerate() {
         println!(
@@ -827,40 +836,6 @@ fn noise_stage(
         t.elapsed().as_secs_f64()
     );
     best
-}
-
-/// Sightings, Σ first sightings, Σ m_j, each landmark's first sighting and
-/// each pose's m_j.
-type Integers = (usize, usize, usize, Vec<usize>, Vec<usize>);
-
-/// Stage 1's three integers of `c`: sightings, Σ first_l (the first pose
-/// to see landmark l: poses-first's fill) and Σ m_j (the first pose joined
-/// to pose j once the landmarks are gone: landmarks-first's fill).
-fn structure_integers(c: &ApartmentConfig) -> Option<Integers> {
-    let sim = springs_scenes::apartment::simulate(c, DEFAULT_SEED).ok()?;
-    let n = sim.poses.len();
-    let mut first = vec![usize::MAX; sim.landmarks.len()];
-    let mut seen: Vec<Vec<usize>> = vec![Vec::new(); sim.landmarks.len()];
-    for z in &sim.sightings {
-        first[z.landmark] = first[z.landmark].min(z.pose);
-        seen[z.landmark].push(z.pose);
-    }
-    let mut m: Vec<usize> = (0..n).map(|j| j.saturating_sub(1)).collect();
-    m[n - 1] = 0;
-    for s in &seen {
-        let lo = *s.iter().min()?;
-        for &j in s {
-            m[j] = m[j].min(lo);
-        }
-    }
-    m[0] = 0;
-    Some((
-        sim.sightings.len(),
-        first.iter().sum(),
-        m.iter().sum(),
-        first,
-        m,
-    ))
 }
 
 /// Which poses the false closure should join: every pair `from < to` at

@@ -414,13 +414,7 @@ pub fn apartment_numbers(
 
     let shifts = pose_shifts(dr, y)?;
     let truth = scene.truth.as_ref().ok_or(SceneError::NoTruth)?;
-    let room: Vec<f64> = shifts
-        .iter()
-        .zip(&truth.poses)
-        .filter(|(_, x)| config.in_room_c(&x.translation()))
-        .map(|(d, _)| *d)
-        .collect();
-    let room_mean = room.iter().sum::<f64>() / room.len().max(1) as f64;
+    let room_mean = config.room_c_mean(&shifts, truth);
     out.push(c("pose 0 moves (m)", 0.0, shifts[0]));
     out.push(c("room C poses move (m, mean)", 0.4, room_mean));
     out.push(c(

@@ -124,6 +124,18 @@ impl ApartmentConfig {
         let l = &self.layout;
         p.y > 0.5 * l.corridor_width && p.x > l.room_west && p.x < l.room_east
     }
+
+    /// The mean of `per_pose` over the poses whose true position
+    /// (`truth`) is in room C (0 when none is).
+    pub fn room_c_mean(&self, per_pose: &[f64], truth: &springs_solver::Values) -> f64 {
+        let room: Vec<f64> = per_pose
+            .iter()
+            .zip(&truth.poses)
+            .filter(|(_, x)| self.in_room_c(&x.translation()))
+            .map(|(d, _)| *d)
+            .collect();
+        room.iter().sum::<f64>() / room.len().max(1) as f64
+    }
 }
 
 impl Default for Layout {
