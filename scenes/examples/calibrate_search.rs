@@ -531,10 +531,6 @@ fn snap(v: f64, grid: f64) -> f64 {
     (v / grid).round() * grid
 }
 
-/// About the default outline's length, metres: where a reflector may be
-/// dropped anywhere.
-const OUTLINE: f64 = 54.0;
-
 /// One random step from `c`: 1–3 parameters of `which` moved, each kept
 /// within ±35 % of the chapter-era defaults (so the Apartment stays the
 /// apartment the figures draw).
@@ -552,7 +548,12 @@ fn propose(c: &ApartmentConfig, ps: &[&Param], rng: &mut Rng) -> ApartmentConfig
             continue;
         }
         if p.name.starts_with("at ") && rng.uniform() < 0.1 {
-            (p.set)(&mut next, snap(rng.uniform() * OUTLINE, p.grid));
+            let outline: f64 = FloorPlan::new(&next.layout)
+                .walls
+                .iter()
+                .map(|w| w.length())
+                .sum();
+            (p.set)(&mut next, snap(rng.uniform() * outline, p.grid));
             continue;
         }
         let v = snap(here + rng.normal(p.step), p.grid);
