@@ -8,7 +8,7 @@
 //! `ratio` is ours / chapter; `✓` marks an exact match or a calibrated one
 //! within its tolerance (3 %; the flops at the printed digits), `✗` one
 //! outside, `!` one that cannot match (the note at the end says why).
-//! `examples/calibrate_search.rs` is the search that calibrated them.
+//! `examples/calibrate_search/` is the search that calibrated them.
 
 use std::time::{Duration, Instant};
 

@@ -1,6 +1,6 @@
 //! The Apartment's ordering table searched over the *incidence structure*
 //! itself — which pose sees which reflector — rather than over the geometry
-//! that decides it (`calibrate_search.rs structure`).
+//! that decides it (`calibrate_search structure`).
 //!
 //! ```text
 //! cargo run --release -p springs-scenes --example structure_search -- MODE [BUDGET [SEED]]

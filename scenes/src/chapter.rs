@@ -41,7 +41,7 @@
 //! for the chapter's 176), which is why calibrating that geometry could not
 //! reach the table. With the reflectors hung anywhere on the walls, each
 //! facing one side with its aperture ([`Mount`](crate::apartment::Mount)),
-//! the Apartment reaches it (`examples/calibrate_search.rs`): all six exact
+//! the Apartment reaches it (`examples/calibrate_search/`): all six exact
 //! rows, minimum degree's nnz(L) and fill inside their tolerance, and
 //! landmarks-first's flops 3 % high (766 k against 743 k).
 //!

@@ -85,7 +85,7 @@ pub struct FalseClosure {
 impl Default for FalseClosure {
     /// The Apartment's: x0, home, confused with x26 in room C, 1.6 m out,
     /// σ 0.05 like the true loop closure. (Which two poses is calibrated:
-    /// `examples/calibrate_search.rs closure` scores every pair on the
+    /// `examples/calibrate_search` (`closure`) scores every pair on the
     /// chapter's robustness table.)
     fn default() -> Self {
         FalseClosure {

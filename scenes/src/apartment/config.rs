@@ -24,7 +24,7 @@
 
 //! ## How the defaults were found
 //!
-//! `examples/calibrate_search.rs`, in two stages. **structure**: simulated
+//! `examples/calibrate_search/`, in two stages. **structure**: simulated
 //! annealing over the floor plan, the route and the sensor on a 1 cm /
 //! 0.01 rad grid, scored on the ordering table alone (symbolic
 //! elimination, no solve: about 2 000 candidates a second). **noise**: a

@@ -45,7 +45,7 @@
 //! landmarks-first is the worst ordering here.
 //!
 //! The numbers in [`config`](ApartmentConfig) were calibrated against the
-//! chapter by `examples/calibrate_search.rs` (the config's doc says how);
+//! chapter by `examples/calibrate_search/` (the config's doc says how);
 //! `examples/calibrate.rs` and `springs chapter` print every figure beside
 //! the book's and flag the ones still outside their tolerance.
 
