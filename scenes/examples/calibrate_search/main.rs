@@ -3,7 +3,7 @@
 //! calibration.
 //!
 //! ```text
-//! cargo run --release -p springs-scenes --example calibrate_search -- structure|noise|joint|closure|show [ITERATIONS [SEED]]
+//! cargo run --release -p springs-scenes --example calibrate_search -- structure|noise|joint|closure|poses|show [ITERATIONS [SEED]]
 //! ```
 //!
 //! A random local search (each step moves one to three parameters by a
@@ -54,7 +54,8 @@
 //! `CALIBRATE_FROM=file` starts from a configuration as a run's end prints
 //! it ("name value" lines; `CALIBRATE_TO=file` keeps a run's best there as
 //! it goes). `closure` scores which two poses the false closure should
-//! join (every pair, on the robustness rows).
+//! join (every pair, on the robustness rows); `poses` prints each pose's
+//! errors and move.
 //! Every improvement is printed; the end prints the parameters and every
 //! row.
 
@@ -113,9 +114,13 @@ fn main() {
             closure::closure_scan(&start);
             return;
         }
+        "poses" => {
+            structure::print_poses(&start);
+            return;
+        }
         "show" => start,
         _ => {
-            eprintln!("usage: calibrate_search structure|noise|joint|show [ITERATIONS [SEED]]");
+            eprintln!("usage: calibrate_search structure|noise|joint|closure|poses|show [ITERATIONS [SEED]]");
             std::process::exit(2);
         }
     };

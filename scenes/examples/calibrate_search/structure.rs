@@ -294,3 +294,48 @@ pub fn structure_stage(start: ApartmentConfig, budget: usize, rng: &mut Rng) -> 
     );
     best
 }
+
+/// Pose by pose: where it truly is, whether it is in room C, how many
+/// reflectors it sees, and how far dead reckoning and the smoothed map are
+/// from the truth and from each other (what "room C poses move" averages).
+pub fn print_poses(c: &ApartmentConfig) {
+    let Ok(scene) = c.build(DEFAULT_SEED) else {
+        println!("  the configuration does not build");
+        return;
+    };
+    let Ok(smoothed) = springs_scenes::chapter::smooth(&scene, &scene.initial) else {
+        println!("  the smoother fails");
+        return;
+    };
+    let (dr, y) = (&scene.initial, &smoothed.values);
+    let Some(truth) = scene.truth.as_ref() else {
+        return;
+    };
+    let (Ok(moved), Ok(dr_off), Ok(off)) = (
+        pose_shifts(dr, y),
+        pose_shifts(dr, truth),
+        pose_shifts(y, truth),
+    ) else {
+        return;
+    };
+    let mut sees = vec![0; truth.poses.len()];
+    for k in scene.indices_of(FactorKind::Sighting) {
+        if let Some(t) = scene.info(k).and_then(|i| i.poses().next()) {
+            sees[t] += 1;
+        }
+    }
+    println!("  pose  true (x, y)     room C  sees  dead reckoning off  smoothed off  moves");
+    for (t, x) in truth.poses.iter().enumerate() {
+        let p = x.translation();
+        println!(
+            "  x{t:<3} ({:6.2}, {:5.2})  {:^6}  {:>4}  {:>18.3}  {:>12.3}  {:>5.3}",
+            p.x,
+            p.y,
+            if c.in_room_c(&p) { "C" } else { "" },
+            sees[t],
+            dr_off[t],
+            off[t],
+            moved[t]
+        );
+    }
+}
