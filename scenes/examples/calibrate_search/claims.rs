@@ -11,7 +11,7 @@ use springs_solver::Kernel;
 /// relocalized through the lie — Huber's two starts within 1 %; GM within
 /// 10 % of its clean map from dead reckoning and at least twice it from
 /// the bad start; GNC-GM and DCS within 10 % of their own clean maps from
-/// both starts.
+/// both starts (GNC-GM at every outlying lie of exercise 5's table).
 pub fn w15_1_failures(config: &ApartmentConfig) -> f64 {
     let Ok(scene) = config.build(DEFAULT_SEED) else {
         return 10.0;
@@ -51,14 +51,28 @@ pub fn w15_1_failures(config: &ApartmentConfig) -> f64 {
     let mut clean_scene = scene.clone();
     clean_scene.set_kernel(gm);
     let gnc_clean = gnc(&clean_scene, clean_scene.initial.clone());
-    let (a, b) = with_false_closure(&scene, &FalseClosure::default(), gm, KernelScope::All)
-        .ok()
-        .map_or((f64::NAN, f64::NAN), |(s, _)| {
-            let bad = initial_estimate(&s, Start::Relocalized).ok();
-            (
-                gnc(&s, s.initial.clone()),
-                bad.map_or(f64::NAN, |bad| gnc(&s, bad)),
-            )
-        });
-    fails + holds(near(a, gnc_clean)) + holds(near(b, gnc_clean))
+    // GNC escapes at every lie of exercise 5's table that is an outlier
+    // (from 1 m, 20σ), not only the chapter's: a reader sweeps the slider.
+    for error in GNC_LIES {
+        let closure = FalseClosure {
+            error,
+            ..FalseClosure::default()
+        };
+        let (a, b) = with_false_closure(&scene, &closure, gm, KernelScope::All)
+            .ok()
+            .map_or((f64::NAN, f64::NAN), |(s, _)| {
+                let bad = initial_estimate(&s, Start::Relocalized).ok();
+                (
+                    gnc(&s, s.initial.clone()),
+                    bad.map_or(f64::NAN, |bad| gnc(&s, bad)),
+                )
+            });
+        fails += holds(near(a, gnc_clean)) + holds(near(b, gnc_clean));
+    }
+    fails
 }
+
+/// The lies (metres) of exercise 5's table at which GNC-GM must land
+/// within 10 % of its clean map from both starts: every one that is an
+/// outlier (the 0.2 m lie, 4σ, is not, and pulls as an inlier does).
+const GNC_LIES: [f64; 4] = [1.0, DEFAULT_LIE, 3.0, 5.0];

@@ -55,7 +55,7 @@
 //! it ("name value" lines; `CALIBRATE_TO=file` keeps a run's best there as
 //! it goes). `closure` scores which two poses the false closure should
 //! join (every pair, on the robustness rows); `poses` prints each pose's
-//! errors and move.
+//! errors and move. `CALIBRATE_STEP=k` takes steps k times as long.
 //! Every improvement is printed; the end prints the parameters and every
 //! row.
 

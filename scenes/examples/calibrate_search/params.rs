@@ -159,7 +159,17 @@ pub fn params() -> Vec<Param> {
     out
 }
 
-pub fn snap(v: f64, grid: f64) -> f64 {
+/// `CALIBRATE_STEP=k` multiplies every step's size by k (1 by default): a
+/// run stuck in a small basin can take longer strides.
+fn step_scale() -> f64 {
+    std::env::var("CALIBRATE_STEP")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .filter(|k: &f64| k.is_finite() && *k > 0.0)
+        .unwrap_or(1.0)
+}
+
+fn snap(v: f64, grid: f64) -> f64 {
     (v / grid).round() * grid
 }
 
@@ -188,7 +198,7 @@ pub fn propose(c: &ApartmentConfig, ps: &[&Param], rng: &mut Rng) -> ApartmentCo
             }
             _ => {}
         }
-        let v = snap(here + rng.normal(p.step), p.grid);
+        let v = snap(here + rng.normal(step_scale() * p.step), p.grid);
         let ok = match p.kind {
             Kind::Reach => (0.5..=1.0).contains(&v),
             Kind::Aperture => (0.2..=std::f64::consts::FRAC_PI_2).contains(&v),
