@@ -178,10 +178,15 @@ impl ApartmentConfig {
 }
 
 /// The Apartment loop for `seed` ([`DEFAULT_SEED`] is the book's).
+///
+/// It and [`apartment_bad_start`] panic with the error's `Display`, not
+/// with `expect`'s `Debug`: that would compile the derived `Debug` of every
+/// error inside [`ApartmentError`] into the figures' WebAssembly (README,
+/// "The bundle's bytes").
 pub fn apartment(seed: u64) -> Scene {
-    ApartmentConfig::default()
-        .build(seed)
-        .expect("the default Apartment configuration is valid for every seed")
+    ApartmentConfig::default().build(seed).unwrap_or_else(|e| {
+        panic!("the default Apartment configuration is valid for every seed: {e}")
+    })
 }
 
 /// A start that is bad whatever the lie: the same measurements chained
@@ -202,5 +207,5 @@ pub fn apartment_bad_start(seed: u64) -> Values {
             extra_turn_bias: BAD_START_TURN_BIAS,
         },
     )
-    .expect("the default Apartment has a prior and a full odometry chain")
+    .unwrap_or_else(|e| panic!("the default Apartment has a prior and a full odometry chain: {e}"))
 }

@@ -37,6 +37,11 @@ const ODOMETRY_STREAM: u64 = 1;
 const SIGHTING_STREAM: u64 = 2;
 const JITTER_STREAM: u64 = 4;
 
+/// A scene being drawn. Its inputs are its callers' constants, so a refused
+/// noise or factor is a bug here: it panics, with the error's `Display`
+/// rather than `expect`'s `Debug`, which would compile the derived `Debug`
+/// of the noise and factor errors into the figures' WebAssembly (README,
+/// "The bundle's bytes").
 pub(crate) struct Builder {
     scene: Scene,
     truth: Values,
@@ -55,7 +60,9 @@ impl Builder {
     /// reckoning starts there). Sigmas are the caller's constants; they must
     /// be positive and finite.
     pub(crate) fn new(name: &str, truth: Values, seed: u64, sigmas: Sigmas) -> Self {
-        let noise3 = |s: [f64; 3]| Noise::from_sigmas(s).expect("preset sigmas are positive");
+        let noise3 = |s: [f64; 3]| {
+            Noise::from_sigmas(s).unwrap_or_else(|e| panic!("preset sigmas are positive: {e}"))
+        };
         let mut dead = vec![None; truth.poses.len()];
         if let Some(first) = dead.first_mut() {
             *first = truth.poses.first().copied();
@@ -69,7 +76,7 @@ impl Builder {
             sighting_rng: Rng::stream(seed, SIGHTING_STREAM),
             odometry_noise: noise3(sigmas.odometry),
             sighting_noise: Noise::from_sigmas(sigmas.sighting)
-                .expect("preset sigmas are positive"),
+                .unwrap_or_else(|e| panic!("preset sigmas are positive: {e}")),
             prior_noise: noise3(sigmas.prior),
             sigmas,
         }
@@ -79,7 +86,7 @@ impl Builder {
     pub(crate) fn prior(&mut self, i: usize) -> usize {
         let x = self.truth.poses[i];
         let f = PosePrior::new(i, [x.x(), x.y(), x.theta()], self.prior_noise)
-            .expect("true poses are finite");
+            .unwrap_or_else(|e| panic!("true poses are finite: {e}"));
         self.scene.add(f, FactorKind::Prior)
     }
 
@@ -94,7 +101,7 @@ impl Builder {
             self.dead[j] = self.dead[i].map(|d| d.compose(&z));
         }
         let f = Between::new(i, j, [z.x(), z.y(), z.theta()], self.odometry_noise)
-            .expect("a between factor joins two different poses");
+            .unwrap_or_else(|e| panic!("a between factor joins two different poses: {e}"));
         self.scene.add(f, kind)
     }
 
@@ -111,7 +118,7 @@ impl Builder {
                 self.dead[i].map(|x| x.transform_point(&Vector2::new(range * c, range * sn)));
         }
         let f = RangeBearing::new(i, l, range, bearing, self.sighting_noise)
-            .expect("sightings are finite");
+            .unwrap_or_else(|e| panic!("sightings are finite: {e}"));
         self.scene.add(f, FactorKind::Sighting)
     }
 
