@@ -37,8 +37,8 @@ mod render;
 mod view;
 
 pub use figure::{
-    FileSolve, Readouts, Settings, SmootherError, SmootherFigure, StartName, BACK_ENDS, MAX_LIE,
-    MAX_SEED,
+    FileError, FileSolve, Readouts, Settings, SmootherError, SmootherFigure, StartName, BACK_ENDS,
+    MAX_LIE, MAX_SEED,
 };
 pub use hit::{hit_test, HIT_SLOP};
 pub use layers::SmootherFrames;

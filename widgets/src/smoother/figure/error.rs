@@ -1,5 +1,5 @@
-//! What the smoother figure refuses, and why, in words a reader of the page
-//! can act on. The wasm facade turns each into a JavaScript exception with
+//! What the smoother figure and a reader's file refuse, and why, in words a
+//! reader of the page can act on. The wasm facade turns each into a JavaScript exception with
 //! this `Display` as its message.
 
 use std::fmt;
@@ -34,10 +34,6 @@ pub enum SmootherError {
         name: String,
     },
     Canvas(CanvasError),
-    /// A graph file that did not read: the reader's error names the line.
-    File(G2oError),
-    /// A graph file that read but does not make a solvable graph.
-    Convert(ConvertError),
     Solver(SolverError),
     Gnc(GncError),
     Kernel(KernelError),
@@ -76,8 +72,6 @@ impl fmt::Display for SmootherError {
                 write!(f, "init must be 'odometry' or 'bad', got '{name}'")
             }
             SmootherError::Canvas(e) => write!(f, "{e}"),
-            SmootherError::File(e) => write!(f, "{e}"),
-            SmootherError::Convert(e) => write!(f, "{e}"),
             SmootherError::Solver(e) => write!(f, "{e}"),
             SmootherError::Gnc(e) => write!(f, "{e}"),
             SmootherError::Kernel(e) => write!(f, "{e}"),
@@ -98,20 +92,19 @@ impl fmt::Display for SmootherError {
 impl std::error::Error for SmootherError {}
 
 macro_rules! wrap {
-    ($($t:ty => $v:ident),* $(,)?) => {$(
-        impl From<$t> for SmootherError {
+    ($error:ident: $($t:ty => $v:ident),* $(,)?) => {$(
+        impl From<$t> for $error {
             fn from(e: $t) -> Self {
-                SmootherError::$v(e)
+                $error::$v(e)
             }
         }
     )*};
 }
 
 wrap!(
+    SmootherError:
     OutOfRange => OutOfRange,
     CanvasError => Canvas,
-    G2oError => File,
-    ConvertError => Convert,
     SolverError => Solver,
     GncError => Gnc,
     KernelError => Kernel,
@@ -121,4 +114,39 @@ wrap!(
     ApartmentError => Apartment,
     StartError => Start,
     ExportError => Export,
+);
+
+/// What a reader's file ([`FileSolve`](super::FileSolve)) refuses. Its own
+/// enum, not more of [`SmootherError`]'s: the chapter's module has no file
+/// reader, and would otherwise carry the reader's and the converter's
+/// messages (README, "The bundle's bytes").
+#[derive(Clone, Debug, PartialEq)]
+pub enum FileError {
+    /// A graph file that did not read: the reader's error names the line.
+    Read(G2oError),
+    /// A graph file that read but does not make a solvable graph.
+    Convert(ConvertError),
+    Solver(SolverError),
+    Canvas(CanvasError),
+}
+
+impl fmt::Display for FileError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            FileError::Read(e) => write!(f, "{e}"),
+            FileError::Convert(e) => write!(f, "{e}"),
+            FileError::Solver(e) => write!(f, "{e}"),
+            FileError::Canvas(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for FileError {}
+
+wrap!(
+    FileError:
+    G2oError => Read,
+    ConvertError => Convert,
+    SolverError => Solver,
+    CanvasError => Canvas,
 );

@@ -25,7 +25,7 @@
 //! assert!(solve.cost() < 1e-9 && solve.progress() == 1.0);
 //! let err = FileSolve::parse("bad.g2o", "VERTEX_SE2 0 0 0 zero\n").err();
 //! assert!(err.is_some_and(|e| e.to_string().starts_with("line 1: ")));
-//! # Ok::<(), springs_widgets::smoother::SmootherError>(())
+//! # Ok::<(), springs_widgets::smoother::FileError>(())
 //! ```
 
 use springs_scenes::g2o;
@@ -35,7 +35,7 @@ use springs_solver::optimizer::{LevenbergMarquardt, LmConfig, Termination, Works
 use springs_solver::{FactorGraph, Key};
 use tiny_skia::Pixmap;
 
-use super::error::SmootherError;
+use super::error::FileError;
 use super::to_view::{point, poses};
 use crate::canvas::Theme;
 use crate::format::key_markup;
@@ -61,13 +61,13 @@ pub struct FileSolve {
 impl FileSolve {
     /// Reads `text` (g2o or TORO, detected), converts it and sets up LM from
     /// the file's initial values. `name` is for messages only.
-    pub fn parse(name: &str, text: &str) -> Result<FileSolve, SmootherError> {
+    pub fn parse(name: &str, text: &str) -> Result<FileSolve, FileError> {
         FileSolve::from_file(name, &g2o::read(text)?)
     }
 
     /// A graph already read (a JSON document, an author's JavaScript
     /// object): converted and set up as [`parse`](Self::parse) does.
-    pub fn from_file(name: &str, file: &g2o::PoseGraphFile) -> Result<FileSolve, SmootherError> {
+    pub fn from_file(name: &str, file: &g2o::PoseGraphFile) -> Result<FileSolve, FileError> {
         let converted = g2o::to_factor_graph(file)?;
         let config = LmConfig::default();
         let graph = converted.graph;
@@ -89,7 +89,7 @@ impl FileSolve {
     }
 
     /// One LM trial; false once LM has stopped.
-    pub fn step(&mut self) -> Result<bool, SmootherError> {
+    pub fn step(&mut self) -> Result<bool, FileError> {
         let Some(trial) = self.lm.step(&self.graph, &mut self.workspace)? else {
             return Ok(false);
         };
@@ -247,7 +247,7 @@ impl FileSolve {
     }
 
     /// The view as a premultiplied pixmap, `width × height` device pixels.
-    pub fn render(&self, width: u32, height: u32, dpr: f64) -> Result<Pixmap, SmootherError> {
+    pub fn render(&self, width: u32, height: u32, dpr: f64) -> Result<Pixmap, FileError> {
         let size = CanvasSize::new(width, height, dpr)?;
         Ok(render_smoother(&self.view(), width, height, size.dpr))
     }

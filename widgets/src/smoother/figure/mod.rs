@@ -73,7 +73,7 @@ mod workspaces;
 #[cfg(test)]
 mod tests;
 
-pub use error::SmootherError;
+pub use error::{FileError, SmootherError};
 pub use file::FileSolve;
 pub use settings::{Settings, StartName, BACK_ENDS, MAX_LIE, MAX_SEED};
 
