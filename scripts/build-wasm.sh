@@ -35,10 +35,12 @@ module() {
     # -O1, not -Oz: LLVM has already optimised for size, and on the chapter's
     # module (gzip -9) -Oz --converge was 1.0 KB larger than no pass at all
     # and took 8 minutes; -O1 is 3.0 KB smaller than no pass, in seconds.
-    # It also strips the names section (230 KB raw).
+    # It also strips the names section (230 KB raw); --strip-producers and
+    # --strip-target-features drop two custom sections no engine reads, the
+    # toolchain's names and wasm-ld's feature list (248 B gzipped).
     # --enable-simd: the build uses simd128 (.cargo/config.toml).
     say "wasm-opt -O1 (npm binaryen $(node_modules/.bin/wasm-opt --version | awk '{ print $3 }')) $1"
-    node_modules/.bin/wasm-opt -O1 \
+    node_modules/.bin/wasm-opt -O1 --strip-producers --strip-target-features \
       --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
       --enable-mutable-globals --enable-reference-types --enable-multivalue \
       --enable-simd \
