@@ -40,14 +40,17 @@
 //!    σ's its factrs listing), but only steps that keep the graph's
 //!    integers at least as close to the chapter's as they were are
 //!    evaluated (which pose sees which reflector may change where they
-//!    hold; `joint` lets the structure move too, its loss added). The loss is the largest |ln(ours / chapter)| over
-//!    every calibrated row of [`apartment_numbers`] (what `springs chapter`
-//!    prints, robustness rows with the kernel on the loop closures as the
-//!    chapter's listing does), plus 1 for each LM step away from 7, plus 1
+//!    hold; `joint` lets the structure move too, its loss added). The
+//!    loss sums, over every calibrated row of [`apartment_numbers`] (what
+//!    `springs chapter` prints, robustness rows with the kernel on the loop
+//!    closures as the chapter's listing does), how far |ln(ours /
+//!    chapter)| is past ln 1.03; plus 0.02 for each row so flagged and a
+//!    tenth of the worst row's; plus 1 for each LM step away from 7, and 1
 //!    for each of w15.1's own claims that fails (kernel on every factor,
-//!    bad start relocalized through the 1.6 m lie: Huber's two starts
-//!    within 1 %; GM within 10 % of clean from dead reckoning and ≥ 2×
-//!    from the bad start; GNC-GM within 10 % of clean from the bad start).
+//!    bad start relocalized through the lie: Huber's two starts within 1 %,
+//!    GM within 10 % of clean from dead reckoning and ≥ 2× from the bad
+//!    start, DCS within 10 % of its clean map from both, at 1.6 m; GNC-GM
+//!    within 10 % of its clean map from both starts at 1, 1.6, 3 and 5 m).
 //!
 //! Seed 42 is fixed throughout: the same unit draws, scaled by the σ's.
 //!

@@ -36,7 +36,7 @@ pub fn noise_loss(config: &ApartmentConfig, check_w15_1: bool) -> (f64, String) 
         return (f64::INFINITY, "no solve".into());
     };
     let mut worst = (0.0, String::new());
-    let (mut steps_off, mut excess) = (0.0, 0.0);
+    let (mut steps_off, mut excess, mut flagged) = (0.0, 0.0, 0.0);
     for n in &rows {
         if n.name == "LM steps" {
             steps_off = (n.ours - n.chapter).abs();
@@ -48,13 +48,17 @@ pub fn noise_loss(config: &ApartmentConfig, check_w15_1: bool) -> (f64, String) 
         }
         let l = row_loss(n);
         excess += (l - 1.03f64.ln()).max(0.0);
+        if l > 1.03f64.ln() {
+            flagged += 1.0;
+        }
         if l > worst.0 {
             worst = (l, n.name.clone());
         }
     }
-    // What `springs chapter` flags: every row's excess over 3 %, and a
-    // little of the worst row's ratio to keep pulling inside.
-    let mut loss = excess + 0.1 * worst.0 + steps_off;
+    // What `springs chapter` flags: every row's excess over 3 %, 0.02 for
+    // each row flagged (fewer flags for the same excess), and a little of
+    // the worst row's ratio to keep pulling inside.
+    let mut loss = excess + 0.02 * flagged + 0.1 * worst.0 + steps_off;
     // w15.1's claims are worth checking only near the goal (they cost a
     // few solves more).
     if check_w15_1 {
