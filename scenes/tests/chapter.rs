@@ -17,21 +17,15 @@ fn numbers() -> Vec<ChapterNumber> {
 /// and one that stops must not join it silently.
 const NOT_YET: &[&str] = &[
     "dead reckoning: trajectory RMSE (m)",
-    "dead reckoning: final drift (m)",
     "smoothed: landmark RMSE (m)",
-    "J initial",
-    "J after LM step 2",
     "J after LM step 3",
-    "J final",
     "mean residual (σ)",
     "worst factor (σ)",
     "room C poses move (m, mean)",
-    "last pose moves (m)",
     "landmarks-first: flops",
     "robustness L2 (closures robust): RMSE (m)",
     "robustness L2 (closures robust): false factor residual (σ)",
     "robustness Cauchy (closures robust): RMSE (m)",
-    "robustness Geman–McClure (closures robust): RMSE (m)",
 ];
 
 #[test]

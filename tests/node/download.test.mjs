@@ -6,10 +6,11 @@
 // body-frame point with its information carried through the polar →
 // Cartesian Jacobian (scenes' g2o export): exact at the measurement, first
 // order away from it, so J read back is near the figure's, not equal
-// (seed 42, at the estimate: 116.21 against 112.75; with the false
+// (seed 42, at the estimate: 116.49 against 113.26, 2.9 %; with the false
 // closure, whose pull leaves the sightings further from their
-// measurements, 177.53 against 166.98, 6.3 %: the sensor reaches 17 m,
-// and the farther the reflector the more first order misses).
+// measurements, 176.92 against 167.15, 5.8 %: the sensor reaches 24 m,
+// and the farther the reflector the more first order misses; each run
+// prints its own as a diagnostic).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { load } from './pkg.mjs';
@@ -20,7 +21,7 @@ const { Smoother } = chapter;
 const { GraphFile } = files;
 
 for (const inject of [false, true]) {
-  test(`the downloads read back to w15.1's J (${inject ? 'with' : 'without'} the false closure)`, () => {
+  test(`the downloads read back to w15.1's J (${inject ? 'with' : 'without'} the false closure)`, (t) => {
     const s = new Smoother('apartment', 42);
     s.set_inject(inject);
     const shown = s.cost;
@@ -33,6 +34,7 @@ for (const inject of [false, true]) {
       assert.equal(json.initial_cost, g2o.initial_cost, `${values}: the two downloads' J`);
       if (values === 'estimate') {
         const off = Math.abs(g2o.initial_cost - shown) / shown;
+        t.diagnostic(`J read back ${g2o.initial_cost.toFixed(2)} against ${shown.toFixed(2)} shown (${(100 * off).toFixed(1)} %)`);
         assert.ok(off < 0.08, `J read back ${g2o.initial_cost}, shown ${shown}: first-order sightings`);
         // Solved again from the download, it is already (near) the minimum.
         while (g2o.step());

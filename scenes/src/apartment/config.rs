@@ -8,19 +8,19 @@
 //! every nnz(L) in the ordering table — independently of the seed; the
 //! noise fixes the numbers.
 //!
-//! The default Apartment, in metres: a corridor 16.92 long and 1.27 wide;
+//! The default Apartment, in metres: a corridor 16.93 long and 1.27 wide;
 //! room C north of it from x = 6.41 to 14.96 and 3.82 deep, entered through
-//! a 1.84 m doorway centred at x = 10.45; room A's 0.82 m doorway in the
+//! a 1.84 m doorway centred at x = 10.45; room A's 0.83 m doorway in the
 //! south wall at x = 5.17. Rusty keeps 0.43 m right of the corridor's
 //! centre line, starts and ends at x = 0.25, goes round room C 0.47 m off
 //! its walls, and rounds every corner with a 0.17 m radius; 55 poses at
-//! equal spacing along the path. Seven reflectors hang on the corridor's
-//! south wall facing north (one by home, six from x = 5.94 to its east
-//! end), one on its north wall by home and one on its west end; three on
-//! room C's east wall. Each is seen within its aperture (0.51 to 1.57 rad
-//! off its wall's normal, [`Mount`]). The sensor sees 17.07 m (the largest
-//! reflector; the others reach [`SensorConfig::reach`] of that) within
-//! ±1.29 rad of the heading.
+//! equal spacing along the path. Six reflectors hang on the corridor's
+//! south wall facing north (one by home, five from x = 5.94 to 9.74), one
+//! on its north wall by home, one on each of its ends (the east one by the
+//! north corner); three on room C's east wall. Each is seen within its
+//! aperture (0.29 to 1.57 rad off its wall's normal, [`Mount`]). The
+//! sensor sees 23.76 m (the largest reflector; the others reach
+//! [`SensorConfig::reach`] of that) within ±1.30 rad of the heading.
 
 //! ## How the defaults were found
 //!
@@ -30,7 +30,9 @@
 //! elimination, no solve: about 2 000 candidates a second). **noise**: a
 //! random local search over every parameter but the turn bias (the
 //! chapter's 3.5 %) and the factors' assumed σ's (its factrs listing),
-//! taking only steps that leave every structural number as it was, scored
+//! taking only steps that keep the graph's integers as close to the
+//! chapter's as they were (which pose sees which reflector may change
+//! where they hold), scored
 //! on every calibrated row of the chapter's table — the sum of each row's
 //! excess over 3 %, LM's step count against 7, and w15.1's own claims
 //! (Huber's two starts equal, Geman–McClure trapped by the bad start and not
@@ -141,7 +143,7 @@ impl ApartmentConfig {
 impl Default for Layout {
     fn default() -> Self {
         Layout {
-            corridor_length: 16.92,
+            corridor_length: 16.93,
             corridor_width: 1.27,
             room_west: 6.41,
             room_east: 14.96,
@@ -149,22 +151,22 @@ impl Default for Layout {
             door_c: 10.45,
             door_c_width: 1.84,
             door_a: 5.17,
-            door_a_width: 0.82,
+            door_a_width: 0.83,
             // Each reflector: its wall, how far along it, the side it faces and
             // its aperture (a Mount).
             reflectors: [
-                (0, 0.464567, -1.0, 1.38),
-                (2, 0.025210, 1.0, 1.18),
-                (3, 0.031861, 1.0, 1.54),
+                (0, 0.464567, -1.0, 1.23),
+                (2, 0.031546, 1.0, 1.23),
+                (3, 0.031714, 1.0, 1.56),
                 (4, 0.516381, -1.0, 1.57),
-                (3, 0.365370, 1.0, 1.57),
-                (3, 0.111402, 1.0, 1.54),
-                (3, 0.241076, 1.0, 1.57),
-                (3, 0.999118, 1.0, 1.57),
-                (3, 0.178492, 1.0, 1.56),
-                (10, 0.489529, -1.0, 0.51),
-                (10, 0.036649, -1.0, 1.23),
-                (10, 0.248691, -1.0, 1.13),
+                (3, 0.366523, 1.0, 1.57),
+                (3, 0.111503, 1.0, 1.54),
+                (3, 0.240194, 1.0, 1.57),
+                (1, 0.992126, 1.0, 0.29),
+                (3, 0.177091, 1.0, 1.56),
+                (10, 0.484293, -1.0, 0.56),
+                (10, 0.083770, -1.0, 0.82),
+                (10, 0.248691, -1.0, 0.97),
             ]
             .map(|(wall, along, side, acceptance)| Mount {
                 wall,
@@ -192,11 +194,11 @@ impl Default for RouteConfig {
 impl Default for SensorConfig {
     fn default() -> Self {
         SensorConfig {
-            max_range: 17.07,
+            max_range: 23.76,
             reach: [
-                0.86, 0.95, 0.56, 0.52, 0.74, 0.54, 0.57, 0.89, 0.54, 0.63, 0.91, 0.9,
+                0.52, 0.63, 0.87, 0.54, 0.58, 0.65, 0.92, 0.66, 0.76, 1.0, 0.71, 0.85,
             ],
-            half_fov: 1.29,
+            half_fov: 1.3,
             clearance: 0.05,
         }
     }
@@ -214,10 +216,10 @@ impl Default for NoiseConfig {
             },
             actual: SensorSigmas {
                 prior: 0.01,
-                odometry: [0.0302, 0.0305, 0.0084],
-                loop_closure: 0.0403,
-                range: 0.1371,
-                bearing: 0.0803,
+                odometry: [0.0129, 0.0341, 0.0091],
+                loop_closure: 0.0421,
+                range: 0.1353,
+                bearing: 0.0819,
             },
             turn_bias: 0.035,
         }
