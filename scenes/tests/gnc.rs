@@ -79,8 +79,9 @@ fn gnc_from_the_bad_start_reaches_the_clean_map_where_plain_gm_does_not() {
     // w15.1's bad start: the front end that believed the lie (the merely
     // bad start, turns +80 %, does not trap plain GM on this Apartment).
     let bad = initial_estimate(&scene, Start::Relocalized).unwrap();
-    // Plain GM gets all the LM trials it wants: at the default cap of 100 it
-    // is still crawling (1.86 m); given room it converges, to a worse map.
+    // Plain GM gets all the LM trials it wants, so that the worse map is
+    // where it converges and not where a cap stopped it (on this Apartment
+    // it converges in 35, inside the default 100; an earlier one needed more).
     let patient = LmConfig {
         max_iterations: 2000,
         ..LmConfig::default()

@@ -21,7 +21,7 @@
 //! aperture (0.29 to 1.57 rad off its wall's normal, [`Mount`]). The
 //! sensor sees 23.76 m (the largest reflector; the others reach
 //! [`SensorConfig::reach`] of that) within ±1.30 rad of the heading.
-
+//!
 //! ## How the defaults were found
 //!
 //! `examples/calibrate_search/`, in two stages. **structure**: simulated
