@@ -7,7 +7,7 @@ use springs_scenes::apartment::{ApartmentConfig, FloorPlan, DEFAULT_SEED};
 use springs_scenes::chapter::{ORDERING_TABLE, TABLE_ORDERINGS};
 use springs_scenes::ordering_identities::LoopIncidence;
 use springs_scenes::rng::Rng;
-use springs_scenes::scene::{pose_shifts, FactorKind};
+use springs_scenes::scene::{pose_shifts, FactorKind, Scene};
 use springs_solver::symbolic::column_counts;
 
 use crate::params::{params, propose, Kind, Param};
@@ -60,13 +60,10 @@ pub fn structure_targets(config: &ApartmentConfig) -> Option<Vec<Target>> {
     // smoother cannot move it by the evidence, and room C's poses would
     // not move "about 0.4 m" (CALIBRATE_BLIND=1 asks for none; 0.2 each).
     if std::env::var_os("CALIBRATE_BLIND").is_some() {
-        let mut seen = vec![false; scene.initial.poses.len()];
-        for k in scene.indices_of(FactorKind::Sighting) {
-            if let Some(t) = scene.info(k).and_then(|i| i.poses().next()) {
-                seen[t] = true;
-            }
-        }
-        let blind = seen.iter().filter(|s| !**s).count() as f64;
+        let blind = sightings_by_pose(&scene)
+            .iter()
+            .filter(|&&n| n == 0)
+            .count() as f64;
         out.push(exact("blind poses", blind, 0.0, 0.05));
     }
     let s = scene.graph().structure(&scene.initial).ok()?;
@@ -318,12 +315,7 @@ pub fn print_poses(c: &ApartmentConfig) {
     ) else {
         return;
     };
-    let mut sees = vec![0; truth.poses.len()];
-    for k in scene.indices_of(FactorKind::Sighting) {
-        if let Some(t) = scene.info(k).and_then(|i| i.poses().next()) {
-            sees[t] += 1;
-        }
-    }
+    let sees = sightings_by_pose(&scene);
     println!("  pose  true (x, y)     room C  sees  dead reckoning off  smoothed off  moves");
     for (t, x) in truth.poses.iter().enumerate() {
         let p = x.translation();
@@ -338,4 +330,15 @@ pub fn print_poses(c: &ApartmentConfig) {
             moved[t]
         );
     }
+}
+
+/// How many reflectors each pose of `scene` sights.
+fn sightings_by_pose(scene: &Scene) -> Vec<usize> {
+    let mut sees = vec![0; scene.initial.poses.len()];
+    for k in scene.indices_of(FactorKind::Sighting) {
+        if let Some(t) = scene.info(k).and_then(|i| i.poses().next()) {
+            sees[t] += 1;
+        }
+    }
+    sees
 }
