@@ -3,13 +3,14 @@
 //! calibration.
 //!
 //! ```text
-//! cargo run --release -p springs-scenes --example calibrate_search -- structure|noise|joint|closure|poses|show [ITERATIONS [SEED]]
+//! cargo run --release -p springs-scenes --example calibrate_search -- structure|noise|joint|fit|closure|poses|show [ITERATIONS [SEED]]
 //! ```
 //!
 //! A random local search (each step moves one to three parameters by a
 //! normal step, snapped to a 1 cm / 0.01 rad grid for the geometry and a
 //! 0.1 mm / 0.0001 grid for the noise; a step is kept when it does not make
-//! the loss worse), in two stages, both from the current defaults:
+//! the loss worse), in two stages, both from the current defaults, and a
+//! third that descends where the second can only wander:
 //!
 //! 1. **Structure** — floor plan, route, sensor and where each reflector
 //!    hangs (its wall, how far along, which side it faces, its aperture:
@@ -51,6 +52,17 @@
 //!    GM within 10 % of clean from dead reckoning and ≥ 2× from the bad
 //!    start, DCS within 10 % of its clean map from both, at 1.6 m; GNC-GM
 //!    within 10 % of its clean map from both starts at 1, 1.6, 3 and 5 m).
+//! 3. **Fit** (`fit`) — Levenberg–Marquardt on the calibration itself:
+//!    the rows' log-ratios past ±2 % (`CALIBRATE_BAND`) as residuals, their
+//!    derivatives by finite differences over the parameters they depend on
+//!    smoothly (walls, route, where each reflector hangs, the actual σ's;
+//!    `CALIBRATE_FIT=noise`: the σ's alone), taking only steps that keep
+//!    every sighting, stage 2's box and w15.1's claims
+//!    (`CALIBRATE_CLAIMS=0` drops them). `CALIBRATE_ROWS=a,b` fits only
+//!    the rows whose names start so, which asks whether a few rows can
+//!    hold at once. It prints first how strongly the rows answer to each
+//!    parameter: 0 for one that cannot move either way without changing a
+//!    sighting.
 //!
 //! Seed 42 is fixed throughout: the same unit draws, scaled by the σ's.
 //!
@@ -64,6 +76,7 @@
 
 mod claims;
 mod closure;
+mod fit;
 mod noise;
 mod params;
 mod structure;
@@ -113,6 +126,7 @@ fn main() {
         "structure" => structure::structure_stage(start, 100 * iterations, &mut rng),
         "noise" => noise::noise_stage(start, iterations, &mut rng, false),
         "joint" => noise::noise_stage(start, iterations, &mut rng, true),
+        "fit" => fit::fit_stage(start, iterations),
         "closure" => {
             closure::closure_scan(&start);
             return;
@@ -123,7 +137,7 @@ fn main() {
         }
         "show" => start,
         _ => {
-            eprintln!("usage: calibrate_search structure|noise|joint|closure|poses|show [ITERATIONS [SEED]]");
+            eprintln!("usage: calibrate_search structure|noise|joint|fit|closure|poses|show [ITERATIONS [SEED]]");
             std::process::exit(2);
         }
     };

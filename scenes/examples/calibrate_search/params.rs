@@ -62,6 +62,22 @@ impl Param {
     }
 }
 
+impl Param {
+    /// Whether `v` is a value this parameter may take (`base`: the
+    /// defaults the ±35 % are of).
+    pub fn allows(&self, v: f64, base: &ApartmentConfig) -> bool {
+        match self.kind {
+            Kind::Reach => (0.5..=1.0).contains(&v),
+            Kind::Aperture => (0.2..=std::f64::consts::FRAC_PI_2).contains(&v),
+            Kind::Place => true,
+            Kind::Geometry | Kind::Noise | Kind::Side => {
+                let b = (self.get)(base);
+                v > 0.0 && (v - b).abs() <= 0.35 * b
+            }
+        }
+    }
+}
+
 /// A plain field of the configuration as a parameter.
 macro_rules! field {
     ($name:expr, $kind:expr, $c:ident => $place:expr, $grid:expr, $step:expr) => {
@@ -199,16 +215,7 @@ pub fn propose(c: &ApartmentConfig, ps: &[&Param], rng: &mut Rng) -> ApartmentCo
             _ => {}
         }
         let v = snap(here + rng.normal(step_scale() * p.step), p.grid);
-        let ok = match p.kind {
-            Kind::Reach => (0.5..=1.0).contains(&v),
-            Kind::Aperture => (0.2..=std::f64::consts::FRAC_PI_2).contains(&v),
-            Kind::Place => true,
-            Kind::Geometry | Kind::Noise | Kind::Side => {
-                let b = (p.get)(&base);
-                v > 0.0 && (v - b).abs() <= 0.35 * b
-            }
-        };
-        if ok {
+        if p.allows(v, &base) {
             (p.set)(&mut next, v);
         }
     }
