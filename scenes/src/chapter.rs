@@ -29,7 +29,7 @@
 //! Apartment's, both. Poses-first's flops depend on the first sightings alone,
 //! and "130 k" holds for 221 704 of the sorted vectors with Σf = 122 — every
 //! one with a landmark first seen at x₃₇ or later and another at x₂₂ or
-//! later (`examples/structure_search.rs bound`, counted by the symbolic
+//! later (`examples/structure_search/`'s `bound`, counted by the symbolic
 //! elimination). Minimum degree's flops aside (below), the table is not
 //! self-contradictory as far as we could tell: searched over which pose sees which reflector, one incidence
 //! (`examples/structure_best.txt`) meets chronological's and poses-first's

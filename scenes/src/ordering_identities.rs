@@ -32,7 +32,7 @@
 //! ```
 //!
 //! — 1430 − Σm for the Apartment: the chapter's 10 935 and 1 002 both say
-//! Σm = 428. `examples/structure_search.rs` searches the incidence with
+//! Σm = 428. `examples/structure_search/` searches the incidence with
 //! these in hand; `tests/chapter.rs` checks them against the symbolic
 //! elimination on the default Apartment.
 

@@ -12,7 +12,7 @@ fn numbers() -> Vec<ChapterNumber> {
 
 /// The rows the calibration does not reach yet (issue 16 item 4): `springs
 /// chapter` flags them; `examples/calibrate_search/` is the search to
-/// continue (`examples/structure_search.rs` for the ordering table's rows,
+/// continue (`examples/structure_search/` for the ordering table's rows,
 /// see `chapter`'s doc). A row that starts agreeing must leave this list,
 /// and one that stops must not join it silently.
 const NOT_YET: &[&str] = &[

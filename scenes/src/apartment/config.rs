@@ -41,7 +41,7 @@
 //! listed in `scenes/tests/chapter.rs` (`NOT_YET`). The ordering table's
 //! rows cannot be reached by moving this geometry: the floor plan lets the
 //! sensor see 191 pose–reflector pairs in all, for 176 sightings, and
-//! `examples/structure_search.rs`, searching the incidence itself, found
+//! `examples/structure_search/`, searching the incidence itself, found
 //! the table reachable only with sightings the plan does not allow (see
 //! [`crate::chapter`]) — with the reflectors in the corners. Hung anywhere
 //! on the walls, each facing one side with its own aperture ([`Mount`]),
