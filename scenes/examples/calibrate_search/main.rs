@@ -66,6 +66,10 @@
 //!
 //! Seed 42 is fixed throughout: the same unit draws, scaled by the σ's.
 //!
+//! `CALIBRATE_HOT=T` makes stage 2 anneal instead of descend: a step that
+//! raises the loss by d is kept with probability e^(−d/T), T falling a
+//! hundredfold over the run (the best is kept and printed as before).
+//!
 //! `CALIBRATE_FROM=file` starts from a configuration as a run's end prints
 //! it ("name value" lines; `CALIBRATE_TO=file` keeps a run's best there as
 //! it goes). `closure` scores which two poses the false closure should

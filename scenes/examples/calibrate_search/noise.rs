@@ -85,32 +85,54 @@ pub fn noise_stage(
         (l + if joint { structure_loss(c) } else { 0.0 }, w)
     };
     let t = Instant::now();
-    let mut best = start;
-    let (mut loss, mut why) = loss_of(&best, true);
+    let hot = hot();
+    let mut here = start;
+    let (mut loss, mut why) = loss_of(&here, true);
+    let (mut best, mut best_loss) = (here.clone(), loss);
     println!("stage 2 (noise): start loss {loss:.5} ({why})");
     for i in 1..=iterations {
-        let next = propose(&best, &every, rng);
+        let next = propose(&here, &every, rng);
         if (!joint && graph_loss(&next) > bound) || crowding(&next) > 0.0 {
             continue;
         }
+        // The loss a step may reach and still be kept: `loss` itself
+        // when greedy; with CALIBRATE_HOT, the Metropolis rule at a
+        // temperature falling from it a hundredfold over the run.
+        let threshold = if hot > 0.0 {
+            let temperature = hot * 0.01f64.powf(i as f64 / iterations as f64);
+            loss - temperature * rng.uniform().max(1e-300).ln()
+        } else {
+            loss
+        };
         // w15.1's claims cost six solves more: only for a step that
         // would be kept without them.
-        if loss_of(&next, false).0 > loss {
+        if loss_of(&next, false).0 > threshold {
             continue;
         }
         let (l, w) = loss_of(&next, true);
-        if l <= loss {
-            if l < loss {
+        if l <= threshold {
+            if l < best_loss {
                 println!("  {i:>8}: {l:.5} (worst: {w})");
                 save(&next);
+                (best, best_loss) = (next.clone(), l);
             }
-            best = next;
+            here = next;
             (loss, why) = (l, w);
         }
     }
     println!(
-        "stage 2: loss {loss:.5} (worst: {why}) after {iterations} candidates, {:.1} s",
+        "stage 2: loss {best_loss:.5} after {iterations} candidates, {:.1} s (last kept: {loss:.5}, worst: {why})",
         t.elapsed().as_secs_f64()
     );
     best
+}
+
+/// `CALIBRATE_HOT=T`: anneal from temperature T (a step that raises the
+/// loss by d is kept with probability e^(−d/T)); 0, the default, is greedy.
+fn hot() -> f64 {
+    std::env::var("CALIBRATE_HOT")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .filter(|t: &f64| t.is_finite() && *t >= 0.0)
+        .unwrap_or(0.0)
 }
