@@ -223,11 +223,13 @@ pub fn propose(c: &ApartmentConfig, ps: &[&Param], rng: &mut Rng) -> ApartmentCo
 }
 
 /// The parameters of `c` as "name value" lines (what `CALIBRATE_FROM`
-/// reads back).
+/// reads back), to the micrometre: the default sits within millimetres of
+/// losing a sighting (`fit` prints how close), and four decimals put a
+/// run's saved best 0.02 above the loss it was saved at.
 pub fn config_text(c: &ApartmentConfig) -> String {
     params()
         .iter()
-        .map(|p| format!("  {:<16} {:.4}\n", p.name, (p.get)(c)))
+        .map(|p| format!("  {:<16} {:.6}\n", p.name, (p.get)(c)))
         .collect()
 }
 
