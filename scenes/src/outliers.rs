@@ -41,13 +41,11 @@
 //!   graduated non-convexity, whose first stage is least squares, does not
 //!   care where it starts.
 //! * The bill: GM(1) on every factor also discounts honest 1–3σ residuals,
-//!   so its clean map (0.2034) is not the L2 one (0.2022). "Clean" for a back
+//!   so its clean map (0.199) is not the L2 one (0.202). "Clean" for a back
 //!   end is that back end on the graph without the false closure.
 //!
-//! The lie points back along x0's heading: pushed forward instead, the
-//! relocalized start traps Geman–McClure from the same 1.3 m, and Huber's
-//! RMSE doubles at 0.7 m instead of 0.5 (an earlier calibration chose the
-//! direction: forward, GM was trapped only above 1.7 m, past the
+//! The lie points back along x0's heading (an earlier calibration chose
+//! the direction: forward, GM was trapped only above 1.7 m, past the
 //! chapter's 1.6).
 //!
 //! ```

@@ -18,7 +18,6 @@ fn numbers() -> Vec<ChapterNumber> {
 const NOT_YET: &[&str] = &[
     "dead reckoning: trajectory RMSE (m)",
     "smoothed: landmark RMSE (m)",
-    "J after LM step 3",
     "mean residual (σ)",
     "worst factor (σ)",
     "room C poses move (m, mean)",

@@ -6,9 +6,9 @@
 // body-frame point with its information carried through the polar →
 // Cartesian Jacobian (scenes' g2o export): exact at the measurement, first
 // order away from it, so J read back is near the figure's, not equal
-// (seed 42, at the estimate: 116.49 against 113.26, 2.9 %; with the false
+// (seed 42, at the estimate: 117.43 against 114.24, 2.8 %; with the false
 // closure, whose pull leaves the sightings further from their
-// measurements, 176.92 against 167.15, 5.8 %: the sensor reaches 24 m,
+// measurements, 177.18 against 168.10, 5.4 %: the sensor reaches 27 m,
 // and the farther the reflector the more first order misses; each run
 // prints its own as a diagnostic).
 import { test } from 'node:test';

@@ -8,19 +8,19 @@
 //! every nnz(L) in the ordering table — independently of the seed; the
 //! noise fixes the numbers.
 //!
-//! The default Apartment, in metres: a corridor 16.93 long and 1.27 wide;
-//! room C north of it from x = 6.41 to 14.96 and 3.82 deep, entered through
-//! a 1.84 m doorway centred at x = 10.45; room A's 0.83 m doorway in the
-//! south wall at x = 5.17. Rusty keeps 0.43 m right of the corridor's
-//! centre line, starts and ends at x = 0.25, goes round room C 0.47 m off
-//! its walls, and rounds every corner with a 0.17 m radius; 55 poses at
+//! The default Apartment, in metres: a corridor 17.16 long and 1.29 wide;
+//! room C north of it from x = 6.40 to 14.89 and 3.79 deep, entered through
+//! a 1.84 m doorway centred at x = 10.44; room A's 1.08 m doorway in the
+//! south wall at x = 4.97. Rusty keeps 0.41 m right of the corridor's
+//! centre line, starts and ends at x = 0.26, goes round room C 0.46 m off
+//! its walls, and rounds every corner with a 0.15 m radius; 55 poses at
 //! equal spacing along the path. Six reflectors hang on the corridor's
-//! south wall facing north (one by home, five from x = 5.94 to 9.74), one
-//! on its north wall by home, one on each of its ends (the east one by the
-//! north corner); three on room C's east wall. Each is seen within its
-//! aperture (0.29 to 1.57 rad off its wall's normal, [`Mount`]). The
-//! sensor sees 23.76 m (the largest reflector; the others reach
-//! [`SensorConfig::reach`] of that) within ±1.30 rad of the heading.
+//! south wall facing north (one by home, five from x = 5.95 to 9.72), one
+//! on its north wall at x = 3.30, one on each of its ends (the east one in
+//! the north corner); three on room C's east wall. Each is seen within its
+//! aperture (0.57 to 1.57 rad off its wall's normal, [`Mount`]). The
+//! sensor sees 27.26 m (the largest reflector; the others reach
+//! [`SensorConfig::reach`] of that) within ±1.28 rad of the heading.
 //!
 //! ## How the defaults were found
 //!
@@ -46,7 +46,20 @@
 //! [`crate::chapter`]) — with the reflectors in the corners. Hung anywhere
 //! on the walls, each facing one side with its own aperture ([`Mount`]),
 //! they reach it: stage 1 over the mounts found the default's structure,
-//! where every exact row of the table holds, and stage 2 its noise.
+//! where every exact row of the table holds, and stage 2 its noise (last
+//! annealed: `CALIBRATE_HOT=0.02 … noise 150000 12`, loss 1.656 → 1.557,
+//! the same sightings throughout).
+//!
+//! Why the rest is hard to reach (`calibrate_search fit` measures it): the
+//! geometry sits on a corner of the region in which every sighting holds
+//! (most lengths cannot move a millimetre one way without changing one),
+//! so the rows move only by jumps from one structure to the next; and seed
+//! 42's sightings draw a 3.73σ range and a 3.69σ bearing error, so "the
+//! worst single factor at 2.6σ" wants the bearing σ near 0.070 — after
+//! which the mean residual falls further below the chapter's 0.88σ. A fit
+//! of the actual σ's to those two rows with the drift and J alone reaches
+//! them only with the lateral odometry σ at 0 and the loop closure's at
+//! 0.18 m.
 
 use super::floor_plan::{Layout, Mount};
 
@@ -143,30 +156,30 @@ impl ApartmentConfig {
 impl Default for Layout {
     fn default() -> Self {
         Layout {
-            corridor_length: 16.93,
-            corridor_width: 1.27,
-            room_west: 6.41,
-            room_east: 14.96,
-            room_depth: 3.82,
-            door_c: 10.45,
+            corridor_length: 17.16,
+            corridor_width: 1.29,
+            room_west: 6.4,
+            room_east: 14.89,
+            room_depth: 3.79,
+            door_c: 10.44,
             door_c_width: 1.84,
-            door_a: 5.17,
-            door_a_width: 0.83,
+            door_a: 4.97,
+            door_a_width: 1.08,
             // Each reflector: its wall, how far along it, the side it faces and
             // its aperture (a Mount).
             reflectors: [
-                (0, 0.464567, -1.0, 1.23),
-                (2, 0.031546, 1.0, 1.23),
-                (3, 0.031714, 1.0, 1.56),
+                (0, 0.449612, -1.0, 1.51),
+                (2, 0.036117, 1.0, 1.19),
+                (3, 0.037801, 1.0, 1.54),
                 (4, 0.516381, -1.0, 1.57),
-                (3, 0.366523, 1.0, 1.57),
-                (3, 0.111503, 1.0, 1.54),
-                (3, 0.240194, 1.0, 1.57),
-                (1, 0.992126, 1.0, 0.29),
-                (3, 0.177091, 1.0, 1.56),
-                (10, 0.484293, -1.0, 0.56),
-                (10, 0.083770, -1.0, 0.82),
-                (10, 0.248691, -1.0, 0.97),
+                (3, 0.361373, 1.0, 1.57),
+                (3, 0.111684, 1.0, 1.54),
+                (3, 0.237113, 1.0, 1.57),
+                (1, 1.000000, 1.0, 0.57),
+                (3, 0.176267, 1.0, 1.55),
+                (10, 0.493404, -1.0, 0.60),
+                (10, 0.013193, -1.0, 1.33),
+                (10, 0.261214, -1.0, 1.48),
             ]
             .map(|(wall, along, side, acceptance)| Mount {
                 wall,
@@ -182,11 +195,11 @@ impl Default for RouteConfig {
     fn default() -> Self {
         RouteConfig {
             poses: 55,
-            lane: 0.43,
-            home: 0.25,
+            lane: 0.41,
+            home: 0.26,
             door_offset: 0.08,
-            room_margin: 0.47,
-            corner_radius: 0.17,
+            room_margin: 0.46,
+            corner_radius: 0.15,
         }
     }
 }
@@ -194,11 +207,11 @@ impl Default for RouteConfig {
 impl Default for SensorConfig {
     fn default() -> Self {
         SensorConfig {
-            max_range: 23.76,
+            max_range: 27.26,
             reach: [
-                0.52, 0.63, 0.87, 0.54, 0.58, 0.65, 0.92, 0.66, 0.76, 1.0, 0.71, 0.85,
+                0.65, 0.99, 0.52, 0.93, 0.91, 0.51, 0.68, 0.57, 0.56, 0.51, 0.9, 0.92,
             ],
-            half_fov: 1.3,
+            half_fov: 1.28,
             clearance: 0.05,
         }
     }
@@ -216,10 +229,10 @@ impl Default for NoiseConfig {
             },
             actual: SensorSigmas {
                 prior: 0.01,
-                odometry: [0.0129, 0.0341, 0.0091],
-                loop_closure: 0.0421,
-                range: 0.1353,
-                bearing: 0.0819,
+                odometry: [0.0084, 0.0371, 0.0082],
+                loop_closure: 0.0399,
+                range: 0.1317,
+                bearing: 0.0841,
             },
             turn_bias: 0.035,
         }

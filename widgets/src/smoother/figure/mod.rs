@@ -35,7 +35,7 @@
 //!
 //! A back end's clean map is that back end without the false closure: GM(1)
 //! on every factor also discounts honest 2σ residuals (weight 0.04), so its
-//! clean RMSE is 0.203 m, not quite least squares' 0.202. The tiles' "switched
+//! clean RMSE is 0.199 m, not least squares' 0.202. The tiles' "switched
 //! off" counts the factors whose weight is below 0.01.
 //!
 //! ```
