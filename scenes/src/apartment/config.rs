@@ -57,9 +57,9 @@
 //! 42's sightings draw a 3.73σ range and a 3.69σ bearing error, so "the
 //! worst single factor at 2.6σ" wants the bearing σ near 0.070 — after
 //! which the mean residual falls further below the chapter's 0.88σ. A fit
-//! of the actual σ's to those two rows with the drift and J alone reaches
-//! them only with the lateral odometry σ at 0 and the loop closure's at
-//! 0.18 m.
+//! of the actual σ's to those two rows with the drift and J alone brings
+//! them near 3 % (2.70σ, 0.852σ) only with the lateral odometry σ at 0 and
+//! the loop closure's at 0.18 m.
 
 use super::floor_plan::{Layout, Mount};
 
