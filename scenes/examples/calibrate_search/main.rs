@@ -60,9 +60,10 @@
 //!    every sighting, stage 2's box and w15.1's claims
 //!    (`CALIBRATE_CLAIMS=0` drops them). `CALIBRATE_ROWS=a,b` fits only
 //!    the rows whose names start so, which asks whether a few rows can
-//!    hold at once. It prints first how strongly the rows answer to each
-//!    parameter: 0 for one that cannot move either way without changing a
-//!    sighting.
+//!    hold at once. It prints first, for each parameter, how strongly the
+//!    rows answer to it (0 when it cannot move either way without changing
+//!    a sighting) and how far it can move alone, each way, before one
+//!    changes.
 //!
 //! Seed 42 is fixed throughout: the same unit draws, scaled by the σ's.
 //!
