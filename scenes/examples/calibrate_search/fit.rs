@@ -15,6 +15,7 @@ use springs_scenes::outliers::{FalseClosure, KernelScope};
 use nalgebra::{DMatrix, DVector};
 
 use crate::claims::w15_1_failures;
+use crate::noise::structural;
 use crate::params::{params, Kind, Param};
 use crate::save;
 
@@ -24,79 +25,86 @@ fn incidence(c: &ApartmentConfig) -> Option<Vec<(usize, usize)>> {
     Some(sim.sightings.iter().map(|s| (s.pose, s.landmark)).collect())
 }
 
-/// A row the fit pulls on: calibrated, not structural, not one the
-/// chapter contradicts.
-fn fitted(n: &ChapterNumber) -> bool {
-    if let Ok(only) = std::env::var("CALIBRATE_ROWS") {
-        return only.split(',').any(|w| n.name.starts_with(w.trim()));
+/// What a run fits, read once from the environment.
+struct Options {
+    /// `CALIBRATE_ROWS=a,b`: only the rows whose names start so.
+    rows: Option<Vec<String>>,
+    /// `CALIBRATE_BAND`: a row inside ±band of the chapter's costs nothing
+    /// (default 0.02, inside the 3 % every row must meet).
+    band: f64,
+    /// `CALIBRATE_FIT=noise`: the actual σ's alone.
+    noise_only: bool,
+    /// `CALIBRATE_CLAIMS=0` lets a step break w15.1's claims (to see what
+    /// the rows alone allow).
+    claims: bool,
+}
+
+impl Options {
+    fn from_env() -> Self {
+        let var = |name| std::env::var(name).ok();
+        Options {
+            rows: var("CALIBRATE_ROWS")
+                .map(|only| only.split(',').map(|w| w.trim().to_string()).collect()),
+            band: var("CALIBRATE_BAND")
+                .and_then(|v| v.parse().ok())
+                .unwrap_or(0.02),
+            noise_only: var("CALIBRATE_FIT").is_some_and(|v| v == "noise"),
+            claims: var("CALIBRATE_CLAIMS").is_none_or(|v| v != "0"),
+        }
     }
-    !(n.exact
-        || n.note.is_some()
-        || n.name.contains("nnz")
-        || n.name.contains("fill")
-        || n.name.contains("flops")
-        || n.name == "LM steps"
-        || n.name.contains("pose 0"))
-}
 
-/// `CALIBRATE_BAND`: a row inside ±band of the chapter's costs nothing
-/// (default 0.02, inside the 3 % every row must meet).
-fn band() -> f64 {
-    std::env::var("CALIBRATE_BAND")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(0.02)
-}
-
-/// Each fitted row's log-ratio past the band (0 inside it), or `None`
-/// when the solve fails or LM does not take the chapter's 7 steps.
-fn residuals(c: &ApartmentConfig) -> Option<(Vec<f64>, Vec<String>)> {
-    let rows = apartment_numbers(
-        c,
-        DEFAULT_SEED,
-        &FalseClosure::default(),
-        KernelScope::LoopClosures,
-    )
-    .ok()?;
-    let steps = rows.iter().find(|n| n.name == "LM steps")?;
-    if steps.ours != steps.chapter {
-        return None;
+    /// A row the fit pulls on: calibrated, not structural, not one the
+    /// chapter contradicts (or one `rows` names).
+    fn fits(&self, n: &ChapterNumber) -> bool {
+        if let Some(only) = &self.rows {
+            return only.iter().any(|w| n.name.starts_with(w.as_str()));
+        }
+        !(n.exact
+            || n.note.is_some()
+            || structural(n)
+            || n.name == "LM steps"
+            || n.name.contains("pose 0"))
     }
-    let t = band().ln_1p();
-    let mut r = Vec::new();
-    let mut names = Vec::new();
-    for n in rows.iter().filter(|n| fitted(n)) {
-        let l = n.ratio().filter(|r| *r > 0.0)?.ln();
-        r.push(l.signum() * (l.abs() - t).max(0.0));
-        names.push(n.name.clone());
+
+    /// Each fitted row's log-ratio past the band (0 inside it), or `None`
+    /// when the solve fails or LM does not take the chapter's 7 steps.
+    fn residuals(&self, c: &ApartmentConfig) -> Option<(Vec<f64>, Vec<String>)> {
+        let rows = apartment_numbers(
+            c,
+            DEFAULT_SEED,
+            &FalseClosure::default(),
+            KernelScope::LoopClosures,
+        )
+        .ok()?;
+        let steps = rows.iter().find(|n| n.name == "LM steps")?;
+        if steps.ours != steps.chapter {
+            return None;
+        }
+        let t = self.band.ln_1p();
+        let mut r = Vec::new();
+        let mut names = Vec::new();
+        for n in rows.iter().filter(|n| self.fits(n)) {
+            let l = n.ratio().filter(|r| *r > 0.0)?.ln();
+            r.push(l.signum() * (l.abs() - t).max(0.0));
+            names.push(n.name.clone());
+        }
+        Some((r, names))
     }
-    Some((r, names))
-}
 
-/// The parameters the rows depend on smoothly: not the ones that only say
-/// what is visible (reach, range, field of view, side, aperture).
-fn smooth_params() -> Vec<Param> {
-    params()
-        .into_iter()
-        .filter(|p| match p.kind {
-            Kind::Geometry | Kind::Place => {
-                !noise_only() && !matches!(p.name.as_str(), "max_range" | "half_fov")
-            }
-            Kind::Noise => true,
-            Kind::Reach | Kind::Side | Kind::Aperture => false,
-        })
-        .collect()
-}
-
-/// `CALIBRATE_FIT=noise` fits the actual σ's alone.
-fn noise_only() -> bool {
-    std::env::var("CALIBRATE_FIT").is_ok_and(|v| v == "noise")
-}
-
-/// `CALIBRATE_CLAIMS=0` lets a step break w15.1's claims (to see what
-/// the rows alone allow).
-fn with_claims() -> bool {
-    std::env::var("CALIBRATE_CLAIMS").map_or(true, |v| v != "0")
+    /// The parameters the rows depend on smoothly: not the ones that only
+    /// say what is visible (reach, range, field of view, side, aperture).
+    fn params(&self) -> Vec<Param> {
+        params()
+            .into_iter()
+            .filter(|p| match p.kind {
+                Kind::Geometry | Kind::Place => {
+                    !self.noise_only && !matches!(p.name.as_str(), "max_range" | "half_fov")
+                }
+                Kind::Noise => true,
+                Kind::Reach | Kind::Side | Kind::Aperture => false,
+            })
+            .collect()
+    }
 }
 
 fn cost(r: &[f64]) -> f64 {
@@ -116,7 +124,9 @@ fn moved(c: &ApartmentConfig, ps: &[Param], u: &DVector<f64>) -> ApartmentConfig
 /// Stage 3 from `start`: up to `iterations` LM steps over the smooth
 /// parameters, keeping every sighting and w15.1's claims.
 pub fn fit_stage(start: ApartmentConfig, iterations: usize) -> ApartmentConfig {
-    let ps = smooth_params();
+    let options = Options::from_env();
+    let residuals = |c: &ApartmentConfig| options.residuals(c);
+    let ps = options.params();
     let Some(signature) = incidence(&start) else {
         println!("stage 3: the start does not simulate");
         return start;
@@ -141,7 +151,7 @@ pub fn fit_stage(start: ApartmentConfig, iterations: usize) -> ApartmentConfig {
         // Forward differences, backward where the forward step changes a
         // sighting; a parameter that cannot move either way sits out.
         let mut jac = DMatrix::zeros(r.len(), ps.len());
-        for (i, _) in ps.iter().enumerate() {
+        for i in 0..ps.len() {
             for s in [h, -h] {
                 let mut u = DVector::zeros(ps.len());
                 u[i] = s;
@@ -159,8 +169,8 @@ pub fn fit_stage(start: ApartmentConfig, iterations: usize) -> ApartmentConfig {
         }
         if it == 1 {
             // Which parameters the rows answer to (0: every step of it,
-            // either way, changes a sighting).
-            // and how far each can go alone, either way, keeping them.
+            // either way, changes a sighting), and how far each can go
+            // alone, either way, keeping every sighting.
             for (i, p) in ps.iter().enumerate() {
                 let room = |sign: f64| {
                     let mut ok = 0.0;
@@ -203,7 +213,7 @@ pub fn fit_stage(start: ApartmentConfig, iterations: usize) -> ApartmentConfig {
                 .flatten()
                 .filter(|(rc, _)| cost(rc) < cost(&r));
             match candidate {
-                Some((rc, _)) if !with_claims() || w15_1_failures(&c) <= claims => {
+                Some((rc, _)) if !options.claims || w15_1_failures(&c) <= claims => {
                     best = c;
                     r = rc;
                     lambda = (lambda / 3.0).max(1e-6);
@@ -217,7 +227,7 @@ pub fn fit_stage(start: ApartmentConfig, iterations: usize) -> ApartmentConfig {
         println!(
             "  {it:>3}: cost {:.6}, {outside} rows outside ±{:.0} %, λ {lambda:.1e}",
             cost(&r),
-            100.0 * band()
+            100.0 * options.band
         );
         save(&best);
         if !improved || cost(&r) == 0.0 {

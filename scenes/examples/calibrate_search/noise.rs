@@ -25,6 +25,11 @@ pub fn row_loss(n: &ChapterNumber) -> f64 {
     }
 }
 
+/// A row of the ordering table: stage 1's, scored without a solve.
+pub fn structural(n: &ChapterNumber) -> bool {
+    n.name.contains("nnz") || n.name.contains("fill") || n.name.contains("flops")
+}
+
 /// Stage 2's loss, and the row that sets it.
 pub fn noise_loss(config: &ApartmentConfig, check_w15_1: bool) -> (f64, String) {
     let Ok(rows) = apartment_numbers(
@@ -42,8 +47,7 @@ pub fn noise_loss(config: &ApartmentConfig, check_w15_1: bool) -> (f64, String) 
             steps_off = (n.ours - n.chapter).abs();
             continue;
         }
-        // The structural rows are stage 1's.
-        if n.name.contains("nnz") || n.name.contains("fill") || n.name.contains("flops") {
+        if structural(n) {
             continue;
         }
         let l = row_loss(n);
