@@ -1,13 +1,14 @@
 //! One bad spring: a false loop closure, injected into a simulated scene.
 //!
 //! Place recognition that confuses two places reports that pose j, seen
-//! from pose i, is somewhere it is not — in the Apartment, a spot in room C
-//! (x26) mistaken for home (x0), half the route of evidence apart. The lie is built from
-//! the truth: the true relative pose `xᵢ⁻¹ xⱼ`, with its translation pushed
-//! `error` metres back along pose i's heading,
+//! from pose i, is somewhere it is not — in the Apartment, a spot in room
+//! C's north-east (x31) mistaken for one by home (x2), half the route of
+//! evidence apart. The lie is built from the truth: the true relative pose
+//! `xᵢ⁻¹ xⱼ`, with its translation pushed `error` metres towards
+//! `direction` φ in pose i's frame,
 //!
 //! ```text
-//! xᵢ⁻¹ xⱼ = (tᵢⱼ, θᵢⱼ)   ⇒   δ_false = (tᵢⱼ − (error, 0), θᵢⱼ)      in i's frame
+//! xᵢ⁻¹ xⱼ = (tᵢⱼ, θᵢⱼ)   ⇒   δ_false = (tᵢⱼ + error·(cos φ, sin φ), θᵢⱼ)      in i's frame
 //! ```
 //!
 //! and added as a between factor with the loop-closure σ. Its residual at
@@ -44,18 +45,21 @@
 //!   so its clean map (0.199) is not the L2 one (0.202). "Clean" for a back
 //!   end is that back end on the graph without the false closure.
 //!
-//! The lie points back along x0's heading (an earlier calibration chose
-//! the direction: forward, GM was trapped only above 1.7 m, past the
-//! chapter's 1.6).
+//! Which two poses and which way the lie points are calibrated
+//! (`examples/calibrate_search`, `closure`: every pair at every direction,
+//! scored on the chapter's robustness table, then w15.1's claims): x2 to
+//! x31, 340° — ahead along x2's heading and a little to its right.
 //!
 //! ```
 //! use springs_scenes::apartment::apartment;
-//! use springs_scenes::outliers::{inject_false_closure, set_false_closure_error, FalseClosure};
+//! use springs_scenes::outliers::{
+//!     inject_false_closure, set_false_closure_error, FalseClosure, DEFAULT_DIRECTION,
+//! };
 //! let mut scene = apartment(42);
 //! let k = inject_false_closure(&mut scene, &FalseClosure::default()).unwrap();
 //! let truth = scene.truth.clone().unwrap();
 //! assert!((scene.graph().factors()[k].error(&truth) - 32.0).abs() < 1e-6);
-//! set_false_closure_error(&mut scene, 0.5).unwrap();
+//! set_false_closure_error(&mut scene, 0.5, DEFAULT_DIRECTION).unwrap();
 //! assert!((scene.graph().factors()[k].error(&truth) - 10.0).abs() < 1e-6);
 //! ```
 
@@ -70,28 +74,38 @@ use crate::scene::{FactorKind, Scene, SceneError};
 /// The chapter's lie, in metres.
 pub const DEFAULT_LIE: f64 = 1.6;
 
+/// Which way the Apartment's lie pushes, radians in the first pose's frame:
+/// 340°, ahead of x2 and a little to its right (calibrated with the poses,
+/// see [`FalseClosure::default`]).
+pub const DEFAULT_DIRECTION: f64 = 340.0 * std::f64::consts::PI / 180.0;
+
 /// Which poses the false closure joins, how big its lie is, and the σ it
 /// claims.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FalseClosure {
     pub from: usize,
     pub to: usize,
-    /// Metres the reported position of `to` is displaced, along `from`'s heading.
+    /// Metres the reported position of `to` is displaced.
     pub error: f64,
+    /// Which way it is displaced, radians in `from`'s frame (0: ahead
+    /// along `from`'s heading, π: back along it).
+    pub direction: f64,
     pub sigma: f64,
     pub kernel: Kernel,
 }
 
 impl Default for FalseClosure {
-    /// The Apartment's: x0, home, confused with x26 in room C, 1.6 m out,
-    /// σ 0.05 like the true loop closure. (Which two poses is calibrated:
-    /// `examples/calibrate_search` (`closure`) scores every pair on the
-    /// chapter's robustness table.)
+    /// The Apartment's: x2, by home, confused with x31 in room C, 1.6 m
+    /// out towards [`DEFAULT_DIRECTION`], σ 0.05 like the true loop
+    /// closure. (Which two poses and which way are calibrated:
+    /// `examples/calibrate_search` (`closure`) scores every pair at every
+    /// direction on the chapter's robustness table.)
     fn default() -> Self {
         FalseClosure {
-            from: 0,
-            to: 26,
+            from: 2,
+            to: 31,
             error: DEFAULT_LIE,
+            direction: DEFAULT_DIRECTION,
             sigma: 0.05,
             kernel: Kernel::L2,
         }
@@ -143,13 +157,17 @@ impl fmt::Display for OutlierError {
 impl std::error::Error for OutlierError {}
 
 /// The lie: the true `xᵢ⁻¹ xⱼ` with its translation moved `error` metres
-/// back along x in i's frame.
-fn lie(scene: &Scene, from: usize, to: usize, error: f64) -> Result<[f64; 3], OutlierError> {
-    if !error.is_finite() {
-        return Err(OutlierError::BadNumber {
-            what: "error",
-            value: error,
-        });
+/// towards `direction` in i's frame.
+fn lie(
+    scene: &Scene,
+    (from, to): (usize, usize),
+    error: f64,
+    direction: f64,
+) -> Result<[f64; 3], OutlierError> {
+    for (what, value) in [("error", error), ("direction", direction)] {
+        if !value.is_finite() {
+            return Err(OutlierError::BadNumber { what, value });
+        }
     }
     let truth = scene
         .truth
@@ -165,12 +183,13 @@ fn lie(scene: &Scene, from: usize, to: usize, error: f64) -> Result<[f64; 3], Ou
         return Err(OutlierError::SamePose { pose: from });
     }
     let d: Se2 = truth.poses[from].inverse().compose(&truth.poses[to]);
-    Ok([d.x() - error, d.y(), d.theta()])
+    let (sin, cos) = direction.sin_cos();
+    Ok([d.x() + error * cos, d.y() + error * sin, d.theta()])
 }
 
 /// Adds the false closure to `scene` and returns its factor index.
 pub fn inject_false_closure(scene: &mut Scene, spec: &FalseClosure) -> Result<usize, OutlierError> {
-    let delta = lie(scene, spec.from, spec.to, spec.error)?;
+    let delta = lie(scene, (spec.from, spec.to), spec.error, spec.direction)?;
     let noise = Noise::isotropic(spec.sigma).map_err(|_| OutlierError::BadNumber {
         what: "sigma",
         value: spec.sigma,
@@ -190,14 +209,19 @@ pub fn false_closure(scene: &Scene) -> Option<usize> {
         .copied()
 }
 
-/// Changes the false closure's lie to `metres` without touching its keys.
-pub fn set_false_closure_error(scene: &mut Scene, metres: f64) -> Result<(), OutlierError> {
+/// Changes the false closure's lie to `metres` towards `direction` (as
+/// [`FalseClosure`]'s) without touching its keys.
+pub fn set_false_closure_error(
+    scene: &mut Scene,
+    metres: f64,
+    direction: f64,
+) -> Result<(), OutlierError> {
     let k = false_closure(scene).ok_or(OutlierError::NoFalseClosure)?;
     let (from, to) = match scene.graph().factor(k).map(|f| &f.model) {
         Some(FactorModel::Between(b)) => b.poses(),
         _ => return Err(OutlierError::NoFalseClosure),
     };
-    let [x, y, t] = lie(scene, from, to, metres)?;
+    let [x, y, t] = lie(scene, (from, to), metres, direction)?;
     if let Some(FactorModel::Between(b)) = scene.factor_mut(k).map(|f| &mut f.model) {
         b.delta = Se2::new(x, y, t);
     }

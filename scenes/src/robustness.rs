@@ -43,22 +43,16 @@ pub enum SolveFrom {
     BadStart,
 }
 
-/// RMSE of LM with `kernel` on every factor, from `from`, with the false
-/// closure lying `lie` metres (`None`: no false closure, the clean graph).
+/// RMSE of LM with `kernel` on every factor, from `from`, with `closure`
+/// (`None`: no false closure, the clean graph).
 pub fn rmse(
     scene: &Scene,
     kernel: Kernel,
-    lie: Option<f64>,
+    closure: Option<&FalseClosure>,
     from: SolveFrom,
 ) -> Result<f64, ChapterError> {
-    let graph = match lie {
-        Some(error) => {
-            let spec = FalseClosure {
-                error,
-                ..FalseClosure::default()
-            };
-            with_false_closure(scene, &spec, kernel, KernelScope::All)?.0
-        }
+    let graph = match closure {
+        Some(spec) => with_false_closure(scene, spec, kernel, KernelScope::All)?.0,
         None => {
             let mut clean = scene.clone();
             clean.set_kernel(kernel);
@@ -76,9 +70,11 @@ pub fn rmse(
 
 /// The first slider position (0, 0.1, …, [`MAX_LIE`]) at which `kernel`
 /// from `from` has an RMSE at least twice its clean one, with that RMSE
-/// and the clean one; `None` if it never does.
+/// and the clean one; `None` if it never does. The slider dials the lie of
+/// `closure` (its poses and direction stay).
 pub fn first_doubling(
     scene: &Scene,
+    closure: &FalseClosure,
     kernel: Kernel,
     from: SolveFrom,
 ) -> Result<Option<Doubling>, ChapterError> {
@@ -86,7 +82,11 @@ pub fn first_doubling(
     let steps = (MAX_LIE / LIE_STEP).round() as usize;
     for i in 0..=steps {
         let lie = i as f64 * LIE_STEP;
-        let r = rmse(scene, kernel, Some(lie), from)?;
+        let spec = FalseClosure {
+            error: lie,
+            ..closure.clone()
+        };
+        let r = rmse(scene, kernel, Some(&spec), from)?;
         if r >= 2.0 * clean {
             return Ok(Some(Doubling {
                 lie,
@@ -138,8 +138,19 @@ impl fmt::Display for Exercise5 {
 pub fn exercise_5(seed: u64) -> Result<Exercise5, ChapterError> {
     let scene = ApartmentConfig::default().build(seed)?;
     let one = |k: Result<Kernel, _>| k.expect("1 is a valid kernel scale");
+    let closure = FalseClosure::default();
     Ok(Exercise5 {
-        huber: first_doubling(&scene, one(Kernel::huber(1.0)), SolveFrom::DeadReckoning)?,
-        gm: first_doubling(&scene, one(Kernel::geman_mcclure(1.0)), SolveFrom::BadStart)?,
+        huber: first_doubling(
+            &scene,
+            &closure,
+            one(Kernel::huber(1.0)),
+            SolveFrom::DeadReckoning,
+        )?,
+        gm: first_doubling(
+            &scene,
+            &closure,
+            one(Kernel::geman_mcclure(1.0)),
+            SolveFrom::BadStart,
+        )?,
     })
 }

@@ -5,6 +5,7 @@ use springs_scenes::apartment::{apartment, initial_estimate, Start, DEFAULT_SEED
 use springs_scenes::chapter::{smooth, table_kernels};
 use springs_scenes::outliers::{
     false_closure, inject_false_closure, set_false_closure_error, with_false_closure, FalseClosure,
+    DEFAULT_DIRECTION,
     KernelScope, OutlierError, DEFAULT_LIE,
 };
 use springs_scenes::scene::{FactorKind, SceneError};
@@ -20,15 +21,55 @@ fn the_lie_is_its_size_in_sigmas_at_the_truth() {
     assert_eq!(k, 232, "appended after the 232 factors of the clean graph");
     assert_eq!(false_closure(&s), Some(k));
     assert_eq!(s.factors()[k].kind, FactorKind::FalseLoopClosure);
-    assert_eq!(s.factors()[k].label, "false loop closure x0–x26");
+    assert_eq!(s.factors()[k].label, "false loop closure x2–x31");
     let truth = s.truth.clone().unwrap();
     let e = s.graph().factors()[k].error(&truth);
     assert!((e - DEFAULT_LIE / 0.05).abs() < 1e-9, "{e}");
     for metres in [0.0, 0.3, 2.5, -1.0] {
-        set_false_closure_error(&mut s, metres).unwrap();
+        set_false_closure_error(&mut s, metres, DEFAULT_DIRECTION).unwrap();
         let e = s.graph().factors()[k].error(&truth);
         assert!((e - metres.abs() / 0.05).abs() < 1e-9, "{metres}: {e}");
     }
+}
+
+#[test]
+fn the_lie_points_where_it_is_told() {
+    use springs_solver::geometry::LieGroup;
+    use springs_solver::FactorModel;
+    let clean = apartment(DEFAULT_SEED);
+    let truth = clean.truth.clone().unwrap();
+    for direction in [0.0, 1.0, -2.0, DEFAULT_DIRECTION] {
+        let mut s = clean.clone();
+        let spec = FalseClosure {
+            direction,
+            ..FalseClosure::default()
+        };
+        let k = inject_false_closure(&mut s, &spec).unwrap();
+        let Some(FactorModel::Between(b)) = s.graph().factor(k).map(|f| &f.model) else {
+            panic!("the false closure is a between factor");
+        };
+        let d = truth.poses[spec.from]
+            .inverse()
+            .compose(&truth.poses[spec.to]);
+        let push = (b.delta.x() - d.x(), b.delta.y() - d.y());
+        assert!((push.0 - DEFAULT_LIE * direction.cos()).abs() < 1e-12, "{direction}");
+        assert!((push.1 - DEFAULT_LIE * direction.sin()).abs() < 1e-12, "{direction}");
+        assert!((b.delta.theta() - d.theta()).abs() < 1e-12);
+        assert!((s.graph().factors()[k].error(&truth) - DEFAULT_LIE / 0.05).abs() < 1e-9);
+    }
+    let mut s = clean.clone();
+    let nan = FalseClosure {
+        direction: f64::NAN,
+        ..FalseClosure::default()
+    };
+    assert!(matches!(
+        inject_false_closure(&mut s, &nan),
+        Err(OutlierError::BadNumber {
+            what: "direction",
+            ..
+        })
+    ));
+    assert_eq!(s.graph().len(), clean.graph().len(), "nothing was added");
 }
 
 #[test]
@@ -40,7 +81,7 @@ fn changing_the_lie_keeps_the_workspace() {
         .unwrap()
         .run(s.graph(), &mut ws)
         .unwrap();
-    set_false_closure_error(&mut s, 0.4).unwrap();
+    set_false_closure_error(&mut s, 0.4, DEFAULT_DIRECTION).unwrap();
     assert!(ws.matches(s.graph(), &s.initial));
     let second =
         LevenbergMarquardt::new(s.graph(), &mut ws, s.initial.clone(), LmConfig::default())
@@ -59,7 +100,7 @@ fn changing_the_lie_keeps_the_workspace() {
 fn bad_requests_are_refused() {
     let mut s = apartment(0);
     assert_eq!(
-        set_false_closure_error(&mut s, 1.0),
+        set_false_closure_error(&mut s, 1.0, DEFAULT_DIRECTION),
         Err(OutlierError::NoFalseClosure)
     );
     let spec = |from, to| FalseClosure {
@@ -107,7 +148,7 @@ fn bad_requests_are_refused() {
     );
     inject_false_closure(&mut s, &FalseClosure::default()).unwrap();
     assert!(matches!(
-        set_false_closure_error(&mut s, f64::INFINITY),
+        set_false_closure_error(&mut s, f64::INFINITY, DEFAULT_DIRECTION),
         Err(OutlierError::BadNumber { .. })
     ));
     assert!(!OutlierError::NoFalseClosure.to_string().is_empty());

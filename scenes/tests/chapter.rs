@@ -22,9 +22,8 @@ const NOT_YET: &[&str] = &[
     "worst factor (σ)",
     "room C poses move (m, mean)",
     "landmarks-first: flops",
-    "robustness L2 (closures robust): RMSE (m)",
     "robustness L2 (closures robust): false factor residual (σ)",
-    "robustness Cauchy (closures robust): RMSE (m)",
+    "robustness Huber (closures robust): RMSE (m)",
 ];
 
 #[test]

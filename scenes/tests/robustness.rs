@@ -18,8 +18,8 @@ fn gm() -> Kernel {
 #[test]
 fn huber_does_not_care_where_it_starts() {
     let scene = apartment(DEFAULT_SEED);
-    let a = rmse(&scene, huber(), Some(DEFAULT_LIE), SolveFrom::DeadReckoning).unwrap();
-    let b = rmse(&scene, huber(), Some(DEFAULT_LIE), SolveFrom::BadStart).unwrap();
+    let a = rmse(&scene, huber(), Some(&FalseClosure::default()), SolveFrom::DeadReckoning).unwrap();
+    let b = rmse(&scene, huber(), Some(&FalseClosure::default()), SolveFrom::BadStart).unwrap();
     assert!((a - b).abs() < 0.01 * a, "{a} vs {b}");
 }
 
@@ -27,8 +27,8 @@ fn huber_does_not_care_where_it_starts() {
 fn geman_mcclure_rejects_the_lie_from_dead_reckoning_but_not_from_the_bad_start() {
     let scene = apartment(DEFAULT_SEED);
     let clean = rmse(&scene, gm(), None, SolveFrom::DeadReckoning).unwrap();
-    let a = rmse(&scene, gm(), Some(DEFAULT_LIE), SolveFrom::DeadReckoning).unwrap();
-    let b = rmse(&scene, gm(), Some(DEFAULT_LIE), SolveFrom::BadStart).unwrap();
+    let a = rmse(&scene, gm(), Some(&FalseClosure::default()), SolveFrom::DeadReckoning).unwrap();
+    let b = rmse(&scene, gm(), Some(&FalseClosure::default()), SolveFrom::BadStart).unwrap();
     assert!((a - clean).abs() < 0.1 * clean, "{a} vs clean {clean}");
     assert!(b >= 2.0 * clean, "{b} vs clean {clean}");
 }
@@ -40,9 +40,11 @@ fn the_bad_start_believes_the_lie_and_is_dead_reckoning_without_one() {
     assert_eq!(initial_estimate(&scene, Start::Relocalized).unwrap(), dr);
     let k = inject_false_closure(&mut scene, &FalseClosure::default()).unwrap();
     let bad = initial_estimate(&scene, Start::Relocalized).unwrap();
-    // The false closure holds exactly; everything before x26 is dead reckoning.
+    // The false closure holds exactly; everything before its later pose is
+    // dead reckoning.
+    let to = FalseClosure::default().to;
     assert!(scene.graph().factors()[k].error(&bad) < 1e-9);
-    assert_eq!(bad.poses[..26], dr.poses[..26]);
+    assert_eq!(bad.poses[..to], dr.poses[..to]);
     assert!(scene.graph().factors()[k].error(&dr) > 10.0);
 }
 
@@ -66,7 +68,7 @@ fn exercise_5_has_answers_inside_the_slider() {
     // From dead reckoning GM never fails.
     let scene = apartment(DEFAULT_SEED);
     assert_eq!(
-        first_doubling(&scene, gm(), SolveFrom::DeadReckoning).unwrap(),
+        first_doubling(&scene, &FalseClosure::default(), gm(), SolveFrom::DeadReckoning).unwrap(),
         None
     );
 }

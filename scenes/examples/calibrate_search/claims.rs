@@ -12,7 +12,9 @@ use springs_solver::Kernel;
 /// 10 % of its clean map from dead reckoning and at least twice it from
 /// the bad start; GNC-GM and DCS within 10 % of their own clean maps from
 /// both starts (GNC-GM at every outlying lie of exercise 5's table).
-pub fn w15_1_failures(config: &ApartmentConfig) -> f64 {
+///
+/// `closure` is the false closure w15.1 injects (its lie is dialled).
+pub fn w15_1_failures(config: &ApartmentConfig, closure: &FalseClosure) -> f64 {
     let Ok(scene) = config.build(DEFAULT_SEED) else {
         return 10.0;
     };
@@ -23,7 +25,10 @@ pub fn w15_1_failures(config: &ApartmentConfig) -> f64 {
     ) else {
         return 10.0;
     };
-    let lie = Some(DEFAULT_LIE);
+    let lie = Some(&FalseClosure {
+        error: DEFAULT_LIE,
+        ..closure.clone()
+    });
     let run = |k, lie, from| rmse(&scene, k, lie, from).unwrap_or(f64::NAN);
     let mut fails = 0.0;
     // NaN (a failed solve) counts as a failure: `holds` is false for it.
@@ -56,7 +61,7 @@ pub fn w15_1_failures(config: &ApartmentConfig) -> f64 {
     for error in GNC_LIES {
         let closure = FalseClosure {
             error,
-            ..FalseClosure::default()
+            ..closure.clone()
         };
         let (a, b) = with_false_closure(&scene, &closure, gm, KernelScope::All)
             .ok()

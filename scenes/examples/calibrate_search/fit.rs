@@ -136,7 +136,7 @@ pub fn fit_stage(start: ApartmentConfig, iterations: usize) -> ApartmentConfig {
         println!("stage 3: the start does not take 7 LM steps");
         return start;
     };
-    let claims = w15_1_failures(&start);
+    let claims = w15_1_failures(&start, &FalseClosure::default());
     let base = ApartmentConfig::default();
     let mut best = start;
     let mut lambda = 1e-2;
@@ -213,7 +213,7 @@ pub fn fit_stage(start: ApartmentConfig, iterations: usize) -> ApartmentConfig {
                 .flatten()
                 .filter(|(rc, _)| cost(rc) < cost(&r));
             match candidate {
-                Some((rc, _)) if !options.claims || w15_1_failures(&c) <= claims => {
+                Some((rc, _)) if !options.claims || w15_1_failures(&c, &FalseClosure::default()) <= claims => {
                     best = c;
                     r = rc;
                     lambda = (lambda / 3.0).max(1e-6);

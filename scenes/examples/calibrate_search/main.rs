@@ -151,7 +151,7 @@ fn main() {
     let (loss, why) = noise::noise_loss(&best, true);
     println!(
         "stage 2's loss {loss:.5} (worst: {why}); w15.1's claims failing: {}",
-        claims::w15_1_failures(&best)
+        claims::w15_1_failures(&best, &FalseClosure::default())
     );
     if let Ok(rows) = apartment_numbers(
         &best,

@@ -66,7 +66,7 @@ pub fn noise_loss(config: &ApartmentConfig, check_w15_1: bool) -> (f64, String) 
     // w15.1's claims are worth checking only near the goal (they cost a
     // few solves more).
     if check_w15_1 {
-        loss += w15_1_failures(config);
+        loss += w15_1_failures(config, &FalseClosure::default());
     }
     (loss, worst.1)
 }

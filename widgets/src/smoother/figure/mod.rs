@@ -26,8 +26,8 @@
 //!   spring off, as it would a slipping wheel's.
 //! * **The bad start is the front end that believed the lie**: dead
 //!   reckoning, relocalized through the false closure when the robot
-//!   reaches x26. It is self-consistent with the lie everywhere but at the
-//!   tear into x26 and the true closure home, and it is dead reckoning when
+//!   reaches x31. It is self-consistent with the lie everywhere but at the
+//!   tear into x31 and the true closure home, and it is dead reckoning when
 //!   no lie is injected. It traps Geman–McClure only once the lie is big
 //!   enough, which is what exercise 5 asks the reader to find (a start
 //!   that is merely bad, turns over-reported by a further 80 %, does not
