@@ -38,7 +38,7 @@
 //!   the stretch. Wheels slip too, so the odometry is guarded.
 //! * With the kernel on every factor, from the relocalized start, Huber
 //!   (convex) lands where it lands from dead reckoning; Geman–McClure
-//!   keeps the tear open and the lie in, and fails from about 1.3 m of lie;
+//!   keeps the tear open and the lie in, and fails from about 1.4 m of lie;
 //!   graduated non-convexity, whose first stage is least squares, does not
 //!   care where it starts.
 //! * The bill: GM(1) on every factor also discounts honest 1–3σ residuals,

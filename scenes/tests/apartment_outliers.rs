@@ -5,8 +5,7 @@ use springs_scenes::apartment::{apartment, initial_estimate, Start, DEFAULT_SEED
 use springs_scenes::chapter::{smooth, table_kernels};
 use springs_scenes::outliers::{
     false_closure, inject_false_closure, set_false_closure_error, with_false_closure, FalseClosure,
-    DEFAULT_DIRECTION,
-    KernelScope, OutlierError, DEFAULT_LIE,
+    KernelScope, OutlierError, DEFAULT_DIRECTION, DEFAULT_LIE,
 };
 use springs_scenes::scene::{FactorKind, SceneError};
 use springs_solver::optimizer::TrialMethod;
@@ -52,8 +51,14 @@ fn the_lie_points_where_it_is_told() {
             .inverse()
             .compose(&truth.poses[spec.to]);
         let push = (b.delta.x() - d.x(), b.delta.y() - d.y());
-        assert!((push.0 - DEFAULT_LIE * direction.cos()).abs() < 1e-12, "{direction}");
-        assert!((push.1 - DEFAULT_LIE * direction.sin()).abs() < 1e-12, "{direction}");
+        assert!(
+            (push.0 - DEFAULT_LIE * direction.cos()).abs() < 1e-12,
+            "{direction}"
+        );
+        assert!(
+            (push.1 - DEFAULT_LIE * direction.sin()).abs() < 1e-12,
+            "{direction}"
+        );
         assert!((b.delta.theta() - d.theta()).abs() < 1e-12);
         assert!((s.graph().factors()[k].error(&truth) - DEFAULT_LIE / 0.05).abs() < 1e-9);
     }

@@ -18,8 +18,20 @@ fn gm() -> Kernel {
 #[test]
 fn huber_does_not_care_where_it_starts() {
     let scene = apartment(DEFAULT_SEED);
-    let a = rmse(&scene, huber(), Some(&FalseClosure::default()), SolveFrom::DeadReckoning).unwrap();
-    let b = rmse(&scene, huber(), Some(&FalseClosure::default()), SolveFrom::BadStart).unwrap();
+    let a = rmse(
+        &scene,
+        huber(),
+        Some(&FalseClosure::default()),
+        SolveFrom::DeadReckoning,
+    )
+    .unwrap();
+    let b = rmse(
+        &scene,
+        huber(),
+        Some(&FalseClosure::default()),
+        SolveFrom::BadStart,
+    )
+    .unwrap();
     assert!((a - b).abs() < 0.01 * a, "{a} vs {b}");
 }
 
@@ -27,8 +39,20 @@ fn huber_does_not_care_where_it_starts() {
 fn geman_mcclure_rejects_the_lie_from_dead_reckoning_but_not_from_the_bad_start() {
     let scene = apartment(DEFAULT_SEED);
     let clean = rmse(&scene, gm(), None, SolveFrom::DeadReckoning).unwrap();
-    let a = rmse(&scene, gm(), Some(&FalseClosure::default()), SolveFrom::DeadReckoning).unwrap();
-    let b = rmse(&scene, gm(), Some(&FalseClosure::default()), SolveFrom::BadStart).unwrap();
+    let a = rmse(
+        &scene,
+        gm(),
+        Some(&FalseClosure::default()),
+        SolveFrom::DeadReckoning,
+    )
+    .unwrap();
+    let b = rmse(
+        &scene,
+        gm(),
+        Some(&FalseClosure::default()),
+        SolveFrom::BadStart,
+    )
+    .unwrap();
     assert!((a - clean).abs() < 0.1 * clean, "{a} vs clean {clean}");
     assert!(b >= 2.0 * clean, "{b} vs clean {clean}");
 }
@@ -68,7 +92,13 @@ fn exercise_5_has_answers_inside_the_slider() {
     // From dead reckoning GM never fails.
     let scene = apartment(DEFAULT_SEED);
     assert_eq!(
-        first_doubling(&scene, &FalseClosure::default(), gm(), SolveFrom::DeadReckoning).unwrap(),
+        first_doubling(
+            &scene,
+            &FalseClosure::default(),
+            gm(),
+            SolveFrom::DeadReckoning
+        )
+        .unwrap(),
         None
     );
 }

@@ -7,10 +7,9 @@
 // Cartesian Jacobian (scenes' g2o export): exact at the measurement, first
 // order away from it, so J read back is near the figure's, not equal
 // (seed 42, at the estimate: 117.43 against 114.24, 2.8 %; with the false
-// closure, whose pull leaves the sightings further from their
-// measurements, 177.18 against 168.10, 5.4 %: the sensor reaches 27 m,
-// and the farther the reflector the more first order misses; each run
-// prints its own as a diagnostic).
+// closure 180.73 against 181.38, 0.4 %: the sensor reaches 27 m, and the
+// farther the reflector the more first order misses, here and there in
+// either direction; each run prints its own as a diagnostic).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { load } from './pkg.mjs';

@@ -155,7 +155,7 @@ export class SpringsSmoother extends SpringsFigure {
    * The bad-start row, solved once the first frame is on screen: nothing
    * drawn depends on it (it is the second row of tiles), and it is about
    * half of the construction's solving (7 LM trials of 14 at first; with the
-   * lie, Geman–McClure takes 35 and 35, GNC-GM 188 and 187), so the reader gets
+   * lie, Geman–McClure takes 37 and 25, GNC-GM 174 and 174), so the reader gets
    * the figure first. Until then its tiles read "solving…";
    * a setting change meanwhile solves both rows itself. Resolves once done:
    * the next figure's turn waits for it.

@@ -25,8 +25,7 @@ struct Scored {
 
 /// The false closure's robustness rows under `config`: excess and flags.
 fn score(config: &ApartmentConfig, closure: FalseClosure) -> Option<Scored> {
-    let rows =
-        apartment_numbers(config, DEFAULT_SEED, &closure, KernelScope::LoopClosures).ok()?;
+    let rows = apartment_numbers(config, DEFAULT_SEED, &closure, KernelScope::LoopClosures).ok()?;
     let robust = || {
         rows.iter()
             .filter(|r| r.name.starts_with("robustness") && r.note.is_none())

@@ -213,7 +213,10 @@ pub fn fit_stage(start: ApartmentConfig, iterations: usize) -> ApartmentConfig {
                 .flatten()
                 .filter(|(rc, _)| cost(rc) < cost(&r));
             match candidate {
-                Some((rc, _)) if !options.claims || w15_1_failures(&c, &FalseClosure::default()) <= claims => {
+                Some((rc, _))
+                    if !options.claims
+                        || w15_1_failures(&c, &FalseClosure::default()) <= claims =>
+                {
                     best = c;
                     r = rc;
                     lambda = (lambda / 3.0).max(1e-6);
