@@ -74,7 +74,9 @@
 //! `CALIBRATE_FROM=file` starts from a configuration as a run's end prints
 //! it ("name value" lines; `CALIBRATE_TO=file` keeps a run's best there as
 //! it goes). `closure` scores which two poses the false closure should
-//! join (every pair, on the robustness rows); `poses` prints each pose's
+//! join and which way its lie points (every pair at 24 directions, then
+//! the thirty best at 1°, on the robustness rows; with how many of w15.1's
+//! claims each breaks); `poses` prints each pose's
 //! errors and move. `CALIBRATE_STEP=k` takes steps k times as long.
 //! Every improvement is printed; the end prints the parameters and every
 //! row.

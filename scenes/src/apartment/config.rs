@@ -59,7 +59,15 @@
 //! which the mean residual falls further below the chapter's 0.88σ. A fit
 //! of the actual σ's to those two rows with the drift and J alone brings
 //! them near 3 % (2.70σ, 0.852σ) only with the lateral odometry σ at 0 and
-//! the loop closure's at 0.18 m.
+//! the loop closure's at 0.18 m. The sightings carry almost all of J (the
+//! odometry's residuals the poses absorb), so "worst at 2.6σ" and "J
+//! 116.5" pull the sighting σ's apart: range 0.13 and bearing 0.066 give
+//! 2.60σ and J 87.4; adding heading noise up to the factors' own 0.04 rad
+//! (and 0.04 m on x and y) brings J only to 105–109 (worst 2.63–2.64σ),
+//! and dead reckoning's drift to 3.39 m, twice the chapter's 1.66. Which
+//! sighting draws the large errors hardly matters: relisting the floor
+//! plan's reflectors (30 random swaps, which reorders the draws among the
+//! sightings) left the worst factor between 3.27σ and 3.50σ.
 
 use super::floor_plan::{Layout, Mount};
 
