@@ -22,7 +22,6 @@ const NOT_YET: &[&str] = &[
     "worst factor (σ)",
     "room C poses move (m, mean)",
     "landmarks-first: flops",
-    "robustness L2 (closures robust): false factor residual (σ)",
     "robustness Huber (closures robust): RMSE (m)",
 ];
 

@@ -62,7 +62,7 @@ fn the_drive_ends_on_w15_1s_map_and_relinearizing_makes_it_exact() {
     }
     assert_eq!((steps, fig.poses()), (55, 55));
     // One update per pose leaves the drive's end short of the converged
-    // batch map (1.1 cm at most, measured), far closer than either map is
+    // batch map (0.93 cm at most, measured), far closer than either map is
     // to the truth: within a tenth of w15.1's RMSE (0.20 m), so that the
     // calibration's noise does not move the bound.
     let (metres, radians) = max_gap(&fig, &smoothed);
@@ -73,8 +73,8 @@ fn the_drive_ends_on_w15_1s_map_and_relinearizing_makes_it_exact() {
     assert!(radians <= 0.01, "{radians} rad from w15.1's map");
     // Relinearizing everything is a Gauss–Newton step from the drive's end;
     // on this graph (not a zero-residual one) Gauss–Newton converges only
-    // linearly: measured 0.28 mm after one, 31 µm after two, 3.6 µm after
-    // three (a factor of 9 a step). Asserted as a rate, so that the
+    // linearly: measured 0.22 mm after one, 27 µm after two, 3.2 µm after
+    // three (a factor of 8 a step). Asserted as a rate, so that the
     // calibration's noise does not move the goalposts: within 0.5 mm after
     // one, then at least 4 times closer with each of the next two.
     let mut before = f64::INFINITY;

@@ -8,19 +8,19 @@
 //! every nnz(L) in the ordering table — independently of the seed; the
 //! noise fixes the numbers.
 //!
-//! The default Apartment, in metres: a corridor 17.16 long and 1.29 wide;
-//! room C north of it from x = 6.40 to 14.89 and 3.79 deep, entered through
-//! a 1.84 m doorway centred at x = 10.44; room A's 1.08 m doorway in the
-//! south wall at x = 4.97. Rusty keeps 0.41 m right of the corridor's
-//! centre line, starts and ends at x = 0.26, goes round room C 0.46 m off
-//! its walls, and rounds every corner with a 0.15 m radius; 55 poses at
+//! The default Apartment, in metres: a corridor 17.42 long and 1.25 wide;
+//! room C north of it from x = 6.40 to 14.90 and 3.76 deep, entered through
+//! a 1.87 m doorway centred at x = 10.45; room A's 1.12 m doorway in the
+//! south wall at x = 5.00. Rusty keeps 0.41 m right of the corridor's
+//! centre line, starts and ends at x = 0.27, goes round room C 0.46 m off
+//! its walls, and rounds every corner with a 0.14 m radius; 55 poses at
 //! equal spacing along the path. Six reflectors hang on the corridor's
-//! south wall facing north (one by home, five from x = 5.95 to 9.72), one
-//! on its north wall at x = 3.30, one on each of its ends (the east one in
-//! the north corner); three on room C's east wall. Each is seen within its
-//! aperture (0.57 to 1.57 rad off its wall's normal, [`Mount`]). The
-//! sensor sees 27.26 m (the largest reflector; the others reach
-//! [`SensorConfig::reach`] of that) within ±1.28 rad of the heading.
+//! south wall facing north (one by home, five from x = 5.92 to 9.77), one
+//! on its north wall at x = 3.31, one on each of its ends; three on room
+//! C's east wall. Each is seen within its aperture (0.60 to 1.57 rad off
+//! its wall's normal, [`Mount`]). The sensor sees 24.85 m (the largest
+//! reflector; the others reach [`SensorConfig::reach`] of that) within
+//! ±1.32 rad of the heading.
 //!
 //! ## How the defaults were found
 //!
@@ -47,8 +47,8 @@
 //! on the walls, each facing one side with its own aperture ([`Mount`]),
 //! they reach it: stage 1 over the mounts found the default's structure,
 //! where every exact row of the table holds, and stage 2 its noise (last
-//! annealed: `CALIBRATE_HOT=0.02 … noise 150000 12`, loss 1.656 → 1.557,
-//! the same sightings throughout).
+//! annealed: `CALIBRATE_HOT=0.02 … noise 60000 15`, loss 1.273 → 1.234,
+//! after the false closure was re-chosen by `closure`: x2 to x31, 340°).
 //!
 //! Why the rest is hard to reach (`calibrate_search fit` measures it): the
 //! geometry sits on a corner of the region in which every sighting holds
@@ -62,12 +62,13 @@
 //! the loop closure's at 0.18 m. The sightings carry almost all of J (the
 //! odometry's residuals the poses absorb), so "worst at 2.6σ" and "J
 //! 116.5" pull the sighting σ's apart: range 0.13 and bearing 0.066 give
-//! 2.60σ and J 87.4; adding heading noise up to the factors' own 0.04 rad
-//! (and 0.04 m on x and y) brings J only to 105–109 (worst 2.63–2.64σ),
+//! 2.59σ and J 87.2; adding heading noise up to the factors' own 0.04 rad
+//! (and 0.04 m on x and y) brings J only to 105–109 (worst 2.62–2.63σ),
 //! and dead reckoning's drift to 3.39 m, twice the chapter's 1.66. Which
 //! sighting draws the large errors hardly matters: relisting the floor
-//! plan's reflectors (30 random swaps, which reorders the draws among the
-//! sightings) left the worst factor between 3.27σ and 3.50σ.
+//! plan's reflectors (30 random swaps on the previous calibration, which
+//! reorders the draws among the sightings) left the worst factor between
+//! 3.27σ and 3.50σ.
 
 use super::floor_plan::{Layout, Mount};
 
@@ -164,30 +165,30 @@ impl ApartmentConfig {
 impl Default for Layout {
     fn default() -> Self {
         Layout {
-            corridor_length: 17.16,
-            corridor_width: 1.29,
+            corridor_length: 17.42,
+            corridor_width: 1.25,
             room_west: 6.4,
-            room_east: 14.89,
-            room_depth: 3.79,
-            door_c: 10.44,
-            door_c_width: 1.84,
-            door_a: 4.97,
-            door_a_width: 1.08,
+            room_east: 14.9,
+            room_depth: 3.76,
+            door_c: 10.45,
+            door_c_width: 1.87,
+            door_a: 5.0,
+            door_a_width: 1.12,
             // Each reflector: its wall, how far along it, the side it faces and
             // its aperture (a Mount).
             reflectors: [
-                (0, 0.449612, -1.0, 1.51),
-                (2, 0.036117, 1.0, 1.19),
-                (3, 0.037801, 1.0, 1.54),
-                (4, 0.516381, -1.0, 1.57),
-                (3, 0.361373, 1.0, 1.57),
-                (3, 0.111684, 1.0, 1.54),
-                (3, 0.237113, 1.0, 1.57),
-                (1, 1.000000, 1.0, 0.57),
-                (3, 0.176267, 1.0, 1.55),
-                (10, 0.493404, -1.0, 0.60),
-                (10, 0.013193, -1.0, 1.33),
-                (10, 0.261214, -1.0, 1.48),
+                (0, 0.416000, -1.0, 1.15),
+                (2, 0.067568, 1.0, 1.18),
+                (3, 0.030354, 1.0, 1.57),
+                (4, 0.517187, -1.0, 1.56),
+                (3, 0.355358, 1.0, 1.57),
+                (3, 0.109890, 1.0, 1.55),
+                (3, 0.227598, 1.0, 1.55),
+                (1, 0.272000, 1.0, 1.08),
+                (3, 0.172850, 1.0, 1.57),
+                (10, 0.500000, -1.0, 0.60),
+                (10, 0.095745, -1.0, 1.14),
+                (10, 0.270557, -1.0, 1.57),
             ]
             .map(|(wall, along, side, acceptance)| Mount {
                 wall,
@@ -204,10 +205,10 @@ impl Default for RouteConfig {
         RouteConfig {
             poses: 55,
             lane: 0.41,
-            home: 0.26,
+            home: 0.27,
             door_offset: 0.08,
             room_margin: 0.46,
-            corner_radius: 0.15,
+            corner_radius: 0.14,
         }
     }
 }
@@ -215,11 +216,9 @@ impl Default for RouteConfig {
 impl Default for SensorConfig {
     fn default() -> Self {
         SensorConfig {
-            max_range: 27.26,
-            reach: [
-                0.65, 0.99, 0.52, 0.93, 0.91, 0.51, 0.68, 0.57, 0.56, 0.51, 0.9, 0.92,
-            ],
-            half_fov: 1.28,
+            max_range: 24.85,
+            reach: [0.91, 0.64, 0.6, 0.62, 0.66, 0.63, 0.86, 0.63, 0.53, 0.54, 0.61, 0.94],
+            half_fov: 1.32,
             clearance: 0.05,
         }
     }
@@ -237,10 +236,10 @@ impl Default for NoiseConfig {
             },
             actual: SensorSigmas {
                 prior: 0.01,
-                odometry: [0.0084, 0.0371, 0.0082],
-                loop_closure: 0.0399,
-                range: 0.1317,
-                bearing: 0.0841,
+                odometry: [0.0057, 0.0335, 0.0092],
+                loop_closure: 0.041,
+                range: 0.1297,
+                bearing: 0.0843,
             },
             turn_bias: 0.035,
         }

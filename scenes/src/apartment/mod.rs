@@ -24,18 +24,18 @@
 //!
 //! ```text
 //!                 assumed (factor)     actual (simulation)
-//! odometry        0.04, 0.04, 0.04     0.0084 m, 0.0371 m, 0.0082 rad   + turns over-reported by 3.5 %
-//! loop closure    0.05                 0.0399
-//! range, bearing  0.18 m, 0.085 rad    0.1317 m, 0.0841 rad
+//! odometry        0.04, 0.04, 0.04     0.0057 m, 0.0335 m, 0.0092 rad   + turns over-reported by 3.5 %
+//! loop closure    0.05                 0.041
+//! range, bearing  0.18 m, 0.085 rad    0.1297 m, 0.0843 rad
 //! ```
 //!
 //! A 90° corner is over-reported by 0.055 rad, 1.4 of the assumed σ: the
 //! bias hides inside the odometry's noise model, one corner at a time, and
-//! adds up to 1.63 m of drift by the time Rusty is home (the chapter: 1.66).
+//! adds up to 1.71 m of drift by the time Rusty is home (the chapter: 1.66).
 //!
-//! Which pose sees which reflector is pure geometry — range (27.26 m for
+//! Which pose sees which reflector is pure geometry — range (24.85 m for
 //! the largest reflector, [`SensorConfig::reach`] of that for the others),
-//! field of view (±1.28 rad about the heading), line of sight on the
+//! field of view (±1.32 rad about the heading), line of sight on the
 //! [floor plan](FloorPlan) and the reflector's aperture about the normal
 //! of the wall it hangs on ([`Mount`]) — so the graph structure, and with
 //! it every number of the ordering table, is the same for every seed. Most

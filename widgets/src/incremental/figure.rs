@@ -18,7 +18,7 @@ use crate::input::{in_range, CanvasSize};
 
 /// GTSAM's skip and wildfire, and a relinearization threshold five times
 /// tighter than its 0.1: on a graph this small relinearizing costs nothing,
-/// and the drive ends 1.1 cm from the batch solution, a twentieth of the
+/// and the drive ends 0.93 cm from the batch solution, a twentieth of the
 /// batch map's own error (RMSE 0.20 m; `tests/incremental.rs`).
 pub const FIGURE_PARAMS: IncrementalParams = IncrementalParams {
     relinearize_threshold: 0.01,
