@@ -217,7 +217,9 @@ impl Default for SensorConfig {
     fn default() -> Self {
         SensorConfig {
             max_range: 24.85,
-            reach: [0.91, 0.64, 0.6, 0.62, 0.66, 0.63, 0.86, 0.63, 0.53, 0.54, 0.61, 0.94],
+            reach: [
+                0.91, 0.64, 0.6, 0.62, 0.66, 0.63, 0.86, 0.63, 0.53, 0.54, 0.61, 0.94,
+            ],
             half_fov: 1.32,
             clearance: 0.05,
         }
