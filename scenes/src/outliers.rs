@@ -42,7 +42,7 @@
 //!   graduated non-convexity, whose first stage is least squares, does not
 //!   care where it starts.
 //! * The bill: GM(1) on every factor also discounts honest 1–3σ residuals,
-//!   so its clean map (0.199) is not the L2 one (0.202). "Clean" for a back
+//!   so its clean map (0.207) is not the L2 one (0.202). "Clean" for a back
 //!   end is that back end on the graph without the false closure.
 //!
 //! Which two poses and which way the lie points are calibrated

@@ -108,7 +108,7 @@ test('w15.1: the robustness ladder — dcs and gnc-gm each bring rmse back near 
   await inject.click();
   let previous = await changed('rmse', l2Clean);
   // Measured natively (scenes/examples/robustness.rs; RMSE m, clean / with
-  // the lie): L2 0.202 / 0.929, DCS 0.137 / 0.137, GNC-GM 0.158 / 0.158;
+  // the lie): L2 0.202 / 0.764, DCS 0.137 / 0.137, GNC-GM 0.186 / 0.186;
   // each against its own clean map.
   for (const kernel of ['dcs', 'gnc-gm']) {
     await fig.getByTestId('kernel').selectOption(kernel);

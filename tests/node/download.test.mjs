@@ -6,8 +6,8 @@
 // body-frame point with its information carried through the polar →
 // Cartesian Jacobian (scenes' g2o export): exact at the measurement, first
 // order away from it, so J read back is near the figure's, not equal
-// (seed 42, at the estimate: 117.43 against 114.24, 2.8 %; with the false
-// closure 180.73 against 181.38, 0.4 %: the sensor reaches 27 m, and the
+// (seed 42, at the estimate: 116.22 against 113.17, 2.7 %; with the false
+// closure 180.47 against 181.27, 0.4 %: the sensor reaches 27 m, and the
 // farther the reflector the more first order misses, here and there in
 // either direction; each run prints its own as a diagnostic).
 import { test } from 'node:test';

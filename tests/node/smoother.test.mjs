@@ -99,7 +99,7 @@ test('the robustness ladder: dcs and gnc-gm bring the false closure back, gnc-gm
     s.set_kernel(kernel);
     assert.equal(s.kernel, kernel);
     // Each against its own clean map (the kernel is on every factor).
-    // Measured (m, clean / with the lie): DCS 0.137 / 0.137, GNC-GM 0.158 / 0.158.
+    // Measured (m, clean / with the lie): DCS 0.137 / 0.137, GNC-GM 0.186 / 0.186.
     s.set_inject(false);
     const clean = s.rmse;
     s.set_inject(true);

@@ -30,12 +30,13 @@
 //!   tear into x31 and the true closure home, and it is dead reckoning when
 //!   no lie is injected. It traps Geman–McClure only once the lie is big
 //!   enough, which is what exercise 5 asks the reader to find (a start
-//!   that is merely bad, turns over-reported by a further 80 %, does not
-//!   trap it on this Apartment).
+//!   that is merely bad traps it erratically: turns over-reported by a
+//!   further 25 % never, by 75 % at a 0.5 m and a 3 m lie but not at
+//!   1.6 m; `scenes/examples/robustness.rs`).
 //!
 //! A back end's clean map is that back end without the false closure: GM(1)
 //! on every factor also discounts honest 2σ residuals (weight 0.04), so its
-//! clean RMSE is 0.199 m, not least squares' 0.202. The tiles' "switched
+//! clean RMSE is 0.207 m, not least squares' 0.202. The tiles' "switched
 //! off" counts the factors whose weight is below 0.01.
 //!
 //! ```
