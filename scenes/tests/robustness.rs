@@ -5,6 +5,7 @@
 use springs_scenes::apartment::{apartment, initial_estimate, Start, DEFAULT_SEED};
 use springs_scenes::outliers::{inject_false_closure, FalseClosure, DEFAULT_LIE};
 use springs_scenes::robustness::{exercise_5, first_doubling, rmse, SolveFrom, MAX_LIE};
+use springs_scenes::scene::Scene;
 use springs_solver::Kernel;
 
 fn huber() -> Kernel {
@@ -15,23 +16,16 @@ fn gm() -> Kernel {
     Kernel::geman_mcclure(1.0).unwrap()
 }
 
+/// RMSE with the Apartment's false closure at the chapter's lie, from `from`.
+fn with_lie(scene: &Scene, kernel: Kernel, from: SolveFrom) -> f64 {
+    rmse(scene, kernel, Some(&FalseClosure::default()), from).unwrap()
+}
+
 #[test]
 fn huber_does_not_care_where_it_starts() {
     let scene = apartment(DEFAULT_SEED);
-    let a = rmse(
-        &scene,
-        huber(),
-        Some(&FalseClosure::default()),
-        SolveFrom::DeadReckoning,
-    )
-    .unwrap();
-    let b = rmse(
-        &scene,
-        huber(),
-        Some(&FalseClosure::default()),
-        SolveFrom::BadStart,
-    )
-    .unwrap();
+    let a = with_lie(&scene, huber(), SolveFrom::DeadReckoning);
+    let b = with_lie(&scene, huber(), SolveFrom::BadStart);
     assert!((a - b).abs() < 0.01 * a, "{a} vs {b}");
 }
 
@@ -39,20 +33,8 @@ fn huber_does_not_care_where_it_starts() {
 fn geman_mcclure_rejects_the_lie_from_dead_reckoning_but_not_from_the_bad_start() {
     let scene = apartment(DEFAULT_SEED);
     let clean = rmse(&scene, gm(), None, SolveFrom::DeadReckoning).unwrap();
-    let a = rmse(
-        &scene,
-        gm(),
-        Some(&FalseClosure::default()),
-        SolveFrom::DeadReckoning,
-    )
-    .unwrap();
-    let b = rmse(
-        &scene,
-        gm(),
-        Some(&FalseClosure::default()),
-        SolveFrom::BadStart,
-    )
-    .unwrap();
+    let a = with_lie(&scene, gm(), SolveFrom::DeadReckoning);
+    let b = with_lie(&scene, gm(), SolveFrom::BadStart);
     assert!((a - clean).abs() < 0.1 * clean, "{a} vs clean {clean}");
     assert!(b >= 2.0 * clean, "{b} vs clean {clean}");
 }
