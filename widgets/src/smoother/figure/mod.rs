@@ -432,7 +432,7 @@ impl SmootherFigure {
         s
     }
 
-    /// "tensest spring: false loop closure x₃–x₂₆, e = 35σ".
+    /// "tensest spring: false loop closure x₂–x₃₁, e = 35σ".
     pub fn worst(&self) -> String {
         match self.run.scene.worst_factor(self.run.values()) {
             Ok((k, e)) => format!(
