@@ -68,7 +68,23 @@
 //! sighting draws the large errors hardly matters: relisting the floor
 //! plan's reflectors (30 random swaps on the previous calibration, which
 //! reorders the draws among the sightings) left the worst factor between
-//! 3.27σ and 3.50σ.
+//! 3.27σ and 3.50σ. The worst factor is one draw: x₂₃'s bearing to m8,
+//! 7.55 m off, drawn 3.69σ, is still 3.24σ at the minimum; without it
+//! the worst would be x₃₄'s range to m3 (its 3.73σ draw absorbed to
+//! 2.55σ).
+//!
+//! Dead reckoning's RMSE and room C's moves are the route's. With every
+//! noise off, the 3.5 % bias alone drifts 1.21 m with an RMSE of 0.478 m,
+//! 0.394 of the drift where the chapter's is 0.350 (0.581 of 1.66); the
+//! odometry noise that brings the drift to 1.71 m keeps that ratio
+//! (0.394–0.399 with σx from 0.0057 to 0.035 and σy to 0.04), so the RMSE
+//! stays 13–16 % high while the drift holds. In room C dead reckoning is
+//! 0.35–0.55 m off, but the smoothed map is 0.16–0.35 m off there too, in
+//! much the same direction — x₁₅ … x₂₂, room C's west half, see no
+//! reflector — so its poses move 0.275 m, not "about 0.4". Two more noise
+//! parameters were tried and dropped: a heading σ growing with each turn
+//! and a range σ growing with distance; stage 2 left them near 0 (1e-4
+//! per radian, 6e-4 per metre) and the same rows outside.
 
 use super::floor_plan::{Layout, Mount};
 
