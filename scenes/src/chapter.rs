@@ -124,6 +124,26 @@ pub enum Tolerance {
 /// The calibration's tolerance for every number that depends on noise.
 pub const CALIBRATED: Tolerance = Tolerance::Relative(0.03);
 
+impl Tolerance {
+    /// The values that agree with `chapter`, `[lo, hi]`: what
+    /// [`ChapterNumber::agrees`] accepts, and what the calibration searches
+    /// aim at. A printed interval ends a billionth of its unit short of the
+    /// next rounding (ours rounds to the chapter's printed digits).
+    pub fn interval(self, chapter: f64) -> (f64, f64) {
+        match self {
+            Tolerance::Relative(_) if chapter == 0.0 => (-0.01, 0.01),
+            Tolerance::Relative(f) => {
+                let (a, b) = ((1.0 - f) * chapter, (1.0 + f) * chapter);
+                (a.min(b), a.max(b))
+            }
+            Tolerance::Printed { unit } => {
+                let n = (chapter / unit).round();
+                ((n - 0.5) * unit, (n + 0.5 - 1e-9) * unit)
+            }
+        }
+    }
+}
+
 impl ChapterNumber {
     fn exact(name: &str, chapter: f64, ours: f64) -> Self {
         ChapterNumber {
@@ -167,15 +187,8 @@ impl ChapterNumber {
         if self.exact {
             return (self.ours - self.chapter).abs() <= 1e-9;
         }
-        match self.tolerance {
-            Tolerance::Relative(f) => match self.ratio() {
-                Some(r) => (r - 1.0).abs() <= f,
-                None => self.ours.abs() <= 0.01,
-            },
-            Tolerance::Printed { unit } => {
-                (self.ours / unit).round() == (self.chapter / unit).round()
-            }
-        }
+        let (lo, hi) = self.tolerance.interval(self.chapter);
+        lo <= self.ours && self.ours <= hi
     }
 }
 
@@ -286,9 +299,18 @@ pub struct OrderingRow {
     /// nnz(L) as a percentage of the dense lower triangle.
     pub percent: f64,
     pub fill: f64,
-    /// Printed to the thousand ("34 k").
+    /// Printed to the thousand ("34 k"): ours must round to it
+    /// ([`FLOPS_PRINTED`]).
     pub flops: f64,
+    /// How close our nnz(L) must land: `None`, exactly (the naive
+    /// orderings leave no tie to break otherwise).
+    pub nnz_tolerance: Option<Tolerance>,
+    /// How close our fill must land: `None`, exactly.
+    pub fill_tolerance: Option<Tolerance>,
 }
+
+/// The ordering table prints its flops to the thousand.
+pub const FLOPS_PRINTED: Tolerance = Tolerance::Printed { unit: 1e3 };
 
 /// The chapter's ordering table, one row per [`TABLE_ORDERINGS`] entry. Its
 /// minimum-degree row prints as "2 563 | 14.3% | 9134 k": fill 91, flops
@@ -300,6 +322,10 @@ pub const ORDERING_TABLE: [OrderingRow; 4] = [
         percent: 14.3,
         fill: 91.0,
         flops: 34e3,
+        // A heuristic whose ties the chapter's solver may break otherwise:
+        // nnz(L) within 2 %, the fill as calibrated.
+        nnz_tolerance: Some(Tolerance::Relative(0.02)),
+        fill_tolerance: Some(CALIBRATED),
     },
     OrderingRow {
         name: "chronological",
@@ -307,6 +333,8 @@ pub const ORDERING_TABLE: [OrderingRow; 4] = [
         percent: 26.9,
         fill: 480.0,
         flops: 130e3,
+        nnz_tolerance: None,
+        fill_tolerance: None,
     },
     OrderingRow {
         name: "poses-first",
@@ -314,6 +342,8 @@ pub const ORDERING_TABLE: [OrderingRow; 4] = [
         percent: 26.9,
         fill: 480.0,
         flops: 130e3,
+        nnz_tolerance: None,
+        fill_tolerance: None,
     },
     OrderingRow {
         name: "landmarks-first",
@@ -321,6 +351,8 @@ pub const ORDERING_TABLE: [OrderingRow; 4] = [
         percent: 60.9,
         fill: 1002.0,
         flops: 743e3,
+        nnz_tolerance: None,
+        fill_tolerance: None,
     },
 ];
 
@@ -433,24 +465,26 @@ pub fn apartment_numbers(
         11.0,
         100.0 * table[0].nnz_omega as f64 / dense as f64,
     ));
-    let kilo = Tolerance::Printed { unit: 1e3 };
     for (k, (el, row)) in table.iter().zip(&ORDERING_TABLE).enumerate() {
         let n = row.name;
         let (nnz_name, fill_name) = (format!("{n}: nnz(L)"), format!("{n}: fill edges"));
-        if k == 0 {
-            // Minimum degree is a heuristic whose ties the chapter's solver
-            // may break otherwise: its nnz(L) within 2 %.
-            out.push(ChapterNumber::within(
-                &nnz_name,
-                row.nnz_l,
-                el.nnz_l as f64,
-                Tolerance::Relative(0.02),
-            ));
-            out.push(c(&fill_name, row.fill, el.fill_edges as f64));
-        } else {
-            out.push(e(&nnz_name, row.nnz_l, el.nnz_l));
-            out.push(e(&fill_name, row.fill, el.fill_edges));
-        }
+        let row_number =
+            |name: &str, chapter: f64, ours: usize, tolerance: Option<Tolerance>| match tolerance {
+                Some(t) => ChapterNumber::within(name, chapter, ours as f64, t),
+                None => e(name, chapter, ours),
+            };
+        out.push(row_number(
+            &nnz_name,
+            row.nnz_l,
+            el.nnz_l,
+            row.nnz_tolerance,
+        ));
+        out.push(row_number(
+            &fill_name,
+            row.fill,
+            el.fill_edges,
+            row.fill_tolerance,
+        ));
         out.push(c(
             &format!("{n}: nnz(L) % of dense"),
             row.percent,
@@ -462,7 +496,7 @@ pub fn apartment_numbers(
         out.push(if k == 0 {
             ChapterNumber::unreachable(&flops_name, row.flops, el.flops as f64, MD_FLOPS)
         } else {
-            ChapterNumber::within(&flops_name, row.flops, el.flops as f64, kilo)
+            ChapterNumber::within(&flops_name, row.flops, el.flops as f64, FLOPS_PRINTED)
         });
     }
     out.push(ChapterNumber::unreachable(

@@ -148,6 +148,45 @@ fn ratios_and_agreement() {
     assert!(!exact.agrees());
 }
 
+/// What the searches aim at is what `springs chapter` accepts: a value
+/// agrees exactly when it lies in its tolerance's interval, at the ends and
+/// just outside them, for every tolerance the ordering table uses.
+#[test]
+fn a_tolerance_interval_is_what_agrees() {
+    use springs_scenes::chapter::{FLOPS_PRINTED, ORDERING_TABLE};
+    let mut cases = vec![(CALIBRATED, 0.0), (CALIBRATED, 0.4), (FLOPS_PRINTED, 22.0)];
+    for row in &ORDERING_TABLE {
+        cases.push((FLOPS_PRINTED, row.flops));
+        cases.extend(row.nnz_tolerance.map(|t| (t, row.nnz_l)));
+        cases.extend(row.fill_tolerance.map(|t| (t, row.fill)));
+    }
+    assert!(
+        cases.len() >= 9,
+        "the minimum-degree row has its two tolerances"
+    );
+    for (tolerance, chapter) in cases {
+        let (lo, hi) = tolerance.interval(chapter);
+        assert!(lo <= chapter && chapter <= hi, "{tolerance:?} of {chapter}");
+        for (ours, inside) in [
+            (lo, true),
+            (hi, true),
+            (0.5 * (lo + hi), true),
+            (lo - 1e-6 * (1.0 + lo.abs()), false),
+            (hi + 1e-6 * (1.0 + hi.abs()), false),
+        ] {
+            let n = ChapterNumber {
+                name: "row".into(),
+                chapter,
+                ours,
+                exact: false,
+                tolerance,
+                note: None,
+            };
+            assert_eq!(n.agrees(), inside, "{tolerance:?} of {chapter}: {ours}");
+        }
+    }
+}
+
 /// The closed forms the structure search prunes with
 /// (`springs_scenes::ordering_identities`) hold on the default Apartment:
 /// poses-first's nnz(L) and fill are its first sightings' sum,

@@ -4,7 +4,7 @@
 use std::time::Instant;
 
 use springs_scenes::apartment::{ApartmentConfig, FloorPlan, DEFAULT_SEED};
-use springs_scenes::chapter::{ORDERING_TABLE, TABLE_ORDERINGS};
+use springs_scenes::chapter::{Tolerance, FLOPS_PRINTED, ORDERING_TABLE, TABLE_ORDERINGS};
 use springs_scenes::ordering_identities::LoopIncidence;
 use springs_scenes::rng::Rng;
 use springs_scenes::scene::{pose_shifts, FactorKind, Scene};
@@ -76,31 +76,38 @@ pub fn structure_targets(config: &ApartmentConfig) -> Option<Vec<Target>> {
         let row = &ORDERING_TABLE[k];
         let (nnz_t, fill_t, flops_t) = (row.nnz_l, row.fill, row.flops);
         let name = o.name();
-        if k == 0 {
-            let within = |what: &str, ours: f64, t: f64, f: f64| Target {
-                name: format!("{name} {what}"),
-                ours,
-                lo: (1.0 - f) * t,
-                hi: (1.0 + f) * t,
-                scale: t,
-            };
-            out.push(within("nnz(L)", nnz, nnz_t, 0.02));
-            out.push(within("fill", fill, fill_t, 0.03));
-        } else {
-            out.push(exact(&format!("{name} nnz(L)"), nnz, nnz_t, 9.0));
-            out.push(exact(&format!("{name} fill"), fill, fill_t, 1.0));
-        }
+        // Each as the table's own tolerance says (an exact one misses by
+        // the unit given; a tolerance, relatively).
+        let target = |what: &str, ours: f64, t: f64, tolerance: Option<Tolerance>, unit: f64| {
+            let name = format!("{name} {what}");
+            match tolerance {
+                Some(tol) => {
+                    let (lo, hi) = tol.interval(t);
+                    Target {
+                        name,
+                        ours,
+                        lo,
+                        hi,
+                        scale: t,
+                    }
+                }
+                None => exact(&name, ours, t, unit),
+            }
+        };
+        out.push(target("nnz(L)", nnz, nnz_t, row.nnz_tolerance, 9.0));
+        out.push(target("fill", fill, fill_t, row.fill_tolerance, 1.0));
         // Printed to the thousand: ours must round to the chapter's. Not
         // minimum degree's "34 k", which cannot beside its 2 563 (flops =
         // Σ c² ≥ nnz(L)² / 189 = 34 757 for any order, Cauchy–Schwarz),
         // and with it the ratio (≤ 743 499 / 34 757 = 21.4, not "22×"):
         // `springs chapter` notes both, and they are not searched.
         if k > 0 {
+            let (lo, hi) = FLOPS_PRINTED.interval(flops_t);
             out.push(Target {
                 name: format!("{name} flops"),
                 ours: c.counts.flops as f64,
-                lo: flops_t - 500.0,
-                hi: flops_t + 499.0,
+                lo,
+                hi,
                 scale: flops_t,
             });
         }
@@ -179,9 +186,15 @@ pub fn graph_loss(c: &ApartmentConfig) -> f64 {
 pub fn print_structure(c: &ApartmentConfig) {
     for t in structure_targets(c).unwrap_or_default() {
         let mark = if t.miss() > 0.0 { "✗" } else { "✓" };
+        // To 0.1 mm of a metre: a printed interval's end, 1e-9 short of
+        // the next rounding, prints as that rounding.
+        let short = |x: f64| (x * 1e4).round() / 1e4;
         println!(
             "  {:<24} {:>10.2}   [{}, {}] {mark}",
-            t.name, t.ours, t.lo, t.hi
+            t.name,
+            t.ours,
+            short(t.lo),
+            short(t.hi)
         );
     }
     if let Some(inc) = c

@@ -2,9 +2,9 @@
 
 use std::time::Instant;
 
-use springs_scenes::chapter::ORDERING_TABLE;
+use springs_scenes::chapter::{FLOPS_PRINTED, ORDERING_TABLE};
 
-use crate::score::{printed, structure, table};
+use crate::score::{structure, table};
 use crate::{Incidence, POSES, REFLECTORS};
 
 /// Poses-first's three rows (nnz(L), fill, flops) hold for an incidence
@@ -46,7 +46,7 @@ pub fn first_sightings_bound() {
     };
     let (mut visited, mut ok): (usize, Vec<[usize; REFLECTORS]>) = (0, Vec::new());
     let row = &ORDERING_TABLE[2];
-    let (lo, hi) = printed(row.flops, 1e3);
+    let (lo, hi) = FLOPS_PRINTED.interval(row.flops);
     let mut f = [0usize; REFLECTORS];
     // Depth-first over nondecreasing vectors.
     fn walk(

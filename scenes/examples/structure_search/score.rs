@@ -1,6 +1,6 @@
 //! The ordering table of an incidence, scored against the chapter's.
 
-use springs_scenes::chapter::{ORDERING_TABLE, TABLE_ORDERINGS};
+use springs_scenes::chapter::{Tolerance, FLOPS_PRINTED, ORDERING_TABLE, TABLE_ORDERINGS};
 use springs_solver::symbolic::{column_counts, GraphStructure};
 use springs_solver::Key;
 
@@ -54,7 +54,7 @@ pub fn outside(x: f64, lo: f64, hi: f64) -> f64 {
 
 /// The printed interval of a number printed to `unit`.
 pub fn printed(target: f64, unit: f64) -> (f64, f64) {
-    (target - 0.5 * unit, target + 0.5 * unit - 1e-9)
+    Tolerance::Printed { unit }.interval(target)
 }
 
 /// The rows of the ordering table a candidate misses, each with its miss in
@@ -75,19 +75,15 @@ pub fn misses(seen: &Incidence) -> Vec<(String, f64)> {
         out.push(("no structure".to_string(), 1e6));
         return out;
     };
-    for (k, (row, &(nnz, fill, flops))) in ORDERING_TABLE.iter().zip(&t).enumerate() {
+    for (row, &(nnz, fill, flops)) in ORDERING_TABLE.iter().zip(&t) {
         let (nnz, fill, flops) = (nnz as f64, fill as f64, flops as f64);
-        let (nl, nh, fl, fh) = if k == 0 {
-            // Minimum degree: nnz(L) within 2 %, its fill within 3 %.
-            (
-                0.98 * row.nnz_l,
-                1.02 * row.nnz_l,
-                0.97 * row.fill,
-                1.03 * row.fill,
-            )
-        } else {
-            (row.nnz_l, row.nnz_l, row.fill, row.fill)
-        };
+        // As the table's own tolerances say (none: exactly).
+        let band =
+            |t: f64, tolerance: Option<Tolerance>| tolerance.map_or((t, t), |tol| tol.interval(t));
+        let ((nl, nh), (fl, fh)) = (
+            band(row.nnz_l, row.nnz_tolerance),
+            band(row.fill, row.fill_tolerance),
+        );
         let miss = outside(nnz, nl, nh);
         if miss > 0.0 {
             out.push((format!("{}: nnz(L) {nnz}", row.name), miss));
@@ -96,7 +92,7 @@ pub fn misses(seen: &Incidence) -> Vec<(String, f64)> {
         if miss > 0.0 {
             out.push((format!("{}: fill {fill}", row.name), miss));
         }
-        let (lo, hi) = printed(row.flops, 1e3);
+        let (lo, hi) = FLOPS_PRINTED.interval(row.flops);
         let miss = outside(flops, lo, hi) / 1e3;
         if miss > 0.0 {
             out.push((format!("{}: flops {flops}", row.name), miss));
