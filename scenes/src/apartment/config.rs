@@ -77,7 +77,7 @@
 //! noise off, the 3.5 % bias alone drifts 1.21 m with an RMSE of 0.478 m,
 //! 0.394 of the drift where the chapter's is 0.350 (0.581 of 1.66); the
 //! odometry noise that brings the drift to 1.71 m keeps that ratio
-//! (0.394–0.399 with σx from 0.0057 to 0.035 and σy to 0.04), so the RMSE
+//! (0.393–0.399 with σx from 0.0057 to 0.035 and σy to 0.04), so the RMSE
 //! stays 13–16 % high while the drift holds. In room C dead reckoning is
 //! 0.35–0.55 m off, but the smoothed map is 0.16–0.35 m off there too, in
 //! much the same direction — x₁₅ … x₂₂, room C's west half, see no
