@@ -465,14 +465,15 @@ pub fn apartment_numbers(
         11.0,
         100.0 * table[0].nnz_omega as f64 / dense as f64,
     ));
+    // A row's nnz(L) or fill: within its tolerance, or exact without one.
+    let row_number =
+        |name: &str, chapter: f64, ours: usize, tolerance: Option<Tolerance>| match tolerance {
+            Some(t) => ChapterNumber::within(name, chapter, ours as f64, t),
+            None => e(name, chapter, ours),
+        };
     for (k, (el, row)) in table.iter().zip(&ORDERING_TABLE).enumerate() {
         let n = row.name;
         let (nnz_name, fill_name) = (format!("{n}: nnz(L)"), format!("{n}: fill edges"));
-        let row_number =
-            |name: &str, chapter: f64, ours: usize, tolerance: Option<Tolerance>| match tolerance {
-                Some(t) => ChapterNumber::within(name, chapter, ours as f64, t),
-                None => e(name, chapter, ours),
-            };
         out.push(row_number(
             &nnz_name,
             row.nnz_l,

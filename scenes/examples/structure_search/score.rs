@@ -75,11 +75,11 @@ pub fn misses(seen: &Incidence) -> Vec<(String, f64)> {
         out.push(("no structure".to_string(), 1e6));
         return out;
     };
+    // As the table's own tolerances say (none: exactly).
+    let band =
+        |t: f64, tolerance: Option<Tolerance>| tolerance.map_or((t, t), |tol| tol.interval(t));
     for (row, &(nnz, fill, flops)) in ORDERING_TABLE.iter().zip(&t) {
         let (nnz, fill, flops) = (nnz as f64, fill as f64, flops as f64);
-        // As the table's own tolerances say (none: exactly).
-        let band =
-            |t: f64, tolerance: Option<Tolerance>| tolerance.map_or((t, t), |tol| tol.interval(t));
         let ((nl, nh), (fl, fh)) = (
             band(row.nnz_l, row.nnz_tolerance),
             band(row.fill, row.fill_tolerance),
